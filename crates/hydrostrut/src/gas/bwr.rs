@@ -1,0 +1,260 @@
+//! The Benedict-Webb-Rubin (BWR) equation of state, per unit mass.
+//!
+//! Governing equation (Benedict, Webb & Rubin 1940; the paper's Eq. 2 with the `a*alpha/v^6`
+//! term that its transcription drops):
+//!
+//! ```text
+//! P(T, v) = R T / v + (B0 R T - A0 - C0 / T^2) / v^2 + (b R T - a) / v^3 + a alpha / v^6
+//!         + c (1 + gamma / v^2) exp(-gamma / v^2) / (v^3 T^2)
+//! ```
+//!
+//! with `T` in K, `v` in m3/kg and `P` in Pa. From it follow, by differentiation and by the
+//! identity `c_v(T, v) = c_v0(T) + T * integral_inf^v (d2P/dT2)_v dv'`:
+//!
+//! ```text
+//! (dP/dT)_v = R / v + (B0 R + 2 C0 / T^3) / v^2 + b R / v^3 - 2 c (1 + g) e / (v^3 T^3)
+//! c_v - c_v0 = 6 / T^3 (C0 / v - c / gamma) + 3 c / T^3 (2 / gamma + 1 / v^2) e
+//! s - s_ideal = -(B0 R + 2 C0 / T^3) / v - b R / (2 v^2) - 2 c / T^3 I(v)
+//! I(v) = -(1 - e) / gamma + e / (2 v^2)
+//! ```
+//!
+//! where `g = gamma / v^2` and `e = exp(-g)`. The paper's Eq. (4) prints `(2/gamma - 1/v^2)`; the
+//! derivation gives `(2/gamma + 1/v^2)` (see `NOTES.md`), and the tests check it against finite
+//! differences of the pressure and against the reference equation of state.
+
+/// Constants of the BWR equation in per-kilogram SI units (Pa, m3/kg, K).
+///
+/// Build a set from the molar constants in which they are usually printed with
+/// [`BwrConstants::from_molar`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BwrConstants {
+    /// `a`, Pa m9/kg3.
+    pub a: f64,
+    /// `A0`, Pa m6/kg2.
+    pub a0: f64,
+    /// `b`, m6/kg2.
+    pub b: f64,
+    /// `B0`, m3/kg.
+    pub b0: f64,
+    /// `c`, Pa m9 K2/kg3.
+    pub c: f64,
+    /// `C0`, Pa m6 K2/kg2.
+    pub c0: f64,
+    /// `alpha`, m9/kg3.
+    pub alpha: f64,
+    /// `gamma`, m6/kg2.
+    pub gamma: f64,
+    /// Specific gas constant `R`, J/(kg K).
+    pub r: f64,
+}
+
+/// Molar BWR constants of nitrogen (Cooper & Goldfrank 1967, as printed by Cengel & Boles):
+/// kPa, m3/kmol, K.
+pub mod nitrogen_molar {
+    /// `a`, kPa (m3/kmol)^3.
+    pub const A: f64 = 2.54;
+    /// `A0`, kPa (m3/kmol)^2.
+    pub const A0: f64 = 106.73;
+    /// `b`, (m3/kmol)^2.
+    pub const B: f64 = 0.002328;
+    /// `B0`, m3/kmol.
+    pub const B0: f64 = 0.04074;
+    /// `c`, kPa (m3/kmol)^3 K^2.
+    pub const C: f64 = 7.379e4;
+    /// `C0`, kPa (m3/kmol)^2 K^2.
+    pub const C0: f64 = 8.164e5;
+    /// `alpha`, (m3/kmol)^3.
+    pub const ALPHA: f64 = 1.272e-4;
+    /// `gamma`, (m3/kmol)^2.
+    pub const GAMMA: f64 = 0.0053;
+    /// Universal gas constant, kJ/(kmol K), as used with this set.
+    pub const R_UNIVERSAL: f64 = 8.314;
+    /// Molar mass of nitrogen, kg/kmol.
+    pub const MOLAR_MASS: f64 = 28.013;
+}
+
+impl BwrConstants {
+    /// Converts molar constants (kPa, m3/kmol, K, kJ/(kmol K)) of a gas of molar mass
+    /// `molar_mass` (kg/kmol) to per-kilogram SI units.
+    ///
+    /// `A0, C0` scale by `1/M^2`, `B0` by `1/M`, `a, c, alpha` by `1/M^3`, `b, gamma` by
+    /// `1/M^2`, pressures from kPa to Pa.
+    #[allow(clippy::too_many_arguments)]
+    pub fn from_molar(
+        a: f64,
+        a0: f64,
+        b: f64,
+        b0: f64,
+        c: f64,
+        c0: f64,
+        alpha: f64,
+        gamma: f64,
+        r_universal: f64,
+        molar_mass: f64,
+    ) -> Self {
+        let m = molar_mass;
+        let kpa = 1000.0;
+        Self {
+            a: a * kpa / m.powi(3),
+            a0: a0 * kpa / m.powi(2),
+            b: b / m.powi(2),
+            b0: b0 / m,
+            c: c * kpa / m.powi(3),
+            c0: c0 * kpa / m.powi(2),
+            alpha: alpha / m.powi(3),
+            gamma: gamma / m.powi(2),
+            r: r_universal * kpa / m,
+        }
+    }
+
+    /// The nitrogen set of Cooper & Goldfrank (1967), per kilogram.
+    pub fn nitrogen() -> Self {
+        use nitrogen_molar as n;
+        Self::from_molar(
+            n::A,
+            n::A0,
+            n::B,
+            n::B0,
+            n::C,
+            n::C0,
+            n::ALPHA,
+            n::GAMMA,
+            n::R_UNIVERSAL,
+            n::MOLAR_MASS,
+        )
+    }
+
+    /// Pressure `P`, Pa, at temperature `t` (K) and specific volume `v` (m3/kg).
+    ///
+    /// ```
+    /// use hydrostrut::gas::BwrConstants;
+    /// // Cengel's textbook check point: 175 K, 0.00375 m3/kg gives about 10 009 kPa.
+    /// let p = BwrConstants::nitrogen().pressure(175.0, 0.00375);
+    /// assert!((p / 1e3 - 10_009.0).abs() < 5.0);
+    /// ```
+    pub fn pressure(&self, t: f64, v: f64) -> f64 {
+        self.eval(t, v).pressure
+    }
+
+    /// Evaluates the equation of state and all its derivatives used by the model at once.
+    #[inline]
+    pub fn eval(&self, t: f64, v: f64) -> BwrPoint {
+        let k = self;
+        let v2 = v * v;
+        let v3 = v2 * v;
+        let t2 = t * t;
+        let t3 = t2 * t;
+        let g = k.gamma / v2;
+        let e = (-g).exp();
+        let rt = k.r * t;
+        let exp_term = k.c * (1.0 + g) * e / v3;
+        let pressure = rt / v
+            + (k.b0 * rt - k.a0 - k.c0 / t2) / v2
+            + (k.b * rt - k.a) / v3
+            + k.a * k.alpha / (v3 * v3)
+            + exp_term / t2;
+        let dp_dt = k.r / v + (k.b0 * k.r + 2.0 * k.c0 / t3) / v2 + k.b * k.r / v3
+            - 2.0 * exp_term / t3;
+        let v4 = v2 * v2;
+        let dp_dv = -rt / v2 - 2.0 * (k.b0 * rt - k.a0 - k.c0 / t2) / v3
+            - 3.0 * (k.b * rt - k.a) / v4
+            - 6.0 * k.a * k.alpha / (v4 * v3)
+            + k.c * e / (t2 * v4) * (2.0 * g * g - 3.0 - 3.0 * g);
+        let cv_residual =
+            6.0 / t3 * (k.c0 / v - k.c / k.gamma) + 3.0 * k.c / t3 * (2.0 / k.gamma + 1.0 / v2) * e;
+        let integral = -(1.0 - e) / k.gamma + e / (2.0 * v2);
+        let s_residual =
+            -(k.b0 * k.r + 2.0 * k.c0 / t3) / v - k.b * k.r / (2.0 * v2) - 2.0 * k.c / t3 * integral;
+        BwrPoint {
+            pressure,
+            dp_dt,
+            dp_dv,
+            cv_residual,
+            s_residual,
+        }
+    }
+}
+
+/// The equation of state and its derivatives at one `(T, v)` point, from [`BwrConstants::eval`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BwrPoint {
+    /// Pressure `P`, Pa.
+    pub pressure: f64,
+    /// `(dP/dT)_v`, Pa/K.
+    pub dp_dt: f64,
+    /// `(dP/dv)_T`, Pa kg/m3.
+    pub dp_dv: f64,
+    /// Real-gas part of the isochoric heat capacity, `c_v - c_v0`, J/(kg K).
+    pub cv_residual: f64,
+    /// Real-gas part of the specific entropy at the same `T` and `v`, `s - s_ideal`, J/(kg K).
+    pub s_residual: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn per_kg_constants_match_the_printed_conversion() {
+        let k = BwrConstants::nitrogen();
+        let rel = |a: f64, b: f64| ((a - b) / b).abs();
+        assert!(rel(k.a0, 136.009) < 1e-5);
+        assert!(rel(k.b0, 1.45432e-3) < 1e-5);
+        assert!(rel(k.c0, 1.04036e6) < 1e-5);
+        assert!(rel(k.a, 0.115546) < 1e-5);
+        assert!(rel(k.b, 2.96663e-6) < 1e-5);
+        assert!(rel(k.c, 3356.75) < 1e-5);
+        assert!(rel(k.alpha, 5.7864e-9) < 1e-4);
+        assert!(rel(k.gamma, 6.75393e-6) < 1e-5);
+        assert!(rel(k.r, 296.80) < 1e-4);
+    }
+
+    #[test]
+    fn textbook_check_point() {
+        // Cengel & Boles, example 3-13: N2 at 175 K, 0.00375 m3/kg: BWR gives 10 009 kPa.
+        let p = BwrConstants::nitrogen().pressure(175.0, 0.00375);
+        assert!((p - 10_009e3).abs() < 3e3, "p = {p}");
+    }
+
+    fn fd<F: Fn(f64) -> f64>(f: F, x: f64, h: f64) -> f64 {
+        (f(x + h) - f(x - h)) / (2.0 * h)
+    }
+
+    #[test]
+    fn derivatives_equal_finite_differences() {
+        let k = BwrConstants::nitrogen();
+        for &t in &[250.0, 293.15, 350.0, 450.0] {
+            for &rho in &[5.0, 50.0, 150.0, 250.0, 400.0] {
+                let v = 1.0 / rho;
+                let p = k.eval(t, v);
+                let dpdt = fd(|t| k.pressure(t, v), t, 1e-3);
+                let dpdv = fd(|v| k.pressure(t, v), v, v * 1e-6);
+                assert!(((p.dp_dt - dpdt) / dpdt).abs() < 1e-7, "dP/dT at {t} {rho}");
+                assert!(((p.dp_dv - dpdv) / dpdv).abs() < 1e-6, "dP/dv at {t} {rho}");
+                // Maxwell relation (ds/dv)_T = (dP/dT)_v for the residual parts.
+                let dsdv = fd(|v| k.eval(t, v).s_residual, v, v * 1e-6) + k.r / v;
+                assert!(((dsdv - p.dp_dt) / p.dp_dt).abs() < 1e-6, "Maxwell at {t} {rho}");
+                // (ds_res/dT)_v = cv_res / T.
+                let dsdt = fd(|t| k.eval(t, v).s_residual, t, 1e-3);
+                assert!((dsdt * t - p.cv_residual).abs() < 1e-6 * p.cv_residual.abs().max(1.0));
+                // cv_res = T * integral of d2P/dT2: check d(cv_res)/dv = T d2P/dT2.
+                let d2pdt2 = fd(|t| k.eval(t, v).dp_dt, t, 1e-3);
+                let dcvdv = fd(|v| k.eval(t, v).cv_residual, v, v * 1e-6);
+                assert!(
+                    (dcvdv - t * d2pdt2).abs() < 1e-5 * (t * d2pdt2).abs().max(1e-3),
+                    "cv identity at {t} {rho}: {dcvdv} vs {}",
+                    t * d2pdt2
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn real_gas_parts_vanish_at_low_density() {
+        let k = BwrConstants::nitrogen();
+        let p = k.eval(300.0, 1e8);
+        assert!(p.cv_residual.abs() < 1e-6);
+        assert!(p.s_residual.abs() < 1e-5);
+        assert!(((p.pressure * 1e8) / (k.r * 300.0) - 1.0).abs() < 1e-9);
+    }
+}

@@ -1,0 +1,108 @@
+//! Ideal-gas heat capacity of nitrogen (Jacobsen & Stewart 1973 form, coefficients of
+//! Younglove 1982), and its entropy integral.
+//!
+//! ```text
+//! c_p0 / R = N1/T^3 + N2/T^2 + N3/T + N4 + N5 T + N6 T^2 + N7 T^3 + N8 y^2 e^y / (e^y - 1)^2
+//! y = N9 / T,    c_v0 = c_p0 - R        (the paper's Eq. 5)
+//! ```
+//!
+//! The entropy of the ideal gas needs `integral c_v0 / T dT`, which is analytic:
+//!
+//! ```text
+//! integral c_p0 / (R T) dT = -N1/(3T^3) - N2/(2T^2) - N3/T + N4 ln T + N5 T + N6 T^2/2
+//!                           + N7 T^3/3 + N8 (y / (e^y - 1) - ln(1 - e^-y))
+//! ```
+
+/// Coefficients `N1..N9` of the ideal-gas heat capacity (dimensionless, `N9` in K).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IdealHeatCapacity {
+    /// `N1..N8` (dimensionless, with `T` in K) followed by `N9`, K.
+    pub n: [f64; 9],
+    /// Specific gas constant `R`, J/(kg K), that scales `c_p0 / R`.
+    pub r: f64,
+}
+
+impl IdealHeatCapacity {
+    /// Nitrogen (Younglove 1982), with the specific gas constant `r` (J/(kg K)) of the
+    /// equation of state it is used with.
+    ///
+    /// ```
+    /// use hydrostrut::gas::IdealHeatCapacity;
+    /// let cv0 = IdealHeatCapacity::nitrogen(296.80).cv0(300.0);
+    /// assert!((cv0 - 742.18).abs() < 0.02);
+    /// ```
+    pub fn nitrogen(r: f64) -> Self {
+        Self {
+            n: [
+                -735.210401157252,
+                34.2239980411978,
+                -0.55764828456762,
+                3.50404228308756,
+                -1.73390185081005e-5,
+                1.74650849766463e-8,
+                -3.56892033544348e-12,
+                1.00538722808834,
+                3353.4061,
+            ],
+            r,
+        }
+    }
+
+    /// Ideal-gas isobaric heat capacity `c_p0`, J/(kg K), at temperature `t` (K).
+    #[inline]
+    pub fn cp0(&self, t: f64) -> f64 {
+        let n = &self.n;
+        let y = n[8] / t;
+        let ey = y.exp();
+        let em1 = ey - 1.0;
+        let inv = 1.0 / t;
+        let poly = ((n[0] * inv + n[1]) * inv + n[2]) * inv
+            + n[3]
+            + t * (n[4] + t * (n[5] + t * n[6]));
+        self.r * (poly + n[7] * y * y * ey / (em1 * em1))
+    }
+
+    /// Ideal-gas isochoric heat capacity `c_v0 = c_p0 - R`, J/(kg K), at `t` (K).
+    #[inline]
+    pub fn cv0(&self, t: f64) -> f64 {
+        self.cp0(t) - self.r
+    }
+
+    /// `integral c_v0 / T dT` up to `t` (K), J/(kg K), with an arbitrary constant.
+    #[inline]
+    pub fn entropy_integral(&self, t: f64) -> f64 {
+        let n = &self.n;
+        let y = n[8] / t;
+        let inv = 1.0 / t;
+        let inv2 = inv * inv;
+        let f = -n[0] * inv2 * inv / 3.0 - n[1] * inv2 / 2.0 - n[2] * inv
+            + (n[3] - 1.0) * t.ln()
+            + t * (n[4] + t * (n[5] / 2.0 + t * n[6] / 3.0))
+            + n[7] * (y / y.exp_m1() - (-(-y).exp()).ln_1p());
+        self.r * f
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn entropy_integral_derivative_is_cv0_over_t() {
+        let c = IdealHeatCapacity::nitrogen(296.80);
+        for &t in &[100.0, 200.0, 293.15, 400.0, 600.0] {
+            let h = 1e-3;
+            let d = (c.entropy_integral(t + h) - c.entropy_integral(t - h)) / (2.0 * h);
+            assert!((d * t - c.cv0(t)).abs() < 1e-5, "at {t}: {} vs {}", d * t, c.cv0(t));
+        }
+    }
+
+    #[test]
+    fn cv0_is_near_five_halves_r_at_room_temperature() {
+        let c = IdealHeatCapacity::nitrogen(296.80);
+        // Diatomic gas with frozen vibration: c_v0 close to 2.5 R.
+        assert!((c.cv0(300.0) / (2.5 * 296.80) - 1.0).abs() < 0.002);
+        // NOTES.md check value 742.18 J/(kg K) with R = 296.80 (the sum gives 742.168).
+        assert!((c.cv0(300.0) - 742.18).abs() < 0.02);
+    }
+}

@@ -1,0 +1,221 @@
+//! Nitrogen as a real gas: the BWR equation of state with the ideal-gas heat capacity.
+//!
+//! Specific entropy, from `ds = c_v0/T dT + (dP/dT)_v dv` integrated from the ideal-gas limit:
+//!
+//! ```text
+//! s(T, v) = integral c_v0/T dT + R ln v + s_res(T, v)
+//! ```
+//!
+//! with `s_res` from [`super::bwr`]. The reference state is arbitrary; only differences matter.
+
+use super::{BwrConstants, IdealHeatCapacity};
+use crate::error::GasError;
+use crate::solve::{brent, BrentOptions};
+
+/// Real-gas nitrogen: BWR equation of state plus ideal-gas heat capacity.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Nitrogen {
+    /// Equation-of-state constants, per kg.
+    pub bwr: BwrConstants,
+    /// Ideal-gas heat capacity.
+    pub ideal: IdealHeatCapacity,
+}
+
+impl Default for Nitrogen {
+    fn default() -> Self {
+        let bwr = BwrConstants::nitrogen();
+        Self {
+            bwr,
+            ideal: IdealHeatCapacity::nitrogen(bwr.r),
+        }
+    }
+}
+
+/// Thermodynamic properties of nitrogen at one `(T, v)` point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GasPoint {
+    /// Temperature `T`, K.
+    pub temperature_k: f64,
+    /// Specific volume `v`, m3/kg.
+    pub specific_volume_m3_kg: f64,
+    /// Pressure `P`, Pa.
+    pub pressure_pa: f64,
+    /// `(dP/dT)_v`, Pa/K.
+    pub dp_dt_pa_k: f64,
+    /// `(dP/dv)_T`, Pa kg/m3.
+    pub dp_dv_pa_kg_m3: f64,
+    /// Real-gas isochoric heat capacity `c_v`, J/(kg K).
+    pub cv_j_kg_k: f64,
+    /// Ideal-gas isochoric heat capacity `c_v0`, J/(kg K).
+    pub cv0_j_kg_k: f64,
+    /// Specific entropy `s` (arbitrary reference), J/(kg K).
+    pub entropy_j_kg_k: f64,
+}
+
+impl GasPoint {
+    /// Isentropic slope `(dT/dv)_s = -T (dP/dT)_v / c_v`, K kg/m3.
+    pub fn isentropic_dt_dv(&self) -> f64 {
+        -self.temperature_k * self.dp_dt_pa_k / self.cv_j_kg_k
+    }
+
+    /// Isentropic pressure slope `(dP/dv)_s = (dP/dv)_T - T (dP/dT)_v^2 / c_v`, Pa kg/m3.
+    pub fn isentropic_dp_dv(&self) -> f64 {
+        self.dp_dv_pa_kg_m3 + self.dp_dt_pa_k * self.isentropic_dt_dv()
+    }
+}
+
+impl Nitrogen {
+    /// Largest density accepted by the inversions, kg/m3: about twice the critical density
+    /// (313 kg/m3), far beyond the range (250 kg/m3) where this constant set is checked.
+    pub const MAX_DENSITY_KG_M3: f64 = 700.0;
+
+    /// All properties at temperature `t` (K) and specific volume `v` (m3/kg). No checks: use
+    /// [`Nitrogen::check`] first where the inputs are not known to be valid.
+    ///
+    /// ```
+    /// use hydrostrut::gas::Nitrogen;
+    /// let g = Nitrogen::default().point(293.15, 1.0 / 100.0);
+    /// assert!((g.pressure_pa / 8.68087e6 - 1.0).abs() < 0.006); // reference: 8.68087 MPa
+    /// assert!((g.cv_j_kg_k / 763.31 - 1.0).abs() < 0.015);       // reference: 763.31 J/(kg K)
+    /// ```
+    #[inline]
+    pub fn point(&self, t: f64, v: f64) -> GasPoint {
+        let b = self.bwr.eval(t, v);
+        let cv0 = self.ideal.cv0(t);
+        GasPoint {
+            temperature_k: t,
+            specific_volume_m3_kg: v,
+            pressure_pa: b.pressure,
+            dp_dt_pa_k: b.dp_dt,
+            dp_dv_pa_kg_m3: b.dp_dv,
+            cv_j_kg_k: cv0 + b.cv_residual,
+            cv0_j_kg_k: cv0,
+            entropy_j_kg_k: self.ideal.entropy_integral(t) + self.bwr.r * v.ln() + b.s_residual,
+        }
+    }
+
+    /// Pressure `P`, Pa, at `t` (K) and `v` (m3/kg).
+    #[inline]
+    pub fn pressure(&self, t: f64, v: f64) -> f64 {
+        self.bwr.pressure(t, v)
+    }
+
+    /// Checks that `(t, v)` is inside the domain: finite, positive, density at most
+    /// [`Nitrogen::MAX_DENSITY_KG_M3`].
+    pub fn check(&self, t: f64, v: f64) -> Result<(), GasError> {
+        if !(t.is_finite() && t > 0.0) {
+            return Err(GasError::OutOfDomain {
+                quantity: "temperature",
+                value: t,
+                unit: "K",
+                reason: "must be finite and positive",
+            });
+        }
+        if !(v.is_finite() && v > 0.0 && 1.0 / v <= Self::MAX_DENSITY_KG_M3) {
+            return Err(GasError::OutOfDomain {
+                quantity: "specific volume",
+                value: v,
+                unit: "m3/kg",
+                reason: "must be finite, positive and give a density of at most 700 kg/m3",
+            });
+        }
+        Ok(())
+    }
+
+    /// Specific volume `v`, m3/kg, at pressure `p` (Pa) and temperature `t` (K), by Brent's
+    /// method on the density between 0 and [`Nitrogen::MAX_DENSITY_KG_M3`].
+    ///
+    /// ```
+    /// use hydrostrut::gas::Nitrogen;
+    /// let n = Nitrogen::default();
+    /// let v = n.specific_volume(7e6, 293.15).unwrap();
+    /// assert!((n.pressure(293.15, v) - 7e6).abs() < 1e-3);
+    /// ```
+    pub fn specific_volume(&self, p: f64, t: f64) -> Result<f64, GasError> {
+        if !(p.is_finite() && p > 0.0) {
+            return Err(GasError::OutOfDomain {
+                quantity: "pressure",
+                value: p,
+                unit: "Pa",
+                reason: "must be finite and positive",
+            });
+        }
+        self.check(t, 1.0)?;
+        let f = |rho: f64| self.pressure(t, 1.0 / rho) - p;
+        let lo = 1e-9;
+        let hi = Self::MAX_DENSITY_KG_M3;
+        let opt = BrentOptions {
+            xtol: 1e-13,
+            rtol: 1e-15,
+            ..BrentOptions::default()
+        };
+        match brent(f, lo, hi, opt) {
+            Ok(r) => Ok(1.0 / r.x),
+            Err(_) => Err(GasError::NoConvergence {
+                what: "specific volume from pressure (no density up to 700 kg/m3 gives it)",
+                residual: f(hi),
+            }),
+        }
+    }
+
+    /// Temperature `T`, K, at which the specific entropy at volume `v` equals `s`, by Newton's
+    /// method (`(ds/dT)_v = c_v / T > 0`, so the root is unique) from the guess `t_guess`.
+    pub fn temperature_at_entropy(&self, s: f64, v: f64, t_guess: f64) -> Result<f64, GasError> {
+        let mut t = t_guess;
+        let mut last = f64::INFINITY;
+        for _ in 0..50 {
+            let g = self.point(t, v);
+            let r = g.entropy_j_kg_k - s;
+            let dt = -r * t / g.cv_j_kg_k;
+            let next = (t + dt).clamp(0.5 * t, 2.0 * t);
+            last = r;
+            t = next;
+            if dt.abs() <= 1e-12 * t {
+                return Ok(t);
+            }
+        }
+        Err(GasError::NoConvergence {
+            what: "temperature from entropy",
+            residual: last,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn entropy_inversion_round_trips() {
+        let n = Nitrogen::default();
+        for &(t, rho) in &[(293.15, 42.0), (400.0, 150.0), (250.0, 5.0)] {
+            let s = n.point(t, 1.0 / rho).entropy_j_kg_k;
+            let back = n.temperature_at_entropy(s, 1.0 / rho, 300.0).unwrap();
+            assert!((back - t).abs() < 1e-9, "{back} vs {t}");
+        }
+    }
+
+    #[test]
+    fn isentropic_slopes_equal_finite_differences() {
+        let n = Nitrogen::default();
+        let (t, v) = (320.0, 1.0 / 120.0);
+        let g = n.point(t, v);
+        let h = v * 1e-5;
+        let t_plus = n.temperature_at_entropy(g.entropy_j_kg_k, v + h, t).unwrap();
+        let t_minus = n.temperature_at_entropy(g.entropy_j_kg_k, v - h, t).unwrap();
+        let fd = (t_plus - t_minus) / (2.0 * h);
+        assert!((fd / g.isentropic_dt_dv() - 1.0).abs() < 1e-6);
+        let p_fd = (n.pressure(t_plus, v + h) - n.pressure(t_minus, v - h)) / (2.0 * h);
+        assert!((p_fd / g.isentropic_dp_dv() - 1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn rejects_out_of_domain_states() {
+        let n = Nitrogen::default();
+        assert!(n.check(-1.0, 0.01).is_err());
+        assert!(n.check(300.0, 1.0 / 800.0).is_err());
+        assert!(n.check(300.0, f64::NAN).is_err());
+        assert!(n.specific_volume(-5.0, 300.0).is_err());
+        assert!(n.specific_volume(1e12, 300.0).is_err());
+    }
+}

@@ -1,0 +1,365 @@
+//! Pressure drop across the valve and valve block as a function of strut velocity and current.
+//!
+//! ```text
+//! dp(v, i) = p_strut - p_accumulator = T^-1( tps(v, i) ),   tps through (v_k, i_k, T(dp_k))
+//! ```
+//!
+//! `tps` is the thin-plate spline through the characterisation data (the paper's choice, Section
+//! 3.3) and `T` a transform of the pressure drop: the identity (`none`, the paper's direct
+//! interpolation) or `T(dp) = asinh(dp / p_s)` (`asinh`, the default). The data of a
+//! pressure-compensated flow-control valve span four decades (tens of kPa at low speed, tens of
+//! MPa at lock-up); a spline of the raw values undulates between the current lines (the paper saw
+//! this near -200 mm/s) and on such data even turns negative in compression. The transform is
+//! linear below `p_s` and logarithmic above, so the spline interpolates the exponential rise
+//! smoothly; both are exact at the data points.
+//!
+//! Domain: the current is clamped to the characterised range. At each current the spline is used
+//! between the lowest and highest velocity measured (interpolated linearly between the current
+//! lines of the data); beyond, the map continues along the tangent at that edge, so that it stays
+//! monotonic where the bench could not measure (lock-up).
+//!
+//! No flow, no drop: the spline value at zero velocity is subtracted (in the transformed
+//! coordinate) at every current, `y(v, i) = tps(v, i) - tps(0, i)`. On data that hold a point at
+//! zero velocity on each current line (as a bench produces: the valve passes no flow at rest) this
+//! changes nothing at the data points, and between the lines it removes a spurious standing force.
+//!
+//! Sign: `dp > 0` in compression (`v < 0`: oil flows into the accumulator), `dp < 0` in rebound.
+
+use crate::error::{ConfigError, DataError};
+use crate::interp::ThinPlateSpline;
+use crate::table::Table;
+
+/// Transform applied to the pressure drop before spline interpolation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MapTransform {
+    /// Interpolate the pressure drop itself (the paper's method).
+    None,
+    /// Interpolate `asinh(dp / scale_pa)`.
+    Asinh {
+        /// Scale `p_s`, Pa, below which the transform is linear.
+        scale_pa: f64,
+    },
+}
+
+impl MapTransform {
+    #[inline]
+    fn forward(&self, dp: f64) -> f64 {
+        match *self {
+            Self::None => dp,
+            Self::Asinh { scale_pa } => (dp / scale_pa).asinh(),
+        }
+    }
+
+    /// Inverse transform and its derivative `d dp / d y`.
+    #[inline]
+    fn inverse(&self, y: f64) -> (f64, f64) {
+        match *self {
+            Self::None => (y, 1.0),
+            Self::Asinh { scale_pa } => (scale_pa * y.sinh(), scale_pa * y.cosh()),
+        }
+    }
+}
+
+/// One line of constant current in the data, with its measured velocity range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct CurrentLine {
+    current_a: f64,
+    v_min: f64,
+    v_max: f64,
+}
+
+/// The valve pressure-drop map `dp(v, i)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ValveMap {
+    tps: ThinPlateSpline,
+    transform: MapTransform,
+    lines: Vec<CurrentLine>,
+    current_min_a: f64,
+    current_max_a: f64,
+    source: String,
+}
+
+impl ValveMap {
+    /// Column names of a valve map table.
+    pub const COLUMNS: [&'static str; 3] = ["velocity_m_s", "current_a", "pressure_drop_pa"];
+
+    /// Builds the map from a table with columns [`ValveMap::COLUMNS`].
+    ///
+    /// Each data point must have `dp * v <= 0` (the valve resists the flow: positive drop in
+    /// compression); currents must be in `0..=max_current_a`.
+    pub fn from_table(
+        table: &Table,
+        transform: MapTransform,
+        max_current_a: f64,
+    ) -> Result<Self, ConfigError> {
+        table.require_rows(3)?;
+        table.require_range("current_a", 0.0, max_current_a, "A")?;
+        let v = table.column("velocity_m_s").unwrap_or(&[]);
+        let i = table.column("current_a").unwrap_or(&[]);
+        let dp = table.column("pressure_drop_pa").unwrap_or(&[]);
+        for k in 0..v.len() {
+            if dp[k] * v[k] > 0.0 {
+                return Err(DataError::OutOfRange {
+                    source_name: table.source.clone(),
+                    row: table.lines[k],
+                    column: "pressure_drop_pa".into(),
+                    value: dp[k],
+                    problem: format!(
+                        "has the wrong sign for velocity {} m/s: the drop p_strut - p_accumulator is positive in compression (v < 0) and negative in rebound",
+                        v[k]
+                    ),
+                }
+                .into());
+            }
+        }
+        if let MapTransform::Asinh { scale_pa } = transform {
+            if !(scale_pa.is_finite() && scale_pa > 0.0) {
+                return Err(ConfigError::Invalid {
+                    name: "map_transform_scale_pa".into(),
+                    value: scale_pa,
+                    unit: "Pa",
+                    reason: "must be finite and positive".into(),
+                });
+            }
+        }
+        let points: Vec<[f64; 2]> = v.iter().zip(i).map(|(&a, &b)| [a, b]).collect();
+        let values: Vec<f64> = dp.iter().map(|&d| transform.forward(d)).collect();
+        let tps = ThinPlateSpline::fit(&points, &values).map_err(|e| {
+            let msg = match e {
+                crate::interp::tps::TpsError::Duplicate(a, b) => format!(
+                    "rows {} and {} hold the same (velocity, current) point",
+                    table.lines[a], table.lines[b]
+                ),
+                other => other.to_string(),
+            };
+            ConfigError::Other(format!("{}: valve map: {msg}", table.source))
+        })?;
+        let lines = current_lines(v, i);
+        let current_min_a = i.iter().copied().fold(f64::INFINITY, f64::min);
+        let current_max_a = i.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        Ok(Self {
+            tps,
+            transform,
+            lines,
+            current_min_a,
+            current_max_a,
+            source: table.source.clone(),
+        })
+    }
+
+    /// Reads a map from CSV text.
+    pub fn from_csv(
+        text: &str,
+        source: &str,
+        transform: MapTransform,
+        max_current_a: f64,
+    ) -> Result<Self, ConfigError> {
+        let t = Table::read(text.as_bytes(), source, &Self::COLUMNS, &[])?;
+        Self::from_table(&t, transform, max_current_a)
+    }
+
+    /// The embedded synthetic default ([`crate::data::VALVE_MAP_CSV`]) with the `asinh`
+    /// transform at 0.1 MPa.
+    ///
+    /// ```
+    /// let m = hydrostrut::valve::ValveMap::embedded_default();
+    /// let area = std::f64::consts::PI * 0.016f64.powi(2);
+    /// let f = area * m.pressure_drop(-0.4, 0.9); // damping force at 0.4 m/s, 0.9 A
+    /// assert!(f > 2000.0 && f < 3000.0);
+    /// ```
+    pub fn embedded_default() -> Self {
+        Self::from_csv(
+            crate::data::VALVE_MAP_CSV,
+            crate::data::VALVE_MAP_NAME,
+            MapTransform::Asinh { scale_pa: 1e5 },
+            1.5,
+        )
+        .expect("embedded valve map is valid")
+    }
+
+    /// Velocity range `(v_min, v_max)` measured at current `i` (clamped to the data range).
+    fn velocity_range(&self, i: f64) -> (f64, f64) {
+        let l = &self.lines;
+        if l.len() == 1 {
+            return (l[0].v_min, l[0].v_max);
+        }
+        let k = l.partition_point(|c| c.current_a <= i).clamp(1, l.len() - 1);
+        let (a, b) = (&l[k - 1], &l[k]);
+        let t = ((i - a.current_a) / (b.current_a - a.current_a)).clamp(0.0, 1.0);
+        (
+            a.v_min + t * (b.v_min - a.v_min),
+            a.v_max + t * (b.v_max - a.v_max),
+        )
+    }
+
+    /// Pressure drop `dp = p_strut - p_accumulator`, Pa, at strut velocity `v` (m/s) and
+    /// effective current `i` (A).
+    #[inline]
+    pub fn pressure_drop(&self, v: f64, i: f64) -> f64 {
+        let i = i.clamp(self.current_min_a, self.current_max_a);
+        let (lo, hi) = self.velocity_range(i);
+        if v < lo || v > hi {
+            let edge = if v < lo { lo } else { hi };
+            let (p, slope) = self.eval_with_slope(edge, i);
+            p + slope * (v - edge)
+        } else {
+            self.transform.inverse(self.tps.eval(v, i) - self.tps.eval(0.0, i)).0
+        }
+    }
+
+    fn eval_with_slope(&self, v: f64, i: f64) -> (f64, f64) {
+        let y = self.tps.eval(v, i) - self.tps.eval(0.0, i);
+        let (p, dpdy) = self.transform.inverse(y);
+        (p, dpdy * self.tps.gradient(v, i)[0])
+    }
+
+    /// Current range `(min, max)` of the data, A.
+    pub fn current_range(&self) -> (f64, f64) {
+        (self.current_min_a, self.current_max_a)
+    }
+
+    /// Velocity range of the data at any current, m/s.
+    pub fn velocity_span(&self) -> (f64, f64) {
+        let lo = self.lines.iter().map(|l| l.v_min).fold(f64::INFINITY, f64::min);
+        let hi = self.lines.iter().map(|l| l.v_max).fold(f64::NEG_INFINITY, f64::max);
+        (lo, hi)
+    }
+
+    /// The transform in use.
+    pub fn transform(&self) -> MapTransform {
+        self.transform
+    }
+
+    /// Where the data came from.
+    pub fn source(&self) -> &str {
+        &self.source
+    }
+
+    /// The first point of a 241 x 49 grid over the measured range at which the map increases
+    /// with velocity (the drop must fall as the velocity rises: more compression speed, more
+    /// drop), or `None` if it is monotonic. Returns `(velocity_m_s, current_a, increase_pa)`.
+    pub fn monotonicity_violation(&self) -> Option<(f64, f64, f64)> {
+        let (i0, i1) = self.current_range();
+        for a in 0..49 {
+            let i = i0 + (i1 - i0) * a as f64 / 48.0;
+            let (lo, hi) = self.velocity_range(i);
+            let mut last = self.pressure_drop(lo, i);
+            for b in 1..241 {
+                let v = lo + (hi - lo) * b as f64 / 240.0;
+                let p = self.pressure_drop(v, i);
+                // round-off allowance: 1e-9 of the local magnitude
+                if p > last + 1e-9 * last.abs().max(1.0) {
+                    return Some((v, i, p - last));
+                }
+                last = p;
+            }
+        }
+        None
+    }
+}
+
+/// Groups the data by current; a current with fewer than 2 points does not make a line, and if
+/// no current does, one line spans the whole data.
+fn current_lines(v: &[f64], i: &[f64]) -> Vec<CurrentLine> {
+    let mut currents: Vec<f64> = i.to_vec();
+    currents.sort_by(|a, b| a.total_cmp(b));
+    currents.dedup();
+    let mut lines = Vec::new();
+    for &c in &currents {
+        let vs: Vec<f64> = v
+            .iter()
+            .zip(i)
+            .filter(|(_, &ii)| ii == c)
+            .map(|(&vv, _)| vv)
+            .collect();
+        if vs.len() >= 2 {
+            lines.push(CurrentLine {
+                current_a: c,
+                v_min: vs.iter().copied().fold(f64::INFINITY, f64::min),
+                v_max: vs.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            });
+        }
+    }
+    if lines.is_empty() {
+        lines.push(CurrentLine {
+            current_a: currents[0],
+            v_min: v.iter().copied().fold(f64::INFINITY, f64::min),
+            v_max: v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        });
+    }
+    lines
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn area() -> f64 {
+        std::f64::consts::PI * 0.016f64.powi(2)
+    }
+
+    #[test]
+    fn default_map_has_the_papers_shape() {
+        let m = ValveMap::embedded_default();
+        let a = area();
+        // 0 A: the lowest damping, a few hundred newtons at 0.5 m/s
+        let f0 = a * m.pressure_drop(-0.5, 0.0);
+        assert!((150.0..600.0).contains(&f0), "{f0}");
+        // 0.9 A: roughly 2-3 kN at 0.4 m/s
+        let f9 = a * m.pressure_drop(-0.4, 0.9);
+        assert!((2000.0..3000.0).contains(&f9), "{f9}");
+        // 1.2 A: almost none below 0.15 m/s, lock-up above 0.2 m/s
+        let f12_slow = a * m.pressure_drop(-0.1, 1.2);
+        let f12_fast = a * m.pressure_drop(-0.25, 1.2);
+        assert!(f12_slow < 200.0, "{f12_slow}");
+        assert!(f12_fast > 10_000.0, "{f12_fast}");
+        // damping rises with current at 0.4 m/s in both directions
+        let mut last = 0.0;
+        for k in 0..=12 {
+            let p = m.pressure_drop(-0.4, 0.1 * k as f64);
+            assert!(p > last);
+            last = p;
+        }
+    }
+
+    #[test]
+    fn default_map_is_monotonic_in_velocity_and_passes_zero() {
+        let m = ValveMap::embedded_default();
+        assert_eq!(m.monotonicity_violation(), None);
+        for k in 0..=12 {
+            let p0 = m.pressure_drop(0.0, 0.1 * k as f64);
+            assert!(p0.abs() < 1e-6, "{p0}");
+        }
+    }
+
+    #[test]
+    fn map_is_exact_at_the_data_points() {
+        let t = Table::read(crate::data::VALVE_MAP_CSV.as_bytes(), "m", &ValveMap::COLUMNS, &[]).unwrap();
+        for tr in [MapTransform::None, MapTransform::Asinh { scale_pa: 1e5 }] {
+            let m = ValveMap::from_table(&t, tr, 1.5).unwrap();
+            let (v, i, dp) = (t.column("velocity_m_s").unwrap(), t.column("current_a").unwrap(), t.column("pressure_drop_pa").unwrap());
+            for k in 0..t.len() {
+                let got = m.pressure_drop(v[k], i[k]);
+                assert!((got - dp[k]).abs() <= 1e-7 * dp[k].abs().max(1e3), "{tr:?} row {k}: {got} vs {}", dp[k]);
+            }
+        }
+    }
+
+    #[test]
+    fn the_papers_direct_spline_undulates_on_lock_up_data() {
+        // Documents why `asinh` is the default: the raw spline is not monotonic on these data.
+        let t = Table::read(crate::data::VALVE_MAP_CSV.as_bytes(), "m", &ValveMap::COLUMNS, &[]).unwrap();
+        let m = ValveMap::from_table(&t, MapTransform::None, 1.5).unwrap();
+        assert!(m.monotonicity_violation().is_some());
+    }
+
+    #[test]
+    fn rejects_bad_maps() {
+        let e = ValveMap::from_csv("velocity_m_s,current_a,pressure_drop_pa\n-0.1,0,100\n0.1,0,100\n0,0.5,0\n", "m.csv", MapTransform::None, 1.5).unwrap_err();
+        assert!(e.to_string().contains("m.csv: row 3"), "{e}");
+        let e = ValveMap::from_csv("velocity_m_s,current_a,pressure_drop_pa\n-0.1,0,100\n0.1,2.0,-100\n0,0.5,0\n", "m.csv", MapTransform::None, 1.5).unwrap_err();
+        assert!(e.to_string().contains("row 3") && e.to_string().contains("current_a"), "{e}");
+        let e = ValveMap::from_csv("velocity_m_s,current_a,pressure_drop_pa\n-0.1,0,100\n-0.1,0,100\n0,0.5,0\n0.1,1,-5\n", "m.csv", MapTransform::None, 1.5).unwrap_err();
+        assert!(e.to_string().contains("rows 2 and 3"), "{e}");
+    }
+}

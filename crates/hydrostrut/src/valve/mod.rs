@@ -1,0 +1,12 @@
+//! The proportional flow-control valve: its pressure-drop map and its response to the current.
+//!
+//! - [`ValveMap`]: `dp = p_strut - p_accumulator` as a function of strut velocity and effective
+//!   current, by thin-plate spline interpolation of characterisation data (Section 3.3, Fig. 7).
+//! - [`CurrentResponse`]: the first-order delay of the current seen by the map (Section 3.3,
+//!   Fig. 11: 40 ms by default, separate closing and opening time constants possible).
+
+mod map;
+mod response;
+
+pub use map::{MapTransform, ValveMap};
+pub use response::CurrentResponse;
