@@ -21,6 +21,7 @@ pub mod gas;
 pub mod solve;
 
 pub use error::{ConfigError, DataError, GasError, StepError};
+pub mod accumulator;
 pub mod data;
 pub mod friction;
 pub mod interp;

@@ -1,0 +1,365 @@
+//! Hydropneumatic accumulator: a fixed mass of nitrogen behind a rolling diaphragm, compressed
+//! by the oil, exchanging heat with its surroundings (the paper's Eqs. 3 and 6-9).
+//!
+//! ## Governing equations
+//! Energy equation of the gas (Otis & Pourmovahed 1985; the paper's Eq. 3), from
+//! `du = dq - P dv` with `du = c_v dT + (T (dP/dT)_v - P) dv`:
+//!
+//! ```text
+//! dT/dt = (T_s - T) / tau  -  T (dP/dT)_v / c_v * dv/dt
+//! ```
+//!
+//! Gas mass from the charge state `(P_0, V_0, T_s)` (Eq. 6): `m = V_0 / v(P_0, T_s)` with the real
+//! gas (default), or `m = P_0 V_0 / (R T_s)` (the paper's ideal-gas Eq. 6, as an option).
+//!
+//! Gas volume with oil compressibility (Eqs. 7-8): the caller gives the geometric gas volume
+//! `V_geom` (for the single strut `V_0 + A x`) and the oil compliance `kappa = V_oil / beta`; the
+//! oil, filled at `p_fill`, shrinks by `kappa (P - p_fill)` and leaves that volume to the gas:
+//!
+//! ```text
+//! m v = V_geom + kappa (P(T, v) - p_fill)
+//! ```
+//!
+//! The paper lags this (Eq. 9 neglects the rate of the oil term); here it is solved exactly at
+//! the end of every step, together with the energy equation.
+//!
+//! ## Integration
+//! One step is a Strang splitting of the energy equation into its two exactly solvable parts:
+//! 1. heat exchange at constant volume for `dt/2`: `T - T_s` decays by `exp(-dt / (2 tau))`;
+//! 2. adiabatic compression to the new volume: the specific entropy `s(T, v)` (derived from the
+//!    same equation of state, see [`crate::gas`]) is conserved, so this part has no
+//!    time-discretisation error at any speed;
+//! 3. heat exchange for another `dt/2`.
+//!
+//! The end state must satisfy the volume constraint, so steps 2-3 and the constraint are solved
+//! together by Newton's method on `(T_b, v)`, the temperature after step 2 and the specific
+//! volume. The scheme is second order in `dt` for finite `tau`, exactly isentropic for
+//! `tau = inf` (a closed cycle returns to its start state) and exactly isothermal for `tau = 0`.
+
+use crate::error::{ConfigError, GasError};
+use crate::gas::Nitrogen;
+
+/// How the gas mass follows from the charge state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum GasMassModel {
+    /// `m = V_0 / v(P_0, T_s)` from the BWR equation of state (default).
+    RealGas,
+    /// `m = P_0 V_0 / (R T_s)`: the paper's Eq. (6).
+    IdealGas,
+}
+
+/// Parameters of one accumulator.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct AccumulatorParams {
+    /// Charge pressure `P_0`, Pa absolute. Paper: 7 MPa (test layout), 3.65 MPa (full layout).
+    pub charge_pressure_pa: f64,
+    /// Charge volume `V_0` (gas volume at charge), m3. Not given by the paper for the test unit.
+    pub charge_volume_m3: f64,
+    /// Thermal time constant `tau`, s: `inf` for adiabatic, 0 for isothermal. Typically 1-10 s.
+    pub thermal_time_constant_s: f64,
+    /// Ambient (wall) temperature `T_s`, K, also the charge temperature.
+    pub ambient_temperature_k: f64,
+    /// How the gas mass follows from the charge state.
+    pub gas_mass_model: GasMassModel,
+}
+
+impl AccumulatorParams {
+    /// The test unit of the paper: 7 MPa charge, 0.16 l (assumed), 3 s, 293.15 K, real gas.
+    pub fn test_unit() -> Self {
+        Self {
+            charge_pressure_pa: 7e6,
+            charge_volume_m3: 0.16e-3,
+            thermal_time_constant_s: 3.0,
+            ambient_temperature_k: 293.15,
+            gas_mass_model: GasMassModel::RealGas,
+        }
+    }
+
+    /// Checks the parameters; `prefix` names the configuration section in messages.
+    pub fn validate(&self, prefix: &str) -> Result<(), ConfigError> {
+        let bad = |name: &str, value: f64, unit: &'static str, reason: &str| ConfigError::Invalid {
+            name: format!("{prefix}{name}"),
+            value,
+            unit,
+            reason: reason.into(),
+        };
+        if !(self.charge_pressure_pa.is_finite() && self.charge_pressure_pa > 0.0) {
+            return Err(bad("charge_pressure_pa", self.charge_pressure_pa, "Pa", "must be finite and positive (absolute pressure)"));
+        }
+        if !(self.charge_volume_m3.is_finite() && self.charge_volume_m3 > 0.0) {
+            return Err(bad("charge_volume_m3", self.charge_volume_m3, "m3", "must be finite and positive"));
+        }
+        if self.thermal_time_constant_s.is_nan() || self.thermal_time_constant_s < 0.0 {
+            return Err(bad("thermal_time_constant_s", self.thermal_time_constant_s, "s", "must be 0 (isothermal), positive, or inf (adiabatic)"));
+        }
+        if !(self.ambient_temperature_k.is_finite() && self.ambient_temperature_k > 100.0 && self.ambient_temperature_k < 600.0) {
+            return Err(bad("ambient_temperature_k", self.ambient_temperature_k, "K", "must be between 100 and 600 K"));
+        }
+        Ok(())
+    }
+}
+
+/// State of the gas in an accumulator: small `Copy` data.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GasState {
+    /// Gas temperature `T`, K.
+    pub temperature_k: f64,
+    /// Specific volume `v`, m3/kg.
+    pub specific_volume_m3_kg: f64,
+    /// Gas pressure `P(T, v)`, Pa absolute.
+    pub pressure_pa: f64,
+}
+
+/// Why an accumulator step failed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum AdvanceError {
+    /// The gas volume would be exhausted (or its density beyond the equation of state).
+    Bottoming {
+        /// Gas volume that was asked for, m3.
+        gas_volume_m3: f64,
+    },
+    /// Newton's method did not converge.
+    NoConvergence {
+        /// Last residual of the volume constraint, m3.
+        residual_m3: f64,
+    },
+}
+
+/// An accumulator built from its parameters: gas mass fixed, ready to step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Accumulator {
+    gas: Nitrogen,
+    params: AccumulatorParams,
+    mass_kg: f64,
+}
+
+impl Accumulator {
+    /// Builds the accumulator, computing the gas mass from the charge state.
+    ///
+    /// ```
+    /// use hydrostrut::accumulator::{Accumulator, AccumulatorParams};
+    /// let acc = Accumulator::new(AccumulatorParams::test_unit()).unwrap();
+    /// // 0.16 l of nitrogen at 7 MPa and 20 degC: about 12.8 g
+    /// assert!((acc.mass_kg() - 0.01283).abs() < 1e-4);
+    /// ```
+    pub fn new(params: AccumulatorParams) -> Result<Self, ConfigError> {
+        Self::with_prefix(params, "")
+    }
+
+    /// As [`Accumulator::new`], naming the configuration section `prefix` in messages.
+    pub fn with_prefix(params: AccumulatorParams, prefix: &str) -> Result<Self, ConfigError> {
+        params.validate(prefix)?;
+        let gas = Nitrogen::default();
+        let t = params.ambient_temperature_k;
+        let mass_kg = match params.gas_mass_model {
+            GasMassModel::IdealGas => params.charge_pressure_pa * params.charge_volume_m3 / (gas.bwr.r * t),
+            GasMassModel::RealGas => {
+                let v = gas.specific_volume(params.charge_pressure_pa, t).map_err(|e| ConfigError::Invalid {
+                    name: format!("{prefix}charge_pressure_pa"),
+                    value: params.charge_pressure_pa,
+                    unit: "Pa",
+                    reason: e.to_string(),
+                })?;
+                params.charge_volume_m3 / v
+            }
+        };
+        Ok(Self { gas, params, mass_kg })
+    }
+
+    /// Gas mass `m`, kg.
+    pub fn mass_kg(&self) -> f64 {
+        self.mass_kg
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &AccumulatorParams {
+        &self.params
+    }
+
+    /// The gas model.
+    pub fn gas(&self) -> &Nitrogen {
+        &self.gas
+    }
+
+    /// Gas volume `V = m v`, m3.
+    pub fn gas_volume_m3(&self, s: &GasState) -> f64 {
+        self.mass_kg * s.specific_volume_m3_kg
+    }
+
+    /// State at temperature `t` (K) and gas volume `volume` (m3).
+    pub fn state_at(&self, t: f64, volume_m3: f64) -> Result<GasState, GasError> {
+        let v = volume_m3 / self.mass_kg;
+        self.gas.check(t, v)?;
+        Ok(GasState {
+            temperature_k: t,
+            specific_volume_m3_kg: v,
+            pressure_pa: self.gas.pressure(t, v),
+        })
+    }
+
+    /// Thermal equilibrium at ambient temperature with the volume constraint
+    /// `m v = v_geom + kappa (P - p_fill)` (see the module docs).
+    pub fn equilibrium(&self, v_geom_m3: f64, kappa_m3_pa: f64, p_fill_pa: f64) -> Result<GasState, AdvanceError> {
+        let t = self.params.ambient_temperature_k;
+        if !(v_geom_m3 > 0.0) {
+            return Err(AdvanceError::Bottoming { gas_volume_m3: v_geom_m3 });
+        }
+        let m = self.mass_kg;
+        let mut v = v_geom_m3 / m;
+        let mut r = f64::INFINITY;
+        for _ in 0..50 {
+            if !(v > 0.0) || 1.0 / v > Nitrogen::MAX_DENSITY_KG_M3 {
+                return Err(AdvanceError::Bottoming { gas_volume_m3: m * v });
+            }
+            let b = self.gas.bwr.eval(t, v);
+            r = m * v - v_geom_m3 - kappa_m3_pa * (b.pressure - p_fill_pa);
+            let dv = -r / (m - kappa_m3_pa * b.dp_dv);
+            v += dv;
+            if dv.abs() <= 1e-14 * v {
+                if !(v > 0.0) || 1.0 / v > Nitrogen::MAX_DENSITY_KG_M3 {
+                    return Err(AdvanceError::Bottoming { gas_volume_m3: m * v });
+                }
+                return Ok(GasState {
+                    temperature_k: t,
+                    specific_volume_m3_kg: v,
+                    pressure_pa: self.gas.pressure(t, v),
+                });
+            }
+        }
+        Err(AdvanceError::NoConvergence { residual_m3: r })
+    }
+
+    /// Advances the gas by `dt` (s) to the end state that satisfies
+    /// `m v = v_geom + kappa (P - p_fill)`. Allocates nothing.
+    #[inline]
+    pub fn advance(
+        &self,
+        state: &GasState,
+        dt: f64,
+        v_geom_m3: f64,
+        kappa_m3_pa: f64,
+        p_fill_pa: f64,
+    ) -> Result<GasState, AdvanceError> {
+        if !(v_geom_m3 > 0.0) {
+            return Err(AdvanceError::Bottoming { gas_volume_m3: v_geom_m3 });
+        }
+        let ts = self.params.ambient_temperature_k;
+        let tau = self.params.thermal_time_constant_s;
+        let eps = if tau.is_infinite() {
+            1.0
+        } else if tau <= 0.0 {
+            0.0
+        } else {
+            (-0.5 * dt / tau).exp()
+        };
+        let m = self.mass_kg;
+        let gas = &self.gas;
+        // 1. heat exchange at constant volume for dt/2
+        let t_a = ts + (state.temperature_k - ts) * eps;
+        let v_n = state.specific_volume_m3_kg;
+        let start = gas.point(t_a, v_n);
+        let s_a = start.entropy_j_kg_k;
+        // initial guess: new volume with the old pressure, temperature along the isentrope
+        let mut v = (v_geom_m3 + kappa_m3_pa * (state.pressure_pa - p_fill_pa)) / m;
+        let mut t_b = t_a + start.isentropic_dt_dv() * (v - v_n);
+        if !(t_b > 0.0) {
+            t_b = t_a;
+        }
+        let mut residual = f64::INFINITY;
+        for _ in 0..30 {
+            if !(v > 0.0) || 1.0 / v > Nitrogen::MAX_DENSITY_KG_M3 {
+                return Err(AdvanceError::Bottoming { gas_volume_m3: m * v });
+            }
+            let gb = gas.point(t_b, v);
+            let t_e = ts + (t_b - ts) * eps;
+            let ge = if eps == 1.0 { gas.bwr.eval(t_b, v) } else { gas.bwr.eval(t_e, v) };
+            // residuals: isentrope (J/(kg K)) and volume constraint (m3)
+            let r1 = gb.entropy_j_kg_k - s_a;
+            let r2 = m * v - v_geom_m3 - kappa_m3_pa * (ge.pressure - p_fill_pa);
+            residual = r2;
+            let j11 = gb.cv_j_kg_k / t_b;
+            let j12 = gb.dp_dt_pa_k;
+            let j21 = -kappa_m3_pa * ge.dp_dt * eps;
+            let j22 = m - kappa_m3_pa * ge.dp_dv;
+            let det = j11 * j22 - j12 * j21;
+            let dt_b = -(r1 * j22 - j12 * r2) / det;
+            let dv = -(j11 * r2 - j21 * r1) / det;
+            t_b = (t_b + dt_b).clamp(0.5 * t_b, 2.0 * t_b);
+            v += dv;
+            if dt_b.abs() <= 1e-12 * t_b && dv.abs() <= 1e-14 * v.abs() {
+                if !(v > 0.0) || 1.0 / v > Nitrogen::MAX_DENSITY_KG_M3 {
+                    return Err(AdvanceError::Bottoming { gas_volume_m3: m * v });
+                }
+                let t_e = ts + (t_b - ts) * eps;
+                return Ok(GasState {
+                    temperature_k: t_e,
+                    specific_volume_m3_kg: v,
+                    pressure_pa: gas.pressure(t_e, v),
+                });
+            }
+        }
+        Err(AdvanceError::NoConvergence { residual_m3: residual })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn params(tau: f64) -> AccumulatorParams {
+        AccumulatorParams {
+            thermal_time_constant_s: tau,
+            ..AccumulatorParams::test_unit()
+        }
+    }
+
+    #[test]
+    fn equilibrium_without_oil_is_the_charge_state() {
+        let acc = Accumulator::new(params(3.0)).unwrap();
+        let s = acc.equilibrium(0.16e-3, 0.0, 101325.0).unwrap();
+        assert!((s.pressure_pa - 7e6).abs() < 1e-3, "{}", s.pressure_pa);
+    }
+
+    #[test]
+    fn ideal_gas_mass_differs_by_the_compressibility_factor() {
+        // Below its Boyle temperature (327 K) nitrogen has Z < 1 at moderate pressure: the
+        // reference equation gives Z = 0.99512 at 7 MPa, 293.15 K (CoolProp), so the ideal-gas
+        // Eq. (6) underestimates the mass by about 0.5 %.
+        let real = Accumulator::new(params(3.0)).unwrap().mass_kg();
+        let ideal = Accumulator::new(AccumulatorParams { gas_mass_model: GasMassModel::IdealGas, ..params(3.0) })
+            .unwrap()
+            .mass_kg();
+        let z = ideal / real;
+        assert!((z - 0.99512).abs() < 0.003, "Z = {z}");
+    }
+
+    #[test]
+    fn oil_compressibility_enlarges_the_gas_volume() {
+        let acc = Accumulator::new(params(3.0)).unwrap();
+        let kappa = 190e-6 / 1.5e9;
+        let s = acc.equilibrium(0.16e-3, kappa, 101325.0).unwrap();
+        let vol = acc.gas_volume_m3(&s);
+        let expect = 0.16e-3 + kappa * (s.pressure_pa - 101325.0);
+        assert!((vol - expect).abs() < 1e-15);
+        assert!(vol > 0.16e-3 && s.pressure_pa < 7e6);
+    }
+
+    #[test]
+    fn bottoming_is_reported() {
+        let acc = Accumulator::new(params(f64::INFINITY)).unwrap();
+        let s = acc.equilibrium(0.16e-3, 0.0, 0.0).unwrap();
+        assert!(matches!(acc.advance(&s, 1e-3, -1e-6, 0.0, 0.0), Err(AdvanceError::Bottoming { .. })));
+        assert!(matches!(acc.advance(&s, 1e-3, 1e-9, 0.0, 0.0), Err(AdvanceError::Bottoming { .. })));
+    }
+
+    #[test]
+    fn rejects_bad_parameters() {
+        let e = Accumulator::with_prefix(AccumulatorParams { charge_volume_m3: -1.0, ..params(1.0) }, "accumulator_1.").unwrap_err();
+        assert!(e.to_string().contains("accumulator_1.charge_volume_m3"), "{e}");
+        assert!(Accumulator::new(AccumulatorParams { thermal_time_constant_s: -1.0, ..params(1.0) }).is_err());
+    }
+}
