@@ -143,8 +143,8 @@ impl Accumulator {
     /// ```
     /// use hydrostrut::accumulator::{Accumulator, AccumulatorParams};
     /// let acc = Accumulator::new(AccumulatorParams::test_unit()).unwrap();
-    /// // 0.16 l of nitrogen at 7 MPa and 20 degC: about 12.8 g
-    /// assert!((acc.mass_kg() - 0.01283).abs() < 1e-4);
+    /// // 0.16 l of nitrogen at 7 MPa and 20 degC: 12.94 g by the reference equation (CoolProp)
+    /// assert!((acc.mass_kg() / 0.012936 - 1.0).abs() < 0.003);
     /// ```
     pub fn new(params: AccumulatorParams) -> Result<Self, ConfigError> {
         Self::with_prefix(params, "")

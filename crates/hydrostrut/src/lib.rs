@@ -19,11 +19,13 @@
 pub mod error;
 pub mod gas;
 pub mod solve;
+pub mod strut;
 
 pub use error::{ConfigError, DataError, GasError, StepError};
 pub mod accumulator;
 pub mod data;
 pub mod friction;
+pub mod input;
 pub mod interp;
 pub mod table;
 pub mod valve;

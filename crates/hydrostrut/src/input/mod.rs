@@ -1,0 +1,11 @@
+//! Inputs of a simulation: displacement and current signals (the paper's validation inputs) and
+//! input series read from tables.
+//!
+//! - [`signal`]: constant-velocity triangles, sines and current steps during a stroke.
+//! - [`InputSeries`]: a time series of displacement, velocity and valve currents.
+//! - [`velocity_from_displacement`]: the velocity when a series gives only the displacement.
+
+pub mod signal;
+mod series;
+
+pub use series::{velocity_from_displacement, InputSeries};

@@ -1,0 +1,145 @@
+//! A time series of strut inputs, and the velocity derived from sampled displacement.
+//!
+//! Velocity scheme (when the input has no `velocity_m_s` column): second-order central
+//! differences on the non-uniform grid at interior samples, first-order one-sided differences at
+//! the two ends (the scheme of `numpy.gradient` with `edge_order=1`):
+//!
+//! ```text
+//! v_k = [h_{k-1}^2 x_{k+1} + (h_k^2 - h_{k-1}^2) x_k - h_k^2 x_{k-1}] / [h_{k-1} h_k (h_{k-1} + h_k)]
+//! ```
+//!
+//! with `h_k = t_{k+1} - t_k`; exact for quadratics. Sampled noise is amplified by `1/dt`:
+//! measured displacements should be filtered first, or the velocity given.
+
+use crate::error::DataError;
+use crate::strut::StrutInput;
+use crate::table::Table;
+
+/// Strut inputs at sample times.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct InputSeries {
+    /// Sample times, s, strictly increasing.
+    pub time_s: Vec<f64>,
+    /// Relative displacement, m.
+    pub displacement_m: Vec<f64>,
+    /// Relative velocity, m/s.
+    pub velocity_m_s: Vec<f64>,
+    /// Current command of valve 1, A.
+    pub current_1_a: Vec<f64>,
+    /// Current command of valve 2, A.
+    pub current_2_a: Vec<f64>,
+    /// Whether the velocity was given (true) or derived from the displacement (false).
+    pub velocity_given: bool,
+    /// Whether a `current_2_a` column was given.
+    pub current_2_given: bool,
+}
+
+impl InputSeries {
+    /// Required columns of an input table.
+    pub const REQUIRED: [&'static str; 3] = ["time_s", "displacement_m", "current_1_a"];
+    /// Optional columns of an input table.
+    pub const OPTIONAL: [&'static str; 2] = ["velocity_m_s", "current_2_a"];
+
+    /// Reads a series from a table with at least `time_s, displacement_m, current_1_a` and
+    /// optionally `velocity_m_s, current_2_a`. `time_s` must increase strictly.
+    pub fn from_table(t: &Table) -> Result<Self, DataError> {
+        t.require_rows(2)?;
+        t.require_increasing("time_s")?;
+        let col = |n: &str| t.column(n).map(|c| c.to_vec());
+        let time_s = col("time_s").unwrap_or_default();
+        let displacement_m = col("displacement_m").unwrap_or_default();
+        let velocity_given = t.column("velocity_m_s").is_some();
+        let velocity_m_s = col("velocity_m_s").unwrap_or_else(|| velocity_from_displacement(&time_s, &displacement_m));
+        let current_2_given = t.column("current_2_a").is_some();
+        let n = time_s.len();
+        Ok(Self {
+            current_1_a: col("current_1_a").unwrap_or_default(),
+            current_2_a: col("current_2_a").unwrap_or_else(|| vec![0.0; n]),
+            time_s,
+            displacement_m,
+            velocity_m_s,
+            velocity_given,
+            current_2_given,
+        })
+    }
+
+    /// Reads a series from CSV text.
+    pub fn from_csv(text: &str, source: &str) -> Result<Self, DataError> {
+        let t = Table::read(text.as_bytes(), source, &Self::REQUIRED, &Self::OPTIONAL)?;
+        Self::from_table(&t)
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.time_s.len()
+    }
+
+    /// Whether there are no samples.
+    pub fn is_empty(&self) -> bool {
+        self.time_s.is_empty()
+    }
+
+    /// The step input of sample `k`.
+    pub fn input(&self, k: usize) -> StrutInput {
+        StrutInput {
+            displacement_m: self.displacement_m[k],
+            velocity_m_s: self.velocity_m_s[k],
+            current_1_a: self.current_1_a[k],
+            current_2_a: self.current_2_a[k],
+        }
+    }
+}
+
+/// Velocity from sampled displacement by the scheme in the module docs.
+///
+/// ```
+/// use hydrostrut::input::velocity_from_displacement;
+/// let t = [0.0, 0.1, 0.3, 0.6];
+/// let x: Vec<f64> = t.iter().map(|t| 2.0 * t * t).collect();
+/// let v = velocity_from_displacement(&t, &x);
+/// assert!((v[1] - 0.4).abs() < 1e-12 && (v[2] - 1.2).abs() < 1e-12); // exact for quadratics
+/// ```
+pub fn velocity_from_displacement(t: &[f64], x: &[f64]) -> Vec<f64> {
+    let n = t.len();
+    let mut v = vec![0.0; n];
+    if n < 2 {
+        return v;
+    }
+    v[0] = (x[1] - x[0]) / (t[1] - t[0]);
+    v[n - 1] = (x[n - 1] - x[n - 2]) / (t[n - 1] - t[n - 2]);
+    for k in 1..n - 1 {
+        let hl = t[k] - t[k - 1];
+        let hr = t[k + 1] - t[k];
+        v[k] = (hl * hl * x[k + 1] + (hr * hr - hl * hl) * x[k] - hr * hr * x[k - 1]) / (hl * hr * (hl + hr));
+    }
+    v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn derived_velocity_of_a_sine_is_second_order() {
+        let err = |dt: f64| {
+            let n = (1.0 / dt) as usize;
+            let t: Vec<f64> = (0..=n).map(|k| k as f64 * dt).collect();
+            let x: Vec<f64> = t.iter().map(|t| (6.0 * t).sin()).collect();
+            let v = velocity_from_displacement(&t, &x);
+            (1..n).map(|k| (v[k] - 6.0 * (6.0 * t[k]).cos()).abs()).fold(0.0, f64::max)
+        };
+        let ratio = err(2e-3) / err(1e-3);
+        assert!((ratio - 4.0).abs() < 0.1, "ratio {ratio}");
+    }
+
+    #[test]
+    fn series_without_velocity_derives_it_and_names_bad_rows() {
+        let s = InputSeries::from_csv("time_s,displacement_m,current_1_a\n0,0,0\n0.001,-0.0001,0\n0.002,-0.0002,0\n", "in.csv").unwrap();
+        assert!(!s.velocity_given);
+        assert!((s.velocity_m_s[1] + 0.1).abs() < 1e-12);
+        let e = InputSeries::from_csv("time_s,displacement_m\n0,0\n", "in.csv").unwrap_err();
+        assert!(e.to_string().contains("missing column `current_1_a`"));
+        let e = InputSeries::from_csv("time_s,displacement_m,current_1_a\n0,0,0\n0,0,0\n", "in.csv").unwrap_err();
+        assert!(e.to_string().contains("in.csv: row 3, column `time_s`"), "{e}");
+    }
+}
