@@ -1,1 +1,68 @@
-fn main() {}
+//! `hydrostrut`: simulate, characterise and inspect the 4S4CVD hydropneumatic strut.
+//!
+//! The binary only parses arguments and wires the `hydrostrut` library together; it holds no
+//! physics.
+
+mod cmd_demo;
+mod cmd_gas;
+mod cmd_input;
+mod cmd_simulate;
+mod config_file;
+mod output;
+mod plot;
+mod progress;
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Simulate the 4S4CVD hydropneumatic semi-active suspension strut (Vosloo & Els).
+///
+/// SI units everywhere; compression and the force resisting it are negative.
+#[derive(Parser, Debug)]
+#[command(name = "hydrostrut", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Print the default configuration as commented TOML (every parameter with its unit).
+    Config(cmd_simulate::ConfigArgs),
+    /// Nitrogen properties from the BWR equation of state.
+    Gas(cmd_gas::GasArgs),
+    /// Write a displacement and current profile as CSV.
+    #[command(subcommand)]
+    Input(cmd_input::InputCommand),
+    /// Simulate the strut on an input CSV and write every internal quantity per step.
+    Simulate(cmd_simulate::SimulateArgs),
+    /// Run the paper's validation scenarios on the embedded default data; write CSVs and plots.
+    Demo(cmd_demo::DemoArgs),
+}
+
+fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Config(a) => cmd_simulate::config(a),
+        Command::Gas(a) => cmd_gas::run(a),
+        Command::Input(c) => cmd_input::run(c),
+        Command::Simulate(a) => cmd_simulate::run(a),
+        Command::Demo(a) => cmd_demo::run(a),
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// An output path option shared by several commands.
+pub(crate) fn default_out_dir() -> PathBuf {
+    PathBuf::from("hydrostrut-demo")
+}

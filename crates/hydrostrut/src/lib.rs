@@ -18,11 +18,13 @@
 
 pub mod error;
 pub mod gas;
+pub mod simulate;
 pub mod solve;
 pub mod strut;
 
 pub use error::{ConfigError, DataError, GasError, StepError};
 pub mod accumulator;
+pub mod config;
 pub mod data;
 pub mod friction;
 pub mod input;

@@ -1,0 +1,60 @@
+//! `hydrostrut gas`: nitrogen properties at a state.
+
+use anyhow::{bail, Result};
+use clap::Args;
+use hydrostrut::gas::Nitrogen;
+
+/// Arguments of `hydrostrut gas`.
+#[derive(Args, Debug)]
+#[command(group(clap::ArgGroup::new("volume").required(true).args(["density", "specific_volume"])))]
+pub struct GasArgs {
+    /// Temperature, K.
+    #[arg(long)]
+    temperature: f64,
+    /// Density, kg/m3.
+    #[arg(long)]
+    density: Option<f64>,
+    /// Specific volume, m3/kg.
+    #[arg(long)]
+    specific_volume: Option<f64>,
+    /// Print JSON (`pressure_pa`, `cv_j_kg_k`, `cv0_j_kg_k`, `dp_dt_pa_k`, ...).
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(a: GasArgs) -> Result<()> {
+    let v = match (a.density, a.specific_volume) {
+        (Some(rho), None) => {
+            if !(rho.is_finite() && rho > 0.0) {
+                bail!("--density {rho}: must be a positive number of kg/m3");
+            }
+            1.0 / rho
+        }
+        (None, Some(v)) => v,
+        _ => bail!("give either --density or --specific-volume"),
+    };
+    let n = Nitrogen::default();
+    n.check(a.temperature, v)?;
+    let g = n.point(a.temperature, v);
+    if a.json {
+        let j = serde_json::json!({
+            "temperature_k": a.temperature,
+            "specific_volume_m3_kg": v,
+            "density_kg_m3": 1.0 / v,
+            "pressure_pa": g.pressure_pa,
+            "cv_j_kg_k": g.cv_j_kg_k,
+            "cv0_j_kg_k": g.cv0_j_kg_k,
+            "dp_dt_pa_k": g.dp_dt_pa_k,
+            "dp_dv_pa_kg_m3": g.dp_dv_pa_kg_m3,
+        });
+        println!("{}", serde_json::to_string_pretty(&j)?);
+    } else {
+        println!("nitrogen (BWR, Cooper & Goldfrank) at T = {} K, v = {:.6e} m3/kg ({:.4} kg/m3):", a.temperature, v, 1.0 / v);
+        println!("  pressure      P         = {:.6e} Pa", g.pressure_pa);
+        println!("  heat capacity c_v       = {:.4} J/(kg K)", g.cv_j_kg_k);
+        println!("  ideal-gas     c_v0      = {:.4} J/(kg K)", g.cv0_j_kg_k);
+        println!("  (dP/dT)_v               = {:.6e} Pa/K", g.dp_dt_pa_k);
+        println!("  (dP/dv)_T               = {:.6e} Pa kg/m3", g.dp_dv_pa_kg_m3);
+    }
+    Ok(())
+}
