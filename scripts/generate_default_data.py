@@ -52,9 +52,9 @@ MAX_COMPRESSION_DP = 25e6  # Pa: 25 kN actuator, margin for the gas force
 MAX_REBOUND_DP = 5e6  # Pa: below the gas pressure of the 7 MPa test unit (no cavitation)
 
 F_COULOMB = 150.0  # N
-V_STRIBECK = 0.008  # m/s
+V_STRIBECK = 0.0005  # m/s: friction is nearly fully developed at 1 mm/s, as in a slow spring test
 C_VISC = 10.0  # N s/m: a slight viscous rise, nearly constant at higher speeds
-FRICTION_VELOCITIES = [0.0, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.4, 0.6, 1.0]
+FRICTION_VELOCITIES = [0.0, 0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01, 0.05, 0.1, 0.2, 0.4, 0.6, 1.0]
 
 
 def flow_control_coefficients():
@@ -106,7 +106,7 @@ def main():
         f.write("velocity_m_s,friction_n\n")
         vs = sorted({-v for v in FRICTION_VELOCITIES} | set(FRICTION_VELOCITIES))
         for v in vs:
-            f.write(f"{v + 0.0:.3f},{friction(v) + 0.0:.2f}\n")
+            f.write(f"{v + 0.0:.4f},{friction(v) + 0.0:.2f}\n")
     print(f"wrote {len(rows)} valve points, {len(vs)} friction points to {os.path.normpath(OUT)}")
 
 

@@ -20,7 +20,8 @@ pub struct DemoArgs {
 }
 
 pub fn run(a: DemoArgs) -> Result<()> {
-    std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create", a.out.display()))?;
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("{}: cannot create", a.out.display()))?;
     let scenarios = [
         (
             "spring_1mm_s",
@@ -33,16 +34,37 @@ pub fn run(a: DemoArgs) -> Result<()> {
             signal::triangle(0.04, 0.6, 3.0, 0.001, 0.6, None)?,
         ),
     ];
-    println!("{:<22} {:>8} {:>12} {:>12} {:>12} {:>12}", "scenario", "steps", "F min (N)", "F max (N)", "T max (K)", "p max (MPa)");
+    println!(
+        "{:<22} {:>8} {:>12} {:>12} {:>12} {:>12}",
+        "scenario", "steps", "F min (N)", "F max (N)", "T max (K)", "p max (MPa)"
+    );
     for (name, title, series) in scenarios {
         write_series(&a.out.join(format!("{name}_input.csv")), &series)?;
-        let rows = simulate_to_csv(a.config.as_deref(), &series, &a.out.join(format!("{name}.csv")), title)?;
+        let rows = simulate_to_csv(
+            a.config.as_deref(),
+            &series,
+            &a.out.join(format!("{name}.csv")),
+            title,
+        )?;
         plot_force(&a.out.join(format!("{name}.png")), title, &rows)?;
         let fmin = rows.iter().map(|o| o.force_n).fold(f64::INFINITY, f64::min);
-        let fmax = rows.iter().map(|o| o.force_n).fold(f64::NEG_INFINITY, f64::max);
-        let tmax = rows.iter().map(|o| o.t_gas_1_k).fold(f64::NEG_INFINITY, f64::max);
-        let pmax = rows.iter().map(|o| o.p_strut_pa).fold(f64::NEG_INFINITY, f64::max);
-        println!("{name:<22} {:>8} {fmin:>12.1} {fmax:>12.1} {tmax:>12.2} {:>12.3}", rows.len(), pmax / 1e6);
+        let fmax = rows
+            .iter()
+            .map(|o| o.force_n)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let tmax = rows
+            .iter()
+            .map(|o| o.t_gas_1_k)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let pmax = rows
+            .iter()
+            .map(|o| o.p_strut_pa)
+            .fold(f64::NEG_INFINITY, f64::max);
+        println!(
+            "{name:<22} {:>8} {fmin:>12.1} {fmax:>12.1} {tmax:>12.2} {:>12.3}",
+            rows.len(),
+            pmax / 1e6
+        );
     }
     println!("wrote CSVs and plots to {}", a.out.display());
     Ok(())

@@ -49,12 +49,20 @@ pub fn run(a: GasArgs) -> Result<()> {
         });
         println!("{}", serde_json::to_string_pretty(&j)?);
     } else {
-        println!("nitrogen (BWR, Cooper & Goldfrank) at T = {} K, v = {:.6e} m3/kg ({:.4} kg/m3):", a.temperature, v, 1.0 / v);
+        println!(
+            "nitrogen (BWR, Cooper & Goldfrank) at T = {} K, v = {:.6e} m3/kg ({:.4} kg/m3):",
+            a.temperature,
+            v,
+            1.0 / v
+        );
         println!("  pressure      P         = {:.6e} Pa", g.pressure_pa);
         println!("  heat capacity c_v       = {:.4} J/(kg K)", g.cv_j_kg_k);
         println!("  ideal-gas     c_v0      = {:.4} J/(kg K)", g.cv0_j_kg_k);
         println!("  (dP/dT)_v               = {:.6e} Pa/K", g.dp_dt_pa_k);
-        println!("  (dP/dv)_T               = {:.6e} Pa kg/m3", g.dp_dv_pa_kg_m3);
+        println!(
+            "  (dP/dv)_T               = {:.6e} Pa kg/m3",
+            g.dp_dv_pa_kg_m3
+        );
     }
     Ok(())
 }

@@ -99,7 +99,12 @@ pub fn write_series(path: &Path, s: &InputSeries) -> Result<()> {
         path,
         &header,
         (0..s.len()).map(|k| {
-            let mut r = vec![s.time_s[k], s.displacement_m[k], s.velocity_m_s[k], s.current_1_a[k]];
+            let mut r = vec![
+                s.time_s[k],
+                s.displacement_m[k],
+                s.velocity_m_s[k],
+                s.current_1_a[k],
+            ];
             if two {
                 r.push(s.current_2_a[k]);
             }
@@ -110,11 +115,39 @@ pub fn write_series(path: &Path, s: &InputSeries) -> Result<()> {
 
 pub fn run(c: InputCommand) -> Result<()> {
     let (series, out) = match c {
-        InputCommand::Triangle(a) => (signal::triangle(a.amplitude, a.velocity, a.cycles, a.common.dt, a.current, None)?, a.common.output),
-        InputCommand::Sine(a) => (signal::sine(a.amplitude, a.frequency, a.cycles, a.common.dt, a.current, None)?, a.common.output),
-        InputCommand::Steps(a) => (signal::current_step(a.stroke, a.velocity, a.from, a.to, a.at, a.common.dt)?, a.common.output),
+        InputCommand::Triangle(a) => (
+            signal::triangle(
+                a.amplitude,
+                a.velocity,
+                a.cycles,
+                a.common.dt,
+                a.current,
+                None,
+            )?,
+            a.common.output,
+        ),
+        InputCommand::Sine(a) => (
+            signal::sine(
+                a.amplitude,
+                a.frequency,
+                a.cycles,
+                a.common.dt,
+                a.current,
+                None,
+            )?,
+            a.common.output,
+        ),
+        InputCommand::Steps(a) => (
+            signal::current_step(a.stroke, a.velocity, a.from, a.to, a.at, a.common.dt)?,
+            a.common.output,
+        ),
     };
     write_series(&out, &series)?;
-    eprintln!("wrote {} samples ({} s) to {}", series.len(), series.time_s.last().unwrap_or(&0.0), out.display());
+    eprintln!(
+        "wrote {} samples ({} s) to {}",
+        series.len(),
+        series.time_s.last().unwrap_or(&0.0),
+        out.display()
+    );
     Ok(())
 }

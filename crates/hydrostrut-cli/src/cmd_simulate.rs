@@ -23,7 +23,10 @@ pub struct ConfigArgs {
 
 pub fn config(a: ConfigArgs) -> Result<()> {
     let _ = a.layout;
-    print!("{}", config_file::render(&hydrostrut::config::StrutConfig::test_layout())?);
+    print!(
+        "{}",
+        config_file::render(&hydrostrut::config::StrutConfig::test_layout())?
+    );
     Ok(())
 }
 
@@ -47,15 +50,26 @@ pub struct SimulateArgs {
 
 /// Reads an input CSV.
 pub fn read_input(path: &Path) -> Result<InputSeries> {
-    let file = std::fs::File::open(path).with_context(|| format!("{}: cannot open", path.display()))?;
+    let file =
+        std::fs::File::open(path).with_context(|| format!("{}: cannot open", path.display()))?;
     let name = path.display().to_string();
-    let t = Table::read(std::io::BufReader::new(file), &name, &InputSeries::REQUIRED, &InputSeries::OPTIONAL)?;
+    let t = Table::read(
+        std::io::BufReader::new(file),
+        &name,
+        &InputSeries::REQUIRED,
+        &InputSeries::OPTIONAL,
+    )?;
     Ok(InputSeries::from_table(&t)?)
 }
 
 /// Simulates `series` with the configuration and writes the outputs CSV atomically; returns the
 /// outputs.
-pub fn simulate_to_csv(cfg_path: Option<&Path>, series: &InputSeries, output: &Path, what: &str) -> Result<Vec<StepOutput>> {
+pub fn simulate_to_csv(
+    cfg_path: Option<&Path>,
+    series: &InputSeries,
+    output: &Path,
+    what: &str,
+) -> Result<Vec<StepOutput>> {
     let (cfg, dir) = config_file::load(cfg_path)?;
     let strut = cfg.build_single(&dir).with_context(|| match cfg_path {
         Some(p) => format!("{}: invalid configuration", p.display()),
@@ -91,12 +105,37 @@ pub fn simulate_to_csv(cfg_path: Option<&Path>, series: &InputSeries, output: &P
 /// Plots force against time and against displacement: `plot` and `<plot>_vs_displacement`.
 pub fn plot_force(plot: &Path, title: &str, rows: &[StepOutput]) -> Result<()> {
     let every = (rows.len() / 20_000).max(1);
-    let pts = |f: fn(&StepOutput) -> (f64, f64)| rows.iter().step_by(every).map(f).collect::<Vec<_>>();
-    line_plot(plot, &format!("{title}: force against time"), "time (s)", "force (N)", &[Series { label: "", points: pts(|o| (o.time_s, o.force_n)) }])?;
-    let stem = plot.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_default();
-    let ext = plot.extension().map(|s| s.to_string_lossy().to_string()).unwrap_or_else(|| "png".into());
+    let pts =
+        |f: fn(&StepOutput) -> (f64, f64)| rows.iter().step_by(every).map(f).collect::<Vec<_>>();
+    line_plot(
+        plot,
+        &format!("{title}: force against time"),
+        "time (s)",
+        "force (N)",
+        &[Series {
+            label: "",
+            points: pts(|o| (o.time_s, o.force_n)),
+        }],
+    )?;
+    let stem = plot
+        .file_stem()
+        .map(|s| s.to_string_lossy().to_string())
+        .unwrap_or_default();
+    let ext = plot
+        .extension()
+        .map(|s| s.to_string_lossy().to_string())
+        .unwrap_or_else(|| "png".into());
     let second = plot.with_file_name(format!("{stem}_vs_displacement.{ext}"));
-    line_plot(&second, &format!("{title}: force against displacement"), "displacement (m)", "force (N)", &[Series { label: "", points: pts(|o| (o.displacement_m, o.force_n)) }])?;
+    line_plot(
+        &second,
+        &format!("{title}: force against displacement"),
+        "displacement (m)",
+        "force (N)",
+        &[Series {
+            label: "",
+            points: pts(|o| (o.displacement_m, o.force_n)),
+        }],
+    )?;
     Ok(())
 }
 
@@ -109,14 +148,23 @@ pub fn run(a: SimulateArgs) -> Result<()> {
             anyhow::bail!("--plot {}: must end in .png or .svg", p.display());
         }
     }
-    let rows = simulate_to_csv(a.config.as_deref(), &series, &a.output, &a.input.display().to_string())?;
+    let rows = simulate_to_csv(
+        a.config.as_deref(),
+        &series,
+        &a.output,
+        &a.input.display().to_string(),
+    )?;
     if let Some(p) = &a.plot {
         plot_force(p, "simulation", &rows)?;
     }
     eprintln!(
         "simulated {} steps{}; wrote {}",
         rows.len(),
-        if series.velocity_given { "" } else { " (velocity from the displacement by central differences)" },
+        if series.velocity_given {
+            ""
+        } else {
+            " (velocity from the displacement by central differences)"
+        },
         a.output.display()
     );
     Ok(())

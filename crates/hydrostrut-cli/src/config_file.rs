@@ -11,9 +11,15 @@ pub fn load(path: Option<&Path>) -> Result<(StrutConfig, PathBuf)> {
     match path {
         None => Ok((StrutConfig::test_layout(), PathBuf::from("."))),
         Some(p) => {
-            let text = std::fs::read_to_string(p).with_context(|| format!("{}: cannot read", p.display()))?;
-            let cfg: StrutConfig = toml::from_str(&text).map_err(|e| anyhow::anyhow!("{}: {}", p.display(), e.to_string().trim_end()))?;
-            let dir = p.parent().map(Path::to_path_buf).filter(|d| !d.as_os_str().is_empty()).unwrap_or_else(|| PathBuf::from("."));
+            let text = std::fs::read_to_string(p)
+                .with_context(|| format!("{}: cannot read", p.display()))?;
+            let cfg: StrutConfig = toml::from_str(&text)
+                .map_err(|e| anyhow::anyhow!("{}: {}", p.display(), e.to_string().trim_end()))?;
+            let dir = p
+                .parent()
+                .map(Path::to_path_buf)
+                .filter(|d| !d.as_os_str().is_empty())
+                .unwrap_or_else(|| PathBuf::from("."));
             Ok((cfg, dir))
         }
     }
@@ -37,8 +43,16 @@ pub fn render(cfg: &StrutConfig) -> Result<String> {
         } else {
             table.get(p.section).and_then(|s| s.get(p.key))
         }
-        .with_context(|| format!("parameter {}.{} missing from the configuration", p.section, p.key))?;
-        out.push_str(&format!("# {} [{}]; default: {}\n{} = {}\n", p.description, p.unit, p.source, p.key, v));
+        .with_context(|| {
+            format!(
+                "parameter {}.{} missing from the configuration",
+                p.section, p.key
+            )
+        })?;
+        out.push_str(&format!(
+            "# {} [{}]; default: {}\n{} = {}\n",
+            p.description, p.unit, p.source, p.key, v
+        ));
     }
     Ok(out)
 }
@@ -60,12 +74,20 @@ mod tests {
             match v.as_table() {
                 Some(t) => {
                     for key in t.keys() {
-                        assert!(PARAMETERS.iter().any(|p| p.section == k && p.key == key), "{k}.{key} undocumented");
+                        assert!(
+                            PARAMETERS.iter().any(|p| p.section == k && p.key == key),
+                            "{k}.{key} undocumented"
+                        );
                         fields += 1;
                     }
                 }
                 None => {
-                    assert!(PARAMETERS.iter().any(|p| p.section.is_empty() && p.key == k), "{k} undocumented");
+                    assert!(
+                        PARAMETERS
+                            .iter()
+                            .any(|p| p.section.is_empty() && p.key == k),
+                        "{k} undocumented"
+                    );
                     fields += 1;
                 }
             }
@@ -81,7 +103,11 @@ mod tests {
         std::fs::write(&p, text.replace("charge_volume_m3", "charge_volume_l")).unwrap();
         let e = load(Some(&p)).unwrap_err().to_string();
         assert!(e.contains("charge_volume_l"), "{e}");
-        let removed: String = text.lines().filter(|l| !l.starts_with("bulk_modulus_pa")).map(|l| format!("{l}\n")).collect();
+        let removed: String = text
+            .lines()
+            .filter(|l| !l.starts_with("bulk_modulus_pa"))
+            .map(|l| format!("{l}\n"))
+            .collect();
         std::fs::write(&p, removed).unwrap();
         let e = load(Some(&p)).unwrap_err().to_string();
         assert!(e.contains("bulk_modulus_pa"), "{e}");

@@ -20,7 +20,7 @@ use std::process::ExitCode;
 ///
 /// SI units everywhere; compression and the force resisting it are negative.
 #[derive(Parser, Debug)]
-#[command(name = "hydrostrut", version, about, long_about = None)]
+#[command(name = "hydrostrut", version)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -16,13 +16,27 @@ pub struct AtomicFile {
 impl AtomicFile {
     /// Starts writing `target` (through a temporary file in the same directory).
     pub fn create(target: &Path) -> Result<Self> {
-        let dir = target.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        let dir = target
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
         if !dir.is_dir() {
-            anyhow::bail!("{}: the directory {} does not exist", target.display(), dir.display());
+            anyhow::bail!(
+                "{}: the directory {} does not exist",
+                target.display(),
+                dir.display()
+            );
         }
-        let name = target.file_name().with_context(|| format!("{}: not a file name", target.display()))?;
-        let temp = dir.join(format!(".{}.tmp-{}", name.to_string_lossy(), std::process::id()));
-        let file = File::create(&temp).with_context(|| format!("{}: cannot create", temp.display()))?;
+        let name = target
+            .file_name()
+            .with_context(|| format!("{}: not a file name", target.display()))?;
+        let temp = dir.join(format!(
+            ".{}.tmp-{}",
+            name.to_string_lossy(),
+            std::process::id()
+        ));
+        let file =
+            File::create(&temp).with_context(|| format!("{}: cannot create", temp.display()))?;
         Ok(Self {
             target: target.to_path_buf(),
             temp,
@@ -38,7 +52,8 @@ impl AtomicFile {
     /// Flushes and renames the file into place.
     pub fn commit(mut self) -> Result<()> {
         let mut w = self.writer.take().expect("not yet committed");
-        w.flush().with_context(|| format!("{}: cannot write", self.temp.display()))?;
+        w.flush()
+            .with_context(|| format!("{}: cannot write", self.temp.display()))?;
         w.get_ref().sync_all().ok();
         drop(w);
         std::fs::rename(&self.temp, &self.target)

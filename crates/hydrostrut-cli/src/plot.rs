@@ -10,7 +10,11 @@ static FONT: Once = Once::new();
 
 fn register_font() {
     FONT.call_once(|| {
-        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular());
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            dejavu::sans::regular(),
+        );
     });
 }
 
@@ -52,7 +56,13 @@ fn bounds(series: &[Series]) -> ((f64, f64), (f64, f64)) {
     (pad(x), pad(y))
 }
 
-fn draw<DB: DrawingBackend>(root: DrawingArea<DB, plotters::coord::Shift>, title: &str, x_label: &str, y_label: &str, series: &[Series]) -> Result<()>
+fn draw<DB: DrawingBackend>(
+    root: DrawingArea<DB, plotters::coord::Shift>,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series],
+) -> Result<()>
 where
     DB::ErrorType: 'static,
 {
@@ -75,10 +85,15 @@ where
     for (k, s) in series.iter().enumerate() {
         let color = COLORS[k % COLORS.len()];
         chart
-            .draw_series(LineSeries::new(s.points.iter().copied(), color.stroke_width(2)))
+            .draw_series(LineSeries::new(
+                s.points.iter().copied(),
+                color.stroke_width(2),
+            ))
             .map_err(|e| anyhow::anyhow!("{e:?}"))?
             .label(s.label)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+            });
     }
     if series.len() > 1 || !series.first().map(|s| s.label.is_empty()).unwrap_or(true) {
         chart
@@ -95,28 +110,63 @@ where
 
 /// Draws `series` into `path` (`.png` or `.svg`): drawn into a temporary file beside it, then
 /// renamed into place, so a failed plot leaves no half-written file.
-pub fn line_plot(path: &Path, title: &str, x_label: &str, y_label: &str, series: &[Series]) -> Result<()> {
+pub fn line_plot(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series],
+) -> Result<()> {
     register_font();
-    let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
     let temp = temp_path(path)?;
     let size = (1000u32, 650u32);
     let result = match ext.as_deref() {
-        Some("svg") => draw(SVGBackend::new(&temp, size).into_drawing_area(), title, x_label, y_label, series),
-        Some("png") => draw(BitMapBackend::new(&temp, size).into_drawing_area(), title, x_label, y_label, series),
+        Some("svg") => draw(
+            SVGBackend::new(&temp, size).into_drawing_area(),
+            title,
+            x_label,
+            y_label,
+            series,
+        ),
+        Some("png") => draw(
+            BitMapBackend::new(&temp, size).into_drawing_area(),
+            title,
+            x_label,
+            y_label,
+            series,
+        ),
         _ => bail!("{}: plot files must end in .png or .svg", path.display()),
     };
     if let Err(e) = result {
         let _ = std::fs::remove_file(&temp);
         return Err(e.context(format!("{}: cannot draw the plot", path.display())));
     }
-    std::fs::rename(&temp, path).with_context(|| format!("{}: cannot move into place", path.display()))
+    std::fs::rename(&temp, path)
+        .with_context(|| format!("{}: cannot move into place", path.display()))
 }
 
 fn temp_path(target: &Path) -> Result<std::path::PathBuf> {
-    let dir = target.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let dir = target
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
     if !dir.is_dir() {
-        bail!("{}: the directory {} does not exist", target.display(), dir.display());
+        bail!(
+            "{}: the directory {} does not exist",
+            target.display(),
+            dir.display()
+        );
     }
-    let name = target.file_name().with_context(|| format!("{}: not a file name", target.display()))?;
-    Ok(dir.join(format!(".tmp-{}-{}", std::process::id(), name.to_string_lossy())))
+    let name = target
+        .file_name()
+        .with_context(|| format!("{}: not a file name", target.display()))?;
+    Ok(dir.join(format!(
+        ".tmp-{}-{}",
+        std::process::id(),
+        name.to_string_lossy()
+    )))
 }

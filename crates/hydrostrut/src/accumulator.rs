@@ -88,16 +88,39 @@ impl AccumulatorParams {
             reason: reason.into(),
         };
         if !(self.charge_pressure_pa.is_finite() && self.charge_pressure_pa > 0.0) {
-            return Err(bad("charge_pressure_pa", self.charge_pressure_pa, "Pa", "must be finite and positive (absolute pressure)"));
+            return Err(bad(
+                "charge_pressure_pa",
+                self.charge_pressure_pa,
+                "Pa",
+                "must be finite and positive (absolute pressure)",
+            ));
         }
         if !(self.charge_volume_m3.is_finite() && self.charge_volume_m3 > 0.0) {
-            return Err(bad("charge_volume_m3", self.charge_volume_m3, "m3", "must be finite and positive"));
+            return Err(bad(
+                "charge_volume_m3",
+                self.charge_volume_m3,
+                "m3",
+                "must be finite and positive",
+            ));
         }
         if self.thermal_time_constant_s.is_nan() || self.thermal_time_constant_s < 0.0 {
-            return Err(bad("thermal_time_constant_s", self.thermal_time_constant_s, "s", "must be 0 (isothermal), positive, or inf (adiabatic)"));
+            return Err(bad(
+                "thermal_time_constant_s",
+                self.thermal_time_constant_s,
+                "s",
+                "must be 0 (isothermal), positive, or inf (adiabatic)",
+            ));
         }
-        if !(self.ambient_temperature_k.is_finite() && self.ambient_temperature_k > 100.0 && self.ambient_temperature_k < 600.0) {
-            return Err(bad("ambient_temperature_k", self.ambient_temperature_k, "K", "must be between 100 and 600 K"));
+        if !(self.ambient_temperature_k.is_finite()
+            && self.ambient_temperature_k > 100.0
+            && self.ambient_temperature_k < 600.0)
+        {
+            return Err(bad(
+                "ambient_temperature_k",
+                self.ambient_temperature_k,
+                "K",
+                "must be between 100 and 600 K",
+            ));
         }
         Ok(())
     }
@@ -129,6 +152,12 @@ pub enum AdvanceError {
     },
 }
 
+/// Whether a specific volume (m3/kg) is inside the equation of state's domain (NaN is not).
+#[inline]
+fn in_domain(v: f64) -> bool {
+    v > 0.0 && 1.0 / v <= Nitrogen::MAX_DENSITY_KG_M3
+}
+
 /// An accumulator built from its parameters: gas mass fixed, ready to step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Accumulator {
@@ -156,18 +185,26 @@ impl Accumulator {
         let gas = Nitrogen::default();
         let t = params.ambient_temperature_k;
         let mass_kg = match params.gas_mass_model {
-            GasMassModel::IdealGas => params.charge_pressure_pa * params.charge_volume_m3 / (gas.bwr.r * t),
+            GasMassModel::IdealGas => {
+                params.charge_pressure_pa * params.charge_volume_m3 / (gas.bwr.r * t)
+            }
             GasMassModel::RealGas => {
-                let v = gas.specific_volume(params.charge_pressure_pa, t).map_err(|e| ConfigError::Invalid {
-                    name: format!("{prefix}charge_pressure_pa"),
-                    value: params.charge_pressure_pa,
-                    unit: "Pa",
-                    reason: e.to_string(),
-                })?;
+                let v = gas
+                    .specific_volume(params.charge_pressure_pa, t)
+                    .map_err(|e| ConfigError::Invalid {
+                        name: format!("{prefix}charge_pressure_pa"),
+                        value: params.charge_pressure_pa,
+                        unit: "Pa",
+                        reason: e.to_string(),
+                    })?;
                 params.charge_volume_m3 / v
             }
         };
-        Ok(Self { gas, params, mass_kg })
+        Ok(Self {
+            gas,
+            params,
+            mass_kg,
+        })
     }
 
     /// Gas mass `m`, kg.
@@ -203,25 +240,36 @@ impl Accumulator {
 
     /// Thermal equilibrium at ambient temperature with the volume constraint
     /// `m v = v_geom + kappa (P - p_fill)` (see the module docs).
-    pub fn equilibrium(&self, v_geom_m3: f64, kappa_m3_pa: f64, p_fill_pa: f64) -> Result<GasState, AdvanceError> {
+    pub fn equilibrium(
+        &self,
+        v_geom_m3: f64,
+        kappa_m3_pa: f64,
+        p_fill_pa: f64,
+    ) -> Result<GasState, AdvanceError> {
         let t = self.params.ambient_temperature_k;
-        if !(v_geom_m3 > 0.0) {
-            return Err(AdvanceError::Bottoming { gas_volume_m3: v_geom_m3 });
+        if v_geom_m3.is_nan() || v_geom_m3 <= 0.0 {
+            return Err(AdvanceError::Bottoming {
+                gas_volume_m3: v_geom_m3,
+            });
         }
         let m = self.mass_kg;
         let mut v = v_geom_m3 / m;
         let mut r = f64::INFINITY;
         for _ in 0..50 {
-            if !(v > 0.0) || 1.0 / v > Nitrogen::MAX_DENSITY_KG_M3 {
-                return Err(AdvanceError::Bottoming { gas_volume_m3: m * v });
+            if !in_domain(v) {
+                return Err(AdvanceError::Bottoming {
+                    gas_volume_m3: m * v,
+                });
             }
             let b = self.gas.bwr.eval(t, v);
             r = m * v - v_geom_m3 - kappa_m3_pa * (b.pressure - p_fill_pa);
             let dv = -r / (m - kappa_m3_pa * b.dp_dv);
             v += dv;
             if dv.abs() <= 1e-14 * v {
-                if !(v > 0.0) || 1.0 / v > Nitrogen::MAX_DENSITY_KG_M3 {
-                    return Err(AdvanceError::Bottoming { gas_volume_m3: m * v });
+                if !in_domain(v) {
+                    return Err(AdvanceError::Bottoming {
+                        gas_volume_m3: m * v,
+                    });
                 }
                 return Ok(GasState {
                     temperature_k: t,
@@ -244,8 +292,10 @@ impl Accumulator {
         kappa_m3_pa: f64,
         p_fill_pa: f64,
     ) -> Result<GasState, AdvanceError> {
-        if !(v_geom_m3 > 0.0) {
-            return Err(AdvanceError::Bottoming { gas_volume_m3: v_geom_m3 });
+        if v_geom_m3.is_nan() || v_geom_m3 <= 0.0 {
+            return Err(AdvanceError::Bottoming {
+                gas_volume_m3: v_geom_m3,
+            });
         }
         let ts = self.params.ambient_temperature_k;
         let tau = self.params.thermal_time_constant_s;
@@ -266,17 +316,23 @@ impl Accumulator {
         // initial guess: new volume with the old pressure, temperature along the isentrope
         let mut v = (v_geom_m3 + kappa_m3_pa * (state.pressure_pa - p_fill_pa)) / m;
         let mut t_b = t_a + start.isentropic_dt_dv() * (v - v_n);
-        if !(t_b > 0.0) {
+        if t_b.is_nan() || t_b <= 0.0 {
             t_b = t_a;
         }
         let mut residual = f64::INFINITY;
         for _ in 0..30 {
-            if !(v > 0.0) || 1.0 / v > Nitrogen::MAX_DENSITY_KG_M3 {
-                return Err(AdvanceError::Bottoming { gas_volume_m3: m * v });
+            if !in_domain(v) {
+                return Err(AdvanceError::Bottoming {
+                    gas_volume_m3: m * v,
+                });
             }
             let gb = gas.point(t_b, v);
             let t_e = ts + (t_b - ts) * eps;
-            let ge = if eps == 1.0 { gas.bwr.eval(t_b, v) } else { gas.bwr.eval(t_e, v) };
+            let ge = if eps == 1.0 {
+                gas.bwr.eval(t_b, v)
+            } else {
+                gas.bwr.eval(t_e, v)
+            };
             // residuals: isentrope (J/(kg K)) and volume constraint (m3)
             let r1 = gb.entropy_j_kg_k - s_a;
             let r2 = m * v - v_geom_m3 - kappa_m3_pa * (ge.pressure - p_fill_pa);
@@ -291,8 +347,10 @@ impl Accumulator {
             t_b = (t_b + dt_b).clamp(0.5 * t_b, 2.0 * t_b);
             v += dv;
             if dt_b.abs() <= 1e-12 * t_b && dv.abs() <= 1e-14 * v.abs() {
-                if !(v > 0.0) || 1.0 / v > Nitrogen::MAX_DENSITY_KG_M3 {
-                    return Err(AdvanceError::Bottoming { gas_volume_m3: m * v });
+                if !in_domain(v) {
+                    return Err(AdvanceError::Bottoming {
+                        gas_volume_m3: m * v,
+                    });
                 }
                 let t_e = ts + (t_b - ts) * eps;
                 return Ok(GasState {
@@ -302,7 +360,9 @@ impl Accumulator {
                 });
             }
         }
-        Err(AdvanceError::NoConvergence { residual_m3: residual })
+        Err(AdvanceError::NoConvergence {
+            residual_m3: residual,
+        })
     }
 }
 
@@ -330,9 +390,12 @@ mod tests {
         // reference equation gives Z = 0.99512 at 7 MPa, 293.15 K (CoolProp), so the ideal-gas
         // Eq. (6) underestimates the mass by about 0.5 %.
         let real = Accumulator::new(params(3.0)).unwrap().mass_kg();
-        let ideal = Accumulator::new(AccumulatorParams { gas_mass_model: GasMassModel::IdealGas, ..params(3.0) })
-            .unwrap()
-            .mass_kg();
+        let ideal = Accumulator::new(AccumulatorParams {
+            gas_mass_model: GasMassModel::IdealGas,
+            ..params(3.0)
+        })
+        .unwrap()
+        .mass_kg();
         let z = ideal / real;
         assert!((z - 0.99512).abs() < 0.003, "Z = {z}");
     }
@@ -352,14 +415,34 @@ mod tests {
     fn bottoming_is_reported() {
         let acc = Accumulator::new(params(f64::INFINITY)).unwrap();
         let s = acc.equilibrium(0.16e-3, 0.0, 0.0).unwrap();
-        assert!(matches!(acc.advance(&s, 1e-3, -1e-6, 0.0, 0.0), Err(AdvanceError::Bottoming { .. })));
-        assert!(matches!(acc.advance(&s, 1e-3, 1e-9, 0.0, 0.0), Err(AdvanceError::Bottoming { .. })));
+        assert!(matches!(
+            acc.advance(&s, 1e-3, -1e-6, 0.0, 0.0),
+            Err(AdvanceError::Bottoming { .. })
+        ));
+        assert!(matches!(
+            acc.advance(&s, 1e-3, 1e-9, 0.0, 0.0),
+            Err(AdvanceError::Bottoming { .. })
+        ));
     }
 
     #[test]
     fn rejects_bad_parameters() {
-        let e = Accumulator::with_prefix(AccumulatorParams { charge_volume_m3: -1.0, ..params(1.0) }, "accumulator_1.").unwrap_err();
-        assert!(e.to_string().contains("accumulator_1.charge_volume_m3"), "{e}");
-        assert!(Accumulator::new(AccumulatorParams { thermal_time_constant_s: -1.0, ..params(1.0) }).is_err());
+        let e = Accumulator::with_prefix(
+            AccumulatorParams {
+                charge_volume_m3: -1.0,
+                ..params(1.0)
+            },
+            "accumulator_1.",
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("accumulator_1.charge_volume_m3"),
+            "{e}"
+        );
+        assert!(Accumulator::new(AccumulatorParams {
+            thermal_time_constant_s: -1.0,
+            ..params(1.0)
+        })
+        .is_err());
     }
 }

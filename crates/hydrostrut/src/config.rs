@@ -108,8 +108,20 @@ pub struct ParamInfo {
     pub source: &'static str,
 }
 
-const fn p(section: &'static str, key: &'static str, unit: &'static str, description: &'static str, source: &'static str) -> ParamInfo {
-    ParamInfo { section, key, unit, description, source }
+const fn p(
+    section: &'static str,
+    key: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    source: &'static str,
+) -> ParamInfo {
+    ParamInfo {
+        section,
+        key,
+        unit,
+        description,
+        source,
+    }
 }
 
 /// Every configuration parameter, in file order.
@@ -156,7 +168,9 @@ impl StrutConfig {
                 opening_time_constant_s: s.response.opening_time_constant_s,
                 max_current_a: s.max_current_a,
             },
-            friction: FrictionSection { table_file: EMBEDDED.into() },
+            friction: FrictionSection {
+                table_file: EMBEDDED.into(),
+            },
         }
     }
 
@@ -180,31 +194,55 @@ impl StrutConfig {
         let v = &self.valve_1;
         let transform = match v.map_transform {
             TransformName::None => MapTransform::None,
-            TransformName::Asinh => MapTransform::Asinh { scale_pa: v.map_transform_scale_pa },
+            TransformName::Asinh => MapTransform::Asinh {
+                scale_pa: v.map_transform_scale_pa,
+            },
         };
-        let (text, name) = load(&v.map_file, base_dir, crate::data::VALVE_MAP_CSV, crate::data::VALVE_MAP_NAME)?;
+        let (text, name) = load(
+            &v.map_file,
+            base_dir,
+            crate::data::VALVE_MAP_CSV,
+            crate::data::VALVE_MAP_NAME,
+        )?;
         ValveMap::from_csv(&text, &name, transform, v.max_current_a)
     }
 
     /// Reads and builds the friction curve.
     pub fn friction_curve(&self, base_dir: &Path) -> Result<FrictionCurve, ConfigError> {
-        let (text, name) = load(&self.friction.table_file, base_dir, crate::data::FRICTION_CSV, crate::data::FRICTION_NAME)?;
+        let (text, name) = load(
+            &self.friction.table_file,
+            base_dir,
+            crate::data::FRICTION_CSV,
+            crate::data::FRICTION_NAME,
+        )?;
         FrictionCurve::from_csv(&text, &name)
     }
 
     /// Builds the single-accumulator strut, reading data files relative to `base_dir`.
     pub fn build_single(&self, base_dir: &Path) -> Result<SingleStrut, ConfigError> {
-        SingleStrut::new(self.single_params(), self.valve_map(base_dir)?, self.friction_curve(base_dir)?)
+        SingleStrut::new(
+            self.single_params(),
+            self.valve_map(base_dir)?,
+            self.friction_curve(base_dir)?,
+        )
     }
 }
 
-fn load(field: &str, base_dir: &Path, embedded: &str, embedded_name: &str) -> Result<(String, String), ConfigError> {
+fn load(
+    field: &str,
+    base_dir: &Path,
+    embedded: &str,
+    embedded_name: &str,
+) -> Result<(String, String), ConfigError> {
     if field == EMBEDDED {
         return Ok((embedded.to_string(), embedded_name.to_string()));
     }
     let path = base_dir.join(field);
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(&path).map_err(|e| DataError::Io { source_name: name.clone(), message: e.to_string() })?;
+    let text = std::fs::read_to_string(&path).map_err(|e| DataError::Io {
+        source_name: name.clone(),
+        message: e.to_string(),
+    })?;
     Ok((text, name))
 }
 
@@ -214,7 +252,9 @@ mod tests {
 
     #[test]
     fn default_configuration_builds() {
-        let s = StrutConfig::test_layout().build_single(Path::new(".")).unwrap();
+        let s = StrutConfig::test_layout()
+            .build_single(Path::new("."))
+            .unwrap();
         assert!((s.area_m2() - 8.0425e-4).abs() < 1e-7);
     }
 

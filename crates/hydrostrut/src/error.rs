@@ -184,7 +184,9 @@ pub enum StepError {
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum GasError {
     /// Temperature or specific volume not positive or not finite, or density too high.
-    #[error("{quantity} = {value} {unit} is outside the domain of the equation of state ({reason})")]
+    #[error(
+        "{quantity} = {value} {unit} is outside the domain of the equation of state ({reason})"
+    )]
     OutOfDomain {
         /// Quantity name.
         quantity: &'static str,

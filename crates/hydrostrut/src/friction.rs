@@ -45,7 +45,8 @@ impl FrictionCurve {
                 .into());
             }
         }
-        let pchip = Pchip::new(v, f).map_err(|e| ConfigError::Other(format!("{}: {e}", table.source)))?;
+        let pchip =
+            Pchip::new(v, f).map_err(|e| ConfigError::Other(format!("{}: {e}", table.source)))?;
         Ok(Self { pchip })
     }
 

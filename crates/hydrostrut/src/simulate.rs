@@ -28,7 +28,10 @@ where
 }
 
 /// Runs `strut` over `series` and collects every step's outputs.
-pub fn simulate_collect<S: StrutModel>(strut: &S, series: &InputSeries) -> Result<Vec<StepOutput>, StepError> {
+pub fn simulate_collect<S: StrutModel>(
+    strut: &S,
+    series: &InputSeries,
+) -> Result<Vec<StepOutput>, StepError> {
     let mut out = Vec::with_capacity(series.len());
     simulate(strut, series, |o: &StepOutput| {
         out.push(*o);

@@ -195,7 +195,8 @@ mod tests {
     #[test]
     fn errors_name_file_row_and_column() {
         let csv = "time_s,displacement_m\n0,0\n0.001,abc\n";
-        let e = Table::read(csv.as_bytes(), "in.csv", &["time_s", "displacement_m"], &[]).unwrap_err();
+        let e =
+            Table::read(csv.as_bytes(), "in.csv", &["time_s", "displacement_m"], &[]).unwrap_err();
         assert_eq!(
             e.to_string(),
             "in.csv: row 3, column `displacement_m`: not a number (`abc`)"

@@ -33,7 +33,10 @@ fn compress(acc: &Accumulator, v0: f64, speed: f64, dt: f64, p_end: f64) -> Vec<
 
 #[test]
 fn fast_adiabatic_compression_follows_the_reference_isentrope() {
-    let r = common::reference("nitrogen_isentropes_coolprop.csv", &["start_pressure_pa", "temperature_k", "pressure_pa"]);
+    let r = common::reference(
+        "nitrogen_isentropes_coolprop.csv",
+        &["start_pressure_pa", "temperature_k", "pressure_pa"],
+    );
     // From the test layout's 7 MPa to 35 MPa the gas reaches 480 K; from the full layout's
     // 3.65 MPa, 35 MPa means 565 K, far outside the range of the BWR constants, whose c_v error
     // there brings the deviation to 2 K: that isentrope is checked up to 25 MPa (510 K).
@@ -53,12 +56,20 @@ fn fast_adiabatic_compression_follows_the_reference_isentrope() {
             let t_ref = common::interp(&pp, &tp, s.pressure_pa);
             worst = worst.max((s.temperature_k - t_ref).abs());
         }
-        assert!(worst < 1.5, "from {p0} Pa: worst temperature deviation {worst} K");
+        assert!(
+            worst < 1.5,
+            "from {p0} Pa: worst temperature deviation {worst} K"
+        );
         assert!(states.last().unwrap().pressure_pa >= 35e6);
         // The remaining deviation is the equation of state's, not the integrator's: 100 times
         // smaller steps give the same temperature at the same volume.
         let fine = compress(&acc, 0.16e-3, 1.0, 1e-5, 35e6);
-        for (k, s) in states.iter().enumerate().skip(1).filter(|(k, _)| 100 * k < fine.len()) {
+        for (k, s) in states
+            .iter()
+            .enumerate()
+            .skip(1)
+            .filter(|(k, _)| 100 * k < fine.len())
+        {
             let f = fine[100 * k];
             assert!((s.temperature_k - f.temperature_k).abs() < 1e-6, "step {k}");
         }
@@ -80,8 +91,16 @@ fn notes_isentrope_check_points() {
             let vol = 1e-3 * (1.0 + (1.0 / factor - 1.0) * k as f64 / n as f64);
             s = acc.advance(&s, 1e-3, vol, 0.0, 0.0).unwrap();
         }
-        assert!((s.temperature_k - t_ref).abs() < 1.5, "T {} vs {t_ref}", s.temperature_k);
-        assert!((s.pressure_pa / p_ref - 1.0).abs() < 0.01, "P {} vs {p_ref}", s.pressure_pa);
+        assert!(
+            (s.temperature_k - t_ref).abs() < 1.5,
+            "T {} vs {t_ref}",
+            s.temperature_k
+        );
+        assert!(
+            (s.pressure_pa / p_ref - 1.0).abs() < 0.01,
+            "P {} vs {p_ref}",
+            s.pressure_pa
+        );
     }
     let _ = s;
 }
@@ -92,7 +111,11 @@ fn tiny_time_constant_is_isothermal() {
     let states = compress(&acc, 0.16e-3, 1.0, 1e-3, 20e6);
     let gas = acc.gas();
     for s in &states {
-        assert!((s.temperature_k - 293.15).abs() < 1e-9, "T = {}", s.temperature_k);
+        assert!(
+            (s.temperature_k - 293.15).abs() < 1e-9,
+            "T = {}",
+            s.temperature_k
+        );
         let p = gas.pressure(293.15, s.specific_volume_m3_kg);
         assert!((s.pressure_pa - p).abs() < 1e-6 * p);
     }
@@ -108,11 +131,18 @@ fn closed_adiabatic_cycle_returns_to_its_start_state() {
     let mut t_max: f64 = 0.0;
     for k in 1..=n {
         let x = -0.06 * (std::f64::consts::TAU * k as f64 / n as f64).sin().abs();
-        s = acc.advance(&s, 1e-3, 0.16e-3 + AREA * x, kappa, 101325.0).unwrap();
+        s = acc
+            .advance(&s, 1e-3, 0.16e-3 + AREA * x, kappa, 101325.0)
+            .unwrap();
         t_max = t_max.max(s.temperature_k);
     }
     assert!(t_max > 330.0, "the cycle heats the gas: {t_max}");
-    assert!((s.temperature_k - start.temperature_k).abs() < 1e-8, "{} vs {}", s.temperature_k, start.temperature_k);
+    assert!(
+        (s.temperature_k - start.temperature_k).abs() < 1e-8,
+        "{} vs {}",
+        s.temperature_k,
+        start.temperature_k
+    );
     assert!((s.pressure_pa / start.pressure_pa - 1.0).abs() < 1e-11);
 }
 
@@ -129,7 +159,11 @@ fn heat_transfer_relaxes_to_ambient_with_the_time_constant() {
         s = acc.advance(&s, 1e-3, vol, 0.0, 0.0).unwrap();
     }
     let expect = 293.15 + (hot.temperature_k - 293.15) * (-1.0f64).exp();
-    assert!((s.temperature_k - expect).abs() < 1e-9, "{} vs {expect}", s.temperature_k);
+    assert!(
+        (s.temperature_k - expect).abs() < 1e-9,
+        "{} vs {expect}",
+        s.temperature_k
+    );
 }
 
 #[test]
@@ -151,5 +185,8 @@ fn integration_is_second_order_in_the_step() {
     let e1 = (run(2e-3) - reference).abs();
     let e2 = (run(1e-3) - reference).abs();
     let order = (e1 / e2).log2();
-    assert!(order > 1.8 && order < 2.3, "observed order {order} ({e1} K, {e2} K)");
+    assert!(
+        order > 1.8 && order < 2.3,
+        "observed order {order} ({e1} K, {e2} K)"
+    );
 }

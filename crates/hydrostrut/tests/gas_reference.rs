@@ -29,9 +29,17 @@ fn notes_table_pressure_and_cv() {
     let n = Nitrogen::default();
     for (t, rho, p_mpa, cv) in table {
         let g = n.point(t, 1.0 / rho);
-        assert!(rel(g.pressure_pa, p_mpa * 1e6) < 0.006, "P at {t} K {rho}: {}", g.pressure_pa);
+        assert!(
+            rel(g.pressure_pa, p_mpa * 1e6) < 0.006,
+            "P at {t} K {rho}: {}",
+            g.pressure_pa
+        );
         let tol = if rho <= 180.0 { 0.015 } else { 0.025 };
-        assert!(rel(g.cv_j_kg_k, cv) < tol, "c_v at {t} K {rho}: {}", g.cv_j_kg_k);
+        assert!(
+            rel(g.cv_j_kg_k, cv) < tol,
+            "c_v at {t} K {rho}: {}",
+            g.cv_j_kg_k
+        );
     }
 }
 
@@ -39,7 +47,13 @@ fn notes_table_pressure_and_cv() {
 fn coolprop_grid_pressure_and_cv() {
     let t = common::reference(
         "nitrogen_coolprop.csv",
-        &["temperature_k", "density_kg_m3", "pressure_pa", "cv_j_kg_k", "cv0_j_kg_k"],
+        &[
+            "temperature_k",
+            "density_kg_m3",
+            "pressure_pa",
+            "cv_j_kg_k",
+            "cv0_j_kg_k",
+        ],
     );
     let n = Nitrogen::default();
     let (tk, rho, p, cv, cv0) = (
@@ -54,17 +68,47 @@ fn coolprop_grid_pressure_and_cv() {
         let g = n.point(tk[k], 1.0 / rho[k]);
         // ideal-gas heat capacity: Younglove's correlation (with this set's R = 8.314/28.013)
         // and the reference equation's agree to 0.15 % (0.1 % at 300 K)
-        assert!(rel(g.cv0_j_kg_k, cv0[k]) < 1.5e-3, "c_v0 at {} K: {} vs {}", tk[k], g.cv0_j_kg_k, cv0[k]);
+        assert!(
+            rel(g.cv0_j_kg_k, cv0[k]) < 1.5e-3,
+            "c_v0 at {} K: {} vs {}",
+            tk[k],
+            g.cv0_j_kg_k,
+            cv0[k]
+        );
         if (273.0..=350.0).contains(&tk[k]) {
-            assert!(rel(g.pressure_pa, p[k]) < 0.006, "P at {} K {} kg/m3: {} vs {}", tk[k], rho[k], g.pressure_pa, p[k]);
+            assert!(
+                rel(g.pressure_pa, p[k]) < 0.006,
+                "P at {} K {} kg/m3: {} vs {}",
+                tk[k],
+                rho[k],
+                g.pressure_pa,
+                p[k]
+            );
             let tol = if rho[k] <= 180.0 { 0.015 } else { 0.025 };
-            assert!(rel(g.cv_j_kg_k, cv[k]) < tol, "c_v at {} K {} kg/m3: {} vs {}", tk[k], rho[k], g.cv_j_kg_k, cv[k]);
+            assert!(
+                rel(g.cv_j_kg_k, cv[k]) < tol,
+                "c_v at {} K {} kg/m3: {} vs {}",
+                tk[k],
+                rho[k],
+                g.cv_j_kg_k,
+                cv[k]
+            );
             checked += 1;
         } else {
             // outside that range (250 K, 400-450 K, reached in fast compressions) the set stays
             // within 0.6 % in pressure; c_v drifts to 3.2 % at 450 K, 250 kg/m3
-            assert!(rel(g.pressure_pa, p[k]) < 0.006, "P at {} K {} kg/m3", tk[k], rho[k]);
-            assert!(rel(g.cv_j_kg_k, cv[k]) < 0.035, "c_v at {} K {} kg/m3", tk[k], rho[k]);
+            assert!(
+                rel(g.pressure_pa, p[k]) < 0.006,
+                "P at {} K {} kg/m3",
+                tk[k],
+                rho[k]
+            );
+            assert!(
+                rel(g.cv_j_kg_k, cv[k]) < 0.035,
+                "c_v at {} K {} kg/m3",
+                tk[k],
+                rho[k]
+            );
         }
     }
     assert!(checked >= 50);
@@ -84,7 +128,10 @@ fn the_papers_printed_cv_formula_is_wrong_at_high_density() {
         + 3.0 * k.c / t.powi(3) * (2.0 / k.gamma - 1.0 / (v * v)) * e;
     let derived = n.point(t, v).cv_j_kg_k;
     assert!(rel(derived, cv_ref) < 0.025);
-    assert!(rel(printed, cv_ref) > 0.05, "printed formula gives {printed}");
+    assert!(
+        rel(printed, cv_ref) > 0.05,
+        "printed formula gives {printed}"
+    );
 }
 
 #[test]

@@ -12,10 +12,22 @@ fn thin_plate_spline_matches_scipy_rbf_interpolator() {
         &[],
     )
     .unwrap();
-    let vp: Vec<[f64; 2]> = valve.column("velocity_m_s").unwrap().iter().zip(valve.column("current_a").unwrap()).map(|(&a, &b)| [a, b]).collect();
+    let vp: Vec<[f64; 2]> = valve
+        .column("velocity_m_s")
+        .unwrap()
+        .iter()
+        .zip(valve.column("current_a").unwrap())
+        .map(|(&a, &b)| [a, b])
+        .collect();
     let dp = valve.column("pressure_drop_pa").unwrap();
     let sc = common::reference("tps_scattered_data.csv", &["x", "y", "z"]);
-    let sp: Vec<[f64; 2]> = sc.column("x").unwrap().iter().zip(sc.column("y").unwrap()).map(|(&a, &b)| [a, b]).collect();
+    let sp: Vec<[f64; 2]> = sc
+        .column("x")
+        .unwrap()
+        .iter()
+        .zip(sc.column("y").unwrap())
+        .map(|(&a, &b)| [a, b])
+        .collect();
     let asinh: Vec<f64> = dp.iter().map(|d| (d / 1e5).asinh()).collect();
     let splines = [
         ThinPlateSpline::fit(&vp, dp).unwrap(),
@@ -28,7 +40,12 @@ fn thin_plate_spline_matches_scipy_rbf_interpolator() {
         1.0,
     ];
     let r = common::reference("tps_scipy.csv", &["set", "x", "y", "value"]);
-    let (set, x, y, val) = (r.column("set").unwrap(), r.column("x").unwrap(), r.column("y").unwrap(), r.column("value").unwrap());
+    let (set, x, y, val) = (
+        r.column("set").unwrap(),
+        r.column("x").unwrap(),
+        r.column("y").unwrap(),
+        r.column("value").unwrap(),
+    );
     let mut worst = [0.0f64; 3];
     for k in 0..r.len() {
         let s = set[k] as usize;
@@ -45,15 +62,39 @@ fn thin_plate_spline_matches_scipy_rbf_interpolator() {
 
 #[test]
 fn pchip_matches_scipy_pchip_interpolator() {
-    let fr = hydrostrut::table::Table::read(hydrostrut::data::FRICTION_CSV.as_bytes(), "f", &["velocity_m_s", "friction_n"], &[]).unwrap();
+    let fr = hydrostrut::table::Table::read(
+        hydrostrut::data::FRICTION_CSV.as_bytes(),
+        "f",
+        &["velocity_m_s", "friction_n"],
+        &[],
+    )
+    .unwrap();
     let sets = [
-        Pchip::new(fr.column("velocity_m_s").unwrap(), fr.column("friction_n").unwrap()).unwrap(),
-        Pchip::new(&[0.0, 0.5, 1.1, 2.0, 2.2, 3.5, 4.0], &[1.0, 3.0, 2.0, 2.0, 5.0, -1.0, 0.5]).unwrap(),
+        Pchip::new(
+            fr.column("velocity_m_s").unwrap(),
+            fr.column("friction_n").unwrap(),
+        )
+        .unwrap(),
+        Pchip::new(
+            &[0.0, 0.5, 1.1, 2.0, 2.2, 3.5, 4.0],
+            &[1.0, 3.0, 2.0, 2.0, 5.0, -1.0, 0.5],
+        )
+        .unwrap(),
     ];
     let r = common::reference("pchip_scipy.csv", &["set", "x", "value"]);
-    let (set, x, val) = (r.column("set").unwrap(), r.column("x").unwrap(), r.column("value").unwrap());
+    let (set, x, val) = (
+        r.column("set").unwrap(),
+        r.column("x").unwrap(),
+        r.column("value").unwrap(),
+    );
     for k in 0..r.len() {
         let got = sets[set[k] as usize].eval(x[k]);
-        assert!((got - val[k]).abs() <= 1e-12 * val[k].abs().max(1.0), "set {} at {}: {got} vs {}", set[k], x[k], val[k]);
+        assert!(
+            (got - val[k]).abs() <= 1e-12 * val[k].abs().max(1.0),
+            "set {} at {}: {got} vs {}",
+            set[k],
+            x[k],
+            val[k]
+        );
     }
 }

@@ -153,18 +153,20 @@ impl BwrConstants {
             + (k.b * rt - k.a) / v3
             + k.a * k.alpha / (v3 * v3)
             + exp_term / t2;
-        let dp_dt = k.r / v + (k.b0 * k.r + 2.0 * k.c0 / t3) / v2 + k.b * k.r / v3
-            - 2.0 * exp_term / t3;
+        let dp_dt =
+            k.r / v + (k.b0 * k.r + 2.0 * k.c0 / t3) / v2 + k.b * k.r / v3 - 2.0 * exp_term / t3;
         let v4 = v2 * v2;
-        let dp_dv = -rt / v2 - 2.0 * (k.b0 * rt - k.a0 - k.c0 / t2) / v3
+        let dp_dv = -rt / v2
+            - 2.0 * (k.b0 * rt - k.a0 - k.c0 / t2) / v3
             - 3.0 * (k.b * rt - k.a) / v4
             - 6.0 * k.a * k.alpha / (v4 * v3)
             + k.c * e / (t2 * v4) * (2.0 * g * g - 3.0 - 3.0 * g);
         let cv_residual =
             6.0 / t3 * (k.c0 / v - k.c / k.gamma) + 3.0 * k.c / t3 * (2.0 / k.gamma + 1.0 / v2) * e;
         let integral = -(1.0 - e) / k.gamma + e / (2.0 * v2);
-        let s_residual =
-            -(k.b0 * k.r + 2.0 * k.c0 / t3) / v - k.b * k.r / (2.0 * v2) - 2.0 * k.c / t3 * integral;
+        let s_residual = -(k.b0 * k.r + 2.0 * k.c0 / t3) / v
+            - k.b * k.r / (2.0 * v2)
+            - 2.0 * k.c / t3 * integral;
         BwrPoint {
             pressure,
             dp_dt,
@@ -233,7 +235,10 @@ mod tests {
                 assert!(((p.dp_dv - dpdv) / dpdv).abs() < 1e-6, "dP/dv at {t} {rho}");
                 // Maxwell relation (ds/dv)_T = (dP/dT)_v for the residual parts.
                 let dsdv = fd(|v| k.eval(t, v).s_residual, v, v * 1e-6) + k.r / v;
-                assert!(((dsdv - p.dp_dt) / p.dp_dt).abs() < 1e-6, "Maxwell at {t} {rho}");
+                assert!(
+                    ((dsdv - p.dp_dt) / p.dp_dt).abs() < 1e-6,
+                    "Maxwell at {t} {rho}"
+                );
                 // (ds_res/dT)_v = cv_res / T.
                 let dsdt = fd(|t| k.eval(t, v).s_residual, t, 1e-3);
                 assert!((dsdt * t - p.cv_residual).abs() < 1e-6 * p.cv_residual.abs().max(1.0));

@@ -56,9 +56,8 @@ impl IdealHeatCapacity {
         let ey = y.exp();
         let em1 = ey - 1.0;
         let inv = 1.0 / t;
-        let poly = ((n[0] * inv + n[1]) * inv + n[2]) * inv
-            + n[3]
-            + t * (n[4] + t * (n[5] + t * n[6]));
+        let poly =
+            ((n[0] * inv + n[1]) * inv + n[2]) * inv + n[3] + t * (n[4] + t * (n[5] + t * n[6]));
         self.r * (poly + n[7] * y * y * ey / (em1 * em1))
     }
 
@@ -93,7 +92,12 @@ mod tests {
         for &t in &[100.0, 200.0, 293.15, 400.0, 600.0] {
             let h = 1e-3;
             let d = (c.entropy_integral(t + h) - c.entropy_integral(t - h)) / (2.0 * h);
-            assert!((d * t - c.cv0(t)).abs() < 1e-5, "at {t}: {} vs {}", d * t, c.cv0(t));
+            assert!(
+                (d * t - c.cv0(t)).abs() < 1e-5,
+                "at {t}: {} vs {}",
+                d * t,
+                c.cv0(t)
+            );
         }
     }
 

@@ -201,8 +201,12 @@ mod tests {
         let (t, v) = (320.0, 1.0 / 120.0);
         let g = n.point(t, v);
         let h = v * 1e-5;
-        let t_plus = n.temperature_at_entropy(g.entropy_j_kg_k, v + h, t).unwrap();
-        let t_minus = n.temperature_at_entropy(g.entropy_j_kg_k, v - h, t).unwrap();
+        let t_plus = n
+            .temperature_at_entropy(g.entropy_j_kg_k, v + h, t)
+            .unwrap();
+        let t_minus = n
+            .temperature_at_entropy(g.entropy_j_kg_k, v - h, t)
+            .unwrap();
         let fd = (t_plus - t_minus) / (2.0 * h);
         assert!((fd / g.isentropic_dt_dv() - 1.0).abs() < 1e-6);
         let p_fd = (n.pressure(t_plus, v + h) - n.pressure(t_minus, v - h)) / (2.0 * h);

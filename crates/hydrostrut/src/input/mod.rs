@@ -5,7 +5,7 @@
 //! - [`InputSeries`]: a time series of displacement, velocity and valve currents.
 //! - [`velocity_from_displacement`]: the velocity when a series gives only the displacement.
 
-pub mod signal;
 mod series;
+pub mod signal;
 
 pub use series::{velocity_from_displacement, InputSeries};

@@ -49,7 +49,8 @@ impl InputSeries {
         let time_s = col("time_s").unwrap_or_default();
         let displacement_m = col("displacement_m").unwrap_or_default();
         let velocity_given = t.column("velocity_m_s").is_some();
-        let velocity_m_s = col("velocity_m_s").unwrap_or_else(|| velocity_from_displacement(&time_s, &displacement_m));
+        let velocity_m_s = col("velocity_m_s")
+            .unwrap_or_else(|| velocity_from_displacement(&time_s, &displacement_m));
         let current_2_given = t.column("current_2_a").is_some();
         let n = time_s.len();
         Ok(Self {
@@ -110,7 +111,8 @@ pub fn velocity_from_displacement(t: &[f64], x: &[f64]) -> Vec<f64> {
     for k in 1..n - 1 {
         let hl = t[k] - t[k - 1];
         let hr = t[k + 1] - t[k];
-        v[k] = (hl * hl * x[k + 1] + (hr * hr - hl * hl) * x[k] - hr * hr * x[k - 1]) / (hl * hr * (hl + hr));
+        v[k] = (hl * hl * x[k + 1] + (hr * hr - hl * hl) * x[k] - hr * hr * x[k - 1])
+            / (hl * hr * (hl + hr));
     }
     v
 }
@@ -126,7 +128,9 @@ mod tests {
             let t: Vec<f64> = (0..=n).map(|k| k as f64 * dt).collect();
             let x: Vec<f64> = t.iter().map(|t| (6.0 * t).sin()).collect();
             let v = velocity_from_displacement(&t, &x);
-            (1..n).map(|k| (v[k] - 6.0 * (6.0 * t[k]).cos()).abs()).fold(0.0, f64::max)
+            (1..n)
+                .map(|k| (v[k] - 6.0 * (6.0 * t[k]).cos()).abs())
+                .fold(0.0, f64::max)
         };
         let ratio = err(2e-3) / err(1e-3);
         assert!((ratio - 4.0).abs() < 0.1, "ratio {ratio}");
@@ -134,12 +138,23 @@ mod tests {
 
     #[test]
     fn series_without_velocity_derives_it_and_names_bad_rows() {
-        let s = InputSeries::from_csv("time_s,displacement_m,current_1_a\n0,0,0\n0.001,-0.0001,0\n0.002,-0.0002,0\n", "in.csv").unwrap();
+        let s = InputSeries::from_csv(
+            "time_s,displacement_m,current_1_a\n0,0,0\n0.001,-0.0001,0\n0.002,-0.0002,0\n",
+            "in.csv",
+        )
+        .unwrap();
         assert!(!s.velocity_given);
         assert!((s.velocity_m_s[1] + 0.1).abs() < 1e-12);
         let e = InputSeries::from_csv("time_s,displacement_m\n0,0\n", "in.csv").unwrap_err();
         assert!(e.to_string().contains("missing column `current_1_a`"));
-        let e = InputSeries::from_csv("time_s,displacement_m,current_1_a\n0,0,0\n0,0,0\n", "in.csv").unwrap_err();
-        assert!(e.to_string().contains("in.csv: row 3, column `time_s`"), "{e}");
+        let e = InputSeries::from_csv(
+            "time_s,displacement_m,current_1_a\n0,0,0\n0,0,0\n",
+            "in.csv",
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("in.csv: row 3, column `time_s`"),
+            "{e}"
+        );
     }
 }

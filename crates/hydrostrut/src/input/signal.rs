@@ -23,7 +23,11 @@ fn need_positive(name: &'static str, value: f64) -> Result<(), SignalError> {
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {
-        Err(SignalError { name, value, reason: "must be finite and positive" })
+        Err(SignalError {
+            name,
+            value,
+            reason: "must be finite and positive",
+        })
     }
 }
 
@@ -31,7 +35,11 @@ fn need_current(name: &'static str, value: f64) -> Result<(), SignalError> {
     if value.is_finite() && (0.0..=1.5).contains(&value) {
         Ok(())
     } else {
-        Err(SignalError { name, value, reason: "must be between 0 and 1.5 A" })
+        Err(SignalError {
+            name,
+            value,
+            reason: "must be between 0 and 1.5 A",
+        })
     }
 }
 
@@ -44,7 +52,11 @@ fn times(duration: f64, dt: f64) -> Result<Vec<f64>, SignalError> {
     need_positive("dt", dt)?;
     let n = (duration / dt * (1.0 - 1e-12)).ceil();
     if !(n >= 1.0 && (n as usize) < MAX_SAMPLES) {
-        return Err(SignalError { name: "dt", value: dt, reason: "gives fewer than 1 or more than 1e8 samples" });
+        return Err(SignalError {
+            name: "dt",
+            value: dt,
+            reason: "gives fewer than 1 or more than 1e8 samples",
+        });
     }
     let n = n as usize;
     let mut t: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
@@ -52,7 +64,13 @@ fn times(duration: f64, dt: f64) -> Result<Vec<f64>, SignalError> {
     Ok(t)
 }
 
-fn series(t: Vec<f64>, x: Vec<f64>, v: Vec<f64>, i1: Vec<f64>, i2: Option<Vec<f64>>) -> InputSeries {
+fn series(
+    t: Vec<f64>,
+    x: Vec<f64>,
+    v: Vec<f64>,
+    i1: Vec<f64>,
+    i2: Option<Vec<f64>>,
+) -> InputSeries {
     let n = t.len();
     InputSeries {
         current_2_given: i2.is_some(),
@@ -74,7 +92,14 @@ fn series(t: Vec<f64>, x: Vec<f64>, v: Vec<f64>, i1: Vec<f64>, i2: Option<Vec<f6
 /// assert_eq!(s.len(), 16001); // 160 s at 10 ms
 /// assert!((s.displacement_m[4000] + 0.04).abs() < 1e-12); // bottom after 40 s
 /// ```
-pub fn triangle(amplitude: f64, velocity: f64, cycles: f64, dt: f64, current_1: f64, current_2: Option<f64>) -> Result<InputSeries, SignalError> {
+pub fn triangle(
+    amplitude: f64,
+    velocity: f64,
+    cycles: f64,
+    dt: f64,
+    current_1: f64,
+    current_2: Option<f64>,
+) -> Result<InputSeries, SignalError> {
     need_positive("amplitude", amplitude)?;
     need_positive("velocity", velocity)?;
     need_positive("cycles", cycles)?;
@@ -88,7 +113,11 @@ pub fn triangle(amplitude: f64, velocity: f64, cycles: f64, dt: f64, current_1: 
     let n = t.len() - 1;
     let (mut x, mut v) = (Vec::with_capacity(n + 1), Vec::with_capacity(n + 1));
     for (k, &tk) in t.iter().enumerate() {
-        let phase = if k == n { 4.0 * (cycles.fract()) } else { (tk / period).fract() * 4.0 }; // 0..4 quarters
+        let phase = if k == n {
+            4.0 * (cycles.fract())
+        } else {
+            (tk / period).fract() * 4.0
+        }; // 0..4 quarters
         let (xk, vk) = if phase < 1.0 {
             (-amplitude * phase, -velocity)
         } else if phase < 3.0 {
@@ -97,13 +126,30 @@ pub fn triangle(amplitude: f64, velocity: f64, cycles: f64, dt: f64, current_1: 
             (amplitude - amplitude * (phase - 3.0), -velocity)
         };
         x.push(xk);
-        v.push(if k == n { v.last().copied().unwrap_or(vk) } else { vk });
+        v.push(if k == n {
+            v.last().copied().unwrap_or(vk)
+        } else {
+            vk
+        });
     }
-    Ok(series(t, x, v, vec![current_1; n + 1], current_2.map(|c| vec![c; n + 1])))
+    Ok(series(
+        t,
+        x,
+        v,
+        vec![current_1; n + 1],
+        current_2.map(|c| vec![c; n + 1]),
+    ))
 }
 
 /// Sine `x = -amplitude sin(2 pi f t)` for `cycles` periods, sampled every `dt`.
-pub fn sine(amplitude: f64, frequency: f64, cycles: f64, dt: f64, current_1: f64, current_2: Option<f64>) -> Result<InputSeries, SignalError> {
+pub fn sine(
+    amplitude: f64,
+    frequency: f64,
+    cycles: f64,
+    dt: f64,
+    current_1: f64,
+    current_2: Option<f64>,
+) -> Result<InputSeries, SignalError> {
     need_positive("amplitude", amplitude)?;
     need_positive("frequency", frequency)?;
     need_positive("cycles", cycles)?;
@@ -116,13 +162,26 @@ pub fn sine(amplitude: f64, frequency: f64, cycles: f64, dt: f64, current_1: f64
     let w = std::f64::consts::TAU * frequency;
     let x = t.iter().map(|t| -amplitude * (w * t).sin()).collect();
     let v = t.iter().map(|t| -amplitude * w * (w * t).cos()).collect();
-    Ok(series(t, x, v, vec![current_1; n + 1], current_2.map(|c| vec![c; n + 1])))
+    Ok(series(
+        t,
+        x,
+        v,
+        vec![current_1; n + 1],
+        current_2.map(|c| vec![c; n + 1]),
+    ))
 }
 
 /// A constant-velocity compression stroke of length `stroke` (m) at `velocity` (m/s), with the
 /// current of valve 1 stepping from `current_from` to `current_to` at `step_time` (s; default
 /// half-way), sampled every `dt`: the paper's response-time test (Figure 8).
-pub fn current_step(stroke: f64, velocity: f64, current_from: f64, current_to: f64, step_time: Option<f64>, dt: f64) -> Result<InputSeries, SignalError> {
+pub fn current_step(
+    stroke: f64,
+    velocity: f64,
+    current_from: f64,
+    current_to: f64,
+    step_time: Option<f64>,
+    dt: f64,
+) -> Result<InputSeries, SignalError> {
     need_positive("stroke", stroke)?;
     need_positive("velocity", velocity)?;
     need_current("from", current_from)?;
@@ -130,13 +189,20 @@ pub fn current_step(stroke: f64, velocity: f64, current_from: f64, current_to: f
     let duration = stroke / velocity;
     let at = step_time.unwrap_or(0.5 * duration);
     if !(at.is_finite() && at >= 0.0 && at <= duration) {
-        return Err(SignalError { name: "at", value: at, reason: "must lie within the stroke" });
+        return Err(SignalError {
+            name: "at",
+            value: at,
+            reason: "must lie within the stroke",
+        });
     }
     let t = times(duration, dt)?;
     let n = t.len() - 1;
     let x = t.iter().map(|t| -velocity * t).collect();
     let v = vec![-velocity; n + 1];
-    let i = t.iter().map(|&t| if t < at { current_from } else { current_to }).collect();
+    let i = t
+        .iter()
+        .map(|&t| if t < at { current_from } else { current_to })
+        .collect();
     Ok(series(t, x, v, i, None))
 }
 
@@ -148,8 +214,16 @@ mod tests {
     fn triangle_compresses_first_at_constant_speed() {
         let s = triangle(0.04, 0.6, 2.0, 0.001, 0.6, None).unwrap();
         assert!(s.displacement_m[1] < 0.0 && s.velocity_m_s[1] == -0.6);
-        let xmin = s.displacement_m.iter().copied().fold(f64::INFINITY, f64::min);
-        let xmax = s.displacement_m.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let xmin = s
+            .displacement_m
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
+        let xmax = s
+            .displacement_m
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max);
         // 0.04 m at 0.6 m/s is not a whole number of 1 ms steps: the vertices fall between samples
         assert!((xmin + 0.04).abs() <= 0.6e-3 && (xmax - 0.04).abs() <= 0.6e-3);
         assert!(s.displacement_m.last().unwrap().abs() < 1e-9);

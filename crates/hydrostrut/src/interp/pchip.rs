@@ -140,7 +140,8 @@ impl Pchip {
         let h01 = -2.0 * t3 + 3.0 * t2;
         let h11 = t3 - t2;
         let v = h00 * y0 + h10 * d0 + h01 * y1 + h11 * d1;
-        let dv = ((6.0 * t2 - 6.0 * t) * (y0 - y1) + (3.0 * t2 - 4.0 * t + 1.0) * d0
+        let dv = ((6.0 * t2 - 6.0 * t) * (y0 - y1)
+            + (3.0 * t2 - 4.0 * t + 1.0) * d0
             + (3.0 * t2 - 2.0 * t) * d1)
             / h;
         (v, dv)
@@ -197,7 +198,10 @@ mod tests {
 
     #[test]
     fn rejects_unsorted_knots() {
-        assert_eq!(Pchip::new(&[0.0, 1.0, 1.0], &[0.0, 1.0, 2.0]), Err(PchipError::NotIncreasing(2)));
+        assert_eq!(
+            Pchip::new(&[0.0, 1.0, 1.0], &[0.0, 1.0, 2.0]),
+            Err(PchipError::NotIncreasing(2))
+        );
         assert_eq!(Pchip::new(&[0.0], &[0.0]), Err(PchipError::TooFewKnots(1)));
     }
 }

@@ -84,7 +84,10 @@ impl ThinPlateSpline {
         let mut scale = [1.0; 2];
         for d in 0..2 {
             let lo = points.iter().map(|p| p[d]).fold(f64::INFINITY, f64::min);
-            let hi = points.iter().map(|p| p[d]).fold(f64::NEG_INFINITY, f64::max);
+            let hi = points
+                .iter()
+                .map(|p| p[d])
+                .fold(f64::NEG_INFINITY, f64::max);
             shift[d] = 0.5 * (lo + hi);
             scale[d] = if hi > lo { 0.5 * (hi - lo) } else { 1.0 };
         }
@@ -120,7 +123,10 @@ impl ThinPlateSpline {
             scale,
         };
         // A singular system can pass LU with round-off: require exactness at the data.
-        let span = values.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-300);
+        let span = values
+            .iter()
+            .fold(0.0f64, |m, v| m.max(v.abs()))
+            .max(1e-300);
         for (p, v) in points.iter().zip(values) {
             if (s.eval(p[0], p[1]) - v).abs() > 1e-6 * span {
                 return Err(TpsError::Singular);
@@ -146,10 +152,7 @@ impl ThinPlateSpline {
     /// Partial derivatives `(df/dx1, df/dx2)` at `(x1, x2)`.
     pub fn gradient(&self, x1: f64, x2: f64) -> [f64; 2] {
         // d/dx (r^2 ln r) = x (2 ln r + 1) = x (ln r^2 + 1)
-        let mut g = [
-            self.poly[1] / self.scale[0],
-            self.poly[2] / self.scale[1],
-        ];
+        let mut g = [self.poly[1] / self.scale[0], self.poly[2] / self.scale[1]];
         for (c, w) in self.centers.iter().zip(&self.weights) {
             let dx = x1 - c[0];
             let dy = x2 - c[1];
@@ -196,7 +199,14 @@ mod tests {
 
     #[test]
     fn gradient_equals_finite_differences() {
-        let pts = [[0.0, 0.0], [1.0, 0.2], [0.1, 1.0], [1.0, 1.0], [0.5, 0.4], [0.8, 0.6]];
+        let pts = [
+            [0.0, 0.0],
+            [1.0, 0.2],
+            [0.1, 1.0],
+            [1.0, 1.0],
+            [0.5, 0.4],
+            [0.8, 0.6],
+        ];
         let vals = [1.0, 2.0, 0.0, 5.0, 1.5, -1.0];
         let s = ThinPlateSpline::fit(&pts, &vals).unwrap();
         let (x, y, h) = (0.33, 0.71, 1e-6);
@@ -216,6 +226,8 @@ mod tests {
             ThinPlateSpline::fit(&[[0.0, 0.0], [1.0, 1.0], [0.0, 0.0]], &[0.0, 1.0, 2.0]),
             Err(TpsError::Duplicate(0, 2))
         ));
-        assert!(ThinPlateSpline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]], &[0.0, 1.0, 3.0]).is_err());
+        assert!(
+            ThinPlateSpline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]], &[0.0, 1.0, 3.0]).is_err()
+        );
     }
 }

@@ -81,10 +81,18 @@ pub fn brent<F: FnMut(f64) -> f64>(
         return Err(BrentError::NonFinite { x: xcur });
     }
     if fpre == 0.0 {
-        return Ok(Root { x: xpre, f: fpre, evaluations });
+        return Ok(Root {
+            x: xpre,
+            f: fpre,
+            evaluations,
+        });
     }
     if fcur == 0.0 {
-        return Ok(Root { x: xcur, f: fcur, evaluations });
+        return Ok(Root {
+            x: xcur,
+            f: fcur,
+            evaluations,
+        });
     }
     if fpre.signum() == fcur.signum() {
         return Err(BrentError::NotBracketed { fa: fpre, fb: fcur });
@@ -109,7 +117,11 @@ pub fn brent<F: FnMut(f64) -> f64>(
         let delta = (opt.xtol + opt.rtol * xcur.abs()) / 2.0;
         let sbis = (xblk - xcur) / 2.0;
         if fcur == 0.0 || sbis.abs() < delta || (opt.ftol > 0.0 && fcur.abs() <= opt.ftol) {
-            return Ok(Root { x: xcur, f: fcur, evaluations });
+            return Ok(Root {
+                x: xcur,
+                f: fcur,
+                evaluations,
+            });
         }
         if spre.abs() > delta && fcur.abs() < fpre.abs() {
             let stry = if xpre == xblk {
@@ -145,7 +157,11 @@ pub fn brent<F: FnMut(f64) -> f64>(
             return Err(BrentError::NonFinite { x: xcur });
         }
     }
-    Err(BrentError::MaxIterations(Root { x: xcur, f: fcur, evaluations }))
+    Err(BrentError::MaxIterations(Root {
+        x: xcur,
+        f: fcur,
+        evaluations,
+    }))
 }
 
 #[cfg(test)]

@@ -51,19 +51,55 @@ pub struct StepOutput {
 /// Name, unit and meaning of each output column, in CSV order.
 pub const OUTPUT_COLUMNS: [(&str, &str, &str); 14] = [
     ("time_s", "s", "simulated time"),
-    ("displacement_m", "m", "relative displacement, negative in compression"),
-    ("velocity_m_s", "m/s", "relative velocity, negative in compression"),
-    ("force_n", "N", "strut force, negative when it resists compression"),
-    ("p_strut_pa", "Pa", "oil pressure in the strut cylinder, absolute"),
-    ("p_gas_1_pa", "Pa", "gas pressure of accumulator 1, absolute"),
+    (
+        "displacement_m",
+        "m",
+        "relative displacement, negative in compression",
+    ),
+    (
+        "velocity_m_s",
+        "m/s",
+        "relative velocity, negative in compression",
+    ),
+    (
+        "force_n",
+        "N",
+        "strut force, negative when it resists compression",
+    ),
+    (
+        "p_strut_pa",
+        "Pa",
+        "oil pressure in the strut cylinder, absolute",
+    ),
+    (
+        "p_gas_1_pa",
+        "Pa",
+        "gas pressure of accumulator 1, absolute",
+    ),
     ("t_gas_1_k", "K", "gas temperature of accumulator 1"),
     ("v_gas_1_m3", "m3", "gas volume of accumulator 1"),
-    ("dp_valve_1_pa", "Pa", "pressure drop across valve 1, strut minus accumulator"),
+    (
+        "dp_valve_1_pa",
+        "Pa",
+        "pressure drop across valve 1, strut minus accumulator",
+    ),
     ("current_cmd_1_a", "A", "current command of valve 1"),
-    ("current_eff_1_a", "A", "effective current of valve 1 after its response delay"),
+    (
+        "current_eff_1_a",
+        "A",
+        "effective current of valve 1 after its response delay",
+    ),
     ("friction_n", "N", "friction force"),
-    ("spring_force_n", "N", "gas-spring part of the force, -A (p_gas - p_atm)"),
-    ("damping_force_n", "N", "damping part of the force, -A dp_valve"),
+    (
+        "spring_force_n",
+        "N",
+        "gas-spring part of the force, -A (p_gas - p_atm)",
+    ),
+    (
+        "damping_force_n",
+        "N",
+        "damping part of the force, -A dp_valve",
+    ),
 ];
 
 impl StepOutput {

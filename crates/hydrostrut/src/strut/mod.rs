@@ -24,9 +24,18 @@ pub trait StrutModel {
     /// The state at time `time_s` in thermal equilibrium (gas at ambient temperature) at the
     /// input's displacement, with the valve current settled at the input's command, and the
     /// outputs there.
-    fn start(&self, time_s: f64, input: &StrutInput) -> Result<(Self::State, StepOutput), StepError>;
+    fn start(
+        &self,
+        time_s: f64,
+        input: &StrutInput,
+    ) -> Result<(Self::State, StepOutput), StepError>;
 
     /// Advances `state` by `dt` (s) to the input's displacement and velocity, with the current
     /// commands held over the step, and returns the outputs at the end of the step.
-    fn step(&self, state: &mut Self::State, dt: f64, input: &StrutInput) -> Result<StepOutput, StepError>;
+    fn step(
+        &self,
+        state: &mut Self::State,
+        dt: f64,
+        input: &StrutInput,
+    ) -> Result<StepOutput, StepError>;
 }

@@ -119,7 +119,11 @@ impl SingleStrut {
     /// let out = strut.step(&mut state, 1e-3, &input).unwrap();
     /// assert!(out.friction_n < 0.0 && out.damping_force_n < 0.0);
     /// ```
-    pub fn new(params: SingleStrutParams, map: ValveMap, friction: FrictionCurve) -> Result<Self, ConfigError> {
+    pub fn new(
+        params: SingleStrutParams,
+        map: ValveMap,
+        friction: FrictionCurve,
+    ) -> Result<Self, ConfigError> {
         positive("strut.piston_diameter_m", params.piston_diameter_m, "m")?;
         if !(params.atmospheric_pressure_pa.is_finite() && params.atmospheric_pressure_pa >= 0.0) {
             return Err(ConfigError::Invalid {
@@ -186,9 +190,17 @@ impl SingleStrut {
     }
 
     fn check_input(&self, time_s: f64, input: &StrutInput) -> Result<(), StepError> {
-        for (name, value) in [("displacement_m", input.displacement_m), ("velocity_m_s", input.velocity_m_s)] {
+        for (name, value) in [
+            ("displacement_m", input.displacement_m),
+            ("velocity_m_s", input.velocity_m_s),
+        ] {
             if !value.is_finite() {
-                return Err(StepError::BadInput { time_s, name, value, reason: "must be finite" });
+                return Err(StepError::BadInput {
+                    time_s,
+                    name,
+                    value,
+                    reason: "must be finite",
+                });
             }
         }
         let i = input.current_1_a;
@@ -232,7 +244,7 @@ impl SingleStrut {
         let p_gas = state.gas.pressure_pa;
         let dp = self.map.pressure_drop(v, state.current_eff_a);
         let p_strut = p_gas + dp;
-        if !(p_strut > 0.0) {
+        if p_strut.is_nan() || p_strut <= 0.0 {
             return Err(StepError::Cavitation {
                 time_s: state.time_s,
                 p_strut_pa: p_strut,
@@ -267,12 +279,20 @@ impl SingleStrut {
 impl StrutModel for SingleStrut {
     type State = SingleState;
 
-    fn start(&self, time_s: f64, input: &StrutInput) -> Result<(SingleState, StepOutput), StepError> {
+    fn start(
+        &self,
+        time_s: f64,
+        input: &StrutInput,
+    ) -> Result<(SingleState, StepOutput), StepError> {
         self.check_input(time_s, input)?;
         let x = input.displacement_m;
         let gas = self
             .accumulator
-            .equilibrium(self.geometric_volume(x), self.kappa_m3_pa, self.params.atmospheric_pressure_pa)
+            .equilibrium(
+                self.geometric_volume(x),
+                self.kappa_m3_pa,
+                self.params.atmospheric_pressure_pa,
+            )
             .map_err(|e| self.map_advance_error(time_s, x, e))?;
         let state = SingleState {
             time_s,
@@ -284,21 +304,40 @@ impl StrutModel for SingleStrut {
     }
 
     #[inline]
-    fn step(&self, state: &mut SingleState, dt: f64, input: &StrutInput) -> Result<StepOutput, StepError> {
+    fn step(
+        &self,
+        state: &mut SingleState,
+        dt: f64,
+        input: &StrutInput,
+    ) -> Result<StepOutput, StepError> {
         let time_s = state.time_s + dt;
         if !(dt.is_finite() && dt > 0.0) {
-            return Err(StepError::BadInput { time_s: state.time_s, name: "dt", value: dt, reason: "must be finite and positive" });
+            return Err(StepError::BadInput {
+                time_s: state.time_s,
+                name: "dt",
+                value: dt,
+                reason: "must be finite and positive",
+            });
         }
         self.check_input(time_s, input)?;
         let x = input.displacement_m;
         let gas = self
             .accumulator
-            .advance(&state.gas, dt, self.geometric_volume(x), self.kappa_m3_pa, self.params.atmospheric_pressure_pa)
+            .advance(
+                &state.gas,
+                dt,
+                self.geometric_volume(x),
+                self.kappa_m3_pa,
+                self.params.atmospheric_pressure_pa,
+            )
             .map_err(|e| self.map_advance_error(time_s, x, e))?;
         let next = SingleState {
             time_s,
             gas,
-            current_eff_a: self.params.response.advance(state.current_eff_a, input.current_1_a, dt),
+            current_eff_a: self
+                .params
+                .response
+                .advance(state.current_eff_a, input.current_1_a, dt),
         };
         let out = self.output(&next, input)?;
         *state = next;

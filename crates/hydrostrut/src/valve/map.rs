@@ -183,7 +183,9 @@ impl ValveMap {
         if l.len() == 1 {
             return (l[0].v_min, l[0].v_max);
         }
-        let k = l.partition_point(|c| c.current_a <= i).clamp(1, l.len() - 1);
+        let k = l
+            .partition_point(|c| c.current_a <= i)
+            .clamp(1, l.len() - 1);
         let (a, b) = (&l[k - 1], &l[k]);
         let t = ((i - a.current_a) / (b.current_a - a.current_a)).clamp(0.0, 1.0);
         (
@@ -203,7 +205,9 @@ impl ValveMap {
             let (p, slope) = self.eval_with_slope(edge, i);
             p + slope * (v - edge)
         } else {
-            self.transform.inverse(self.tps.eval(v, i) - self.tps.eval(0.0, i)).0
+            self.transform
+                .inverse(self.tps.eval(v, i) - self.tps.eval(0.0, i))
+                .0
         }
     }
 
@@ -220,8 +224,16 @@ impl ValveMap {
 
     /// Velocity range of the data at any current, m/s.
     pub fn velocity_span(&self) -> (f64, f64) {
-        let lo = self.lines.iter().map(|l| l.v_min).fold(f64::INFINITY, f64::min);
-        let hi = self.lines.iter().map(|l| l.v_max).fold(f64::NEG_INFINITY, f64::max);
+        let lo = self
+            .lines
+            .iter()
+            .map(|l| l.v_min)
+            .fold(f64::INFINITY, f64::min);
+        let hi = self
+            .lines
+            .iter()
+            .map(|l| l.v_max)
+            .fold(f64::NEG_INFINITY, f64::max);
         (lo, hi)
     }
 
@@ -334,13 +346,27 @@ mod tests {
 
     #[test]
     fn map_is_exact_at_the_data_points() {
-        let t = Table::read(crate::data::VALVE_MAP_CSV.as_bytes(), "m", &ValveMap::COLUMNS, &[]).unwrap();
+        let t = Table::read(
+            crate::data::VALVE_MAP_CSV.as_bytes(),
+            "m",
+            &ValveMap::COLUMNS,
+            &[],
+        )
+        .unwrap();
         for tr in [MapTransform::None, MapTransform::Asinh { scale_pa: 1e5 }] {
             let m = ValveMap::from_table(&t, tr, 1.5).unwrap();
-            let (v, i, dp) = (t.column("velocity_m_s").unwrap(), t.column("current_a").unwrap(), t.column("pressure_drop_pa").unwrap());
+            let (v, i, dp) = (
+                t.column("velocity_m_s").unwrap(),
+                t.column("current_a").unwrap(),
+                t.column("pressure_drop_pa").unwrap(),
+            );
             for k in 0..t.len() {
                 let got = m.pressure_drop(v[k], i[k]);
-                assert!((got - dp[k]).abs() <= 1e-7 * dp[k].abs().max(1e3), "{tr:?} row {k}: {got} vs {}", dp[k]);
+                assert!(
+                    (got - dp[k]).abs() <= 1e-7 * dp[k].abs().max(1e3),
+                    "{tr:?} row {k}: {got} vs {}",
+                    dp[k]
+                );
             }
         }
     }
@@ -348,18 +374,45 @@ mod tests {
     #[test]
     fn the_papers_direct_spline_undulates_on_lock_up_data() {
         // Documents why `asinh` is the default: the raw spline is not monotonic on these data.
-        let t = Table::read(crate::data::VALVE_MAP_CSV.as_bytes(), "m", &ValveMap::COLUMNS, &[]).unwrap();
+        let t = Table::read(
+            crate::data::VALVE_MAP_CSV.as_bytes(),
+            "m",
+            &ValveMap::COLUMNS,
+            &[],
+        )
+        .unwrap();
         let m = ValveMap::from_table(&t, MapTransform::None, 1.5).unwrap();
         assert!(m.monotonicity_violation().is_some());
     }
 
     #[test]
     fn rejects_bad_maps() {
-        let e = ValveMap::from_csv("velocity_m_s,current_a,pressure_drop_pa\n-0.1,0,100\n0.1,0,100\n0,0.5,0\n", "m.csv", MapTransform::None, 1.5).unwrap_err();
+        let e = ValveMap::from_csv(
+            "velocity_m_s,current_a,pressure_drop_pa\n-0.1,0,100\n0.1,0,100\n0,0.5,0\n",
+            "m.csv",
+            MapTransform::None,
+            1.5,
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("m.csv: row 3"), "{e}");
-        let e = ValveMap::from_csv("velocity_m_s,current_a,pressure_drop_pa\n-0.1,0,100\n0.1,2.0,-100\n0,0.5,0\n", "m.csv", MapTransform::None, 1.5).unwrap_err();
-        assert!(e.to_string().contains("row 3") && e.to_string().contains("current_a"), "{e}");
-        let e = ValveMap::from_csv("velocity_m_s,current_a,pressure_drop_pa\n-0.1,0,100\n-0.1,0,100\n0,0.5,0\n0.1,1,-5\n", "m.csv", MapTransform::None, 1.5).unwrap_err();
+        let e = ValveMap::from_csv(
+            "velocity_m_s,current_a,pressure_drop_pa\n-0.1,0,100\n0.1,2.0,-100\n0,0.5,0\n",
+            "m.csv",
+            MapTransform::None,
+            1.5,
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("row 3") && e.to_string().contains("current_a"),
+            "{e}"
+        );
+        let e = ValveMap::from_csv(
+            "velocity_m_s,current_a,pressure_drop_pa\n-0.1,0,100\n-0.1,0,100\n0,0.5,0\n0.1,1,-5\n",
+            "m.csv",
+            MapTransform::None,
+            1.5,
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("rows 2 and 3"), "{e}");
     }
 }

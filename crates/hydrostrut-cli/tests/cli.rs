@@ -1,0 +1,295 @@
+//! The `hydrostrut` command end to end: outputs, and clear errors with a non-zero exit and no
+//! half-written output for bad input.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn hydrostrut(args: &[&str], dir: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).to_string()
+}
+
+#[test]
+fn config_prints_commented_toml_with_units() {
+    let d = tempfile::tempdir().unwrap();
+    let o = hydrostrut(&["config"], d.path());
+    assert!(o.status.success());
+    let text = String::from_utf8(o.stdout).unwrap();
+    for key in [
+        "charge_pressure_pa",
+        "charge_volume_m3",
+        "thermal_time_constant_s",
+        "ambient_temperature_k",
+        "bulk_modulus_pa",
+    ] {
+        assert!(text.contains(&format!("\n{key} = ")), "{key} missing");
+    }
+    assert!(text.contains("[Pa]") && text.contains("[m3]"));
+    // and it runs as a configuration
+    std::fs::write(d.path().join("c.toml"), &text).unwrap();
+    hydrostrut(
+        &[
+            "input",
+            "sine",
+            "--amplitude",
+            "0.02",
+            "--frequency",
+            "1",
+            "--output",
+            "in.csv",
+        ],
+        d.path(),
+    );
+    let o = hydrostrut(
+        &[
+            "simulate", "--config", "c.toml", "--input", "in.csv", "--output", "out.csv",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn gas_json_has_the_documented_keys() {
+    let d = tempfile::tempdir().unwrap();
+    let o = hydrostrut(
+        &[
+            "gas",
+            "--temperature",
+            "293.15",
+            "--density",
+            "100",
+            "--json",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let j: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let p = j["pressure_pa"].as_f64().unwrap();
+    assert!((p / 8.68087e6 - 1.0).abs() < 0.006, "{p}");
+    let cv = j["cv_j_kg_k"].as_f64().unwrap();
+    assert!((cv / 763.31 - 1.0).abs() < 0.015);
+    assert!(j["cv0_j_kg_k"].as_f64().unwrap() > 700.0);
+    assert!(j["dp_dt_pa_k"].as_f64().unwrap() > 0.0);
+    let o = hydrostrut(
+        &[
+            "gas",
+            "--temperature",
+            "293.15",
+            "--specific-volume",
+            "0.01",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success());
+    let o = hydrostrut(
+        &["gas", "--temperature", "-3", "--density", "100"],
+        d.path(),
+    );
+    assert!(!o.status.success() && stderr(&o).contains("temperature"));
+}
+
+#[test]
+fn triangle_then_simulate_writes_every_column() {
+    let d = tempfile::tempdir().unwrap();
+    let o = hydrostrut(
+        &[
+            "input",
+            "triangle",
+            "--amplitude",
+            "0.04",
+            "--velocity",
+            "0.4",
+            "--cycles",
+            "1",
+            "--current",
+            "0.6",
+            "--output",
+            "tri.csv",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = hydrostrut(
+        &[
+            "simulate", "--input", "tri.csv", "--output", "out.csv", "--plot", "f.svg",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(d.path().join("out.csv")).unwrap();
+    let header = text.lines().next().unwrap();
+    for c in [
+        "time_s",
+        "displacement_m",
+        "velocity_m_s",
+        "force_n",
+        "p_strut_pa",
+        "p_gas_1_pa",
+        "t_gas_1_k",
+        "dp_valve_1_pa",
+        "current_eff_1_a",
+        "friction_n",
+    ] {
+        assert!(
+            header.split(',').any(|h| h == c),
+            "{c} missing from {header}"
+        );
+    }
+    assert_eq!(text.lines().count(), 402); // header + 0.4 s at 1 ms + 1
+    assert!(d.path().join("f.svg").exists() && d.path().join("f_vs_displacement.svg").exists());
+}
+
+#[test]
+fn simulate_derives_velocity_when_the_input_has_none() {
+    let d = tempfile::tempdir().unwrap();
+    let mut csv = String::from("time_s,displacement_m,current_1_a\n");
+    for k in 0..=100 {
+        let t = k as f64 * 0.001;
+        csv.push_str(&format!("{t},{},0.3\n", -0.1 * t));
+    }
+    std::fs::write(d.path().join("in.csv"), csv).unwrap();
+    let o = hydrostrut(
+        &["simulate", "--input", "in.csv", "--output", "out.csv"],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("central differences"));
+    let text = std::fs::read_to_string(d.path().join("out.csv")).unwrap();
+    let row: Vec<f64> = text
+        .lines()
+        .nth(50)
+        .unwrap()
+        .split(',')
+        .map(|s| s.parse().unwrap())
+        .collect();
+    assert!((row[2] + 0.1).abs() < 1e-9, "velocity {}", row[2]);
+}
+
+fn expect_failure(input: &str, needles: &[&str]) {
+    let d = tempfile::tempdir().unwrap();
+    std::fs::write(d.path().join("bad.csv"), input).unwrap();
+    let o = hydrostrut(
+        &["simulate", "--input", "bad.csv", "--output", "out.csv"],
+        d.path(),
+    );
+    assert!(!o.status.success());
+    let e = stderr(&o);
+    for n in needles {
+        assert!(e.contains(n), "`{n}` not in: {e}");
+    }
+    assert!(!e.contains("panicked"), "{e}");
+    // no output, not even a partial or temporary one
+    let left: Vec<_> = std::fs::read_dir(d.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(left.len(), 1, "files left: {left:?}");
+}
+
+#[test]
+fn bad_input_files_name_file_row_and_column() {
+    expect_failure(
+        "time_s,current_1_a\n0,0\n0.001,0\n",
+        &["bad.csv", "missing column `displacement_m`"],
+    );
+    expect_failure(
+        "time_s,displacement_m,current_1_a\n0,0,0\n0.001,x,0\n",
+        &["bad.csv", "row 3", "displacement_m", "not a number"],
+    );
+    expect_failure(
+        "time_s,displacement_m,current_1_a\n0,0,0\n0.001,inf,0\n",
+        &["row 3", "not a finite number"],
+    );
+    expect_failure(
+        "time_s,displacement_m,current_1_a\n0,0,0\n0.002,0,0\n0.001,0,0\n",
+        &["row 4", "time_s", "does not increase"],
+    );
+    expect_failure(
+        "time_s,displacement_m,current_1_a\n0,0,0\n0.001,0,2.0\n",
+        &["t = 0.001 s", "current 2 A"],
+    );
+    // failing half-way through a run leaves no output either: cavitation in rebound at 1.2 A
+    let mut csv = String::from("time_s,displacement_m,velocity_m_s,current_1_a\n");
+    for k in 0..=100 {
+        let t = k as f64 * 0.001;
+        csv.push_str(&format!("{t},{},0.6,1.2\n", 0.6 * t));
+    }
+    expect_failure(&csv, &["cavitate", "t = "]);
+}
+
+#[test]
+fn configuration_errors_name_the_field() {
+    let d = tempfile::tempdir().unwrap();
+    let text = String::from_utf8(hydrostrut(&["config"], d.path()).stdout).unwrap();
+    std::fs::write(
+        d.path().join("c.toml"),
+        text.replace("charge_volume_m3 = 0.00016", "charge_volume_m3 = -1.0"),
+    )
+    .unwrap();
+    hydrostrut(
+        &[
+            "input",
+            "sine",
+            "--amplitude",
+            "0.02",
+            "--frequency",
+            "1",
+            "--output",
+            "in.csv",
+        ],
+        d.path(),
+    );
+    let o = hydrostrut(
+        &[
+            "simulate", "--config", "c.toml", "--input", "in.csv", "--output", "o.csv",
+        ],
+        d.path(),
+    );
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("accumulator_1.charge_volume_m3"),
+        "{}",
+        stderr(&o)
+    );
+    std::fs::write(
+        d.path().join("c.toml"),
+        text.replace("[oil]", "[oil]\nviscosity_pa_s = 0.04"),
+    )
+    .unwrap();
+    let o = hydrostrut(
+        &[
+            "simulate", "--config", "c.toml", "--input", "in.csv", "--output", "o.csv",
+        ],
+        d.path(),
+    );
+    assert!(
+        !o.status.success() && stderr(&o).contains("viscosity_pa_s"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn demo_writes_the_validation_scenarios() {
+    let d = tempfile::tempdir().unwrap();
+    let o = hydrostrut(&["demo", "--out", "demo"], d.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in [
+        "spring_1mm_s.csv",
+        "spring_1mm_s.png",
+        "spring_1mm_s_vs_displacement.png",
+        "damping_600mm_s_0.6A.csv",
+        "damping_600mm_s_0.6A.png",
+    ] {
+        let p = d.path().join("demo").join(f);
+        assert!(p.metadata().map(|m| m.len() > 1000).unwrap_or(false), "{f}");
+    }
+}
