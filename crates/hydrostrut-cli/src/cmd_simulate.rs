@@ -6,9 +6,10 @@ use crate::plot::{line_plot, Series};
 use crate::progress;
 use anyhow::{Context, Result};
 use clap::Args;
+use hydrostrut::config::{Layout, StrutConfig};
 use hydrostrut::input::InputSeries;
 use hydrostrut::simulate::simulate;
-use hydrostrut::strut::{StepOutput, OUTPUT_COLUMNS};
+use hydrostrut::strut::{output_columns, StepOutput};
 use hydrostrut::table::Table;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -16,17 +17,14 @@ use std::path::{Path, PathBuf};
 /// `hydrostrut config`.
 #[derive(Args, Debug)]
 pub struct ConfigArgs {
-    /// Layout to print: `single` (the paper's test layout).
-    #[arg(long, default_value = "single", value_parser = ["single"])]
+    /// Layout to print: `single` (the paper's test layout) or `full` (two accumulators).
+    #[arg(long, default_value = "single", value_parser = ["single", "full"])]
     layout: String,
 }
 
 pub fn config(a: ConfigArgs) -> Result<()> {
-    let _ = a.layout;
-    print!(
-        "{}",
-        config_file::render(&hydrostrut::config::StrutConfig::test_layout())?
-    );
+    let layout = if a.layout == "full" { Layout::Full } else { Layout::Single };
+    print!("{}", config_file::render(&StrutConfig::default_for(layout))?);
     Ok(())
 }
 
@@ -71,19 +69,28 @@ pub fn simulate_to_csv(
     what: &str,
 ) -> Result<Vec<StepOutput>> {
     let (cfg, dir) = config_file::load(cfg_path)?;
-    let strut = cfg.build_single(&dir).with_context(|| match cfg_path {
+    simulate_config_to_csv(&cfg, &dir, cfg_path, series, output, what)
+}
+
+/// As [`simulate_to_csv`] with a configuration in hand.
+pub fn simulate_config_to_csv(cfg: &StrutConfig, dir: &Path, cfg_path: Option<&Path>, series: &InputSeries, output: &Path, what: &str) -> Result<Vec<StepOutput>> {
+    let strut = cfg.build(dir).with_context(|| match cfg_path {
         Some(p) => format!("{}: invalid configuration", p.display()),
         None => "default configuration".into(),
     })?;
+    if strut.accumulators() == 1 && series.current_2_given && series.current_2_a.iter().any(|&i| i != 0.0) {
+        eprintln!("note: the single-accumulator layout has no valve 2; column current_2_a is ignored");
+    }
+    let columns = output_columns(strut.accumulators());
     let mut file = AtomicFile::create(output)?;
-    let header: Vec<&str> = OUTPUT_COLUMNS.iter().map(|c| c.0).collect();
+    let header: Vec<&str> = columns.iter().map(|c| c.0).collect();
     writeln!(file.writer(), "{}", header.join(","))?;
     let pb = progress::bar(series.len() as u64, what);
     let mut rows = Vec::with_capacity(series.len());
     let mut line = String::with_capacity(256);
     simulate(&strut, series, |o: &StepOutput| -> Result<()> {
         line.clear();
-        for (k, v) in o.values().iter().enumerate() {
+        for (k, v) in o.values().iter().take(columns.len()).enumerate() {
             if k > 0 {
                 line.push(',');
             }

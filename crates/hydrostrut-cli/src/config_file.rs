@@ -34,6 +34,9 @@ pub fn render(cfg: &StrutConfig) -> Result<String> {
     out.push_str("# Sign convention: compression (negative displacement) and the force resisting it are negative.\n");
     let mut section = "";
     for p in PARAMETERS {
+        if !p.section.is_empty() && table.get(p.section).is_none() {
+            continue; // a section of the other layout
+        }
         if p.section != section {
             section = p.section;
             out.push_str(&format!("\n[{section}]\n"));
@@ -63,7 +66,12 @@ mod tests {
 
     #[test]
     fn rendered_default_reads_back_identically_and_documents_every_field() {
-        let cfg = StrutConfig::test_layout();
+        for cfg in [StrutConfig::test_layout(), StrutConfig::full_layout()] {
+            check_round_trip(cfg);
+        }
+    }
+
+    fn check_round_trip(cfg: StrutConfig) {
         let text = render(&cfg).unwrap();
         let back: StrutConfig = toml::from_str(&text).unwrap();
         assert_eq!(back, cfg);
@@ -92,7 +100,8 @@ mod tests {
                 }
             }
         }
-        assert_eq!(fields, PARAMETERS.len());
+        let expected = PARAMETERS.iter().filter(|p| p.section.is_empty() || value.get(p.section).is_some()).count();
+        assert_eq!(fields, expected);
     }
 
     #[test]

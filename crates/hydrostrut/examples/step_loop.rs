@@ -7,7 +7,7 @@ use hydrostrut::config::StrutConfig;
 use hydrostrut::strut::{StrutInput, StrutModel};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let strut = StrutConfig::test_layout().build_single(std::path::Path::new("."))?;
+    let strut = StrutConfig::test_layout().build(std::path::Path::new("."))?;
     let (mut state, first) = strut.start(0.0, &StrutInput::default())?;
     println!("static force at x = 0: {:.1} N", first.force_n);
     let dt = 1e-3;

@@ -292,11 +292,14 @@ impl Accumulator {
         kappa_m3_pa: f64,
         p_fill_pa: f64,
     ) -> Result<GasState, AdvanceError> {
-        if v_geom_m3.is_nan() || v_geom_m3 <= 0.0 {
-            return Err(AdvanceError::Bottoming {
-                gas_volume_m3: v_geom_m3,
-            });
-        }
+        self.finish(&self.prepare(state, dt), v_geom_m3, kappa_m3_pa, p_fill_pa)
+    }
+
+    /// The part of a step that does not depend on the end volume (the first half step of heat
+    /// exchange): computed once per step, then [`Accumulator::finish`] may be called for as many
+    /// trial end volumes as a flow split needs.
+    #[inline]
+    pub fn prepare(&self, state: &GasState, dt: f64) -> Prepared {
         let ts = self.params.ambient_temperature_k;
         let tau = self.params.thermal_time_constant_s;
         let eps = if tau.is_infinite() {
@@ -306,35 +309,51 @@ impl Accumulator {
         } else {
             (-0.5 * dt / tau).exp()
         };
+        let t_a = ts + (state.temperature_k - ts) * eps;
+        let start = self.gas.point(t_a, state.specific_volume_m3_kg);
+        Prepared {
+            eps,
+            t_a,
+            s_a: start.entropy_j_kg_k,
+            dt_dv_a: start.isentropic_dt_dv(),
+            v_n: state.specific_volume_m3_kg,
+            p_n: state.pressure_pa,
+        }
+    }
+
+    /// Completes a step prepared by [`Accumulator::prepare`]: the adiabatic compression to the
+    /// volume that satisfies the constraint and the second half step of heat exchange.
+    #[inline]
+    pub fn finish(
+        &self,
+        prep: &Prepared,
+        v_geom_m3: f64,
+        kappa_m3_pa: f64,
+        p_fill_pa: f64,
+    ) -> Result<GasState, AdvanceError> {
+        if v_geom_m3.is_nan() || v_geom_m3 <= 0.0 {
+            return Err(AdvanceError::Bottoming { gas_volume_m3: v_geom_m3 });
+        }
+        let ts = self.params.ambient_temperature_k;
+        let eps = prep.eps;
         let m = self.mass_kg;
         let gas = &self.gas;
-        // 1. heat exchange at constant volume for dt/2
-        let t_a = ts + (state.temperature_k - ts) * eps;
-        let v_n = state.specific_volume_m3_kg;
-        let start = gas.point(t_a, v_n);
-        let s_a = start.entropy_j_kg_k;
         // initial guess: new volume with the old pressure, temperature along the isentrope
-        let mut v = (v_geom_m3 + kappa_m3_pa * (state.pressure_pa - p_fill_pa)) / m;
-        let mut t_b = t_a + start.isentropic_dt_dv() * (v - v_n);
+        let mut v = (v_geom_m3 + kappa_m3_pa * (prep.p_n - p_fill_pa)) / m;
+        let mut t_b = prep.t_a + prep.dt_dv_a * (v - prep.v_n);
         if t_b.is_nan() || t_b <= 0.0 {
-            t_b = t_a;
+            t_b = prep.t_a;
         }
         let mut residual = f64::INFINITY;
         for _ in 0..30 {
             if !in_domain(v) {
-                return Err(AdvanceError::Bottoming {
-                    gas_volume_m3: m * v,
-                });
+                return Err(AdvanceError::Bottoming { gas_volume_m3: m * v });
             }
             let gb = gas.point(t_b, v);
             let t_e = ts + (t_b - ts) * eps;
-            let ge = if eps == 1.0 {
-                gas.bwr.eval(t_b, v)
-            } else {
-                gas.bwr.eval(t_e, v)
-            };
+            let ge = if eps == 1.0 { gas.bwr.eval(t_b, v) } else { gas.bwr.eval(t_e, v) };
             // residuals: isentrope (J/(kg K)) and volume constraint (m3)
-            let r1 = gb.entropy_j_kg_k - s_a;
+            let r1 = gb.entropy_j_kg_k - prep.s_a;
             let r2 = m * v - v_geom_m3 - kappa_m3_pa * (ge.pressure - p_fill_pa);
             residual = r2;
             let j11 = gb.cv_j_kg_k / t_b;
@@ -348,9 +367,7 @@ impl Accumulator {
             v += dv;
             if dt_b.abs() <= 1e-12 * t_b && dv.abs() <= 1e-14 * v.abs() {
                 if !in_domain(v) {
-                    return Err(AdvanceError::Bottoming {
-                        gas_volume_m3: m * v,
-                    });
+                    return Err(AdvanceError::Bottoming { gas_volume_m3: m * v });
                 }
                 let t_e = ts + (t_b - ts) * eps;
                 return Ok(GasState {
@@ -360,10 +377,25 @@ impl Accumulator {
                 });
             }
         }
-        Err(AdvanceError::NoConvergence {
-            residual_m3: residual,
-        })
+        Err(AdvanceError::NoConvergence { residual_m3: residual })
     }
+}
+
+/// The volume-independent part of an accumulator step, from [`Accumulator::prepare`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Prepared {
+    /// Heat-exchange factor of a half step, `exp(-dt / (2 tau))`.
+    pub eps: f64,
+    /// Temperature after the first half step, K.
+    pub t_a: f64,
+    /// Specific entropy after the first half step (conserved by the compression), J/(kg K).
+    pub s_a: f64,
+    /// Isentropic slope `(dT/dv)_s` there, K kg/m3.
+    pub dt_dv_a: f64,
+    /// Specific volume at the start of the step, m3/kg.
+    pub v_n: f64,
+    /// Pressure at the start of the step, Pa.
+    pub p_n: f64,
 }
 
 #[cfg(test)]

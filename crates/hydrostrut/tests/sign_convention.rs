@@ -9,7 +9,7 @@ use std::path::Path;
 #[test]
 fn compression_and_the_force_resisting_it_are_negative() {
     let strut = StrutConfig::test_layout()
-        .build_single(Path::new("."))
+        .build(Path::new("."))
         .unwrap();
     let rest = StrutInput::default();
     let (_, at_rest) = strut.start(0.0, &rest).unwrap();

@@ -4,15 +4,15 @@ use hydrostrut::accumulator::AccumulatorParams;
 use hydrostrut::config::StrutConfig;
 use hydrostrut::input::signal;
 use hydrostrut::simulate::simulate_collect;
-use hydrostrut::strut::{SingleStrut, StrutInput, StrutModel};
+use hydrostrut::strut::{Strut, StrutInput, StrutModel};
 use hydrostrut::StepError;
 use proptest::prelude::*;
 use std::path::Path;
 
-fn strut_with(f: impl FnOnce(&mut StrutConfig)) -> SingleStrut {
+fn strut_with(f: impl FnOnce(&mut StrutConfig)) -> Strut {
     let mut c = StrutConfig::test_layout();
     f(&mut c);
-    c.build_single(Path::new(".")).unwrap()
+    c.build(Path::new(".")).unwrap()
 }
 
 #[test]
@@ -23,7 +23,7 @@ fn slow_triangle_follows_the_isothermal_spring() {
     let strut = strut_with(|_| {});
     let series = signal::triangle(0.04, 0.001, 1.0, 0.01, 0.0, None).unwrap();
     let out = simulate_collect(&strut, &series).unwrap();
-    let acc = strut.accumulator();
+    let acc = strut.accumulator(0);
     let a = strut.area_m2();
     for o in &out {
         assert!((o.t_gas_1_k - 293.15).abs() < 3.0, "T = {}", o.t_gas_1_k);
@@ -145,10 +145,15 @@ fn current_outside_the_range_is_an_error() {
     assert!(e.to_string().contains("dt"), "{e}");
 }
 
+fn shared() -> &'static Strut {
+    static STRUT: std::sync::OnceLock<Strut> = std::sync::OnceLock::new();
+    STRUT.get_or_init(|| strut_with(|_| {}))
+}
+
 proptest! {
     #[test]
     fn the_valve_and_friction_only_dissipate(v in -1.0f64..1.0, i in 0.0f64..1.5) {
-        let strut = strut_with(|_| {});
+        let strut = shared();
         let dp = strut.valve_map().pressure_drop(v, i);
         let f = strut.friction().force(v);
         // power into the strut, F v, is never negative for these parts
@@ -158,7 +163,7 @@ proptest! {
 
     #[test]
     fn damping_never_decreases_with_speed(v in -0.6f64..0.6, dv in 1e-4f64..0.1, i in 0.0f64..1.5) {
-        let m = hydrostrut::valve::ValveMap::embedded_default();
+        let m = shared().valve_map();
         prop_assert!(m.pressure_drop(v + dv, i) <= m.pressure_drop(v, i) + 1e-6);
     }
 }

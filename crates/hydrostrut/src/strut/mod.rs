@@ -1,18 +1,22 @@
 //! The strut: the sub-models of the paper's Figure 6 combined and stepped in time.
 //!
-//! - [`SingleStrut`]: the test layout (one accumulator behind one valve), the paper's Eq. (1):
-//!   `F = -A (dp_valve + P_accu) + F_f`.
+//! - [`Strut`]: one accumulator behind one valve (the test layout, the paper's Eq. 1) or two
+//!   accumulators behind two valves with the flow split of Section 5 (the full layout).
+//! - [`flow_split`]: the equilibrium of the two flow paths.
 //!
 //! A strut is built once from its parameters (every configuration error is found then) and is
 //! immutable; its state is small `Copy` data that the caller owns and passes to
 //! [`StrutModel::step`], so that a vehicle model, an FMU or a design sweep can run many struts
 //! and keep, copy or reset their states freely. A step allocates nothing.
 
+pub mod flow_split;
 mod io;
-mod single;
+#[allow(clippy::module_inception)]
+mod strut;
 
-pub use io::{StepOutput, StrutInput, OUTPUT_COLUMNS};
-pub use single::{OilParams, SingleState, SingleStrut, SingleStrutParams};
+pub use flow_split::{SplitMethod, SplitParams};
+pub use io::{output_columns, StepOutput, StrutInput, OUTPUT_COLUMNS, SINGLE_COLUMNS};
+pub use strut::{BranchParams, OilParams, Strut, StrutParams, StrutState};
 
 use crate::error::StepError;
 

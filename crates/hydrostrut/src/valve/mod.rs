@@ -4,9 +4,13 @@
 //!   current, by thin-plate spline interpolation of characterisation data (Section 3.3, Fig. 7).
 //! - [`CurrentResponse`]: the first-order delay of the current seen by the map (Section 3.3,
 //!   Fig. 11: 40 ms by default, separate closing and opening time constants possible).
+//! - [`Valve`]: a map and a response with the normally-open / normally-closed convention.
 
 mod map;
 mod response;
+#[allow(clippy::module_inception)]
+mod valve;
 
 pub use map::{MapTransform, ValveMap};
 pub use response::CurrentResponse;
+pub use valve::{Normally, Valve, ValveParams};

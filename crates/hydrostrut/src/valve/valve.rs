@@ -1,0 +1,132 @@
+//! A valve of the strut: its map, its current response, and the convention that relates the
+//! commanded current to the damping it gives.
+//!
+//! ## Convention
+//! The paper's valve semantics are inconsistent (it calls V1 normally open and V2 normally
+//! closed, yet characterises V2 with 0 A as the lowest damping and 1.5 A as blocking). hydrostrut
+//! describes every valve by its **damping current** `i_d`, the current of the characterised
+//! valve: `i_d = 0` is the lowest damping, damping rises with `i_d`, and at the blocking current
+//! (`max_current_a`, 1.5 A) the valve blocks. The map is always read with `i_d`.
+//!
+//! - a **normally-open** valve has `i_d = i` (no current: lowest damping);
+//! - a **normally-closed** valve has `i_d = max_current_a - i` (no current: blocked).
+//!
+//! The first-order response acts on `i_d` (closing = `i_d` rising, with the closing time
+//! constant). A valve counts as blocked, passing no flow, once its effective `i_d` reaches
+//! `blocking_threshold_a` (default 1.35 A, half-way between the highest characterised current,
+//! 1.2 A, and the blocking current); below it the map holds its highest characterised curve.
+//!
+//! Fail-safe (the paper, Section 1): with every current at zero the normally-closed valve blocks
+//! and the strut becomes a single-accumulator spring on the accumulator behind the normally-open
+//! valve. hydrostrut's full layout puts the smaller accumulator there, so it is the stiffer spring.
+
+use super::{CurrentResponse, ValveMap};
+use crate::error::ConfigError;
+
+/// Whether a valve passes flow with no current.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum Normally {
+    /// No current: lowest damping; `max_current_a`: blocked.
+    Open,
+    /// No current: blocked; `max_current_a`: lowest damping.
+    Closed,
+}
+
+/// Parameters of one valve (besides its map).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ValveParams {
+    /// Normally open or closed.
+    pub normally: Normally,
+    /// Response of the damping current to its command.
+    pub response: CurrentResponse,
+    /// Largest current, A, which is also the blocking damping current. Paper: 1.5 A.
+    pub max_current_a: f64,
+    /// Effective damping current at and above which the valve passes no flow, A.
+    pub blocking_threshold_a: f64,
+}
+
+impl ValveParams {
+    /// A normally-open valve with the paper's 40 ms response, 0-1.5 A, blocked from 1.35 A.
+    pub fn normally_open() -> Self {
+        Self {
+            normally: Normally::Open,
+            response: CurrentResponse::default(),
+            max_current_a: 1.5,
+            blocking_threshold_a: 1.35,
+        }
+    }
+}
+
+/// A valve: map, response and convention, for a strut of piston area `A`.
+#[derive(Debug, Clone)]
+pub struct Valve {
+    map: ValveMap,
+    params: ValveParams,
+    area_m2: f64,
+}
+
+impl Valve {
+    /// Builds the valve; `prefix` names its configuration section in messages.
+    pub fn new(map: ValveMap, params: ValveParams, area_m2: f64, prefix: &str) -> Result<Self, ConfigError> {
+        params.response.validate(prefix)?;
+        let bad = |name: &str, value: f64, reason: String| ConfigError::Invalid { name: format!("{prefix}{name}"), value, unit: "A", reason };
+        if !(params.max_current_a.is_finite() && params.max_current_a > 0.0) {
+            return Err(bad("max_current_a", params.max_current_a, "must be finite and positive".into()));
+        }
+        let (lo, hi) = map.current_range();
+        if lo < 0.0 || hi > params.max_current_a {
+            return Err(ConfigError::Other(format!("{}: valve map currents {lo}..{hi} A exceed {prefix}max_current_a = {} A", map.source(), params.max_current_a)));
+        }
+        let t = params.blocking_threshold_a;
+        if !(t.is_finite() && t > hi && t <= params.max_current_a) {
+            return Err(bad("blocking_threshold_a", t, format!("must lie above the highest characterised current {hi} A and at most max_current_a = {} A", params.max_current_a)));
+        }
+        if let Some((v, i, rise)) = map.monotonicity_violation() {
+            return Err(ConfigError::Other(format!(
+                "{}: the valve map rises with velocity near v = {v:.4} m/s, i = {i:.3} A (by {rise:.3e} Pa): the flow split needs a pressure drop that falls as the velocity rises; add data or use map_transform = \"asinh\"",
+                map.source()
+            )));
+        }
+        Ok(Self { map, params, area_m2 })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &ValveParams {
+        &self.params
+    }
+
+    /// The map.
+    pub fn map(&self) -> &ValveMap {
+        &self.map
+    }
+
+    /// Damping current `i_d` of a commanded current `i`, A.
+    #[inline]
+    pub fn damping_current(&self, i: f64) -> f64 {
+        match self.params.normally {
+            Normally::Open => i,
+            Normally::Closed => self.params.max_current_a - i,
+        }
+    }
+
+    /// Physical current of a damping current (the inverse of [`Valve::damping_current`]), A.
+    #[inline]
+    pub fn physical_current(&self, i_d: f64) -> f64 {
+        self.damping_current(i_d)
+    }
+
+    /// Whether the valve passes no flow at effective damping current `i_d`.
+    #[inline]
+    pub fn is_blocked(&self, i_d: f64) -> bool {
+        i_d >= self.params.blocking_threshold_a
+    }
+
+    /// Pressure drop `p_strut - p_accumulator`, Pa, for a flow `q` (m3/s, positive into the
+    /// accumulator) at damping current `i_d`: the map at the equivalent velocity `-q / A`.
+    #[inline]
+    pub fn pressure_drop(&self, q_m3_s: f64, i_d: f64) -> f64 {
+        self.map.pressure_drop(-q_m3_s / self.area_m2, i_d)
+    }
+}
