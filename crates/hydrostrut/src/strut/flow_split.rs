@@ -18,7 +18,10 @@
 //! - [`SplitMethod::Paper`]: the paper's scheme, for comparison: bounded minimisation of `|R|`
 //!   over the flow fraction `Q1 = f Q3`, `f` in `[0, 1]` (MATLAB `fminbnd` semantics, at most 500
 //!   evaluations, first trial at 0.5), then, if `|R|` stays above the threshold (10 Pa), a second
-//!   minimisation over the inter-accumulator flow `Q2to1` of Eq. (14): `Q1 = f Q3 + Q2to1`.
+//!   minimisation over the inter-accumulator flow `Q2to1` of Eq. (14): `Q1 = f Q3 + Q2to1`. The
+//!   second stage also runs when the first ends on a bound of `[0, 1]` above the tolerance: the
+//!   equilibrium then needs flow between the accumulators, whatever the size of the residual,
+//!   and without it the paper's scheme would accept errors up to its 10 Pa threshold.
 
 use crate::solve::{brent, fminbnd, BrentError, BrentOptions, FminbndOptions};
 
@@ -178,6 +181,7 @@ fn solve_paper<F: FnMut(f64) -> Option<f64>>(r: &mut F, q3: f64, scale: f64, p: 
     };
     // Stage 1: the flow fraction, first trial 0.5, then fminbnd on [0, 1].
     let mut q1 = 0.5 * q3;
+    let mut on_bound = q3 == 0.0;
     let mut res = eval(q1, &mut evaluations, &mut failed);
     if failed {
         return Err(SplitError::Evaluation);
@@ -196,9 +200,12 @@ fn solve_paper<F: FnMut(f64) -> Option<f64>>(r: &mut F, q3: f64, scale: f64, p: 
             q1 = m.x * q3;
             res = eval(q1, &mut evaluations, &mut failed);
         }
+        on_bound = m.x <= 1e-9 || m.x >= 1.0 - 1e-9;
     }
-    // Stage 2 (Eq. 14): inter-accumulator flow when equilibrium is not met.
-    if res.abs() > p.paper_threshold_pa {
+    // Stage 2 (Eq. 14): inter-accumulator flow when equilibrium is not met: the residual is above
+    // the threshold, or the minimum lies on a bound of the fraction (the equilibrium needs flow
+    // from one accumulator to the other, Section 5.2) and misses the tolerance.
+    if res.abs() > p.paper_threshold_pa || (on_bound && res.abs() > p.tolerance_pa) {
         let base = q1;
         let mut rr = |q21: f64| -> Option<f64> {
             evaluations += 1;
