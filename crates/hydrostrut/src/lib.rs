@@ -24,6 +24,7 @@ pub mod strut;
 
 pub use error::{ConfigError, DataError, GasError, StepError};
 pub mod accumulator;
+pub mod bench;
 pub mod config;
 pub mod data;
 pub mod friction;
