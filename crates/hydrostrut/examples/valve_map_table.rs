@@ -7,6 +7,11 @@ use hydrostrut::valve::ValveMap;
 
 fn main() {
     let map = ValveMap::embedded_default();
+    let (nv, ni) = map.table_shape();
+    println!(
+        "table of {nv} x {ni} nodes; largest deviation from the thin-plate spline over the measured range: {:.3e} of the local pressure drop",
+        map.table_deviation()
+    );
     let area = std::f64::consts::PI * 0.016f64.powi(2);
     let currents = [0.0, 0.3, 0.6, 0.75, 0.9, 1.05, 1.2];
     print!("{:>10}", "v (m/s)");

@@ -26,6 +26,7 @@
 //! Sign: `dp > 0` in compression (`v < 0`: oil flows into the accumulator), `dp < 0` in rebound.
 
 use crate::error::{ConfigError, DataError};
+use super::HermiteTable;
 use crate::interp::ThinPlateSpline;
 use crate::table::Table;
 
@@ -72,6 +73,8 @@ struct CurrentLine {
 #[derive(Debug, Clone, PartialEq)]
 pub struct ValveMap {
     tps: ThinPlateSpline,
+    table: HermiteTable,
+    table_deviation: f64,
     transform: MapTransform,
     lines: Vec<CurrentLine>,
     current_min_a: f64,
@@ -137,14 +140,79 @@ impl ValveMap {
         let lines = current_lines(v, i);
         let current_min_a = i.iter().copied().fold(f64::INFINITY, f64::min);
         let current_max_a = i.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        Ok(Self {
+        let mut map = Self {
             tps,
+            table: HermiteTable::build(|_, _| [0.0; 4], (-1.0, 1.0), 2, (0.0, 1.0), 2),
+            table_deviation: f64::INFINITY,
             transform,
             lines,
             current_min_a,
             current_max_a,
             source: table.source.clone(),
-        })
+        };
+        map.build_table();
+        Ok(map)
+    }
+
+    /// Tabulates the spline (see [`HermiteTable`]), refining the grid until the table is within
+    /// 0.1 % of the spline's pressure drop (or 1 Pa where the drop is below 1 kPa).
+    fn build_table(&mut self) {
+        let (v_lo, v_hi) = self.velocity_span();
+        let span = (v_hi - v_lo).max(1e-9);
+        let (i_lo, i_hi) = self.current_range();
+        // a grid with zero velocity on a node (where the corrected spline is zero)
+        let mut per_side = 120usize;
+        let mut ni = 49usize;
+        for _ in 0..3 {
+            let hv = span.max(v_hi.abs().max(v_lo.abs())) / per_side as f64;
+            let a_lo = (v_lo / hv).floor();
+            let a_hi = (v_hi / hv).ceil();
+            let nv = (a_hi - a_lo) as usize + 1;
+            let tps = &self.tps;
+            let hc = 1e-4 * (i_hi - i_lo).max(1e-3);
+            let node = |v: f64, i: f64| {
+                let g = tps.gradient(v, i);
+                let g0 = tps.gradient(0.0, i);
+                let cross = (tps.gradient(v, i + hc)[0] - tps.gradient(v, i - hc)[0]) / (2.0 * hc);
+                [tps.eval(v, i) - tps.eval(0.0, i), g[0], g[1] - g0[1], cross]
+            };
+            self.table = HermiteTable::build(node, (a_lo * hv, a_hi * hv), nv, (i_lo, i_hi), ni);
+            self.table_deviation = self.measure_table_deviation();
+            if self.table_deviation <= 1e-3 {
+                break;
+            }
+            per_side *= 2;
+            ni = 2 * ni - 1;
+        }
+    }
+
+    /// Largest deviation of the table from the spline on a check grid between the nodes over
+    /// the measured range, relative to the local pressure drop (floor 1 kPa).
+    fn measure_table_deviation(&self) -> f64 {
+        let (i0, i1) = self.current_range();
+        let mut worst: f64 = 0.0;
+        for a in 0..=97 {
+            let i = i0 + (i1 - i0) * (a as f64 + 0.37) / 98.0;
+            let (lo, hi) = self.velocity_range(i);
+            for b in 0..=400 {
+                let v = lo + (hi - lo) * (b as f64 + 0.41) / 401.5;
+                let exact = self.pressure_drop_spline(v, i);
+                let fast = self.pressure_drop(v, i);
+                worst = worst.max((fast - exact).abs() / exact.abs().max(1e3));
+            }
+        }
+        worst
+    }
+
+    /// Largest relative deviation of the tabulated map from the spline, measured at build time
+    /// (see [`ValveMap::pressure_drop`]).
+    pub fn table_deviation(&self) -> f64 {
+        self.table_deviation
+    }
+
+    /// Nodes of the table `(velocity, current)`.
+    pub fn table_shape(&self) -> (usize, usize) {
+        self.table.shape()
     }
 
     /// Reads a map from CSV text.
@@ -195,23 +263,37 @@ impl ValveMap {
     }
 
     /// Pressure drop `dp = p_strut - p_accumulator`, Pa, at strut velocity `v` (m/s) and
-    /// effective current `i` (A).
+    /// effective current `i` (A), from the precomputed table (within
+    /// [`ValveMap::table_deviation`] of the spline). Allocates nothing.
     #[inline]
     pub fn pressure_drop(&self, v: f64, i: f64) -> f64 {
         let i = i.clamp(self.current_min_a, self.current_max_a);
         let (lo, hi) = self.velocity_range(i);
         if v < lo || v > hi {
             let edge = if v < lo { lo } else { hi };
-            let (p, slope) = self.eval_with_slope(edge, i);
-            p + slope * (v - edge)
+            let (y, yv) = self.table.eval(edge, i);
+            let (p, dpdy) = self.transform.inverse(y);
+            p + dpdy * yv * (v - edge)
         } else {
-            self.transform
-                .inverse(self.tps.eval(v, i) - self.tps.eval(0.0, i))
-                .0
+            self.transform.inverse(self.table.eval(v, i).0).0
         }
     }
 
-    fn eval_with_slope(&self, v: f64, i: f64) -> (f64, f64) {
+    /// As [`ValveMap::pressure_drop`], from the spline itself (slower: one kernel evaluation
+    /// per data point).
+    pub fn pressure_drop_spline(&self, v: f64, i: f64) -> f64 {
+        let i = i.clamp(self.current_min_a, self.current_max_a);
+        let (lo, hi) = self.velocity_range(i);
+        if v < lo || v > hi {
+            let edge = if v < lo { lo } else { hi };
+            let (p, slope) = self.spline_with_slope(edge, i);
+            p + slope * (v - edge)
+        } else {
+            self.transform.inverse(self.tps.eval(v, i) - self.tps.eval(0.0, i)).0
+        }
+    }
+
+    fn spline_with_slope(&self, v: f64, i: f64) -> (f64, f64) {
         let y = self.tps.eval(v, i) - self.tps.eval(0.0, i);
         let (p, dpdy) = self.transform.inverse(y);
         (p, dpdy * self.tps.gradient(v, i)[0])
@@ -361,13 +443,32 @@ mod tests {
                 t.column("pressure_drop_pa").unwrap(),
             );
             for k in 0..t.len() {
-                let got = m.pressure_drop(v[k], i[k]);
+                let got = m.pressure_drop_spline(v[k], i[k]);
                 assert!(
                     (got - dp[k]).abs() <= 1e-7 * dp[k].abs().max(1e3),
                     "{tr:?} row {k}: {got} vs {}",
                     dp[k]
                 );
             }
+        }
+    }
+
+    #[test]
+    fn table_is_within_a_tenth_of_a_percent_of_the_spline() {
+        let m = ValveMap::embedded_default();
+        assert!(m.table_deviation() <= 1e-3, "{}", m.table_deviation());
+        // independent check at random points inside the measured range
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..5000 {
+            let i = 1.2 * rnd();
+            let (lo, hi) = m.velocity_range(i);
+            let v = lo + (hi - lo) * rnd();
+            let (a, b) = (m.pressure_drop(v, i), m.pressure_drop_spline(v, i));
+            assert!((a - b).abs() <= 1e-3 * b.abs().max(1e3), "v {v} i {i}: {a} vs {b}");
         }
     }
 

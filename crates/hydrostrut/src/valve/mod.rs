@@ -8,9 +8,11 @@
 
 mod map;
 mod response;
+mod table;
 #[allow(clippy::module_inception)]
 mod valve;
 
 pub use map::{MapTransform, ValveMap};
 pub use response::CurrentResponse;
+pub use table::HermiteTable;
 pub use valve::{Normally, Valve, ValveParams};
