@@ -37,7 +37,7 @@
 //! `tau = inf` (a closed cycle returns to its start state) and exactly isothermal for `tau = 0`.
 
 use crate::error::{ConfigError, GasError};
-use crate::gas::Nitrogen;
+use crate::gas::{GasPoint, Nitrogen};
 
 /// How the gas mass follows from the charge state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -135,6 +135,26 @@ pub struct GasState {
     pub specific_volume_m3_kg: f64,
     /// Gas pressure `P(T, v)`, Pa absolute.
     pub pressure_pa: f64,
+    /// The equation of state evaluated by the step that made this state (at the temperature
+    /// before its last half step of heat exchange), so that the next step can start from it
+    /// instead of evaluating it anew. Used only while `temperature_k` and
+    /// `specific_volume_m3_kg` are unchanged.
+    pub carry: Option<Carry>,
+}
+
+/// What a step hands to the next (see [`GasState::carry`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Carry {
+    /// Properties at the temperature after the adiabatic compression and the state's volume.
+    pub point: GasPoint,
+    /// `(dc_v/dT)_v` there, J/(kg K2).
+    pub dcv_dt: f64,
+    /// `dc_v0/dT` there, J/(kg K2).
+    pub dcv0_dt: f64,
+    /// Isentrope curvature there, K kg2/m6.
+    pub curvature: f64,
+    /// The state temperature this belongs to, K.
+    pub for_temperature_k: f64,
 }
 
 /// Why an accumulator step failed.
@@ -235,6 +255,7 @@ impl Accumulator {
             temperature_k: t,
             specific_volume_m3_kg: v,
             pressure_pa: self.gas.pressure(t, v),
+            carry: None,
         })
     }
 
@@ -275,6 +296,7 @@ impl Accumulator {
                     temperature_k: t,
                     specific_volume_m3_kg: v,
                     pressure_pa: self.gas.pressure(t, v),
+                    carry: None,
                 });
             }
         }
@@ -300,24 +322,94 @@ impl Accumulator {
     /// trial end volumes as a flow split needs.
     #[inline]
     pub fn prepare(&self, state: &GasState, dt: f64) -> Prepared {
-        let ts = self.params.ambient_temperature_k;
+        self.prepare_with(state, self.half_step_decay(dt))
+    }
+
+    /// The heat-exchange factor of a half step, `exp(-dt / (2 tau))` (1 for `tau = inf`, 0 for
+    /// `tau = 0`), for [`Accumulator::prepare_with`].
+    #[inline]
+    pub fn half_step_decay(&self, dt: f64) -> f64 {
         let tau = self.params.thermal_time_constant_s;
-        let eps = if tau.is_infinite() {
+        if tau.is_infinite() {
             1.0
         } else if tau <= 0.0 {
             0.0
         } else {
             (-0.5 * dt / tau).exp()
-        };
+        }
+    }
+
+    /// As [`Accumulator::prepare`] with a precomputed [`Accumulator::half_step_decay`].
+    #[inline]
+    pub fn prepare_with(&self, state: &GasState, eps: f64) -> Prepared {
+        let ts = self.params.ambient_temperature_k;
         let t_a = ts + (state.temperature_k - ts) * eps;
-        let start = self.gas.point(t_a, state.specific_volume_m3_kg);
+        let (start, curvature) = match state.carry {
+            Some(c) if c.for_temperature_k == state.temperature_k && c.point.specific_volume_m3_kg == state.specific_volume_m3_kg && (t_a - c.point.temperature_k).abs() < 1.0 => {
+                // The previous step's evaluation, moved to t_a at constant volume. At fixed v the
+                // BWR equation is exactly P = alpha T + beta + gamma / T^2, its c_v - c_v0 and
+                // s - s_ideal exactly proportional to 1 / T^3, so pressure, entropy and c_v move
+                // exactly; (dP/dv)_T and d2P/(dT dv), used only by the predictor and the
+                // Jacobian, to first order.
+                let g = &c.point;
+                let (t0, t1) = (g.temperature_k, t_a);
+                let d = t1 - t0;
+                let r = t0 / t1;
+                let r3 = r * r * r;
+                let (cv0_1, s0_1) = self.ideal_at(t1);
+                let (_, s0_0) = self.ideal_at(t0);
+                let cv_res = g.cv_j_kg_k - g.cv0_j_kg_k;
+                let gamma = g.d2p_dt2 * t0 * t0 * t0 * t0 / 6.0;
+                let alpha = g.dp_dt_pa_k + 2.0 * gamma / (t0 * t0 * t0);
+                let beta = g.pressure_pa - alpha * t0 - gamma / (t0 * t0);
+                let p = GasPoint {
+                    temperature_k: t1,
+                    specific_volume_m3_kg: g.specific_volume_m3_kg,
+                    pressure_pa: alpha * t1 + beta + gamma / (t1 * t1),
+                    dp_dt_pa_k: alpha - 2.0 * gamma / (t1 * t1 * t1),
+                    dp_dv_pa_kg_m3: g.dp_dv_pa_kg_m3 + g.d2p_dtdv * d,
+                    cv_j_kg_k: cv0_1 + cv_res * r3,
+                    cv0_j_kg_k: cv0_1,
+                    // s_res = A + B / T^3 with B = -cv_res T^3 / 3
+                    entropy_j_kg_k: g.entropy_j_kg_k + (s0_1 - s0_0) - cv_res / 3.0 * (r3 - 1.0),
+                    d2p_dt2: g.d2p_dt2 * r3 * r,
+                    d2p_dtdv: g.d2p_dtdv,
+                };
+                (p, c.curvature)
+            }
+            _ => {
+                let p = self.gas.point(t_a, state.specific_volume_m3_kg);
+                (p, self.gas.isentrope_curvature(&p))
+            }
+        };
         Prepared {
             eps,
             t_a,
             s_a: start.entropy_j_kg_k,
             dt_dv_a: start.isentropic_dt_dv(),
+            d2t_dv2_a: curvature,
+            dp_dv_s: start.isentropic_dp_dv(),
+            dp_dt_a: start.dp_dt_pa_k,
             v_n: state.specific_volume_m3_kg,
-            p_n: state.pressure_pa,
+            p_a: start.pressure_pa,
+        }
+    }
+
+    /// `(c_v0, integral c_v0/T dT)` of the gas at `t` (K).
+    #[inline]
+    fn ideal_at(&self, t: f64) -> (f64, f64) {
+        match self.gas.ideal_table {
+            Some(table) => table.eval(t),
+            None => (self.gas.ideal.cv0(t), self.gas.ideal.entropy_integral(t)),
+        }
+    }
+
+    /// `dc_v0/dT` of the gas at `t` (K), J/(kg K2).
+    #[inline]
+    fn dcv0_dt(&self, t: f64) -> f64 {
+        match self.gas.ideal_table {
+            Some(table) => table.dcv0_dt(t),
+            None => (self.gas.ideal.cv0(t + 1e-3) - self.gas.ideal.cv0(t - 1e-3)) / 2e-3,
         }
     }
 
@@ -338,9 +430,18 @@ impl Accumulator {
         let eps = prep.eps;
         let m = self.mass_kg;
         let gas = &self.gas;
-        // initial guess: new volume with the old pressure, temperature along the isentrope
-        let mut v = (v_geom_m3 + kappa_m3_pa * (prep.p_n - p_fill_pa)) / m;
-        let mut t_b = prep.t_a + prep.dt_dv_a * (v - prep.v_n);
+        // predictor: the end pressure linear in the volume (along the isentrope, then the second
+        // half step of heat exchange), which makes the volume constraint linear; the temperature
+        // along the isentrope to second order. Newton then starts within ~1e-9 of the solution.
+        let heat = (eps - 1.0) * prep.dp_dt_a;
+        let a0 = prep.p_a + heat * (prep.t_a - ts);
+        let a1 = prep.dp_dv_s + heat * prep.dt_dv_a;
+        let mut v = (v_geom_m3 + kappa_m3_pa * (a0 - a1 * prep.v_n - p_fill_pa)) / (m - kappa_m3_pa * a1);
+        if v.is_nan() || v <= 0.0 {
+            v = v_geom_m3 / m;
+        }
+        let dv0 = v - prep.v_n;
+        let mut t_b = prep.t_a + dv0 * (prep.dt_dv_a + 0.5 * prep.d2t_dv2_a * dv0);
         if t_b.is_nan() || t_b <= 0.0 {
             t_b = prep.t_a;
         }
@@ -351,7 +452,24 @@ impl Accumulator {
             }
             let gb = gas.point(t_b, v);
             let t_e = ts + (t_b - ts) * eps;
-            let ge = if eps == 1.0 { gas.bwr.eval(t_b, v) } else { gas.bwr.eval(t_e, v) };
+            // the equation of state at the end temperature: a second-order Taylor step from the
+            // point just evaluated when the second half step of heat exchange changes the
+            // temperature by less than 0.01 K (error below 1e-12 of the pressure), else anew
+            let d_t = t_e - t_b;
+            let ge = if d_t.abs() < 0.01 {
+                let p_tt = gb.d2p_dt2;
+                crate::gas::BwrPoint {
+                    pressure: gb.pressure_pa + d_t * (gb.dp_dt_pa_k + 0.5 * p_tt * d_t),
+                    dp_dt: gb.dp_dt_pa_k + p_tt * d_t,
+                    dp_dv: gb.dp_dv_pa_kg_m3 + gb.d2p_dtdv * d_t,
+                    cv_residual: 0.0,
+                    s_residual: 0.0,
+                    d2p_dt2: p_tt,
+                    d2p_dtdv: gb.d2p_dtdv,
+                }
+            } else {
+                gas.bwr.eval(t_e, v)
+            };
             // residuals: isentrope (J/(kg K)) and volume constraint (m3)
             let r1 = gb.entropy_j_kg_k - prep.s_a;
             let r2 = m * v - v_geom_m3 - kappa_m3_pa * (ge.pressure - p_fill_pa);
@@ -363,19 +481,40 @@ impl Accumulator {
             let det = j11 * j22 - j12 * j21;
             let dt_b = -(r1 * j22 - j12 * r2) / det;
             let dv = -(j11 * r2 - j21 * r1) / det;
-            t_b = (t_b + dt_b).clamp(0.5 * t_b, 2.0 * t_b);
-            v += dv;
-            if dt_b.abs() <= 1e-12 * t_b && dv.abs() <= 1e-14 * v.abs() {
+            if dt_b.abs() <= 1e-7 * t_b && dv.abs() <= 1e-7 * v.abs() {
+                // Newton converges quadratically: after an update this small the error is of
+                // order 1e-14; the pressure follows the update to first order
+                let t_b = t_b + dt_b;
+                let v = v + dv;
                 if !in_domain(v) {
                     return Err(AdvanceError::Bottoming { gas_volume_m3: m * v });
                 }
                 let t_e = ts + (t_b - ts) * eps;
+                // the properties at the converged (t_b, v), to first order in the update
+                let dcv0 = self.dcv0_dt(gb.temperature_k);
+                let dcv_dt = dcv0 - 3.0 * (gb.cv_j_kg_k - gb.cv0_j_kg_k) / gb.temperature_k;
+                let point = GasPoint {
+                    temperature_k: t_b,
+                    specific_volume_m3_kg: v,
+                    pressure_pa: gb.pressure_pa + gb.dp_dt_pa_k * dt_b + gb.dp_dv_pa_kg_m3 * dv,
+                    dp_dt_pa_k: gb.dp_dt_pa_k + gb.d2p_dt2 * dt_b + gb.d2p_dtdv * dv,
+                    dp_dv_pa_kg_m3: gb.dp_dv_pa_kg_m3 + gb.d2p_dtdv * dt_b,
+                    cv_j_kg_k: gb.cv_j_kg_k + dcv_dt * dt_b + gb.temperature_k * gb.d2p_dt2 * dv,
+                    cv0_j_kg_k: gb.cv0_j_kg_k + dcv0 * dt_b,
+                    entropy_j_kg_k: gb.entropy_j_kg_k + gb.cv_j_kg_k / gb.temperature_k * dt_b + gb.dp_dt_pa_k * dv,
+                    d2p_dt2: gb.d2p_dt2,
+                    d2p_dtdv: gb.d2p_dtdv,
+                };
+                let carry = Carry { point, dcv_dt, dcv0_dt: dcv0, curvature: gas.isentrope_curvature(&point), for_temperature_k: t_e };
                 return Ok(GasState {
                     temperature_k: t_e,
                     specific_volume_m3_kg: v,
-                    pressure_pa: gas.pressure(t_e, v),
+                    pressure_pa: ge.pressure + ge.dp_dt * eps * dt_b + ge.dp_dv * dv,
+                    carry: Some(carry),
                 });
             }
+            t_b = (t_b + dt_b).clamp(0.5 * t_b, 2.0 * t_b);
+            v += dv;
         }
         Err(AdvanceError::NoConvergence { residual_m3: residual })
     }
@@ -392,10 +531,16 @@ pub struct Prepared {
     pub s_a: f64,
     /// Isentropic slope `(dT/dv)_s` there, K kg/m3.
     pub dt_dv_a: f64,
+    /// Isentrope curvature `(d2T/dv2)_s` there, K kg2/m6.
+    pub d2t_dv2_a: f64,
+    /// Isentropic pressure slope `(dP/dv)_s` there, Pa kg/m3.
+    pub dp_dv_s: f64,
+    /// `(dP/dT)_v` there, Pa/K.
+    pub dp_dt_a: f64,
     /// Specific volume at the start of the step, m3/kg.
     pub v_n: f64,
-    /// Pressure at the start of the step, Pa.
-    pub p_n: f64,
+    /// Pressure after the first half step (at `t_a`, `v_n`), Pa.
+    pub p_a: f64,
 }
 
 #[cfg(test)]

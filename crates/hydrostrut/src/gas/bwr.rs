@@ -139,41 +139,51 @@ impl BwrConstants {
     /// Evaluates the equation of state and all its derivatives used by the model at once.
     #[inline]
     pub fn eval(&self, t: f64, v: f64) -> BwrPoint {
+        // reciprocals once: the hot loop then multiplies instead of dividing
         let k = self;
-        let v2 = v * v;
-        let v3 = v2 * v;
-        let t2 = t * t;
-        let t3 = t2 * t;
-        let g = k.gamma / v2;
+        let iv = 1.0 / v;
+        let it = 1.0 / t;
+        let iv2 = iv * iv;
+        let iv3 = iv2 * iv;
+        let iv4 = iv2 * iv2;
+        let it2 = it * it;
+        let it3 = it2 * it;
+        let g = k.gamma * iv2;
         let e = (-g).exp();
         let rt = k.r * t;
-        let exp_term = k.c * (1.0 + g) * e / v3;
-        let pressure = rt / v
-            + (k.b0 * rt - k.a0 - k.c0 / t2) / v2
-            + (k.b * rt - k.a) / v3
-            + k.a * k.alpha / (v3 * v3)
-            + exp_term / t2;
-        let dp_dt =
-            k.r / v + (k.b0 * k.r + 2.0 * k.c0 / t3) / v2 + k.b * k.r / v3 - 2.0 * exp_term / t3;
-        let v4 = v2 * v2;
-        let dp_dv = -rt / v2
-            - 2.0 * (k.b0 * rt - k.a0 - k.c0 / t2) / v3
-            - 3.0 * (k.b * rt - k.a) / v4
-            - 6.0 * k.a * k.alpha / (v4 * v3)
-            + k.c * e / (t2 * v4) * (2.0 * g * g - 3.0 - 3.0 * g);
-        let cv_residual =
-            6.0 / t3 * (k.c0 / v - k.c / k.gamma) + 3.0 * k.c / t3 * (2.0 / k.gamma + 1.0 / v2) * e;
-        let integral = -(1.0 - e) / k.gamma + e / (2.0 * v2);
-        let s_residual = -(k.b0 * k.r + 2.0 * k.c0 / t3) / v
-            - k.b * k.r / (2.0 * v2)
-            - 2.0 * k.c / t3 * integral;
+        let exp_term = k.c * (1.0 + g) * e * iv3;
+        let x = k.b0 * rt - k.a0 - k.c0 * it2;
+        let y = k.b * rt - k.a;
+        let aa = k.a * k.alpha * iv3 * iv3;
+        let pressure = rt * iv + x * iv2 + y * iv3 + aa + exp_term * it2;
+        let dp_dt = k.r * iv + (k.b0 * k.r + 2.0 * k.c0 * it3) * iv2 + k.b * k.r * iv3 - 2.0 * exp_term * it3;
+        let shape = k.c * e * iv4 * (2.0 * g * g - 3.0 - 3.0 * g);
+        let dp_dv = -rt * iv2 - 2.0 * x * iv3 - 3.0 * y * iv4 - 6.0 * aa * iv + shape * it2;
+        let cv_residual = 6.0 * it3 * (k.c0 * iv - k.c / k.gamma) + 3.0 * k.c * it3 * (2.0 / k.gamma + iv2) * e;
+        let integral = -(1.0 - e) / k.gamma + 0.5 * e * iv2;
+        let s_residual = -(k.b0 * k.r + 2.0 * k.c0 * it3) * iv - 0.5 * k.b * k.r * iv2 - 2.0 * k.c * it3 * integral;
+        let d2p_dt2 = (-6.0 * k.c0 * iv2 + 6.0 * exp_term) * it3 * it;
+        let d2p_dtdv = -k.r * iv2 - 2.0 * (k.b0 * k.r + 2.0 * k.c0 * it3) * iv3 - 3.0 * k.b * k.r * iv4 - 2.0 * shape * it3;
         BwrPoint {
             pressure,
             dp_dt,
             dp_dv,
             cv_residual,
             s_residual,
+            d2p_dt2,
+            d2p_dtdv,
         }
+    }
+}
+
+impl BwrConstants {
+    /// `(d2P/dT2)_v`, Pa/K2: `-6 C0 / (T^4 v^2) + 6 c (1 + g) e / (v^3 T^4)`.
+    #[inline]
+    pub fn d2p_dt2(&self, t: f64, v: f64) -> f64 {
+        let v2 = v * v;
+        let g = self.gamma / v2;
+        let t4 = (t * t) * (t * t);
+        (-6.0 * self.c0 / v2 + 6.0 * self.c * (1.0 + g) * (-g).exp() / (v2 * v)) / t4
     }
 }
 
@@ -190,6 +200,10 @@ pub struct BwrPoint {
     pub cv_residual: f64,
     /// Real-gas part of the specific entropy at the same `T` and `v`, `s - s_ideal`, J/(kg K).
     pub s_residual: f64,
+    /// `(d2P/dT2)_v`, Pa/K2.
+    pub d2p_dt2: f64,
+    /// `d2P/(dT dv)`, Pa kg/(m3 K).
+    pub d2p_dtdv: f64,
 }
 
 #[cfg(test)]
@@ -244,6 +258,10 @@ mod tests {
                 assert!((dsdt * t - p.cv_residual).abs() < 1e-6 * p.cv_residual.abs().max(1.0));
                 // cv_res = T * integral of d2P/dT2: check d(cv_res)/dv = T d2P/dT2.
                 let d2pdt2 = fd(|t| k.eval(t, v).dp_dt, t, 1e-3);
+                assert!((k.d2p_dt2(t, v) - d2pdt2).abs() < 1e-6 * d2pdt2.abs().max(1e-3), "d2P/dT2 at {t} {rho}");
+                assert!((p.d2p_dt2 - d2pdt2).abs() < 1e-6 * d2pdt2.abs().max(1e-3), "d2P/dT2 at {t} {rho}");
+                let d2pdtdv = fd(|v| k.eval(t, v).dp_dt, v, v * 1e-6);
+                assert!((p.d2p_dtdv - d2pdtdv).abs() < 1e-6 * d2pdtdv.abs(), "d2P/dTdv at {t} {rho}");
                 let dcvdv = fd(|v| k.eval(t, v).cv_residual, v, v * 1e-6);
                 assert!(
                     (dcvdv - t * d2pdt2).abs() < 1e-5 * (t * d2pdt2).abs().max(1e-3),

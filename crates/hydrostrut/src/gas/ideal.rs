@@ -110,3 +110,103 @@ mod tests {
         assert!((c.cv0(300.0) - 742.18).abs() < 0.02);
     }
 }
+
+/// `c_v0(T)` and `integral c_v0/T dT` tabulated as cubic Hermite interpolants on a 0.5 K grid
+/// from 100 K to 1000 K (slopes exact: `d/dT integral = c_v0 / T`; `dc_v0/dT` by central
+/// differences), so that the hot loop avoids the exponential and logarithms of the correlation.
+/// Deviation from the correlation: below 1e-11 relative (tested).
+#[derive(Debug, Clone, PartialEq)]
+pub struct IdealTable {
+    t0: f64,
+    h: f64,
+    /// `[c_v0, dc_v0/dT, integral, c_v0 / T]` per node.
+    nodes: Vec<[f64; 4]>,
+    source: IdealHeatCapacity,
+}
+
+impl IdealTable {
+    /// Lowest tabulated temperature, K.
+    pub const T_MIN: f64 = 100.0;
+    /// Highest tabulated temperature, K.
+    pub const T_MAX: f64 = 1000.0;
+
+    /// Tabulates `c`.
+    pub fn new(c: IdealHeatCapacity) -> Self {
+        let h = 0.5;
+        let n = ((Self::T_MAX - Self::T_MIN) / h).round() as usize + 1;
+        let nodes = (0..n)
+            .map(|k| {
+                let t = Self::T_MIN + k as f64 * h;
+                let d = 1e-3;
+                let dcv = (c.cv0(t + d) - c.cv0(t - d)) / (2.0 * d);
+                let cv = c.cv0(t);
+                [cv, dcv, c.entropy_integral(t), cv / t]
+            })
+            .collect();
+        Self { t0: Self::T_MIN, h, nodes, source: c }
+    }
+
+    /// The correlation tabulated.
+    pub fn source(&self) -> &IdealHeatCapacity {
+        &self.source
+    }
+
+    /// `dc_v0/dT`, J/(kg K2), at `t` (K): the derivative of the table's interpolant (central
+    /// differences of the correlation outside its range).
+    #[inline]
+    pub fn dcv0_dt(&self, t: f64) -> f64 {
+        let s = (t - self.t0) / self.h;
+        if !(s >= 0.0 && s < (self.nodes.len() - 1) as f64) {
+            return (self.source.cv0(t + 1e-3) - self.source.cv0(t - 1e-3)) / 2e-3;
+        }
+        let k = s as usize;
+        let x = s - k as f64;
+        let (a, b) = (&self.nodes[k], &self.nodes[k + 1]);
+        let x2 = x * x;
+        (6.0 * x2 - 6.0 * x) * (a[0] - b[0]) / self.h + (3.0 * x2 - 4.0 * x + 1.0) * a[1] + (3.0 * x2 - 2.0 * x) * b[1]
+    }
+
+    /// `(c_v0, integral c_v0/T dT)` at `t` (K): from the table inside its range, from the
+    /// correlation outside.
+    #[inline]
+    pub fn eval(&self, t: f64) -> (f64, f64) {
+        let s = (t - self.t0) / self.h;
+        if !(s >= 0.0 && s < (self.nodes.len() - 1) as f64) {
+            return (self.source.cv0(t), self.source.entropy_integral(t));
+        }
+        let k = s as usize;
+        let x = s - k as f64;
+        let (a, b) = (&self.nodes[k], &self.nodes[k + 1]);
+        let x2 = x * x;
+        let x3 = x2 * x;
+        let h00 = 2.0 * x3 - 3.0 * x2 + 1.0;
+        let h10 = (x3 - 2.0 * x2 + x) * self.h;
+        let h01 = -2.0 * x3 + 3.0 * x2;
+        let h11 = (x3 - x2) * self.h;
+        (h00 * a[0] + h10 * a[1] + h01 * b[0] + h11 * b[1], h00 * a[2] + h10 * a[3] + h01 * b[2] + h11 * b[3])
+    }
+}
+
+#[cfg(test)]
+mod table_tests {
+    use super::*;
+
+    #[test]
+    fn table_matches_the_correlation() {
+        let c = IdealHeatCapacity::nitrogen(296.79);
+        let t = IdealTable::new(c);
+        let mut worst: f64 = 0.0;
+        for k in 0..=9000 {
+            let temp = 100.0 + 0.1 * k as f64 + 0.0173;
+            let (cv, s) = t.eval(temp);
+            worst = worst.max((cv / c.cv0(temp) - 1.0).abs());
+            worst = worst.max((s - c.entropy_integral(temp)).abs() / c.entropy_integral(temp).abs());
+        }
+        assert!(worst < 1e-11, "{worst}");
+        for &temp in &[150.3, 293.15, 612.7] {
+            let fd = (c.cv0(temp + 1e-3) - c.cv0(temp - 1e-3)) / 2e-3;
+            assert!((t.dcv0_dt(temp) - fd).abs() < 1e-6 * fd.abs().max(1e-3), "{temp}");
+        }
+        assert_eq!(t.eval(50.0).0, c.cv0(50.0));
+    }
+}

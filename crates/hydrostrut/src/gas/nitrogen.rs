@@ -8,6 +8,7 @@
 //!
 //! with `s_res` from [`super::bwr`]. The reference state is arbitrary; only differences matter.
 
+use super::ideal::IdealTable;
 use super::{BwrConstants, IdealHeatCapacity};
 use crate::error::GasError;
 use crate::solve::{brent, BrentOptions};
@@ -19,14 +20,20 @@ pub struct Nitrogen {
     pub bwr: BwrConstants,
     /// Ideal-gas heat capacity.
     pub ideal: IdealHeatCapacity,
+    /// A table of `ideal` for the hot loop (must tabulate `ideal`), or `None` to evaluate the
+    /// correlation directly.
+    pub ideal_table: Option<&'static IdealTable>,
 }
 
 impl Default for Nitrogen {
     fn default() -> Self {
+        static TABLE: std::sync::OnceLock<IdealTable> = std::sync::OnceLock::new();
         let bwr = BwrConstants::nitrogen();
+        let ideal = IdealHeatCapacity::nitrogen(bwr.r);
         Self {
             bwr,
-            ideal: IdealHeatCapacity::nitrogen(bwr.r),
+            ideal,
+            ideal_table: Some(TABLE.get_or_init(|| IdealTable::new(ideal))),
         }
     }
 }
@@ -50,6 +57,10 @@ pub struct GasPoint {
     pub cv0_j_kg_k: f64,
     /// Specific entropy `s` (arbitrary reference), J/(kg K).
     pub entropy_j_kg_k: f64,
+    /// `(d2P/dT2)_v`, Pa/K2.
+    pub d2p_dt2: f64,
+    /// `d2P/(dT dv)`, Pa kg/(m3 K).
+    pub d2p_dtdv: f64,
 }
 
 impl GasPoint {
@@ -81,7 +92,10 @@ impl Nitrogen {
     #[inline]
     pub fn point(&self, t: f64, v: f64) -> GasPoint {
         let b = self.bwr.eval(t, v);
-        let cv0 = self.ideal.cv0(t);
+        let (cv0, s0) = match self.ideal_table {
+            Some(table) => table.eval(t),
+            None => (self.ideal.cv0(t), self.ideal.entropy_integral(t)),
+        };
         GasPoint {
             temperature_k: t,
             specific_volume_m3_kg: v,
@@ -90,8 +104,34 @@ impl Nitrogen {
             dp_dv_pa_kg_m3: b.dp_dv,
             cv_j_kg_k: cv0 + b.cv_residual,
             cv0_j_kg_k: cv0,
-            entropy_j_kg_k: self.ideal.entropy_integral(t) + self.bwr.r * v.ln() + b.s_residual,
+            entropy_j_kg_k: s0 + self.bwr.r * v.ln() + b.s_residual,
+            d2p_dt2: b.d2p_dt2,
+            d2p_dtdv: b.d2p_dtdv,
         }
+    }
+
+    /// Curvature of the isentrope through `g`, `(d2T/dv2)_s`, K kg2/m6:
+    ///
+    /// ```text
+    /// T' = -T P_T / c_v
+    /// T'' = -[T' P_T + T (P_Tv + P_TT T')] / c_v + T P_T / c_v^2 (c_v,v + c_v,T T')
+    /// c_v,v = T P_TT,   c_v,T = c_v0'(T) - 3 (c_v - c_v0) / T
+    /// ```
+    #[inline]
+    pub fn isentrope_curvature(&self, g: &GasPoint) -> f64 {
+        let t = g.temperature_k;
+        let (p_tt, p_tv) = (g.d2p_dt2, g.d2p_dtdv);
+        let dcv0 = match self.ideal_table {
+            Some(table) => table.dcv0_dt(t),
+            None => (self.ideal.cv0(t + 1e-3) - self.ideal.cv0(t - 1e-3)) / 2e-3,
+        };
+        let cv = g.cv_j_kg_k;
+        let icv = 1.0 / cv;
+        let cv_t = dcv0 - 3.0 * (cv - g.cv0_j_kg_k) / t;
+        let cv_v = t * p_tt;
+        let p_t = g.dp_dt_pa_k;
+        let d1 = -t * p_t * icv;
+        (-(d1 * p_t + t * (p_tv + p_tt * d1)) + t * p_t * icv * (cv_v + cv_t * d1)) * icv
     }
 
     /// Pressure `P`, Pa, at `t` (K) and `v` (m3/kg).
@@ -211,6 +251,21 @@ mod tests {
         assert!((fd / g.isentropic_dt_dv() - 1.0).abs() < 1e-6);
         let p_fd = (n.pressure(t_plus, v + h) - n.pressure(t_minus, v - h)) / (2.0 * h);
         assert!((p_fd / g.isentropic_dp_dv() - 1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn isentrope_curvature_equals_finite_differences() {
+        let n = Nitrogen::default();
+        for &(t, rho) in &[(293.15, 40.0), (400.0, 150.0), (330.0, 240.0)] {
+            let v = 1.0 / rho;
+            let g = n.point(t, v);
+            let h = v * 1e-3;
+            let tp = n.temperature_at_entropy(g.entropy_j_kg_k, v + h, t).unwrap();
+            let tm = n.temperature_at_entropy(g.entropy_j_kg_k, v - h, t).unwrap();
+            let fd = (tp - 2.0 * t + tm) / (h * h);
+            let c = n.isentrope_curvature(&g);
+            assert!((c / fd - 1.0).abs() < 1e-4, "{t} {rho}: {c} vs {fd}");
+        }
     }
 
     #[test]

@@ -89,6 +89,11 @@ pub struct StrutState {
     pub oil_stored_m3: f64,
     /// Strut pressure at the end of the last step, Pa.
     pub p_strut_pa: f64,
+    /// Step for which `decay` holds, s.
+    pub cached_dt_s: f64,
+    /// Decay factors of that step: heat exchange of each accumulator, closing and opening of
+    /// each valve.
+    pub decay: [f64; 6],
 }
 
 /// A strut built from its parameters: immutable, shared by any number of states.
@@ -356,7 +361,7 @@ impl StrutModel for Strut {
             (false, true) => ([0.0, displaced], 0.0),
             (false, false) => ([0.0, 0.0], displaced),
         };
-        let mut gas = [GasState { temperature_k: 0.0, specific_volume_m3_kg: 0.0, pressure_pa: 0.0 }; 2];
+        let mut gas = [GasState { temperature_k: 0.0, specific_volume_m3_kg: 0.0, pressure_pa: 0.0, carry: None }; 2];
         for k in 0..self.n {
             gas[k] = self.equilibrium(k, received[k]).map_err(|e| err(k, e))?;
         }
@@ -409,6 +414,8 @@ impl StrutModel for Strut {
             oil_displaced_m3: displaced,
             oil_stored_m3: stored,
             p_strut_pa: p_strut,
+            cached_dt_s: f64::NAN,
+            decay: [0.0; 6],
         };
         let out = self.output(&state, input, dp, error)?;
         Ok((state, out))
@@ -420,13 +427,25 @@ impl StrutModel for Strut {
             return Err(StepError::BadInput { time_s: state.time_s, name: "dt", value: dt, reason: "must be finite and positive" });
         }
         self.check_input(time_s, input)?;
+        if state.cached_dt_s != dt {
+            // exponentials of the step, computed once for as long as the step stays the same
+            let mut d = [0.0; 6];
+            for k in 0..self.n {
+                d[k] = self.acc[k].half_step_decay(dt);
+                let (c, o) = self.valve[k].params().response.factors(dt);
+                d[2 + 2 * k] = c;
+                d[3 + 2 * k] = o;
+            }
+            state.decay = d;
+            state.cached_dt_s = dt;
+        }
         let s = *state;
         let currents = [input.current_1_a, input.current_2_a];
         let mut id = [0.0; 2];
         let mut open = [false; 2];
         for k in 0..self.n {
             let target = self.valve[k].damping_current(currents[k]);
-            id[k] = self.valve[k].params().response.advance(s.damping_current_a[k], target, dt);
+            id[k] = self.valve[k].params().response.advance_with(s.damping_current_a[k], target, (s.decay[2 + 2 * k], s.decay[3 + 2 * k]));
             open[k] = !self.valve[k].is_blocked(id[k]);
         }
         let x = input.displacement_m;
@@ -438,8 +457,8 @@ impl StrutModel for Strut {
             dv3 += stored;
             stored = 0.0;
         }
-        let prep0 = self.acc[0].prepare(&s.gas[0], dt);
-        let prep = [prep0, if self.n == 2 { self.acc[1].prepare(&s.gas[1], dt) } else { prep0 }];
+        let prep0 = self.acc[0].prepare_with(&s.gas[0], s.decay[0]);
+        let prep = [prep0, if self.n == 2 { self.acc[1].prepare_with(&s.gas[1], s.decay[1]) } else { prep0 }];
         let err = |k: usize, e| self.advance_error(time_s, k, e);
         let mut next = s;
         next.time_s = time_s;

@@ -56,8 +56,28 @@ impl MapTransform {
     fn inverse(&self, y: f64) -> (f64, f64) {
         match *self {
             Self::None => (y, 1.0),
-            Self::Asinh { scale_pa } => (scale_pa * y.sinh(), scale_pa * y.cosh()),
+            Self::Asinh { scale_pa } => {
+                let (sh, ch) = sinh_cosh(y);
+                (scale_pa * sh, scale_pa * ch)
+            }
         }
+    }
+}
+
+/// `(sinh y, cosh y)` from one exponential (a series near zero, where `e^y - e^-y` cancels);
+/// within 2e-15 relative of the library functions.
+#[inline]
+fn sinh_cosh(y: f64) -> (f64, f64) {
+    if y.abs() < 0.3 {
+        // Taylor series to y^11 and y^12: the next terms are below 3e-17 relative
+        let y2 = y * y;
+        let sh = y * (1.0 + y2 / 6.0 * (1.0 + y2 / 20.0 * (1.0 + y2 / 42.0 * (1.0 + y2 / 72.0 * (1.0 + y2 / 110.0)))));
+        let ch = 1.0 + y2 / 2.0 * (1.0 + y2 / 12.0 * (1.0 + y2 / 30.0 * (1.0 + y2 / 56.0 * (1.0 + y2 / 90.0 * (1.0 + y2 / 132.0)))));
+        (sh, ch)
+    } else {
+        let e = y.exp();
+        let ie = 1.0 / e;
+        (0.5 * (e - ie), 0.5 * (e + ie))
     }
 }
 
@@ -161,9 +181,9 @@ impl ValveMap {
         let span = (v_hi - v_lo).max(1e-9);
         let (i_lo, i_hi) = self.current_range();
         // a grid with zero velocity on a node (where the corrected spline is zero)
-        let mut per_side = 120usize;
-        let mut ni = 49usize;
-        for _ in 0..3 {
+        // the current direction needs the finer resolution (the map changes fastest across the
+        // current lines near lock-up): refine it first
+        for (per_side, ni) in [(120usize, 49usize), (120, 97), (120, 193), (240, 193), (240, 385)] {
             let hv = span.max(v_hi.abs().max(v_lo.abs())) / per_side as f64;
             let a_lo = (v_lo / hv).floor();
             let a_hi = (v_hi / hv).ceil();
@@ -178,11 +198,12 @@ impl ValveMap {
             };
             self.table = HermiteTable::build(node, (a_lo * hv, a_hi * hv), nv, (i_lo, i_hi), ni);
             self.table_deviation = self.measure_table_deviation();
+            if std::env::var_os("HYDROSTRUT_TABLE_DEBUG").is_some() {
+                eprintln!("table {:?}: deviation {:e}", self.table.shape(), self.table_deviation);
+            }
             if self.table_deviation <= 1e-3 {
                 break;
             }
-            per_side *= 2;
-            ni = 2 * ni - 1;
         }
     }
 
@@ -390,6 +411,15 @@ mod tests {
 
     fn area() -> f64 {
         std::f64::consts::PI * 0.016f64.powi(2)
+    }
+
+    #[test]
+    fn sinh_cosh_matches_the_library() {
+        for &y in &[-12.0, -1.0, -0.31, -0.2999, -0.011, -1e-7, 0.0, 3e-4, 0.0099, 0.29, 0.3, 0.5, 20.0] {
+            let (s, c) = sinh_cosh(y);
+            assert!((s - f64::sinh(y)).abs() <= 2e-15 * f64::sinh(y).abs(), "sinh {y}");
+            assert!((c - f64::cosh(y)).abs() <= 2e-15 * f64::cosh(y), "cosh {y}");
+        }
     }
 
     #[test]

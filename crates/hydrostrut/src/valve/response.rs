@@ -53,6 +53,21 @@ impl CurrentResponse {
         i_cmd + (i_eff - i_cmd) * (-dt / tau).exp()
     }
 
+    /// The decay factors `(exp(-dt / tau_close), exp(-dt / tau_open))` of a step `dt` (s), for
+    /// [`CurrentResponse::advance_with`].
+    #[inline]
+    pub fn factors(&self, dt: f64) -> (f64, f64) {
+        let f = |tau: f64| if tau <= 0.0 { 0.0 } else { (-dt / tau).exp() };
+        (f(self.closing_time_constant_s), f(self.opening_time_constant_s))
+    }
+
+    /// As [`CurrentResponse::advance`] with precomputed [`CurrentResponse::factors`].
+    #[inline]
+    pub fn advance_with(&self, i_eff: f64, i_cmd: f64, (close, open): (f64, f64)) -> f64 {
+        let f = if i_cmd > i_eff { close } else { open };
+        i_cmd + (i_eff - i_cmd) * f
+    }
+
     /// Checks that both time constants are finite and not negative.
     pub fn validate(&self, prefix: &str) -> Result<(), crate::ConfigError> {
         for (name, v) in [
@@ -85,6 +100,14 @@ mod tests {
         }
         let one = r.advance(0.2, 0.9, 0.04);
         assert!((i - one).abs() < 1e-12);
+    }
+
+    #[test]
+    fn precomputed_factors_give_the_same_step() {
+        let r = CurrentResponse { closing_time_constant_s: 0.05, opening_time_constant_s: 0.0 };
+        for (a, b) in [(0.0, 1.2), (1.2, 0.3)] {
+            assert_eq!(r.advance(a, b, 1e-3), r.advance_with(a, b, r.factors(1e-3)));
+        }
     }
 
     #[test]
