@@ -395,6 +395,37 @@ impl Accumulator {
         }
     }
 
+    /// The end state of `fin` with the evaluation carried to the next step (see
+    /// [`GasState::carry`]).
+    pub fn with_carry(&self, fin: &Finished) -> GasState {
+        let gb = &fin.last;
+        let (dt_b, dv) = fin.update;
+        let (t_b, v) = (gb.temperature_k + dt_b, gb.specific_volume_m3_kg + dv);
+        // the properties at the converged (t_b, v), to first order in the update
+        let dcv0 = self.dcv0_dt(gb.temperature_k);
+        let dcv_dt = dcv0 - 3.0 * (gb.cv_j_kg_k - gb.cv0_j_kg_k) / gb.temperature_k;
+        let point = GasPoint {
+            temperature_k: t_b,
+            specific_volume_m3_kg: v,
+            pressure_pa: gb.pressure_pa + gb.dp_dt_pa_k * dt_b + gb.dp_dv_pa_kg_m3 * dv,
+            dp_dt_pa_k: gb.dp_dt_pa_k + gb.d2p_dt2 * dt_b + gb.d2p_dtdv * dv,
+            dp_dv_pa_kg_m3: gb.dp_dv_pa_kg_m3 + gb.d2p_dtdv * dt_b,
+            cv_j_kg_k: gb.cv_j_kg_k + dcv_dt * dt_b + gb.temperature_k * gb.d2p_dt2 * dv,
+            cv0_j_kg_k: gb.cv0_j_kg_k + dcv0 * dt_b,
+            entropy_j_kg_k: gb.entropy_j_kg_k + gb.cv_j_kg_k / gb.temperature_k * dt_b + gb.dp_dt_pa_k * dv,
+            d2p_dt2: gb.d2p_dt2,
+            d2p_dtdv: gb.d2p_dtdv,
+        };
+        let carry = Carry {
+            point,
+            dcv_dt,
+            dcv0_dt: dcv0,
+            curvature: self.gas.isentrope_curvature(&point),
+            for_temperature_k: fin.temperature_k,
+        };
+        GasState { carry: Some(carry), ..fin.state() }
+    }
+
     /// `(c_v0, integral c_v0/T dT)` of the gas at `t` (K).
     #[inline]
     fn ideal_at(&self, t: f64) -> (f64, f64) {
@@ -423,6 +454,21 @@ impl Accumulator {
         kappa_m3_pa: f64,
         p_fill_pa: f64,
     ) -> Result<GasState, AdvanceError> {
+        self.finish_with(prep, v_geom_m3, kappa_m3_pa, p_fill_pa, true).map(|f| self.with_carry(&f))
+    }
+
+    /// As [`Accumulator::finish`], returning the raw result with the sensitivity of the end
+    /// pressure to the geometric gas volume ([`Accumulator::with_carry`] makes the state).
+    /// `carry` is reserved (the carry is attached by `with_carry`).
+    #[inline]
+    pub fn finish_with(
+        &self,
+        prep: &Prepared,
+        v_geom_m3: f64,
+        kappa_m3_pa: f64,
+        p_fill_pa: f64,
+        carry: bool,
+    ) -> Result<Finished, AdvanceError> {
         if v_geom_m3.is_nan() || v_geom_m3 <= 0.0 {
             return Err(AdvanceError::Bottoming { gas_volume_m3: v_geom_m3 });
         }
@@ -490,33 +536,50 @@ impl Accumulator {
                     return Err(AdvanceError::Bottoming { gas_volume_m3: m * v });
                 }
                 let t_e = ts + (t_b - ts) * eps;
-                // the properties at the converged (t_b, v), to first order in the update
-                let dcv0 = self.dcv0_dt(gb.temperature_k);
-                let dcv_dt = dcv0 - 3.0 * (gb.cv_j_kg_k - gb.cv0_j_kg_k) / gb.temperature_k;
-                let point = GasPoint {
-                    temperature_k: t_b,
-                    specific_volume_m3_kg: v,
-                    pressure_pa: gb.pressure_pa + gb.dp_dt_pa_k * dt_b + gb.dp_dv_pa_kg_m3 * dv,
-                    dp_dt_pa_k: gb.dp_dt_pa_k + gb.d2p_dt2 * dt_b + gb.d2p_dtdv * dv,
-                    dp_dv_pa_kg_m3: gb.dp_dv_pa_kg_m3 + gb.d2p_dtdv * dt_b,
-                    cv_j_kg_k: gb.cv_j_kg_k + dcv_dt * dt_b + gb.temperature_k * gb.d2p_dt2 * dv,
-                    cv0_j_kg_k: gb.cv0_j_kg_k + dcv0 * dt_b,
-                    entropy_j_kg_k: gb.entropy_j_kg_k + gb.cv_j_kg_k / gb.temperature_k * dt_b + gb.dp_dt_pa_k * dv,
-                    d2p_dt2: gb.d2p_dt2,
-                    d2p_dtdv: gb.d2p_dtdv,
-                };
-                let carry = Carry { point, dcv_dt, dcv0_dt: dcv0, curvature: gas.isentrope_curvature(&point), for_temperature_k: t_e };
-                return Ok(GasState {
+                // dP/dV_geom from the Jacobian: J d(t_b, v)/dV_geom = (0, 1)
+                let dp_dvgeom = (ge.dp_dt * eps * -j12 + ge.dp_dv * j11) / det;
+                let pressure_pa = ge.pressure + ge.dp_dt * eps * dt_b + ge.dp_dv * dv;
+                let _ = carry;
+                return Ok(Finished {
                     temperature_k: t_e,
                     specific_volume_m3_kg: v,
-                    pressure_pa: ge.pressure + ge.dp_dt * eps * dt_b + ge.dp_dv * dv,
-                    carry: Some(carry),
+                    pressure_pa,
+                    dp_dvgeom_pa_m3: dp_dvgeom,
+                    last: gb,
+                    update: (dt_b, dv),
                 });
             }
             t_b = (t_b + dt_b).clamp(0.5 * t_b, 2.0 * t_b);
             v += dv;
         }
         Err(AdvanceError::NoConvergence { residual_m3: residual })
+    }
+}
+
+/// The end of an accumulator step, from [`Accumulator::finish_with`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Finished {
+    /// End temperature, K.
+    pub temperature_k: f64,
+    /// End specific volume, m3/kg.
+    pub specific_volume_m3_kg: f64,
+    /// End pressure, Pa.
+    pub pressure_pa: f64,
+    /// The last evaluation of the equation of state (before the final update).
+    pub last: GasPoint,
+    /// The final Newton update `(dT_b, dv)`.
+    pub update: (f64, f64),
+    /// Sensitivity of the end pressure to the geometric gas volume, `dP/dV_geom`, Pa/m3
+    /// (negative: less volume, more pressure).
+    pub dp_dvgeom_pa_m3: f64,
+}
+
+impl Finished {
+    /// The end state, without the evaluation carried to the next step (see
+    /// [`Accumulator::with_carry`]).
+    #[inline]
+    pub fn state(&self) -> GasState {
+        GasState { temperature_k: self.temperature_k, specific_volume_m3_kg: self.specific_volume_m3_kg, pressure_pa: self.pressure_pa, carry: None }
     }
 }
 
@@ -586,6 +649,24 @@ mod tests {
         let expect = 0.16e-3 + kappa * (s.pressure_pa - 101325.0);
         assert!((vol - expect).abs() < 1e-15);
         assert!(vol > 0.16e-3 && s.pressure_pa < 7e6);
+    }
+
+    #[test]
+    fn pressure_sensitivity_equals_finite_differences() {
+        for tau in [f64::INFINITY, 3.0, 1e-9] {
+            let acc = Accumulator::new(params(tau)).unwrap();
+            let kappa = 1.27e-13;
+            let s0 = acc.equilibrium(0.16e-3, kappa, 101325.0).unwrap();
+            let s1 = acc.advance(&s0, 1e-3, 0.1595e-3, kappa, 101325.0).unwrap();
+            let prep = acc.prepare(&s1, 1e-3);
+            let v = 0.1590e-3;
+            let f = acc.finish_with(&prep, v, kappa, 101325.0, false).unwrap();
+            let h = 1e-10;
+            let hi = acc.finish_with(&prep, v + h, kappa, 101325.0, false).unwrap().pressure_pa;
+            let lo = acc.finish_with(&prep, v - h, kappa, 101325.0, false).unwrap().pressure_pa;
+            let fd = (hi - lo) / (2.0 * h);
+            assert!((f.dp_dvgeom_pa_m3 / fd - 1.0).abs() < 1e-5, "tau {tau}: {} vs {fd}", f.dp_dvgeom_pa_m3);
+        }
     }
 
     #[test]

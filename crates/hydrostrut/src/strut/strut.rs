@@ -22,10 +22,10 @@
 
 use super::flow_split::{self, SplitError, SplitParams};
 use super::{StepOutput, StrutInput, StrutModel};
-use crate::accumulator::{Accumulator, AccumulatorParams, AdvanceError, GasState, Prepared};
+use crate::accumulator::{Accumulator, AccumulatorParams, AdvanceError, Finished, GasState, Prepared};
 use crate::error::{ConfigError, StepError};
 use crate::friction::FrictionCurve;
-use crate::valve::{Valve, ValveMap, ValveParams};
+use crate::valve::{Valve, ValveMap, ValveParams, ValveSlice};
 
 /// Hydraulic oil filling the strut.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -122,9 +122,13 @@ fn positive(name: &str, value: f64, unit: &'static str) -> Result<(), ConfigErro
 /// What a flow-split residual evaluation produces.
 #[derive(Clone, Copy)]
 struct Trial {
-    gas: [GasState; 2],
+    fin: [Finished; 2],
     dp: [f64; 2],
     received: [f64; 2],
+    /// `dP_i / d(received_i)`, Pa/m3.
+    stiffness: [f64; 2],
+    /// `d dp_i / dQ_i`, Pa s/m3.
+    dp_slope: [f64; 2],
 }
 
 impl Strut {
@@ -316,14 +320,79 @@ impl Strut {
     /// Residual of the flow split for a trial end flow `q1` into accumulator 1.
     #[inline]
     #[allow(clippy::too_many_arguments)]
-    fn trial(&self, q1: f64, q3: f64, dv3: f64, s: &StrutState, prep: &[Prepared; 2], id: &[f64; 2], dt: f64) -> Result<(f64, Trial), (usize, AdvanceError)> {
+    fn trial(&self, q1: f64, q3: f64, dv3: f64, s: &StrutState, prep: &[Prepared; 2], vs: &[ValveSlice; 2], dt: f64, carry: bool) -> Result<(f64, Trial), (usize, AdvanceError)> {
         let d1 = 0.5 * (s.flow_m3_s[0] + q1) * dt;
         let received = [s.oil_received_m3[0] + d1, s.oil_received_m3[1] + dv3 - d1];
-        let g1 = self.finish(0, &prep[0], received[0]).map_err(|e| (0, e))?;
-        let g2 = self.finish(1, &prep[1], received[1]).map_err(|e| (1, e))?;
-        let dp = [self.valve[0].pressure_drop(q1, id[0]), self.valve[1].pressure_drop(q3 - q1, id[1])];
-        let r = (g1.pressure_pa + dp[0]) - (g2.pressure_pa + dp[1]);
-        Ok((r, Trial { gas: [g1, g2], dp, received }))
+        let fin = |k: usize| self.acc[k].finish_with(&prep[k], self.v0[k] - received[k], self.kappa[k], self.p_atm, carry).map_err(|e| (k, e));
+        let (f1, f2) = (fin(0)?, fin(1)?);
+        let (d1, s1) = vs[0].pressure_drop_with_slope(q1);
+        let (d2, s2) = vs[1].pressure_drop_with_slope(q3 - q1);
+        let r = (f1.pressure_pa + d1) - (f2.pressure_pa + d2);
+        Ok((r, Trial { fin: [f1, f2], dp: [d1, d2], received, stiffness: [-f1.dp_dvgeom_pa_m3, -f2.dp_dvgeom_pa_m3], dp_slope: [s1, s2] }))
+    }
+
+    /// The flow split of a step with both valves open. Brent's method (the default) runs on
+    /// the residual with the two accumulators linearised around the latest exact trial (their end
+    /// pressures are smooth and nearly linear over the step's tiny volume corrections); each
+    /// root is checked with the exact residual and the linearisation renewed until the exact
+    /// residual meets the tolerance (in practice after one or two). The paper's method, and
+    /// Brent's should the linearisation not converge, run on the exact residual throughout.
+    #[allow(clippy::too_many_arguments)]
+    fn split(&self, q3: f64, dv3: f64, s: &StrutState, prep: &[Prepared; 2], id: &[f64; 2], dt: f64, time_s: f64) -> Result<(f64, f64, Trial), StepError> {
+        let err = |(k, e): (usize, AdvanceError)| self.advance_error(time_s, k, e);
+        // previous flow into accumulator 1, moved with the change of the piston flow
+        let q3_prev = s.flow_m3_s[0] + s.flow_m3_s[1];
+        let fraction = if q3_prev != 0.0 { (s.flow_m3_s[0] / q3_prev).clamp(0.0, 1.0) } else { 0.5 };
+        let guess = s.flow_m3_s[0] + fraction * (q3 - q3_prev);
+        let scale = (1e-3 * q3.abs()).max(1e-3 * s.flow_m3_s[0].abs()).max(self.area_m2 * 1e-6);
+        let tol = self.split.tolerance_pa;
+        let vs = [self.valve[0].at(id[0]), self.valve[1].at(id[1])];
+        if self.split.method == flow_split::SplitMethod::Brent {
+            let (mut q_a, mut r_a, mut t_a) = {
+                let (r, t) = self.trial(guess, q3, dv3, s, prep, &vs, dt, false).map_err(err)?;
+                (guess, r, t)
+            };
+            for _ in 0..6 {
+                if r_a.abs() <= tol {
+                    return Ok((q_a, r_a, t_a));
+                }
+                let (p1, p2, k1, k2) = (t_a.fin[0].pressure_pa, t_a.fin[1].pressure_pa, t_a.stiffness[0], t_a.stiffness[1]);
+                let half = 0.5 * dt;
+                let lin = |q: f64| {
+                    let d = (q - q_a) * half;
+                    Some((p1 + k1 * d + vs[0].pressure_drop(q)) - (p2 - k2 * d + vs[1].pressure_drop(q3 - q)))
+                };
+                // start the bracket at the Newton estimate of the linearised root
+                let slope = (k1 + k2) * half + t_a.dp_slope[0] + t_a.dp_slope[1];
+                let (start, width) = if slope > 0.0 && slope.is_finite() {
+                    let q_n = q_a - r_a / slope;
+                    (q_n, (0.05 * (q_n - q_a).abs()).max(1e-14))
+                } else {
+                    (q_a, scale)
+                };
+                let root = flow_split::solve(lin, q3, start, width, &SplitParams { tolerance_pa: 0.1 * tol, ..self.split }).map_err(|e| split_error(time_s, e))?;
+                let (r, t) = self.trial(root.q1, q3, dv3, s, prep, &vs, dt, false).map_err(err)?;
+                q_a = root.q1;
+                r_a = r;
+                t_a = t;
+            }
+        }
+        // the exact residual throughout
+        let mut failure = None;
+        let residual = |q1: f64| match self.trial(q1, q3, dv3, s, prep, &vs, dt, false) {
+            Ok((r, _)) => Some(r),
+            Err(e) => {
+                failure = Some(e);
+                None
+            }
+        };
+        let split = flow_split::solve(residual, q3, guess, scale, &self.split);
+        if let Some(e) = failure {
+            return Err(err(e));
+        }
+        let split = split.map_err(|e| split_error(time_s, e))?;
+        let (r, t) = self.trial(split.q1, q3, dv3, s, prep, &vs, dt, true).map_err(err)?;
+        Ok((split.q1, r, t))
     }
 }
 
@@ -439,7 +508,7 @@ impl StrutModel for Strut {
             state.decay = d;
             state.cached_dt_s = dt;
         }
-        let s = *state;
+        let s: &StrutState = state;
         let currents = [input.current_1_a, input.current_2_a];
         let mut id = [0.0; 2];
         let mut open = [false; 2];
@@ -460,7 +529,7 @@ impl StrutModel for Strut {
         let prep0 = self.acc[0].prepare_with(&s.gas[0], s.decay[0]);
         let prep = [prep0, if self.n == 2 { self.acc[1].prepare_with(&s.gas[1], s.decay[1]) } else { prep0 }];
         let err = |k: usize, e| self.advance_error(time_s, k, e);
-        let mut next = s;
+        let mut next = *s;
         next.time_s = time_s;
         next.displacement_m = x;
         next.damping_current_a = id;
@@ -469,31 +538,13 @@ impl StrutModel for Strut {
         let mut error = 0.0;
         match (open[0], open[1]) {
             (true, true) => {
-                // previous flow into accumulator 1, moved with the change of the piston flow
-                let q3_prev = s.flow_m3_s[0] + s.flow_m3_s[1];
-                let fraction = if q3_prev != 0.0 { (s.flow_m3_s[0] / q3_prev).clamp(0.0, 1.0) } else { 0.5 };
-                let guess = s.flow_m3_s[0] + fraction * (q3 - q3_prev);
-                let scale = (1e-3 * q3.abs()).max(1e-3 * s.flow_m3_s[0].abs()).max(self.area_m2 * 1e-6);
-                let mut failure = None;
-                let residual = |q1: f64| match self.trial(q1, q3, dv3, &s, &prep, &id, dt) {
-                    Ok((r, _)) => Some(r),
-                    Err(e) => {
-                        failure = Some(e);
-                        None
-                    }
-                };
-                let split = flow_split::solve(residual, q3, guess, scale, &self.split);
-                if let Some((k, e)) = failure {
-                    return Err(err(k, e));
-                }
-                let split = split.map_err(|e| split_error(time_s, e))?;
-                let (_, t) = self.trial(split.q1, q3, dv3, &s, &prep, &id, dt).map_err(|(k, e)| err(k, e))?;
-                next.gas = t.gas;
+                let (q1, r, t) = self.split(q3, dv3, s, &prep, &id, dt, time_s)?;
+                next.gas = [self.acc[0].with_carry(&t.fin[0]), self.acc[1].with_carry(&t.fin[1])];
                 next.oil_received_m3 = t.received;
-                next.flow_m3_s = [split.q1, q3 - split.q1];
+                next.flow_m3_s = [q1, q3 - q1];
                 dp = t.dp;
-                error = split.residual_pa.abs();
-                next.p_strut_pa = t.gas[0].pressure_pa + t.dp[0];
+                error = r.abs();
+                next.p_strut_pa = t.fin[0].pressure_pa + t.dp[0];
             }
             (a, b) if a || b => {
                 let (j, o) = if a { (0, 1) } else { (1, 0) };

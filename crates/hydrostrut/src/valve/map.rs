@@ -26,7 +26,7 @@
 //! Sign: `dp > 0` in compression (`v < 0`: oil flows into the accumulator), `dp < 0` in rebound.
 
 use crate::error::{ConfigError, DataError};
-use super::HermiteTable;
+use super::{HermiteTable, TableRow};
 use crate::interp::ThinPlateSpline;
 use crate::table::Table;
 
@@ -78,6 +78,43 @@ fn sinh_cosh(y: f64) -> (f64, f64) {
         let e = y.exp();
         let ie = 1.0 / e;
         (0.5 * (e - ie), 0.5 * (e + ie))
+    }
+}
+
+/// The map at one current, from [`ValveMap::at_current`].
+#[derive(Debug, Clone, Copy)]
+pub struct MapSlice<'a> {
+    map: &'a ValveMap,
+    row: TableRow,
+    lo: f64,
+    hi: f64,
+}
+
+impl MapSlice<'_> {
+    /// Pressure drop, Pa, and its velocity derivative, Pa s/m, at strut velocity `v` (m/s).
+    #[inline]
+    pub fn pressure_drop_with_slope(&self, v: f64) -> (f64, f64) {
+        let m = self.map;
+        let edge = v.clamp(self.lo, self.hi);
+        let (y, yv) = m.table.eval_row(&self.row, edge);
+        let (p, dpdy) = m.transform.inverse(y);
+        let slope = dpdy * yv;
+        (p + slope * (v - edge), slope)
+    }
+
+    /// Pressure drop, Pa, at strut velocity `v` (m/s): the same as [`ValveMap::pressure_drop`]
+    /// at the slice's current.
+    #[inline]
+    pub fn pressure_drop(&self, v: f64) -> f64 {
+        let m = self.map;
+        if v < self.lo || v > self.hi {
+            let edge = if v < self.lo { self.lo } else { self.hi };
+            let (y, yv) = m.table.eval_row(&self.row, edge);
+            let (p, dpdy) = m.transform.inverse(y);
+            p + dpdy * yv * (v - edge)
+        } else {
+            m.transform.inverse(m.table.eval_row(&self.row, v).0).0
+        }
     }
 }
 
@@ -288,16 +325,16 @@ impl ValveMap {
     /// [`ValveMap::table_deviation`] of the spline). Allocates nothing.
     #[inline]
     pub fn pressure_drop(&self, v: f64, i: f64) -> f64 {
+        self.at_current(i).pressure_drop(v)
+    }
+
+    /// The map at one effective current `i` (A), for many evaluations at that current (a flow
+    /// split): the current's part of the work is done once.
+    #[inline]
+    pub fn at_current(&self, i: f64) -> MapSlice<'_> {
         let i = i.clamp(self.current_min_a, self.current_max_a);
         let (lo, hi) = self.velocity_range(i);
-        if v < lo || v > hi {
-            let edge = if v < lo { lo } else { hi };
-            let (y, yv) = self.table.eval(edge, i);
-            let (p, dpdy) = self.transform.inverse(y);
-            p + dpdy * yv * (v - edge)
-        } else {
-            self.transform.inverse(self.table.eval(v, i).0).0
-        }
+        MapSlice { map: self, row: self.table.row(i), lo, hi }
     }
 
     /// As [`ValveMap::pressure_drop`], from the spline itself (slower: one kernel evaluation

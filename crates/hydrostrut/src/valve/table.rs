@@ -9,6 +9,13 @@
 //! time until the table deviates from the spline by at most 0.1 % of the local pressure drop
 //! on a check grid between the nodes, over the measured range.
 
+/// The current-direction weights of a table evaluation, from [`HermiteTable::row`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TableRow {
+    b: usize,
+    w: [(f64, f64); 2],
+}
+
 /// A bicubic Hermite table on a uniform grid.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HermiteTable {
@@ -54,25 +61,40 @@ impl HermiteTable {
     /// Value and velocity derivative at `(v, i)`; `v` and `i` are clamped to the grid.
     #[inline]
     pub fn eval(&self, v: f64, i: f64) -> (f64, f64) {
-        let sv = ((v - self.v0) / self.hv).clamp(0.0, (self.nv - 1) as f64);
+        self.eval_row(&self.row(i), v)
+    }
+
+    /// The current-direction part of an evaluation at current `i`, for many evaluations at the
+    /// same current ([`HermiteTable::eval_row`]).
+    #[inline]
+    pub fn row(&self, i: f64) -> TableRow {
         let si = ((i - self.i0) / self.hi).clamp(0.0, (self.ni - 1) as f64);
-        let a = (sv as usize).min(self.nv - 2);
         let b = (si as usize).min(self.ni - 2);
-        let (s, t) = (sv - a as f64, si - b as f64);
-        let (hs, ds, hps, dps) = basis(s);
+        let t = si - b as f64;
         let (ht, dt, _, _) = basis(t);
-        let mut y = 0.0;
-        let mut yv = 0.0;
-        for (q, bb) in [b, b + 1].into_iter().enumerate() {
-            let row = bb * self.nv;
-            for (p, aa) in [a, a + 1].into_iter().enumerate() {
-                let n = &self.nodes[row + aa];
-                let wt = (ht[q], dt[q] * self.hi);
-                y += hs[p] * (wt.0 * n[0] + wt.1 * n[2]) + ds[p] * self.hv * (wt.0 * n[1] + wt.1 * n[3]);
-                yv += hps[p] * (wt.0 * n[0] + wt.1 * n[2]) + dps[p] * self.hv * (wt.0 * n[1] + wt.1 * n[3]);
+        TableRow { b, w: [(ht[0], dt[0] * self.hi), (ht[1], dt[1] * self.hi)] }
+    }
+
+    /// As [`HermiteTable::eval`] at the current of `row`.
+    #[inline]
+    pub fn eval_row(&self, row: &TableRow, v: f64) -> (f64, f64) {
+        let sv = ((v - self.v0) / self.hv).clamp(0.0, (self.nv - 1) as f64);
+        let a = (sv as usize).min(self.nv - 2);
+        let s = sv - a as f64;
+        let (hs, ds, hps, dps) = basis(s);
+        let mut c = [[0.0f64; 2]; 2]; // [corner p][value, v-derivative], combined over the current
+        for (q, w) in row.w.iter().enumerate() {
+            let base = (row.b + q) * self.nv + a;
+            for p in 0..2 {
+                let n = &self.nodes[base + p];
+                c[p][0] += w.0 * n[0] + w.1 * n[2];
+                c[p][1] += w.0 * n[1] + w.1 * n[3];
             }
         }
-        (y, yv / self.hv)
+        let hv = self.hv;
+        let y = hs[0] * c[0][0] + hs[1] * c[1][0] + hv * (ds[0] * c[0][1] + ds[1] * c[1][1]);
+        let yv = hps[0] * c[0][0] + hps[1] * c[1][0] + hv * (dps[0] * c[0][1] + dps[1] * c[1][1]);
+        (y, yv / hv)
     }
 
     /// Number of nodes `(velocity, current)`.
@@ -92,6 +114,7 @@ mod tests {
         let t = HermiteTable::build(g, (-1.0, 1.0), 5, (0.0, 1.5), 4);
         for &(v, i) in &[(0.13, 0.7), (-0.77, 1.41), (0.999, 0.01)] {
             let (y, yv) = t.eval(v, i);
+            assert_eq!((y, yv), t.eval_row(&t.row(i), v));
             assert!((y - f(v, i)).abs() < 1e-12, "{y} vs {}", f(v, i));
             assert!((yv - (3.0 * v * v - 2.0 * i * i + i)).abs() < 1e-11);
         }

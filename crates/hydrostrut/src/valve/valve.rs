@@ -20,7 +20,29 @@
 //! and the strut becomes a single-accumulator spring on the accumulator behind the normally-open
 //! valve. hydrostrut's full layout puts the smaller accumulator there, so it is the stiffer spring.
 
-use super::{CurrentResponse, ValveMap};
+use super::{CurrentResponse, MapSlice, ValveMap};
+
+/// A valve at one damping current, from [`Valve::at`].
+#[derive(Debug, Clone, Copy)]
+pub struct ValveSlice<'a> {
+    map: MapSlice<'a>,
+    inv_area: f64,
+}
+
+impl ValveSlice<'_> {
+    /// Pressure drop, Pa, and its derivative with respect to the flow, Pa s/m3.
+    #[inline]
+    pub fn pressure_drop_with_slope(&self, q_m3_s: f64) -> (f64, f64) {
+        let (p, s) = self.map.pressure_drop_with_slope(-q_m3_s * self.inv_area);
+        (p, -s * self.inv_area)
+    }
+
+    /// Pressure drop, Pa, for a flow `q` (m3/s, positive into the accumulator).
+    #[inline]
+    pub fn pressure_drop(&self, q_m3_s: f64) -> f64 {
+        self.map.pressure_drop(-q_m3_s * self.inv_area)
+    }
+}
 use crate::error::ConfigError;
 
 /// Whether a valve passes flow with no current.
@@ -121,6 +143,12 @@ impl Valve {
     #[inline]
     pub fn is_blocked(&self, i_d: f64) -> bool {
         i_d >= self.params.blocking_threshold_a
+    }
+
+    /// The valve at one effective damping current `i_d`, for many evaluations (a flow split).
+    #[inline]
+    pub fn at(&self, i_d: f64) -> ValveSlice<'_> {
+        ValveSlice { map: self.map.at_current(i_d), inv_area: 1.0 / self.area_m2 }
     }
 
     /// Pressure drop `p_strut - p_accumulator`, Pa, for a flow `q` (m3/s, positive into the
