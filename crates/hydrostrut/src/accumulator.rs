@@ -354,19 +354,21 @@ impl Accumulator {
                 let g = &c.point;
                 let (t0, t1) = (g.temperature_k, t_a);
                 let d = t1 - t0;
-                let r = t0 / t1;
+                let (it0, it1) = (1.0 / t0, 1.0 / t1);
+                let r = t0 * it1;
                 let r3 = r * r * r;
-                let (cv0_1, s0_1) = self.ideal_at(t1);
-                let (_, s0_0) = self.ideal_at(t0);
+                let (cv0_1, s0_1, dcv0_1) = self.ideal_at(t1);
+                let s0_0 = g.s0_j_kg_k;
                 let cv_res = g.cv_j_kg_k - g.cv0_j_kg_k;
-                let gamma = g.d2p_dt2 * t0 * t0 * t0 * t0 / 6.0;
-                let alpha = g.dp_dt_pa_k + 2.0 * gamma / (t0 * t0 * t0);
-                let beta = g.pressure_pa - alpha * t0 - gamma / (t0 * t0);
+                let t0_2 = t0 * t0;
+                let gamma = g.d2p_dt2 * t0_2 * t0_2 * (1.0 / 6.0);
+                let alpha = g.dp_dt_pa_k + 2.0 * gamma * it0 * it0 * it0;
+                let beta = g.pressure_pa - alpha * t0 - gamma * it0 * it0;
                 let p = GasPoint {
                     temperature_k: t1,
                     specific_volume_m3_kg: g.specific_volume_m3_kg,
-                    pressure_pa: alpha * t1 + beta + gamma / (t1 * t1),
-                    dp_dt_pa_k: alpha - 2.0 * gamma / (t1 * t1 * t1),
+                    pressure_pa: alpha * t1 + beta + gamma * it1 * it1,
+                    dp_dt_pa_k: alpha - 2.0 * gamma * it1 * it1 * it1,
                     dp_dv_pa_kg_m3: g.dp_dv_pa_kg_m3 + g.d2p_dtdv * d,
                     cv_j_kg_k: cv0_1 + cv_res * r3,
                     cv0_j_kg_k: cv0_1,
@@ -374,6 +376,8 @@ impl Accumulator {
                     entropy_j_kg_k: g.entropy_j_kg_k + (s0_1 - s0_0) - cv_res / 3.0 * (r3 - 1.0),
                     d2p_dt2: g.d2p_dt2 * r3 * r,
                     d2p_dtdv: g.d2p_dtdv,
+                    s0_j_kg_k: s0_1,
+                    dcv0_dt: dcv0_1,
                 };
                 (p, c.curvature)
             }
@@ -382,13 +386,14 @@ impl Accumulator {
                 (p, self.gas.isentrope_curvature(&p))
             }
         };
+        let dt_dv_a = start.isentropic_dt_dv();
         Prepared {
             eps,
             t_a,
             s_a: start.entropy_j_kg_k,
-            dt_dv_a: start.isentropic_dt_dv(),
+            dt_dv_a,
             d2t_dv2_a: curvature,
-            dp_dv_s: start.isentropic_dp_dv(),
+            dp_dv_s: start.dp_dv_pa_kg_m3 + start.dp_dt_pa_k * dt_dv_a,
             dp_dt_a: start.dp_dt_pa_k,
             v_n: state.specific_volume_m3_kg,
             p_a: start.pressure_pa,
@@ -402,8 +407,9 @@ impl Accumulator {
         let (dt_b, dv) = fin.update;
         let (t_b, v) = (gb.temperature_k + dt_b, gb.specific_volume_m3_kg + dv);
         // the properties at the converged (t_b, v), to first order in the update
-        let dcv0 = self.dcv0_dt(gb.temperature_k);
-        let dcv_dt = dcv0 - 3.0 * (gb.cv_j_kg_k - gb.cv0_j_kg_k) / gb.temperature_k;
+        let dcv0 = gb.dcv0_dt;
+        let it = 1.0 / gb.temperature_k;
+        let dcv_dt = dcv0 - 3.0 * (gb.cv_j_kg_k - gb.cv0_j_kg_k) * it;
         let point = GasPoint {
             temperature_k: t_b,
             specific_volume_m3_kg: v,
@@ -412,9 +418,11 @@ impl Accumulator {
             dp_dv_pa_kg_m3: gb.dp_dv_pa_kg_m3 + gb.d2p_dtdv * dt_b,
             cv_j_kg_k: gb.cv_j_kg_k + dcv_dt * dt_b + gb.temperature_k * gb.d2p_dt2 * dv,
             cv0_j_kg_k: gb.cv0_j_kg_k + dcv0 * dt_b,
-            entropy_j_kg_k: gb.entropy_j_kg_k + gb.cv_j_kg_k / gb.temperature_k * dt_b + gb.dp_dt_pa_k * dv,
+            entropy_j_kg_k: gb.entropy_j_kg_k + gb.cv_j_kg_k * it * dt_b + gb.dp_dt_pa_k * dv,
             d2p_dt2: gb.d2p_dt2,
             d2p_dtdv: gb.d2p_dtdv,
+            s0_j_kg_k: gb.s0_j_kg_k + gb.cv0_j_kg_k * it * dt_b,
+            dcv0_dt: dcv0,
         };
         let carry = Carry {
             point,
@@ -426,21 +434,12 @@ impl Accumulator {
         GasState { carry: Some(carry), ..fin.state() }
     }
 
-    /// `(c_v0, integral c_v0/T dT)` of the gas at `t` (K).
+    /// `(c_v0, integral c_v0/T dT, dc_v0/dT)` of the gas at `t` (K).
     #[inline]
-    fn ideal_at(&self, t: f64) -> (f64, f64) {
+    fn ideal_at(&self, t: f64) -> (f64, f64, f64) {
         match self.gas.ideal_table {
-            Some(table) => table.eval(t),
-            None => (self.gas.ideal.cv0(t), self.gas.ideal.entropy_integral(t)),
-        }
-    }
-
-    /// `dc_v0/dT` of the gas at `t` (K), J/(kg K2).
-    #[inline]
-    fn dcv0_dt(&self, t: f64) -> f64 {
-        match self.gas.ideal_table {
-            Some(table) => table.dcv0_dt(t),
-            None => (self.gas.ideal.cv0(t + 1e-3) - self.gas.ideal.cv0(t - 1e-3)) / 2e-3,
+            Some(table) => table.eval3(t),
+            None => (self.gas.ideal.cv0(t), self.gas.ideal.entropy_integral(t), (self.gas.ideal.cv0(t + 1e-3) - self.gas.ideal.cv0(t - 1e-3)) / 2e-3),
         }
     }
 
@@ -525,8 +524,9 @@ impl Accumulator {
             let j21 = -kappa_m3_pa * ge.dp_dt * eps;
             let j22 = m - kappa_m3_pa * ge.dp_dv;
             let det = j11 * j22 - j12 * j21;
-            let dt_b = -(r1 * j22 - j12 * r2) / det;
-            let dv = -(j11 * r2 - j21 * r1) / det;
+            let idet = 1.0 / det;
+            let dt_b = -(r1 * j22 - j12 * r2) * idet;
+            let dv = -(j11 * r2 - j21 * r1) * idet;
             if dt_b.abs() <= 1e-7 * t_b && dv.abs() <= 1e-7 * v.abs() {
                 // Newton converges quadratically: after an update this small the error is of
                 // order 1e-14; the pressure follows the update to first order
@@ -537,7 +537,7 @@ impl Accumulator {
                 }
                 let t_e = ts + (t_b - ts) * eps;
                 // dP/dV_geom from the Jacobian: J d(t_b, v)/dV_geom = (0, 1)
-                let dp_dvgeom = (ge.dp_dt * eps * -j12 + ge.dp_dv * j11) / det;
+                let dp_dvgeom = (ge.dp_dt * eps * -j12 + ge.dp_dv * j11) * idet;
                 let pressure_pa = ge.pressure + ge.dp_dt * eps * dt_b + ge.dp_dv * dv;
                 let _ = carry;
                 return Ok(Finished {

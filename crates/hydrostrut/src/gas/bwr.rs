@@ -159,8 +159,9 @@ impl BwrConstants {
         let dp_dt = k.r * iv + (k.b0 * k.r + 2.0 * k.c0 * it3) * iv2 + k.b * k.r * iv3 - 2.0 * exp_term * it3;
         let shape = k.c * e * iv4 * (2.0 * g * g - 3.0 - 3.0 * g);
         let dp_dv = -rt * iv2 - 2.0 * x * iv3 - 3.0 * y * iv4 - 6.0 * aa * iv + shape * it2;
-        let cv_residual = 6.0 * it3 * (k.c0 * iv - k.c / k.gamma) + 3.0 * k.c * it3 * (2.0 / k.gamma + iv2) * e;
-        let integral = -(1.0 - e) / k.gamma + 0.5 * e * iv2;
+        let ig = 1.0 / k.gamma;
+        let cv_residual = 6.0 * it3 * (k.c0 * iv - k.c * ig) + 3.0 * k.c * it3 * (2.0 * ig + iv2) * e;
+        let integral = -(1.0 - e) * ig + 0.5 * e * iv2;
         let s_residual = -(k.b0 * k.r + 2.0 * k.c0 * it3) * iv - 0.5 * k.b * k.r * iv2 - 2.0 * k.c * it3 * integral;
         let d2p_dt2 = (-6.0 * k.c0 * iv2 + 6.0 * exp_term) * it3 * it;
         let d2p_dtdv = -k.r * iv2 - 2.0 * (k.b0 * k.r + 2.0 * k.c0 * it3) * iv3 - 3.0 * k.b * k.r * iv4 - 2.0 * shape * it3;

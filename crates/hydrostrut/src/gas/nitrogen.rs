@@ -61,6 +61,10 @@ pub struct GasPoint {
     pub d2p_dt2: f64,
     /// `d2P/(dT dv)`, Pa kg/(m3 K).
     pub d2p_dtdv: f64,
+    /// Ideal-gas entropy integral `integral c_v0/T dT`, J/(kg K).
+    pub s0_j_kg_k: f64,
+    /// `dc_v0/dT`, J/(kg K2).
+    pub dcv0_dt: f64,
 }
 
 impl GasPoint {
@@ -92,9 +96,9 @@ impl Nitrogen {
     #[inline]
     pub fn point(&self, t: f64, v: f64) -> GasPoint {
         let b = self.bwr.eval(t, v);
-        let (cv0, s0) = match self.ideal_table {
-            Some(table) => table.eval(t),
-            None => (self.ideal.cv0(t), self.ideal.entropy_integral(t)),
+        let (cv0, s0, dcv0) = match self.ideal_table {
+            Some(table) => table.eval3(t),
+            None => (self.ideal.cv0(t), self.ideal.entropy_integral(t), (self.ideal.cv0(t + 1e-3) - self.ideal.cv0(t - 1e-3)) / 2e-3),
         };
         GasPoint {
             temperature_k: t,
@@ -107,6 +111,8 @@ impl Nitrogen {
             entropy_j_kg_k: s0 + self.bwr.r * v.ln() + b.s_residual,
             d2p_dt2: b.d2p_dt2,
             d2p_dtdv: b.d2p_dtdv,
+            s0_j_kg_k: s0,
+            dcv0_dt: dcv0,
         }
     }
 
@@ -121,13 +127,10 @@ impl Nitrogen {
     pub fn isentrope_curvature(&self, g: &GasPoint) -> f64 {
         let t = g.temperature_k;
         let (p_tt, p_tv) = (g.d2p_dt2, g.d2p_dtdv);
-        let dcv0 = match self.ideal_table {
-            Some(table) => table.dcv0_dt(t),
-            None => (self.ideal.cv0(t + 1e-3) - self.ideal.cv0(t - 1e-3)) / 2e-3,
-        };
+        let dcv0 = g.dcv0_dt;
         let cv = g.cv_j_kg_k;
         let icv = 1.0 / cv;
-        let cv_t = dcv0 - 3.0 * (cv - g.cv0_j_kg_k) / t;
+        let cv_t = dcv0 - 3.0 * (cv - g.cv0_j_kg_k) * (1.0 / t);
         let cv_v = t * p_tt;
         let p_t = g.dp_dt_pa_k;
         let d1 = -t * p_t * icv;
