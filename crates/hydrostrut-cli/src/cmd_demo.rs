@@ -1,11 +1,18 @@
 //! `hydrostrut demo`: the paper's validation scenarios for the test layout on the embedded
-//! default data (Section 4: a 1 mm/s triangle without damping; a 600 mm/s triangle at 0.6 A).
+//! default data (Section 4: a 1 mm/s triangle without damping; a 600 mm/s triangle at 0.6 A),
+//! and the full layout's (Section 5: equalisation after a stop; spring and damping
+//! characteristics).
 
+use crate::cmd_characterise::{write_damping, write_spring};
 use crate::cmd_input::write_series;
-use crate::cmd_simulate::{plot_force, simulate_to_csv};
+use crate::cmd_simulate::{plot_force, simulate_config_to_csv, simulate_to_csv};
+use crate::plot::{line_plot, Series};
 use anyhow::{Context, Result};
 use clap::Args;
+use hydrostrut::characterise;
+use hydrostrut::config::StrutConfig;
 use hydrostrut::input::signal;
+use std::path::Path;
 use std::path::PathBuf;
 
 /// `hydrostrut demo`.
@@ -66,6 +73,107 @@ pub fn run(a: DemoArgs) -> Result<()> {
             pmax / 1e6
         );
     }
+    full_layout(&a)?;
     println!("wrote CSVs and plots to {}", a.out.display());
+    Ok(())
+}
+
+/// The full layout's scenarios (Section 5): the 400 mm/s triangle with damping current 0.9 A
+/// on both valves, stopped at the bottom of its stroke, to show the accumulators equalise
+/// through the valves once the piston stands still (Figures 19-20); and both characteristics.
+fn full_layout(a: &DemoArgs) -> Result<()> {
+    let cfg = StrutConfig::full_layout();
+    let dir = Path::new(".");
+    let strut = cfg.build(dir)?;
+    let (i1, i2) = (
+        strut.valve(0).physical_current(0.9),
+        strut.valve(1).physical_current(0.9),
+    );
+    let mut s = signal::triangle(0.04, 0.4, 1.0, 0.001, i1, Some(i2))?;
+    let keep = s
+        .time_s
+        .iter()
+        .position(|&t| t >= 0.25)
+        .unwrap_or(s.len() - 1);
+    for v in [
+        &mut s.time_s,
+        &mut s.displacement_m,
+        &mut s.velocity_m_s,
+        &mut s.current_1_a,
+        &mut s.current_2_a,
+    ] {
+        v.truncate(keep + 1);
+    }
+    let (t_end, x_end) = (s.time_s[keep], s.displacement_m[keep]);
+    s.velocity_m_s[keep] = 0.0;
+    for k in 1..=1500 {
+        s.time_s.push(t_end + 0.001 * k as f64);
+        s.displacement_m.push(x_end);
+        s.velocity_m_s.push(0.0);
+        s.current_1_a.push(i1);
+        s.current_2_a.push(i2);
+    }
+    let name = "full_400mm_s_0.9A_stop";
+    write_series(&a.out.join(format!("{name}_input.csv")), &s)?;
+    let rows = simulate_config_to_csv(
+        &cfg,
+        dir,
+        None,
+        &s,
+        &a.out.join(format!("{name}.csv")),
+        "full layout, 400 mm/s, 0.9 A",
+    )?;
+    let p = |f: fn(&hydrostrut::strut::StepOutput) -> f64| {
+        rows.iter()
+            .map(|o| (o.time_s, f(o) / 1e6))
+            .collect::<Vec<_>>()
+    };
+    line_plot(
+        &a.out.join(format!("{name}.png")),
+        "full layout, 400 mm/s to rest, 0.9 A: accumulator pressures",
+        "time (s)",
+        "pressure (MPa)",
+        &[
+            Series {
+                label: "accumulator 1 (0.11 l)",
+                points: p(|o| o.p_gas_1_pa),
+            },
+            Series {
+                label: "accumulator 2 (0.16 l)",
+                points: p(|o| o.p_gas_2_pa),
+            },
+            Series {
+                label: "strut",
+                points: p(|o| o.p_strut_pa),
+            },
+        ],
+    )?;
+    let stop = rows
+        .iter()
+        .find(|o| o.time_s >= t_end + 0.01)
+        .expect("rest phase");
+    let end = rows.last().expect("rows");
+    let worst = rows
+        .iter()
+        .map(|o| o.equilibrium_error_pa)
+        .fold(0.0, f64::max);
+    println!(
+        "{name}: accumulator pressure difference {:.0} Pa just after the stop, {:.2} Pa 1.5 s later; largest equilibrium error {worst:.1e} Pa",
+        stop.p_gas_1_pa - stop.p_gas_2_pa,
+        end.p_gas_1_pa - end.p_gas_2_pa
+    );
+    println!("full layout spring characteristics:");
+    let n = strut.accumulators();
+    write_spring(
+        &a.out,
+        &characterise::spring(&cfg, dir, 0.04, 0.001, 0.001)?,
+        n,
+    )?;
+    println!("full layout damping characteristics:");
+    write_damping(
+        &a.out,
+        &characterise::damping(&cfg, dir, 0.05, 1.5, &[0.0, 0.3, 0.6, 0.9, 1.2], 0.001)?,
+        n,
+    )?;
     Ok(())
 }

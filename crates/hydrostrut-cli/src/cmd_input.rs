@@ -43,6 +43,9 @@ pub struct TriangleArgs {
     /// Valve 1 current, A.
     #[arg(long, default_value_t = 0.0)]
     current: f64,
+    /// Valve 2 current, A (adds a `current_2_a` column).
+    #[arg(long)]
+    current_2: Option<f64>,
     #[command(flatten)]
     common: Common,
 }
@@ -62,6 +65,9 @@ pub struct SineArgs {
     /// Valve 1 current, A.
     #[arg(long, default_value_t = 0.0)]
     current: f64,
+    /// Valve 2 current, A (adds a `current_2_a` column).
+    #[arg(long)]
+    current_2: Option<f64>,
     #[command(flatten)]
     common: Common,
 }
@@ -84,6 +90,9 @@ pub struct StepsArgs {
     /// Time of the step, s (default: half-way through the stroke).
     #[arg(long)]
     at: Option<f64>,
+    /// Valve 2 current, A, held constant (adds a `current_2_a` column).
+    #[arg(long)]
+    current_2: Option<f64>,
     #[command(flatten)]
     common: Common,
 }
@@ -122,7 +131,7 @@ pub fn run(c: InputCommand) -> Result<()> {
                 a.cycles,
                 a.common.dt,
                 a.current,
-                None,
+                a.current_2,
             )?,
             a.common.output,
         ),
@@ -133,14 +142,22 @@ pub fn run(c: InputCommand) -> Result<()> {
                 a.cycles,
                 a.common.dt,
                 a.current,
-                None,
+                a.current_2,
             )?,
             a.common.output,
         ),
-        InputCommand::Steps(a) => (
-            signal::current_step(a.stroke, a.velocity, a.from, a.to, a.at, a.common.dt)?,
-            a.common.output,
-        ),
+        InputCommand::Steps(a) => {
+            let mut s =
+                signal::current_step(a.stroke, a.velocity, a.from, a.to, a.at, a.common.dt)?;
+            if let Some(c) = a.current_2 {
+                if !(0.0..=1.5).contains(&c) {
+                    anyhow::bail!("--current-2 {c}: must be between 0 and 1.5 A");
+                }
+                s.current_2_a = vec![c; s.len()];
+                s.current_2_given = true;
+            }
+            (s, a.common.output)
+        }
     };
     write_series(&out, &series)?;
     eprintln!(

@@ -23,8 +23,15 @@ pub struct ConfigArgs {
 }
 
 pub fn config(a: ConfigArgs) -> Result<()> {
-    let layout = if a.layout == "full" { Layout::Full } else { Layout::Single };
-    print!("{}", config_file::render(&StrutConfig::default_for(layout))?);
+    let layout = if a.layout == "full" {
+        Layout::Full
+    } else {
+        Layout::Single
+    };
+    print!(
+        "{}",
+        config_file::render(&StrutConfig::default_for(layout))?
+    );
     Ok(())
 }
 
@@ -73,13 +80,25 @@ pub fn simulate_to_csv(
 }
 
 /// As [`simulate_to_csv`] with a configuration in hand.
-pub fn simulate_config_to_csv(cfg: &StrutConfig, dir: &Path, cfg_path: Option<&Path>, series: &InputSeries, output: &Path, what: &str) -> Result<Vec<StepOutput>> {
+pub fn simulate_config_to_csv(
+    cfg: &StrutConfig,
+    dir: &Path,
+    cfg_path: Option<&Path>,
+    series: &InputSeries,
+    output: &Path,
+    what: &str,
+) -> Result<Vec<StepOutput>> {
     let strut = cfg.build(dir).with_context(|| match cfg_path {
         Some(p) => format!("{}: invalid configuration", p.display()),
         None => "default configuration".into(),
     })?;
-    if strut.accumulators() == 1 && series.current_2_given && series.current_2_a.iter().any(|&i| i != 0.0) {
-        eprintln!("note: the single-accumulator layout has no valve 2; column current_2_a is ignored");
+    if strut.accumulators() == 1
+        && series.current_2_given
+        && series.current_2_a.iter().any(|&i| i != 0.0)
+    {
+        eprintln!(
+            "note: the single-accumulator layout has no valve 2; column current_2_a is ignored"
+        );
     }
     let columns = output_columns(strut.accumulators());
     let mut file = AtomicFile::create(output)?;

@@ -100,7 +100,10 @@ mod tests {
                 }
             }
         }
-        let expected = PARAMETERS.iter().filter(|p| p.section.is_empty() || value.get(p.section).is_some()).count();
+        let expected = PARAMETERS
+            .iter()
+            .filter(|p| p.section.is_empty() || value.get(p.section).is_some())
+            .count();
         assert_eq!(fields, expected);
     }
 

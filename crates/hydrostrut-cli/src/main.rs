@@ -3,6 +3,8 @@
 //! The binary only parses arguments and wires the `hydrostrut` library together; it holds no
 //! physics.
 
+mod cmd_bench;
+mod cmd_characterise;
 mod cmd_demo;
 mod cmd_gas;
 mod cmd_input;
@@ -37,6 +39,11 @@ enum Command {
     Input(cmd_input::InputCommand),
     /// Simulate the strut on an input CSV and write every internal quantity per step.
     Simulate(cmd_simulate::SimulateArgs),
+    /// Spring and damping characteristics (the paper's Figures 21 and 22).
+    #[command(subcommand)]
+    Characterise(cmd_characterise::CharacteriseCommand),
+    /// Nanoseconds per step of a fixed scenario, single and full strut.
+    Bench(cmd_bench::BenchArgs),
     /// Run the paper's validation scenarios on the embedded default data; write CSVs and plots.
     Demo(cmd_demo::DemoArgs),
 }
@@ -47,6 +54,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Gas(a) => cmd_gas::run(a),
         Command::Input(c) => cmd_input::run(c),
         Command::Simulate(a) => cmd_simulate::run(a),
+        Command::Characterise(c) => cmd_characterise::run(c),
+        Command::Bench(a) => cmd_bench::run(a),
         Command::Demo(a) => cmd_demo::run(a),
     }
 }

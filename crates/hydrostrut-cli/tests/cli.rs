@@ -293,3 +293,145 @@ fn demo_writes_the_validation_scenarios() {
         assert!(p.metadata().map(|m| m.len() > 1000).unwrap_or(false), "{f}");
     }
 }
+
+#[test]
+fn full_layout_simulation_writes_both_accumulators() {
+    let d = tempfile::tempdir().unwrap();
+    let o = hydrostrut(&["config", "--layout", "full"], d.path());
+    assert!(o.status.success());
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        text.contains("[accumulator_2]")
+            && text.contains("normally = \"closed\"")
+            && text.contains("[flow_split]")
+    );
+    std::fs::write(d.path().join("full.toml"), &text).unwrap();
+    let o = hydrostrut(
+        &[
+            "input",
+            "triangle",
+            "--amplitude",
+            "0.04",
+            "--velocity",
+            "0.4",
+            "--current",
+            "0.9",
+            "--current-2",
+            "0.6",
+            "--output",
+            "in.csv",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let input = std::fs::read_to_string(d.path().join("in.csv")).unwrap();
+    assert!(input.lines().next().unwrap().ends_with(",current_2_a"));
+    let o = hydrostrut(
+        &[
+            "simulate",
+            "--config",
+            "full.toml",
+            "--input",
+            "in.csv",
+            "--output",
+            "out.csv",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = std::fs::read_to_string(d.path().join("out.csv")).unwrap();
+    let header: Vec<&str> = out.lines().next().unwrap().split(',').collect();
+    for c in [
+        "p_gas_2_pa",
+        "t_gas_2_k",
+        "dp_valve_2_pa",
+        "q_1_m3_s",
+        "q_2_m3_s",
+        "equilibrium_error_pa",
+    ] {
+        assert!(header.contains(&c), "{c} missing");
+    }
+    let e = header
+        .iter()
+        .position(|h| *h == "equilibrium_error_pa")
+        .unwrap();
+    let worst = out
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(e).unwrap().parse::<f64>().unwrap())
+        .fold(0.0, f64::max);
+    assert!(worst <= 0.1, "equilibrium error {worst}");
+}
+
+#[test]
+fn characteristics_are_written() {
+    let d = tempfile::tempdir().unwrap();
+    let text =
+        String::from_utf8(hydrostrut(&["config", "--layout", "full"], d.path()).stdout).unwrap();
+    std::fs::write(d.path().join("full.toml"), &text).unwrap();
+    let o = hydrostrut(
+        &[
+            "characterise",
+            "spring",
+            "--config",
+            "full.toml",
+            "--out",
+            "ch",
+            "--speed",
+            "0.01",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        table.contains("both accumulators") && table.contains("all valves blocked"),
+        "{table}"
+    );
+    let o = hydrostrut(
+        &[
+            "characterise",
+            "damping",
+            "--config",
+            "full.toml",
+            "--out",
+            "ch",
+            "--currents",
+            "0,0.6",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in [
+        "spring_characteristics.csv",
+        "spring_characteristics.png",
+        "damping_characteristics.csv",
+        "damping_characteristics.png",
+    ] {
+        assert!(d.path().join("ch").join(f).exists(), "{f}");
+    }
+    let csv = std::fs::read_to_string(d.path().join("ch/damping_characteristics.csv")).unwrap();
+    assert_eq!(
+        csv.lines().next().unwrap(),
+        "stiff_spring,damping_current_a,frequency_hz,velocity_m_s,damping_force_n"
+    );
+}
+
+#[test]
+fn bench_json_reports_every_scenario() {
+    let d = tempfile::tempdir().unwrap();
+    let o = hydrostrut(&["bench", "--json"], d.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let j: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let s = j["scenarios"].as_array().unwrap();
+    assert_eq!(s.len(), 3);
+    let defaults = s.iter().filter(|x| x["default"].as_bool().unwrap()).count();
+    assert_eq!(defaults, 2);
+    for x in s {
+        assert!(x["ns_per_step"].as_f64().unwrap() > 0.0);
+        assert!(x["steps_per_second"].as_f64().unwrap() > 0.0);
+        assert!(x["max_equilibrium_error_pa"].as_f64().unwrap() <= 0.1);
+        assert!(x["steps"].as_u64().unwrap() >= 1_000_000);
+        assert!(["single", "full"].contains(&x["model"].as_str().unwrap()));
+    }
+}

@@ -35,17 +35,54 @@ fn steps(c: &mut Criterion) {
 
 fn laws(c: &mut Criterion) {
     let n = Nitrogen::default();
-    c.bench_function("gas/point", |b| b.iter(|| black_box(n.point(black_box(320.0), black_box(0.01)))));
+    c.bench_function("gas/point", |b| {
+        b.iter(|| black_box(n.point(black_box(320.0), black_box(0.01))))
+    });
     let m = ValveMap::embedded_default();
-    c.bench_function("valve/pressure_drop", |b| b.iter(|| black_box(m.pressure_drop(black_box(-0.31), black_box(0.6)))));
+    c.bench_function("valve/pressure_drop", |b| {
+        b.iter(|| black_box(m.pressure_drop(black_box(-0.31), black_box(0.6))))
+    });
     let f = hydrostrut::friction::FrictionCurve::embedded_default();
-    c.bench_function("friction/force", |b| b.iter(|| black_box(f.force(black_box(-0.31)))));
-    let acc = hydrostrut::accumulator::Accumulator::new(hydrostrut::accumulator::AccumulatorParams::test_unit()).unwrap();
+    c.bench_function("friction/force", |b| {
+        b.iter(|| black_box(f.force(black_box(-0.31))))
+    });
+    let acc = hydrostrut::accumulator::Accumulator::new(
+        hydrostrut::accumulator::AccumulatorParams::test_unit(),
+    )
+    .unwrap();
     let s0 = acc.equilibrium(0.16e-3, 1.27e-13, 101325.0).unwrap();
-    let s1 = acc.advance(&s0, 1e-3, 0.1598e-3, 1.27e-13, 101325.0).unwrap();
-    c.bench_function("accumulator/advance", |b| b.iter(|| black_box(acc.advance(black_box(&s1), 1e-3, black_box(0.1596e-3), 1.27e-13, 101325.0).unwrap())));
+    let s1 = acc
+        .advance(&s0, 1e-3, 0.1598e-3, 1.27e-13, 101325.0)
+        .unwrap();
+    c.bench_function("accumulator/advance", |b| {
+        b.iter(|| {
+            black_box(
+                acc.advance(
+                    black_box(&s1),
+                    1e-3,
+                    black_box(0.1596e-3),
+                    1.27e-13,
+                    101325.0,
+                )
+                .unwrap(),
+            )
+        })
+    });
     let fresh = hydrostrut::accumulator::GasState { carry: None, ..s1 };
-    c.bench_function("accumulator/advance_fresh", |b| b.iter(|| black_box(acc.advance(black_box(&fresh), 1e-3, black_box(0.1596e-3), 1.27e-13, 101325.0).unwrap())));
+    c.bench_function("accumulator/advance_fresh", |b| {
+        b.iter(|| {
+            black_box(
+                acc.advance(
+                    black_box(&fresh),
+                    1e-3,
+                    black_box(0.1596e-3),
+                    1.27e-13,
+                    101325.0,
+                )
+                .unwrap(),
+            )
+        })
+    });
 }
 
 criterion_group!(benches, steps, laws);

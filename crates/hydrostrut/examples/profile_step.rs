@@ -17,5 +17,8 @@ fn main() {
     let s = strut(layout, method);
     let inp = inputs(&s, steps);
     let r = run(&s, &inp).expect("runs");
-    println!("{:.1} ns per step, max equilibrium error {:.3e} Pa", r.ns_per_step, r.max_equilibrium_error_pa);
+    println!(
+        "{:.1} ns per step, max equilibrium error {:.3e} Pa",
+        r.ns_per_step, r.max_equilibrium_error_pa
+    );
 }

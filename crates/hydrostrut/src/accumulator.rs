@@ -345,7 +345,11 @@ impl Accumulator {
         let ts = self.params.ambient_temperature_k;
         let t_a = ts + (state.temperature_k - ts) * eps;
         let (start, curvature) = match state.carry {
-            Some(c) if c.for_temperature_k == state.temperature_k && c.point.specific_volume_m3_kg == state.specific_volume_m3_kg && (t_a - c.point.temperature_k).abs() < 1.0 => {
+            Some(c)
+                if c.for_temperature_k == state.temperature_k
+                    && c.point.specific_volume_m3_kg == state.specific_volume_m3_kg
+                    && (t_a - c.point.temperature_k).abs() < 1.0 =>
+            {
                 // The previous step's evaluation, moved to t_a at constant volume. At fixed v the
                 // BWR equation is exactly P = alpha T + beta + gamma / T^2, its c_v - c_v0 and
                 // s - s_ideal exactly proportional to 1 / T^3, so pressure, entropy and c_v move
@@ -431,7 +435,10 @@ impl Accumulator {
             curvature: self.gas.isentrope_curvature(&point),
             for_temperature_k: fin.temperature_k,
         };
-        GasState { carry: Some(carry), ..fin.state() }
+        GasState {
+            carry: Some(carry),
+            ..fin.state()
+        }
     }
 
     /// `(c_v0, integral c_v0/T dT, dc_v0/dT)` of the gas at `t` (K).
@@ -439,7 +446,11 @@ impl Accumulator {
     fn ideal_at(&self, t: f64) -> (f64, f64, f64) {
         match self.gas.ideal_table {
             Some(table) => table.eval3(t),
-            None => (self.gas.ideal.cv0(t), self.gas.ideal.entropy_integral(t), (self.gas.ideal.cv0(t + 1e-3) - self.gas.ideal.cv0(t - 1e-3)) / 2e-3),
+            None => (
+                self.gas.ideal.cv0(t),
+                self.gas.ideal.entropy_integral(t),
+                (self.gas.ideal.cv0(t + 1e-3) - self.gas.ideal.cv0(t - 1e-3)) / 2e-3,
+            ),
         }
     }
 
@@ -453,7 +464,8 @@ impl Accumulator {
         kappa_m3_pa: f64,
         p_fill_pa: f64,
     ) -> Result<GasState, AdvanceError> {
-        self.finish_with(prep, v_geom_m3, kappa_m3_pa, p_fill_pa, true).map(|f| self.with_carry(&f))
+        self.finish_with(prep, v_geom_m3, kappa_m3_pa, p_fill_pa, true)
+            .map(|f| self.with_carry(&f))
     }
 
     /// As [`Accumulator::finish`], returning the raw result with the sensitivity of the end
@@ -469,7 +481,9 @@ impl Accumulator {
         carry: bool,
     ) -> Result<Finished, AdvanceError> {
         if v_geom_m3.is_nan() || v_geom_m3 <= 0.0 {
-            return Err(AdvanceError::Bottoming { gas_volume_m3: v_geom_m3 });
+            return Err(AdvanceError::Bottoming {
+                gas_volume_m3: v_geom_m3,
+            });
         }
         let ts = self.params.ambient_temperature_k;
         let eps = prep.eps;
@@ -481,7 +495,8 @@ impl Accumulator {
         let heat = (eps - 1.0) * prep.dp_dt_a;
         let a0 = prep.p_a + heat * (prep.t_a - ts);
         let a1 = prep.dp_dv_s + heat * prep.dt_dv_a;
-        let mut v = (v_geom_m3 + kappa_m3_pa * (a0 - a1 * prep.v_n - p_fill_pa)) / (m - kappa_m3_pa * a1);
+        let mut v =
+            (v_geom_m3 + kappa_m3_pa * (a0 - a1 * prep.v_n - p_fill_pa)) / (m - kappa_m3_pa * a1);
         if v.is_nan() || v <= 0.0 {
             v = v_geom_m3 / m;
         }
@@ -493,7 +508,9 @@ impl Accumulator {
         let mut residual = f64::INFINITY;
         for _ in 0..30 {
             if !in_domain(v) {
-                return Err(AdvanceError::Bottoming { gas_volume_m3: m * v });
+                return Err(AdvanceError::Bottoming {
+                    gas_volume_m3: m * v,
+                });
             }
             let gb = gas.point(t_b, v);
             let t_e = ts + (t_b - ts) * eps;
@@ -533,7 +550,9 @@ impl Accumulator {
                 let t_b = t_b + dt_b;
                 let v = v + dv;
                 if !in_domain(v) {
-                    return Err(AdvanceError::Bottoming { gas_volume_m3: m * v });
+                    return Err(AdvanceError::Bottoming {
+                        gas_volume_m3: m * v,
+                    });
                 }
                 let t_e = ts + (t_b - ts) * eps;
                 // dP/dV_geom from the Jacobian: J d(t_b, v)/dV_geom = (0, 1)
@@ -552,7 +571,9 @@ impl Accumulator {
             t_b = (t_b + dt_b).clamp(0.5 * t_b, 2.0 * t_b);
             v += dv;
         }
-        Err(AdvanceError::NoConvergence { residual_m3: residual })
+        Err(AdvanceError::NoConvergence {
+            residual_m3: residual,
+        })
     }
 }
 
@@ -579,7 +600,12 @@ impl Finished {
     /// [`Accumulator::with_carry`]).
     #[inline]
     pub fn state(&self) -> GasState {
-        GasState { temperature_k: self.temperature_k, specific_volume_m3_kg: self.specific_volume_m3_kg, pressure_pa: self.pressure_pa, carry: None }
+        GasState {
+            temperature_k: self.temperature_k,
+            specific_volume_m3_kg: self.specific_volume_m3_kg,
+            pressure_pa: self.pressure_pa,
+            carry: None,
+        }
     }
 }
 
@@ -662,10 +688,20 @@ mod tests {
             let v = 0.1590e-3;
             let f = acc.finish_with(&prep, v, kappa, 101325.0, false).unwrap();
             let h = 1e-10;
-            let hi = acc.finish_with(&prep, v + h, kappa, 101325.0, false).unwrap().pressure_pa;
-            let lo = acc.finish_with(&prep, v - h, kappa, 101325.0, false).unwrap().pressure_pa;
+            let hi = acc
+                .finish_with(&prep, v + h, kappa, 101325.0, false)
+                .unwrap()
+                .pressure_pa;
+            let lo = acc
+                .finish_with(&prep, v - h, kappa, 101325.0, false)
+                .unwrap()
+                .pressure_pa;
             let fd = (hi - lo) / (2.0 * h);
-            assert!((f.dp_dvgeom_pa_m3 / fd - 1.0).abs() < 1e-5, "tau {tau}: {} vs {fd}", f.dp_dvgeom_pa_m3);
+            assert!(
+                (f.dp_dvgeom_pa_m3 / fd - 1.0).abs() < 1e-5,
+                "tau {tau}: {} vs {fd}",
+                f.dp_dvgeom_pa_m3
+            );
         }
     }
 

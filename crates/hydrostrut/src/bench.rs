@@ -14,11 +14,20 @@ pub const DT_S: f64 = 1e-3;
 pub fn inputs(strut: &Strut, steps: usize) -> Vec<StrutInput> {
     let w = std::f64::consts::TAU * 1.5;
     let i1 = strut.valve(0).physical_current(0.6);
-    let i2 = if strut.accumulators() == 2 { strut.valve(1).physical_current(0.6) } else { 0.0 };
+    let i2 = if strut.accumulators() == 2 {
+        strut.valve(1).physical_current(0.6)
+    } else {
+        0.0
+    };
     (0..=steps)
         .map(|k| {
             let t = k as f64 * DT_S;
-            StrutInput { displacement_m: -0.05 * (w * t).sin(), velocity_m_s: -0.05 * w * (w * t).cos(), current_1_a: i1, current_2_a: i2 }
+            StrutInput {
+                displacement_m: -0.05 * (w * t).sin(),
+                velocity_m_s: -0.05 * w * (w * t).cos(),
+                current_1_a: i1,
+                current_2_a: i2,
+            }
         })
         .collect()
 }
@@ -27,7 +36,8 @@ pub fn inputs(strut: &Strut, steps: usize) -> Vec<StrutInput> {
 pub fn strut(layout: Layout, method: SplitMethod) -> Strut {
     let mut c = StrutConfig::default_for(layout);
     c.flow_split.method = method;
-    c.build(std::path::Path::new(".")).expect("default configuration builds")
+    c.build(std::path::Path::new("."))
+        .expect("default configuration builds")
 }
 
 /// Result of one benchmark run.
@@ -56,5 +66,10 @@ pub fn run(strut: &Strut, inputs: &[StrutInput]) -> Result<BenchResult, StepErro
     }
     let elapsed = start.elapsed().as_secs_f64();
     let steps = inputs.len() - 1;
-    Ok(BenchResult { steps, ns_per_step: elapsed * 1e9 / steps as f64, max_equilibrium_error_pa: max_err, force_sum_n: sum })
+    Ok(BenchResult {
+        steps,
+        ns_per_step: elapsed * 1e9 / steps as f64,
+        max_equilibrium_error_pa: max_err,
+        force_sum_n: sum,
+    })
 }

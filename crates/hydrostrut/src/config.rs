@@ -96,10 +96,16 @@ pub struct StrutConfig {
     /// Valve 1.
     pub valve_1: ValveSection,
     /// Accumulator 2 (full layout only).
-    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "Option::is_none"))]
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
     pub accumulator_2: Option<AccumulatorParams>,
     /// Valve 2 (full layout only).
-    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "Option::is_none"))]
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
     pub valve_2: Option<ValveSection>,
     /// Flow split (used by the full layout).
     pub flow_split: SplitParams,
@@ -165,8 +171,16 @@ macro_rules! valve_params {
     };
 }
 
-const ACC_1: [ParamInfo; 5] = accumulator_params!("accumulator_1", "paper: 7 MPa (test layout, Section 2), 3.65 MPa (full layout, Section 5.3)", "assumed 0.16 l for the test unit (not given); 0.11 l in the full layout (paper, Section 5.3)");
-const ACC_2: [ParamInfo; 5] = accumulator_params!("accumulator_2", "paper, Section 5.3: 3.65 MPa", "paper, Section 5.3: 0.16 l (with 0.11 l: 0.27 l in all)");
+const ACC_1: [ParamInfo; 5] = accumulator_params!(
+    "accumulator_1",
+    "paper: 7 MPa (test layout, Section 2), 3.65 MPa (full layout, Section 5.3)",
+    "assumed 0.16 l for the test unit (not given); 0.11 l in the full layout (paper, Section 5.3)"
+);
+const ACC_2: [ParamInfo; 5] = accumulator_params!(
+    "accumulator_2",
+    "paper, Section 5.3: 3.65 MPa",
+    "paper, Section 5.3: 0.16 l (with 0.11 l: 0.27 l in all)"
+);
 const VALVE_1: [ParamInfo; 8] = valve_params!("valve_1", "open (the paper's V1; the tested valve)");
 const VALVE_2: [ParamInfo; 8] = valve_params!("valve_2", "closed (the paper's V2: the fail-safe)");
 
@@ -234,14 +248,26 @@ impl StrutConfig {
     pub fn test_layout() -> Self {
         Self {
             layout: Layout::Single,
-            strut: StrutSection { piston_diameter_m: 0.032, atmospheric_pressure_pa: 101_325.0 },
-            oil: OilParams { volume_m3: 190e-6, bulk_modulus_pa: 1.5e9, strut_side_volume_m3: 0.12e-3 },
-            accumulator_1: AccumulatorParams { gas_mass_model: GasMassModel::RealGas, ..AccumulatorParams::test_unit() },
+            strut: StrutSection {
+                piston_diameter_m: 0.032,
+                atmospheric_pressure_pa: 101_325.0,
+            },
+            oil: OilParams {
+                volume_m3: 190e-6,
+                bulk_modulus_pa: 1.5e9,
+                strut_side_volume_m3: 0.12e-3,
+            },
+            accumulator_1: AccumulatorParams {
+                gas_mass_model: GasMassModel::RealGas,
+                ..AccumulatorParams::test_unit()
+            },
             valve_1: valve_section(Normally::Open),
             accumulator_2: None,
             valve_2: None,
             flow_split: SplitParams::default(),
-            friction: FrictionSection { table_file: EMBEDDED.into() },
+            friction: FrictionSection {
+                table_file: EMBEDDED.into(),
+            },
         }
     }
 
@@ -249,7 +275,11 @@ impl StrutConfig {
     /// open in front of the smaller accumulator, valve 2 normally closed, so that with every
     /// current at zero the strut is the stiffer single-accumulator spring (the fail-safe).
     pub fn full_layout() -> Self {
-        let acc = |v0: f64| AccumulatorParams { charge_pressure_pa: 3.65e6, charge_volume_m3: v0, ..AccumulatorParams::test_unit() };
+        let acc = |v0: f64| AccumulatorParams {
+            charge_pressure_pa: 3.65e6,
+            charge_volume_m3: v0,
+            ..AccumulatorParams::test_unit()
+        };
         Self {
             layout: Layout::Full,
             accumulator_1: acc(0.11e-3),
@@ -270,7 +300,10 @@ impl StrutConfig {
     fn valve_params(v: &ValveSection) -> ValveParams {
         ValveParams {
             normally: v.normally,
-            response: CurrentResponse { closing_time_constant_s: v.closing_time_constant_s, opening_time_constant_s: v.opening_time_constant_s },
+            response: CurrentResponse {
+                closing_time_constant_s: v.closing_time_constant_s,
+                opening_time_constant_s: v.opening_time_constant_s,
+            },
             max_current_a: v.max_current_a,
             blocking_threshold_a: v.blocking_threshold_a,
         }
@@ -280,31 +313,70 @@ impl StrutConfig {
     pub fn valve_map(v: &ValveSection, base_dir: &Path) -> Result<ValveMap, ConfigError> {
         let transform = match v.map_transform {
             TransformName::None => MapTransform::None,
-            TransformName::Asinh => MapTransform::Asinh { scale_pa: v.map_transform_scale_pa },
+            TransformName::Asinh => MapTransform::Asinh {
+                scale_pa: v.map_transform_scale_pa,
+            },
         };
-        let (text, name) = load(&v.map_file, base_dir, crate::data::VALVE_MAP_CSV, crate::data::VALVE_MAP_NAME)?;
+        let (text, name) = load(
+            &v.map_file,
+            base_dir,
+            crate::data::VALVE_MAP_CSV,
+            crate::data::VALVE_MAP_NAME,
+        )?;
         ValveMap::from_csv(&text, &name, transform, v.max_current_a)
     }
 
     /// Reads and builds the friction curve.
     pub fn friction_curve(&self, base_dir: &Path) -> Result<FrictionCurve, ConfigError> {
-        let (text, name) = load(&self.friction.table_file, base_dir, crate::data::FRICTION_CSV, crate::data::FRICTION_NAME)?;
+        let (text, name) = load(
+            &self.friction.table_file,
+            base_dir,
+            crate::data::FRICTION_CSV,
+            crate::data::FRICTION_NAME,
+        )?;
         FrictionCurve::from_csv(&text, &name)
     }
 
     /// The strut parameters, with data files read relative to `base_dir`.
     pub fn strut_params(&self, base_dir: &Path) -> Result<StrutParams, ConfigError> {
-        let mut branches = vec![BranchParams { accumulator: self.accumulator_1, map: Self::valve_map(&self.valve_1, base_dir)?, valve: Self::valve_params(&self.valve_1) }];
+        let mut branches = vec![BranchParams {
+            accumulator: self.accumulator_1,
+            map: Self::valve_map(&self.valve_1, base_dir)?,
+            valve: Self::valve_params(&self.valve_1),
+        }];
         match (self.layout, &self.accumulator_2, &self.valve_2) {
             (Layout::Single, None, None) => {}
-            (Layout::Single, _, _) => return Err(ConfigError::Other("layout = \"single\" takes no [accumulator_2] or [valve_2] section".into())),
-            (Layout::Full, Some(a), Some(v)) => {
-                let same = v.map_file == self.valve_1.map_file && v.map_transform == self.valve_1.map_transform && v.map_transform_scale_pa == self.valve_1.map_transform_scale_pa && v.max_current_a == self.valve_1.max_current_a;
-                let map = if same { branches[0].map.clone() } else { Self::valve_map(v, base_dir)? };
-                branches.push(BranchParams { accumulator: *a, map, valve: Self::valve_params(v) })
+            (Layout::Single, _, _) => {
+                return Err(ConfigError::Other(
+                    "layout = \"single\" takes no [accumulator_2] or [valve_2] section".into(),
+                ))
             }
-            (Layout::Full, None, _) => return Err(ConfigError::Other("layout = \"full\" needs an [accumulator_2] section".into())),
-            (Layout::Full, _, None) => return Err(ConfigError::Other("layout = \"full\" needs a [valve_2] section".into())),
+            (Layout::Full, Some(a), Some(v)) => {
+                let same = v.map_file == self.valve_1.map_file
+                    && v.map_transform == self.valve_1.map_transform
+                    && v.map_transform_scale_pa == self.valve_1.map_transform_scale_pa
+                    && v.max_current_a == self.valve_1.max_current_a;
+                let map = if same {
+                    branches[0].map.clone()
+                } else {
+                    Self::valve_map(v, base_dir)?
+                };
+                branches.push(BranchParams {
+                    accumulator: *a,
+                    map,
+                    valve: Self::valve_params(v),
+                })
+            }
+            (Layout::Full, None, _) => {
+                return Err(ConfigError::Other(
+                    "layout = \"full\" needs an [accumulator_2] section".into(),
+                ))
+            }
+            (Layout::Full, _, None) => {
+                return Err(ConfigError::Other(
+                    "layout = \"full\" needs a [valve_2] section".into(),
+                ))
+            }
         }
         Ok(StrutParams {
             piston_diameter_m: self.strut.piston_diameter_m,
@@ -346,9 +418,7 @@ mod tests {
 
     #[test]
     fn default_configuration_builds() {
-        let s = StrutConfig::test_layout()
-            .build(Path::new("."))
-            .unwrap();
+        let s = StrutConfig::test_layout().build(Path::new(".")).unwrap();
         assert!((s.area_m2() - 8.0425e-4).abs() < 1e-7);
     }
 

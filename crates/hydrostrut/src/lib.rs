@@ -15,6 +15,8 @@
 //! and the force resisting it are negative; extension and the force resisting it are positive.
 //! All quantities are SI.
 #![warn(missing_docs)]
+// Index loops over accumulators and nodes mirror the equations they implement.
+#![allow(clippy::needless_range_loop)]
 
 pub mod error;
 pub mod gas;
@@ -25,6 +27,7 @@ pub mod strut;
 pub use error::{ConfigError, DataError, GasError, StepError};
 pub mod accumulator;
 pub mod bench;
+pub mod characterise;
 pub mod config;
 pub mod data;
 pub mod friction;

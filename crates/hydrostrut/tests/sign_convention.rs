@@ -8,9 +8,7 @@ use std::path::Path;
 
 #[test]
 fn compression_and_the_force_resisting_it_are_negative() {
-    let strut = StrutConfig::test_layout()
-        .build(Path::new("."))
-        .unwrap();
+    let strut = StrutConfig::test_layout().build(Path::new(".")).unwrap();
     let rest = StrutInput::default();
     let (_, at_rest) = strut.start(0.0, &rest).unwrap();
     // the gas spring pushes the rod out: a negative (compressive-resisting) force at rest

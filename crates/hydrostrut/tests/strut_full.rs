@@ -24,7 +24,13 @@ fn section_5_2_input() -> InputSeries {
     let mut s = signal::triangle(0.04, 0.4, 1.0, 0.001, 0.9, Some(nc(0.9))).unwrap();
     // stop at the bottom of the stroke: keep the first quarter and a half, then hold
     let keep = s.time_s.iter().position(|&t| t >= 0.25).unwrap();
-    for v in [&mut s.time_s, &mut s.displacement_m, &mut s.velocity_m_s, &mut s.current_1_a, &mut s.current_2_a] {
+    for v in [
+        &mut s.time_s,
+        &mut s.displacement_m,
+        &mut s.velocity_m_s,
+        &mut s.current_1_a,
+        &mut s.current_2_a,
+    ] {
         v.truncate(keep + 1);
     }
     let (t_end, x_end) = (*s.time_s.last().unwrap(), *s.displacement_m.last().unwrap());
@@ -42,8 +48,15 @@ fn section_5_2_input() -> InputSeries {
 fn check_conservation(out: &[StepOutput]) {
     let last = out.last().unwrap();
     let received = last.oil_received_1_m3 + last.oil_received_2_m3 + last.oil_stored_m3;
-    let scale = out.iter().map(|o| o.oil_displaced_m3.abs()).fold(0.0, f64::max);
-    assert!((received - last.oil_displaced_m3).abs() <= 1e-9 * scale, "displaced {} received {received}", last.oil_displaced_m3);
+    let scale = out
+        .iter()
+        .map(|o| o.oil_displaced_m3.abs())
+        .fold(0.0, f64::max);
+    assert!(
+        (received - last.oil_displaced_m3).abs() <= 1e-9 * scale,
+        "displaced {} received {received}",
+        last.oil_displaced_m3
+    );
 }
 
 #[test]
@@ -51,16 +64,29 @@ fn accumulators_equalise_after_the_piston_stops() {
     for method in [SplitMethod::Brent, SplitMethod::Paper] {
         let strut = full(method);
         let out = simulate_collect(&strut, &section_5_2_input()).unwrap();
-        let worst = out.iter().map(|o| o.equilibrium_error_pa).fold(0.0, f64::max);
+        let worst = out
+            .iter()
+            .map(|o| o.equilibrium_error_pa)
+            .fold(0.0, f64::max);
         assert!(worst <= 0.1, "{method:?}: equilibrium error {worst} Pa");
         // while moving, the two accumulators differ (different volumes, flows and drops) ...
         let moving = out.iter().find(|o| (o.time_s - 0.2).abs() < 1e-9).unwrap();
-        assert!((moving.p_gas_1_pa - moving.p_gas_2_pa).abs() > 1e4, "{method:?}: {moving:?}");
+        assert!(
+            (moving.p_gas_1_pa - moving.p_gas_2_pa).abs() > 1e4,
+            "{method:?}: {moving:?}"
+        );
         // ... and after the stop, flow between them removes the difference (Figure 20)
         let stop = out.iter().find(|o| (o.time_s - 0.26).abs() < 1e-9).unwrap();
         let end = out.last().unwrap();
-        assert!(stop.q_1_m3_s.abs() > 0.0 && (stop.q_1_m3_s + stop.q_2_m3_s).abs() < 1e-12, "{method:?}: inter-accumulator flow at rest");
-        assert!((end.p_gas_1_pa - end.p_gas_2_pa).abs() < 50.0, "{method:?}: residual difference {} Pa", end.p_gas_1_pa - end.p_gas_2_pa);
+        assert!(
+            stop.q_1_m3_s.abs() > 0.0 && (stop.q_1_m3_s + stop.q_2_m3_s).abs() < 1e-12,
+            "{method:?}: inter-accumulator flow at rest"
+        );
+        assert!(
+            (end.p_gas_1_pa - end.p_gas_2_pa).abs() < 50.0,
+            "{method:?}: residual difference {} Pa",
+            end.p_gas_1_pa - end.p_gas_2_pa
+        );
         check_conservation(&out);
     }
 }
@@ -71,7 +97,10 @@ fn both_methods_keep_equilibrium_and_conserve_oil_on_a_sine() {
     let mut forces = Vec::new();
     for method in [SplitMethod::Brent, SplitMethod::Paper] {
         let out = simulate_collect(&full(method), &series).unwrap();
-        let worst = out.iter().map(|o| o.equilibrium_error_pa).fold(0.0, f64::max);
+        let worst = out
+            .iter()
+            .map(|o| o.equilibrium_error_pa)
+            .fold(0.0, f64::max);
         assert!(worst <= 0.1, "{method:?}: equilibrium error {worst} Pa");
         check_conservation(&out);
         // the strut pressure is the same along both paths
@@ -81,7 +110,11 @@ fn both_methods_keep_equilibrium_and_conserve_oil_on_a_sine() {
         }
         forces.push(out.iter().map(|o| o.force_n).collect::<Vec<_>>());
     }
-    let diff = forces[0].iter().zip(&forces[1]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    let diff = forces[0]
+        .iter()
+        .zip(&forces[1])
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
     assert!(diff < 1e-3, "the methods differ by {diff} N");
 }
 
@@ -92,7 +125,12 @@ fn spring_rate(i1: f64, i2: f64) -> f64 {
     c.accumulator_1.thermal_time_constant_s = 0.0;
     c.accumulator_2.as_mut().unwrap().thermal_time_constant_s = 0.0;
     let strut = c.build(Path::new(".")).unwrap();
-    let at = |x: f64| StrutInput { displacement_m: x, velocity_m_s: 0.0, current_1_a: i1, current_2_a: i2 };
+    let at = |x: f64| StrutInput {
+        displacement_m: x,
+        velocity_m_s: 0.0,
+        current_1_a: i1,
+        current_2_a: i2,
+    };
     let (mut s, f0) = strut.start(0.0, &at(0.0)).unwrap();
     let mut f = f0;
     for k in 1..=200 {
@@ -108,14 +146,23 @@ fn four_spring_characteristics_in_the_expected_order() {
     let acc1 = spring_rate(0.0, nc(1.5));
     let blocked = spring_rate(1.5, nc(1.5));
     // forces grow in compression: negative force per negative displacement is a positive rate
-    assert!(both > 0.0 && both < acc2 && acc2 < acc1 && acc1 < blocked, "{both} {acc2} {acc1} {blocked}");
+    assert!(
+        both > 0.0 && both < acc2 && acc2 < acc1 && acc1 < blocked,
+        "{both} {acc2} {acc1} {blocked}"
+    );
     // isothermal ideal-gas estimate of the soft rate: A^2 P0 / V, V = 0.27 l at 3.65 MPa
     let a = std::f64::consts::PI * 0.016f64.powi(2);
     let estimate = a * a * 3.65e6 / 0.27e-3;
-    assert!((both / estimate - 1.0).abs() < 0.15, "soft rate {both} vs {estimate}");
+    assert!(
+        (both / estimate - 1.0).abs() < 0.15,
+        "soft rate {both} vs {estimate}"
+    );
     // both blocked: only the strut-side oil, A^2 beta / V_oil = 8 MN/m
     let oil = a * a * 1.5e9 / 0.12e-3;
-    assert!((blocked / oil - 1.0).abs() < 0.01, "blocked rate {blocked} vs {oil}");
+    assert!(
+        (blocked / oil - 1.0).abs() < 0.01,
+        "blocked rate {blocked} vs {oil}"
+    );
 }
 
 #[test]

@@ -156,15 +156,22 @@ impl BwrConstants {
         let y = k.b * rt - k.a;
         let aa = k.a * k.alpha * iv3 * iv3;
         let pressure = rt * iv + x * iv2 + y * iv3 + aa + exp_term * it2;
-        let dp_dt = k.r * iv + (k.b0 * k.r + 2.0 * k.c0 * it3) * iv2 + k.b * k.r * iv3 - 2.0 * exp_term * it3;
+        let dp_dt = k.r * iv + (k.b0 * k.r + 2.0 * k.c0 * it3) * iv2 + k.b * k.r * iv3
+            - 2.0 * exp_term * it3;
         let shape = k.c * e * iv4 * (2.0 * g * g - 3.0 - 3.0 * g);
         let dp_dv = -rt * iv2 - 2.0 * x * iv3 - 3.0 * y * iv4 - 6.0 * aa * iv + shape * it2;
         let ig = 1.0 / k.gamma;
-        let cv_residual = 6.0 * it3 * (k.c0 * iv - k.c * ig) + 3.0 * k.c * it3 * (2.0 * ig + iv2) * e;
+        let cv_residual =
+            6.0 * it3 * (k.c0 * iv - k.c * ig) + 3.0 * k.c * it3 * (2.0 * ig + iv2) * e;
         let integral = -(1.0 - e) * ig + 0.5 * e * iv2;
-        let s_residual = -(k.b0 * k.r + 2.0 * k.c0 * it3) * iv - 0.5 * k.b * k.r * iv2 - 2.0 * k.c * it3 * integral;
+        let s_residual = -(k.b0 * k.r + 2.0 * k.c0 * it3) * iv
+            - 0.5 * k.b * k.r * iv2
+            - 2.0 * k.c * it3 * integral;
         let d2p_dt2 = (-6.0 * k.c0 * iv2 + 6.0 * exp_term) * it3 * it;
-        let d2p_dtdv = -k.r * iv2 - 2.0 * (k.b0 * k.r + 2.0 * k.c0 * it3) * iv3 - 3.0 * k.b * k.r * iv4 - 2.0 * shape * it3;
+        let d2p_dtdv = -k.r * iv2
+            - 2.0 * (k.b0 * k.r + 2.0 * k.c0 * it3) * iv3
+            - 3.0 * k.b * k.r * iv4
+            - 2.0 * shape * it3;
         BwrPoint {
             pressure,
             dp_dt,
@@ -259,10 +266,19 @@ mod tests {
                 assert!((dsdt * t - p.cv_residual).abs() < 1e-6 * p.cv_residual.abs().max(1.0));
                 // cv_res = T * integral of d2P/dT2: check d(cv_res)/dv = T d2P/dT2.
                 let d2pdt2 = fd(|t| k.eval(t, v).dp_dt, t, 1e-3);
-                assert!((k.d2p_dt2(t, v) - d2pdt2).abs() < 1e-6 * d2pdt2.abs().max(1e-3), "d2P/dT2 at {t} {rho}");
-                assert!((p.d2p_dt2 - d2pdt2).abs() < 1e-6 * d2pdt2.abs().max(1e-3), "d2P/dT2 at {t} {rho}");
+                assert!(
+                    (k.d2p_dt2(t, v) - d2pdt2).abs() < 1e-6 * d2pdt2.abs().max(1e-3),
+                    "d2P/dT2 at {t} {rho}"
+                );
+                assert!(
+                    (p.d2p_dt2 - d2pdt2).abs() < 1e-6 * d2pdt2.abs().max(1e-3),
+                    "d2P/dT2 at {t} {rho}"
+                );
                 let d2pdtdv = fd(|v| k.eval(t, v).dp_dt, v, v * 1e-6);
-                assert!((p.d2p_dtdv - d2pdtdv).abs() < 1e-6 * d2pdtdv.abs(), "d2P/dTdv at {t} {rho}");
+                assert!(
+                    (p.d2p_dtdv - d2pdtdv).abs() < 1e-6 * d2pdtdv.abs(),
+                    "d2P/dTdv at {t} {rho}"
+                );
                 let dcvdv = fd(|v| k.eval(t, v).cv_residual, v, v * 1e-6);
                 assert!(
                     (dcvdv - t * d2pdt2).abs() < 1e-5 * (t * d2pdt2).abs().max(1e-3),

@@ -143,7 +143,12 @@ impl IdealTable {
                 [cv, dcv, c.entropy_integral(t), cv / t]
             })
             .collect();
-        Self { t0: Self::T_MIN, h, nodes, source: c }
+        Self {
+            t0: Self::T_MIN,
+            h,
+            nodes,
+            source: c,
+        }
     }
 
     /// The correlation tabulated.
@@ -163,7 +168,9 @@ impl IdealTable {
         let x = s - k as f64;
         let (a, b) = (&self.nodes[k], &self.nodes[k + 1]);
         let x2 = x * x;
-        (6.0 * x2 - 6.0 * x) * (a[0] - b[0]) / self.h + (3.0 * x2 - 4.0 * x + 1.0) * a[1] + (3.0 * x2 - 2.0 * x) * b[1]
+        (6.0 * x2 - 6.0 * x) * (a[0] - b[0]) / self.h
+            + (3.0 * x2 - 4.0 * x + 1.0) * a[1]
+            + (3.0 * x2 - 2.0 * x) * b[1]
     }
 
     /// `(c_v0, integral c_v0/T dT, dc_v0/dT)` at `t` (K) in one pass.
@@ -171,7 +178,11 @@ impl IdealTable {
     pub fn eval3(&self, t: f64) -> (f64, f64, f64) {
         let s = (t - self.t0) / self.h;
         if !(s >= 0.0 && s < (self.nodes.len() - 1) as f64) {
-            return (self.source.cv0(t), self.source.entropy_integral(t), self.dcv0_dt(t));
+            return (
+                self.source.cv0(t),
+                self.source.entropy_integral(t),
+                self.dcv0_dt(t),
+            );
         }
         let k = s as usize;
         let x = s - k as f64;
@@ -182,8 +193,14 @@ impl IdealTable {
         let h10 = (x3 - 2.0 * x2 + x) * self.h;
         let h01 = -2.0 * x3 + 3.0 * x2;
         let h11 = (x3 - x2) * self.h;
-        let d = (6.0 * x2 - 6.0 * x) * (a[0] - b[0]) / self.h + (3.0 * x2 - 4.0 * x + 1.0) * a[1] + (3.0 * x2 - 2.0 * x) * b[1];
-        (h00 * a[0] + h10 * a[1] + h01 * b[0] + h11 * b[1], h00 * a[2] + h10 * a[3] + h01 * b[2] + h11 * b[3], d)
+        let d = (6.0 * x2 - 6.0 * x) * (a[0] - b[0]) / self.h
+            + (3.0 * x2 - 4.0 * x + 1.0) * a[1]
+            + (3.0 * x2 - 2.0 * x) * b[1];
+        (
+            h00 * a[0] + h10 * a[1] + h01 * b[0] + h11 * b[1],
+            h00 * a[2] + h10 * a[3] + h01 * b[2] + h11 * b[3],
+            d,
+        )
     }
 
     /// `(c_v0, integral c_v0/T dT)` at `t` (K): from the table inside its range, from the
@@ -203,7 +220,10 @@ impl IdealTable {
         let h10 = (x3 - 2.0 * x2 + x) * self.h;
         let h01 = -2.0 * x3 + 3.0 * x2;
         let h11 = (x3 - x2) * self.h;
-        (h00 * a[0] + h10 * a[1] + h01 * b[0] + h11 * b[1], h00 * a[2] + h10 * a[3] + h01 * b[2] + h11 * b[3])
+        (
+            h00 * a[0] + h10 * a[1] + h01 * b[0] + h11 * b[1],
+            h00 * a[2] + h10 * a[3] + h01 * b[2] + h11 * b[3],
+        )
     }
 }
 
@@ -220,7 +240,8 @@ mod table_tests {
             let temp = 100.0 + 0.1 * k as f64 + 0.0173;
             let (cv, s) = t.eval(temp);
             worst = worst.max((cv / c.cv0(temp) - 1.0).abs());
-            worst = worst.max((s - c.entropy_integral(temp)).abs() / c.entropy_integral(temp).abs());
+            worst =
+                worst.max((s - c.entropy_integral(temp)).abs() / c.entropy_integral(temp).abs());
         }
         assert!(worst < 1e-11, "{worst}");
         for &temp in &[150.3, 293.15, 612.7, 50.0] {
@@ -228,7 +249,10 @@ mod table_tests {
             assert_eq!((a, b), t.eval(temp));
             assert!((d3 - t.dcv0_dt(temp)).abs() < 1e-12);
             let fd = (c.cv0(temp + 1e-3) - c.cv0(temp - 1e-3)) / 2e-3;
-            assert!((t.dcv0_dt(temp) - fd).abs() < 1e-6 * fd.abs().max(1e-3), "{temp}");
+            assert!(
+                (t.dcv0_dt(temp) - fd).abs() < 1e-6 * fd.abs().max(1e-3),
+                "{temp}"
+            );
         }
         assert_eq!(t.eval(50.0).0, c.cv0(50.0));
     }

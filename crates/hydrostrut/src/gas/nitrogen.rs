@@ -98,7 +98,11 @@ impl Nitrogen {
         let b = self.bwr.eval(t, v);
         let (cv0, s0, dcv0) = match self.ideal_table {
             Some(table) => table.eval3(t),
-            None => (self.ideal.cv0(t), self.ideal.entropy_integral(t), (self.ideal.cv0(t + 1e-3) - self.ideal.cv0(t - 1e-3)) / 2e-3),
+            None => (
+                self.ideal.cv0(t),
+                self.ideal.entropy_integral(t),
+                (self.ideal.cv0(t + 1e-3) - self.ideal.cv0(t - 1e-3)) / 2e-3,
+            ),
         };
         GasPoint {
             temperature_k: t,
@@ -263,8 +267,12 @@ mod tests {
             let v = 1.0 / rho;
             let g = n.point(t, v);
             let h = v * 1e-3;
-            let tp = n.temperature_at_entropy(g.entropy_j_kg_k, v + h, t).unwrap();
-            let tm = n.temperature_at_entropy(g.entropy_j_kg_k, v - h, t).unwrap();
+            let tp = n
+                .temperature_at_entropy(g.entropy_j_kg_k, v + h, t)
+                .unwrap();
+            let tm = n
+                .temperature_at_entropy(g.entropy_j_kg_k, v - h, t)
+                .unwrap();
             let fd = (tp - 2.0 * t + tm) / (h * h);
             let c = n.isentrope_curvature(&g);
             assert!((c / fd - 1.0).abs() < 1e-4, "{t} {rho}: {c} vs {fd}");

@@ -91,7 +91,13 @@ pub enum SplitError {
 
 /// Finds a bracket `[lo, hi]` with `R(lo) <= 0 <= R(hi)` starting from `guess`, expanding
 /// geometrically from the step `delta`. Returns the bracket and the residuals at its ends.
-fn bracket<F: FnMut(f64) -> Option<f64>>(r: &mut F, guess: f64, r_guess: f64, delta: f64, evaluations: &mut usize) -> Result<(f64, f64, f64, f64), SplitError> {
+fn bracket<F: FnMut(f64) -> Option<f64>>(
+    r: &mut F,
+    guess: f64,
+    r_guess: f64,
+    delta: f64,
+    evaluations: &mut usize,
+) -> Result<(f64, f64, f64, f64), SplitError> {
     let dir = if r_guess > 0.0 { -1.0 } else { 1.0 };
     let mut step = delta;
     let (mut near, mut r_near) = (guess, r_guess);
@@ -100,40 +106,71 @@ fn bracket<F: FnMut(f64) -> Option<f64>>(r: &mut F, guess: f64, r_guess: f64, de
         let r_far = r(far).ok_or(SplitError::Evaluation)?;
         *evaluations += 1;
         if !r_far.is_finite() {
-            return Err(SplitError::NotBracketed { q1: far, residual_pa: r_far });
+            return Err(SplitError::NotBracketed {
+                q1: far,
+                residual_pa: r_far,
+            });
         }
         if (r_far > 0.0) != (r_guess > 0.0) || r_far == 0.0 {
-            return Ok(if dir > 0.0 { (near, far, r_near, r_far) } else { (far, near, r_far, r_near) });
+            return Ok(if dir > 0.0 {
+                (near, far, r_near, r_far)
+            } else {
+                (far, near, r_far, r_near)
+            });
         }
         if (r_far - r_guess) * dir < 0.0 {
             // moving away from the root made the residual worse: not monotonic
-            return Err(SplitError::NotBracketed { q1: far, residual_pa: r_far });
+            return Err(SplitError::NotBracketed {
+                q1: far,
+                residual_pa: r_far,
+            });
         }
         near = far;
         r_near = r_far;
         step *= 4.0;
     }
-    Err(SplitError::NotBracketed { q1: near, residual_pa: r_near })
+    Err(SplitError::NotBracketed {
+        q1: near,
+        residual_pa: r_near,
+    })
 }
 
 /// Solves the flow split. `r(q1)` evaluates the residual (`None` if an accumulator fails),
 /// `q3` is the piston flow, `guess` a prediction of `q1`, `scale` a flow scale for the first
 /// bracket (m3/s).
-pub fn solve<F: FnMut(f64) -> Option<f64>>(mut r: F, q3: f64, guess: f64, scale: f64, p: &SplitParams) -> Result<Split, SplitError> {
+pub fn solve<F: FnMut(f64) -> Option<f64>>(
+    mut r: F,
+    q3: f64,
+    guess: f64,
+    scale: f64,
+    p: &SplitParams,
+) -> Result<Split, SplitError> {
     match p.method {
         SplitMethod::Brent => solve_brent(&mut r, guess, scale, p),
         SplitMethod::Paper => solve_paper(&mut r, q3, scale, p),
     }
 }
 
-fn solve_brent<F: FnMut(f64) -> Option<f64>>(r: &mut F, guess: f64, scale: f64, p: &SplitParams) -> Result<Split, SplitError> {
+fn solve_brent<F: FnMut(f64) -> Option<f64>>(
+    r: &mut F,
+    guess: f64,
+    scale: f64,
+    p: &SplitParams,
+) -> Result<Split, SplitError> {
     let mut evaluations = 1;
     let r0 = r(guess).ok_or(SplitError::Evaluation)?;
     if !r0.is_finite() {
-        return Err(SplitError::NotBracketed { q1: guess, residual_pa: r0 });
+        return Err(SplitError::NotBracketed {
+            q1: guess,
+            residual_pa: r0,
+        });
     }
     if r0.abs() <= p.tolerance_pa {
-        return Ok(Split { q1: guess, residual_pa: r0, evaluations });
+        return Ok(Split {
+            q1: guess,
+            residual_pa: r0,
+            evaluations,
+        });
     }
     let (lo, hi, _, _) = bracket(r, guess, r0, scale, &mut evaluations)?;
     let mut failed = false;
@@ -159,14 +196,33 @@ fn solve_brent<F: FnMut(f64) -> Option<f64>>(r: &mut F, guess: f64, scale: f64, 
         return Err(SplitError::Evaluation);
     }
     match out {
-        Ok(root) => Ok(Split { q1: root.x, residual_pa: root.f, evaluations: evaluations + root.evaluations }),
-        Err(BrentError::MaxIterations(root)) => Ok(Split { q1: root.x, residual_pa: root.f, evaluations: evaluations + root.evaluations }),
-        Err(BrentError::NotBracketed { fa, .. }) => Err(SplitError::NotBracketed { q1: lo, residual_pa: fa }),
-        Err(BrentError::NonFinite { x }) => Err(SplitError::NotBracketed { q1: x, residual_pa: f64::NAN }),
+        Ok(root) => Ok(Split {
+            q1: root.x,
+            residual_pa: root.f,
+            evaluations: evaluations + root.evaluations,
+        }),
+        Err(BrentError::MaxIterations(root)) => Ok(Split {
+            q1: root.x,
+            residual_pa: root.f,
+            evaluations: evaluations + root.evaluations,
+        }),
+        Err(BrentError::NotBracketed { fa, .. }) => Err(SplitError::NotBracketed {
+            q1: lo,
+            residual_pa: fa,
+        }),
+        Err(BrentError::NonFinite { x }) => Err(SplitError::NotBracketed {
+            q1: x,
+            residual_pa: f64::NAN,
+        }),
     }
 }
 
-fn solve_paper<F: FnMut(f64) -> Option<f64>>(r: &mut F, q3: f64, scale: f64, p: &SplitParams) -> Result<Split, SplitError> {
+fn solve_paper<F: FnMut(f64) -> Option<f64>>(
+    r: &mut F,
+    q3: f64,
+    scale: f64,
+    p: &SplitParams,
+) -> Result<Split, SplitError> {
     let mut failed = false;
     let mut evaluations = 0;
     let mut eval = |q: f64, evaluations: &mut usize, failed: &mut bool| -> f64 {
@@ -191,7 +247,11 @@ fn solve_paper<F: FnMut(f64) -> Option<f64>>(r: &mut F, q3: f64, scale: f64, p: 
             |f| eval(f * q3, &mut evaluations, &mut failed).abs(),
             0.0,
             1.0,
-            FminbndOptions { xatol: 1e-12, max_evaluations: p.paper_max_evaluations, fstop: p.tolerance_pa },
+            FminbndOptions {
+                xatol: 1e-12,
+                max_evaluations: p.paper_max_evaluations,
+                fstop: p.tolerance_pa,
+            },
         );
         if failed {
             return Err(SplitError::Evaluation);
@@ -224,7 +284,11 @@ fn solve_paper<F: FnMut(f64) -> Option<f64>>(r: &mut F, q3: f64, scale: f64, p: 
             },
             lo,
             hi,
-            FminbndOptions { xatol: 1e-300, max_evaluations: p.paper_max_evaluations, fstop: p.tolerance_pa },
+            FminbndOptions {
+                xatol: 1e-300,
+                max_evaluations: p.paper_max_evaluations,
+                fstop: p.tolerance_pa,
+            },
         );
         if failed2 {
             return Err(SplitError::Evaluation);
@@ -236,7 +300,11 @@ fn solve_paper<F: FnMut(f64) -> Option<f64>>(r: &mut F, q3: f64, scale: f64, p: 
     if failed {
         return Err(SplitError::Evaluation);
     }
-    Ok(Split { q1, residual_pa: res, evaluations })
+    Ok(Split {
+        q1,
+        residual_pa: res,
+        evaluations,
+    })
 }
 
 #[cfg(test)]
@@ -252,14 +320,20 @@ mod tests {
     #[test]
     fn both_methods_find_the_root_inside_and_outside_the_piston_flow() {
         for method in [SplitMethod::Brent, SplitMethod::Paper] {
-            let p = SplitParams { method, ..SplitParams::default() };
+            let p = SplitParams {
+                method,
+                ..SplitParams::default()
+            };
             // root inside [0, q3]
             let s = solve(residual, 5e-4, 1e-4, 1e-6, &p).unwrap();
             assert!(s.residual_pa.abs() <= 0.1, "{method:?}: {s:?}");
             // root outside [0, q3] (inter-accumulator flow), and with the piston at rest
             for q3 in [1e-4, 0.0, -3e-4] {
                 let s = solve(residual, q3, 0.0, 1e-6, &p).unwrap();
-                assert!(s.residual_pa.abs() <= 0.1 && (s.q1 - 2e-4).abs() < 1e-10, "{method:?} q3 {q3}: {s:?}");
+                assert!(
+                    s.residual_pa.abs() <= 0.1 && (s.q1 - 2e-4).abs() < 1e-10,
+                    "{method:?} q3 {q3}: {s:?}"
+                );
             }
         }
     }
@@ -268,6 +342,9 @@ mod tests {
     fn a_residual_that_is_not_monotonic_is_reported() {
         let bumpy = |q: f64| Some(1.0 + (q * 1e4).sin() * 0.5 + 0.6 * (q * 1e4).cos().abs());
         let p = SplitParams::default();
-        assert!(matches!(solve(bumpy, 1e-4, 0.0, 1e-6, &p), Err(SplitError::NotBracketed { .. })));
+        assert!(matches!(
+            solve(bumpy, 1e-4, 0.0, 1e-6, &p),
+            Err(SplitError::NotBracketed { .. })
+        ));
     }
 }

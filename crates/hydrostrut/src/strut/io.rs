@@ -71,7 +71,9 @@ outputs! {
 pub const SINGLE_COLUMNS: usize = 15;
 
 /// The output columns of a strut with `accumulators` accumulators.
-pub fn output_columns(accumulators: usize) -> &'static [(&'static str, &'static str, &'static str)] {
+pub fn output_columns(
+    accumulators: usize,
+) -> &'static [(&'static str, &'static str, &'static str)] {
     if accumulators == 1 {
         &OUTPUT_COLUMNS[..SINGLE_COLUMNS]
     } else {

@@ -22,7 +22,9 @@
 
 use super::flow_split::{self, SplitError, SplitParams};
 use super::{StepOutput, StrutInput, StrutModel};
-use crate::accumulator::{Accumulator, AccumulatorParams, AdvanceError, Finished, GasState, Prepared};
+use crate::accumulator::{
+    Accumulator, AccumulatorParams, AdvanceError, Finished, GasState, Prepared,
+};
 use crate::error::{ConfigError, StepError};
 use crate::friction::FrictionCurve;
 use crate::valve::{Valve, ValveMap, ValveParams, ValveSlice};
@@ -115,7 +117,12 @@ fn positive(name: &str, value: f64, unit: &'static str) -> Result<(), ConfigErro
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {
-        Err(ConfigError::Invalid { name: name.into(), value, unit, reason: "must be finite and positive".into() })
+        Err(ConfigError::Invalid {
+            name: name.into(),
+            value,
+            unit,
+            reason: "must be finite and positive".into(),
+        })
     }
 }
 
@@ -149,36 +156,69 @@ impl Strut {
     pub fn new(p: StrutParams) -> Result<Self, ConfigError> {
         positive("strut.piston_diameter_m", p.piston_diameter_m, "m")?;
         if !(p.atmospheric_pressure_pa.is_finite() && p.atmospheric_pressure_pa >= 0.0) {
-            return Err(ConfigError::Invalid { name: "strut.atmospheric_pressure_pa".into(), value: p.atmospheric_pressure_pa, unit: "Pa", reason: "must be finite and not negative".into() });
+            return Err(ConfigError::Invalid {
+                name: "strut.atmospheric_pressure_pa".into(),
+                value: p.atmospheric_pressure_pa,
+                unit: "Pa",
+                reason: "must be finite and not negative".into(),
+            });
         }
         if !(p.oil.volume_m3.is_finite() && p.oil.volume_m3 >= 0.0) {
-            return Err(ConfigError::Invalid { name: "oil.volume_m3".into(), value: p.oil.volume_m3, unit: "m3", reason: "must be finite and not negative".into() });
+            return Err(ConfigError::Invalid {
+                name: "oil.volume_m3".into(),
+                value: p.oil.volume_m3,
+                unit: "m3",
+                reason: "must be finite and not negative".into(),
+            });
         }
         positive("oil.bulk_modulus_pa", p.oil.bulk_modulus_pa, "Pa")?;
         positive("oil.strut_side_volume_m3", p.oil.strut_side_volume_m3, "m3")?;
         positive("flow_split.tolerance_pa", p.split.tolerance_pa, "Pa")?;
-        positive("flow_split.paper_threshold_pa", p.split.paper_threshold_pa, "Pa")?;
+        positive(
+            "flow_split.paper_threshold_pa",
+            p.split.paper_threshold_pa,
+            "Pa",
+        )?;
         if p.branches.is_empty() || p.branches.len() > 2 {
-            return Err(ConfigError::Other(format!("a strut has 1 or 2 accumulators, not {}", p.branches.len())));
+            return Err(ConfigError::Other(format!(
+                "a strut has 1 or 2 accumulators, not {}",
+                p.branches.len()
+            )));
         }
         let area_m2 = std::f64::consts::PI * p.piston_diameter_m.powi(2) / 4.0;
         let mut acc = Vec::new();
         let mut valve = Vec::new();
         for (k, b) in p.branches.iter().enumerate() {
-            acc.push(Accumulator::with_prefix(b.accumulator, &format!("accumulator_{}.", k + 1))?);
-            valve.push(Valve::new(b.map.clone(), b.valve, area_m2, &format!("valve_{}.", k + 1))?);
+            acc.push(Accumulator::with_prefix(
+                b.accumulator,
+                &format!("accumulator_{}.", k + 1),
+            )?);
+            valve.push(Valve::new(
+                b.map.clone(),
+                b.valve,
+                area_m2,
+                &format!("valve_{}.", k + 1),
+            )?);
         }
         let n = acc.len();
         if n == 1 {
             acc.push(acc[0]);
             valve.push(valve[0].clone());
         }
-        let total_v0: f64 = p.branches.iter().map(|b| b.accumulator.charge_volume_m3).sum();
+        let total_v0: f64 = p
+            .branches
+            .iter()
+            .map(|b| b.accumulator.charge_volume_m3)
+            .sum();
         let mut kappa = [0.0; 2];
         let mut v0 = [0.0; 2];
         for k in 0..2 {
             v0[k] = acc[k].params().charge_volume_m3;
-            kappa[k] = if k < n { p.oil.volume_m3 / p.oil.bulk_modulus_pa * v0[k] / total_v0 } else { 0.0 };
+            kappa[k] = if k < n {
+                p.oil.volume_m3 / p.oil.bulk_modulus_pa * v0[k] / total_v0
+            } else {
+                0.0
+            };
         }
         let valve: [Valve; 2] = [valve[0].clone(), valve[1].clone()];
         Ok(Self {
@@ -198,6 +238,11 @@ impl Strut {
     /// Piston area `A`, m2.
     pub fn area_m2(&self) -> f64 {
         self.area_m2
+    }
+
+    /// Compliance of the oil between piston and valves, `V_strut_side / beta`, m3/Pa.
+    pub fn strut_side_compliance_m3_pa(&self) -> f64 {
+        self.kappa_strut_m3_pa
     }
 
     /// Number of accumulators (1 or 2).
@@ -231,9 +276,17 @@ impl Strut {
     }
 
     fn check_input(&self, time_s: f64, input: &StrutInput) -> Result<(), StepError> {
-        for (name, value) in [("displacement_m", input.displacement_m), ("velocity_m_s", input.velocity_m_s)] {
+        for (name, value) in [
+            ("displacement_m", input.displacement_m),
+            ("velocity_m_s", input.velocity_m_s),
+        ] {
             if !value.is_finite() {
-                return Err(StepError::BadInput { time_s, name, value, reason: "must be finite" });
+                return Err(StepError::BadInput {
+                    time_s,
+                    name,
+                    value,
+                    reason: "must be finite",
+                });
             }
         }
         let currents = [input.current_1_a, input.current_2_a];
@@ -241,7 +294,12 @@ impl Strut {
             let max = self.valve[k].params().max_current_a;
             let i = currents[k];
             if !(i >= 0.0 && i <= max) {
-                return Err(StepError::CurrentOutOfRange { time_s, valve: k + 1, current_a: i, max_a: max });
+                return Err(StepError::CurrentOutOfRange {
+                    time_s,
+                    valve: k + 1,
+                    current_a: i,
+                    max_a: max,
+                });
             }
         }
         Ok(())
@@ -253,9 +311,21 @@ impl Strut {
                 time_s,
                 accumulator: k + 1,
                 gas_volume_m3,
-                reason: format!("no gas volume left that the equation of state covers (charge volume {} m3)", self.v0[k]),
+                reason: format!(
+                    "no gas volume left that the equation of state covers (charge volume {} m3)",
+                    self.v0[k]
+                ),
             },
-            AdvanceError::NoConvergence { residual_m3 } => StepError::NoConvergence { time_s, what: if k == 0 { "accumulator 1 state" } else { "accumulator 2 state" }, iterations: 30, residual: residual_m3 },
+            AdvanceError::NoConvergence { residual_m3 } => StepError::NoConvergence {
+                time_s,
+                what: if k == 0 {
+                    "accumulator 1 state"
+                } else {
+                    "accumulator 2 state"
+                },
+                iterations: 30,
+                residual: residual_m3,
+            },
         }
     }
 
@@ -270,17 +340,35 @@ impl Strut {
         self.acc[k].equilibrium(self.v0[k] - received, self.kappa[k], self.p_atm)
     }
 
-    fn output(&self, s: &StrutState, input: &StrutInput, dp: [f64; 2], error_pa: f64) -> Result<StepOutput, StepError> {
+    fn output(
+        &self,
+        s: &StrutState,
+        input: &StrutInput,
+        dp: [f64; 2],
+        error_pa: f64,
+    ) -> Result<StepOutput, StepError> {
         let v = input.velocity_m_s;
         let p_strut = s.p_strut_pa;
         if p_strut.is_nan() || p_strut <= 0.0 {
-            let k = if self.n == 2 && dp[1].abs() > dp[0].abs() { 1 } else { 0 };
-            return Err(StepError::Cavitation { time_s: s.time_s, p_strut_pa: p_strut, p_gas_pa: s.gas[k].pressure_pa, dp_valve_pa: dp[k], velocity_m_s: v });
+            let k = if self.n == 2 && dp[1].abs() > dp[0].abs() {
+                1
+            } else {
+                0
+            };
+            return Err(StepError::Cavitation {
+                time_s: s.time_s,
+                p_strut_pa: p_strut,
+                p_gas_pa: s.gas[k].pressure_pa,
+                dp_valve_pa: dp[k],
+                velocity_m_s: v,
+            });
         }
         let friction = self.friction.force(v);
         let force = -self.area_m2 * (p_strut - self.p_atm) + friction;
         // split of the force into a spring part (gas pressure of the first open path) and damping
-        let k = (0..self.n).find(|&k| !self.valve[k].is_blocked(s.damping_current_a[k])).unwrap_or(0);
+        let k = (0..self.n)
+            .find(|&k| !self.valve[k].is_blocked(s.damping_current_a[k]))
+            .unwrap_or(0);
         let spring = -self.area_m2 * (s.gas[k].pressure_pa - self.p_atm);
         let mut o = StepOutput {
             time_s: s.time_s,
@@ -320,15 +408,44 @@ impl Strut {
     /// Residual of the flow split for a trial end flow `q1` into accumulator 1.
     #[inline]
     #[allow(clippy::too_many_arguments)]
-    fn trial(&self, q1: f64, q3: f64, dv3: f64, s: &StrutState, prep: &[Prepared; 2], vs: &[ValveSlice; 2], dt: f64, carry: bool) -> Result<(f64, Trial), (usize, AdvanceError)> {
+    fn trial(
+        &self,
+        q1: f64,
+        q3: f64,
+        dv3: f64,
+        s: &StrutState,
+        prep: &[Prepared; 2],
+        vs: &[ValveSlice; 2],
+        dt: f64,
+        carry: bool,
+    ) -> Result<(f64, Trial), (usize, AdvanceError)> {
         let d1 = 0.5 * (s.flow_m3_s[0] + q1) * dt;
         let received = [s.oil_received_m3[0] + d1, s.oil_received_m3[1] + dv3 - d1];
-        let fin = |k: usize| self.acc[k].finish_with(&prep[k], self.v0[k] - received[k], self.kappa[k], self.p_atm, carry).map_err(|e| (k, e));
+        let fin = |k: usize| {
+            self.acc[k]
+                .finish_with(
+                    &prep[k],
+                    self.v0[k] - received[k],
+                    self.kappa[k],
+                    self.p_atm,
+                    carry,
+                )
+                .map_err(|e| (k, e))
+        };
         let (f1, f2) = (fin(0)?, fin(1)?);
         let (d1, s1) = vs[0].pressure_drop_with_slope(q1);
         let (d2, s2) = vs[1].pressure_drop_with_slope(q3 - q1);
         let r = (f1.pressure_pa + d1) - (f2.pressure_pa + d2);
-        Ok((r, Trial { fin: [f1, f2], dp: [d1, d2], received, stiffness: [-f1.dp_dvgeom_pa_m3, -f2.dp_dvgeom_pa_m3], dp_slope: [s1, s2] }))
+        Ok((
+            r,
+            Trial {
+                fin: [f1, f2],
+                dp: [d1, d2],
+                received,
+                stiffness: [-f1.dp_dvgeom_pa_m3, -f2.dp_dvgeom_pa_m3],
+                dp_slope: [s1, s2],
+            },
+        ))
     }
 
     /// The flow split of a step with both valves open. Brent's method (the default) runs on
@@ -338,29 +455,54 @@ impl Strut {
     /// residual meets the tolerance (in practice after one or two). The paper's method, and
     /// Brent's should the linearisation not converge, run on the exact residual throughout.
     #[allow(clippy::too_many_arguments)]
-    fn split(&self, q3: f64, dv3: f64, s: &StrutState, prep: &[Prepared; 2], id: &[f64; 2], dt: f64, time_s: f64) -> Result<(f64, f64, Trial), StepError> {
+    fn split(
+        &self,
+        q3: f64,
+        dv3: f64,
+        s: &StrutState,
+        prep: &[Prepared; 2],
+        id: &[f64; 2],
+        dt: f64,
+        time_s: f64,
+    ) -> Result<(f64, f64, Trial), StepError> {
         let err = |(k, e): (usize, AdvanceError)| self.advance_error(time_s, k, e);
         // previous flow into accumulator 1, moved with the change of the piston flow
         let q3_prev = s.flow_m3_s[0] + s.flow_m3_s[1];
-        let fraction = if q3_prev != 0.0 { (s.flow_m3_s[0] / q3_prev).clamp(0.0, 1.0) } else { 0.5 };
+        let fraction = if q3_prev != 0.0 {
+            (s.flow_m3_s[0] / q3_prev).clamp(0.0, 1.0)
+        } else {
+            0.5
+        };
         let guess = s.flow_m3_s[0] + fraction * (q3 - q3_prev);
-        let scale = (1e-3 * q3.abs()).max(1e-3 * s.flow_m3_s[0].abs()).max(self.area_m2 * 1e-6);
+        let scale = (1e-3 * q3.abs())
+            .max(1e-3 * s.flow_m3_s[0].abs())
+            .max(self.area_m2 * 1e-6);
         let tol = self.split.tolerance_pa;
         let vs = [self.valve[0].at(id[0]), self.valve[1].at(id[1])];
         if self.split.method == flow_split::SplitMethod::Brent {
             let (mut q_a, mut r_a, mut t_a) = {
-                let (r, t) = self.trial(guess, q3, dv3, s, prep, &vs, dt, false).map_err(err)?;
+                let (r, t) = self
+                    .trial(guess, q3, dv3, s, prep, &vs, dt, false)
+                    .map_err(err)?;
                 (guess, r, t)
             };
             for _ in 0..6 {
                 if r_a.abs() <= tol {
                     return Ok((q_a, r_a, t_a));
                 }
-                let (p1, p2, k1, k2) = (t_a.fin[0].pressure_pa, t_a.fin[1].pressure_pa, t_a.stiffness[0], t_a.stiffness[1]);
+                let (p1, p2, k1, k2) = (
+                    t_a.fin[0].pressure_pa,
+                    t_a.fin[1].pressure_pa,
+                    t_a.stiffness[0],
+                    t_a.stiffness[1],
+                );
                 let half = 0.5 * dt;
                 let lin = |q: f64| {
                     let d = (q - q_a) * half;
-                    Some((p1 + k1 * d + vs[0].pressure_drop(q)) - (p2 - k2 * d + vs[1].pressure_drop(q3 - q)))
+                    Some(
+                        (p1 + k1 * d + vs[0].pressure_drop(q))
+                            - (p2 - k2 * d + vs[1].pressure_drop(q3 - q)),
+                    )
                 };
                 // start the bracket at the Newton estimate of the linearised root
                 let slope = (k1 + k2) * half + t_a.dp_slope[0] + t_a.dp_slope[1];
@@ -370,8 +512,20 @@ impl Strut {
                 } else {
                     (q_a, scale)
                 };
-                let root = flow_split::solve(lin, q3, start, width, &SplitParams { tolerance_pa: 0.1 * tol, ..self.split }).map_err(|e| split_error(time_s, e))?;
-                let (r, t) = self.trial(root.q1, q3, dv3, s, prep, &vs, dt, false).map_err(err)?;
+                let root = flow_split::solve(
+                    lin,
+                    q3,
+                    start,
+                    width,
+                    &SplitParams {
+                        tolerance_pa: 0.1 * tol,
+                        ..self.split
+                    },
+                )
+                .map_err(|e| split_error(time_s, e))?;
+                let (r, t) = self
+                    .trial(root.q1, q3, dv3, s, prep, &vs, dt, false)
+                    .map_err(err)?;
                 q_a = root.q1;
                 r_a = r;
                 t_a = t;
@@ -391,7 +545,9 @@ impl Strut {
             return Err(err(e));
         }
         let split = split.map_err(|e| split_error(time_s, e))?;
-        let (r, t) = self.trial(split.q1, q3, dv3, s, prep, &vs, dt, true).map_err(err)?;
+        let (r, t) = self
+            .trial(split.q1, q3, dv3, s, prep, &vs, dt, true)
+            .map_err(err)?;
         Ok((split.q1, r, t))
     }
 }
@@ -399,7 +555,11 @@ impl Strut {
 impl StrutModel for Strut {
     type State = StrutState;
 
-    fn start(&self, time_s: f64, input: &StrutInput) -> Result<(StrutState, StepOutput), StepError> {
+    fn start(
+        &self,
+        time_s: f64,
+        input: &StrutInput,
+    ) -> Result<(StrutState, StepOutput), StepError> {
         self.check_input(time_s, input)?;
         let x = input.displacement_m;
         let displaced = -self.area_m2 * x;
@@ -408,7 +568,10 @@ impl StrutModel for Strut {
         for k in 0..self.n {
             id[k] = self.valve[k].damping_current(currents[k]);
         }
-        let open: [bool; 2] = [!self.valve[0].is_blocked(id[0]), self.n == 2 && !self.valve[1].is_blocked(id[1])];
+        let open: [bool; 2] = [
+            !self.valve[0].is_blocked(id[0]),
+            self.n == 2 && !self.valve[1].is_blocked(id[1]),
+        ];
         // the displaced oil sits in the open accumulators, in pressure equilibrium at rest
         let err = |k: usize, e| self.advance_error(time_s, k, e);
         let (received, stored) = match (open[0], open[1]) {
@@ -430,7 +593,12 @@ impl StrutModel for Strut {
             (false, true) => ([0.0, displaced], 0.0),
             (false, false) => ([0.0, 0.0], displaced),
         };
-        let mut gas = [GasState { temperature_k: 0.0, specific_volume_m3_kg: 0.0, pressure_pa: 0.0, carry: None }; 2];
+        let mut gas = [GasState {
+            temperature_k: 0.0,
+            specific_volume_m3_kg: 0.0,
+            pressure_pa: 0.0,
+            carry: None,
+        }; 2];
         for k in 0..self.n {
             gas[k] = self.equilibrium(k, received[k]).map_err(|e| err(k, e))?;
         }
@@ -455,20 +623,37 @@ impl StrutModel for Strut {
             (false, false) => {
                 // every valve blocked from the start: the strut-side oil holds the pressure of the
                 // accumulators at rest, compressed by the displacement
-                let p0 = gas[0].pressure_pa.max(if self.n == 2 { gas[1].pressure_pa } else { 0.0 });
+                let p0 = gas[0]
+                    .pressure_pa
+                    .max(if self.n == 2 { gas[1].pressure_pa } else { 0.0 });
                 p0 + stored / self.kappa_strut_m3_pa
             }
             (true, true) => {
                 // split the piston flow with the accumulators' pressures held (no step yet)
                 let r = |q1: f64| {
-                    let d = [self.valve[0].pressure_drop(q1, id[0]), self.valve[1].pressure_drop(q3 - q1, id[1])];
+                    let d = [
+                        self.valve[0].pressure_drop(q1, id[0]),
+                        self.valve[1].pressure_drop(q3 - q1, id[1]),
+                    ];
                     Some((gas[0].pressure_pa + d[0]) - (gas[1].pressure_pa + d[1]))
                 };
                 let scale = (q3.abs() + self.area_m2 * 1e-3).max(1e-12);
-                let s = flow_split::solve(r, q3, 0.5 * q3, scale, &SplitParams { method: flow_split::SplitMethod::Brent, ..self.split })
-                    .map_err(|e| split_error(time_s, e))?;
+                let s = flow_split::solve(
+                    r,
+                    q3,
+                    0.5 * q3,
+                    scale,
+                    &SplitParams {
+                        method: flow_split::SplitMethod::Brent,
+                        ..self.split
+                    },
+                )
+                .map_err(|e| split_error(time_s, e))?;
                 flow = [s.q1, q3 - s.q1];
-                dp = [self.valve[0].pressure_drop(flow[0], id[0]), self.valve[1].pressure_drop(flow[1], id[1])];
+                dp = [
+                    self.valve[0].pressure_drop(flow[0], id[0]),
+                    self.valve[1].pressure_drop(flow[1], id[1]),
+                ];
                 error = s.residual_pa.abs();
                 gas[0].pressure_pa + dp[0]
             }
@@ -490,10 +675,20 @@ impl StrutModel for Strut {
         Ok((state, out))
     }
 
-    fn step(&self, state: &mut StrutState, dt: f64, input: &StrutInput) -> Result<StepOutput, StepError> {
+    fn step(
+        &self,
+        state: &mut StrutState,
+        dt: f64,
+        input: &StrutInput,
+    ) -> Result<StepOutput, StepError> {
         let time_s = state.time_s + dt;
         if !(dt.is_finite() && dt > 0.0) {
-            return Err(StepError::BadInput { time_s: state.time_s, name: "dt", value: dt, reason: "must be finite and positive" });
+            return Err(StepError::BadInput {
+                time_s: state.time_s,
+                name: "dt",
+                value: dt,
+                reason: "must be finite and positive",
+            });
         }
         self.check_input(time_s, input)?;
         if state.cached_dt_s != dt {
@@ -514,7 +709,11 @@ impl StrutModel for Strut {
         let mut open = [false; 2];
         for k in 0..self.n {
             let target = self.valve[k].damping_current(currents[k]);
-            id[k] = self.valve[k].params().response.advance_with(s.damping_current_a[k], target, (s.decay[2 + 2 * k], s.decay[3 + 2 * k]));
+            id[k] = self.valve[k].params().response.advance_with(
+                s.damping_current_a[k],
+                target,
+                (s.decay[2 + 2 * k], s.decay[3 + 2 * k]),
+            );
             open[k] = !self.valve[k].is_blocked(id[k]);
         }
         let x = input.displacement_m;
@@ -527,7 +726,14 @@ impl StrutModel for Strut {
             stored = 0.0;
         }
         let prep0 = self.acc[0].prepare_with(&s.gas[0], s.decay[0]);
-        let prep = [prep0, if self.n == 2 { self.acc[1].prepare_with(&s.gas[1], s.decay[1]) } else { prep0 }];
+        let prep = [
+            prep0,
+            if self.n == 2 {
+                self.acc[1].prepare_with(&s.gas[1], s.decay[1])
+            } else {
+                prep0
+            },
+        ];
         let err = |k: usize, e| self.advance_error(time_s, k, e);
         let mut next = *s;
         next.time_s = time_s;
@@ -539,7 +745,10 @@ impl StrutModel for Strut {
         match (open[0], open[1]) {
             (true, true) => {
                 let (q1, r, t) = self.split(q3, dv3, s, &prep, &id, dt, time_s)?;
-                next.gas = [self.acc[0].with_carry(&t.fin[0]), self.acc[1].with_carry(&t.fin[1])];
+                next.gas = [
+                    self.acc[0].with_carry(&t.fin[0]),
+                    self.acc[1].with_carry(&t.fin[1]),
+                ];
                 next.oil_received_m3 = t.received;
                 next.flow_m3_s = [q1, q3 - q1];
                 dp = t.dp;
@@ -549,9 +758,13 @@ impl StrutModel for Strut {
             (a, b) if a || b => {
                 let (j, o) = if a { (0, 1) } else { (1, 0) };
                 next.oil_received_m3[j] = s.oil_received_m3[j] + dv3;
-                next.gas[j] = self.finish(j, &prep[j], next.oil_received_m3[j]).map_err(|e| err(j, e))?;
+                next.gas[j] = self
+                    .finish(j, &prep[j], next.oil_received_m3[j])
+                    .map_err(|e| err(j, e))?;
                 if self.n == 2 {
-                    next.gas[o] = self.finish(o, &prep[o], s.oil_received_m3[o]).map_err(|e| err(o, e))?;
+                    next.gas[o] = self
+                        .finish(o, &prep[o], s.oil_received_m3[o])
+                        .map_err(|e| err(o, e))?;
                 }
                 next.flow_m3_s = [0.0; 2];
                 next.flow_m3_s[j] = q3;
@@ -561,7 +774,9 @@ impl StrutModel for Strut {
             _ => {
                 // every valve blocked: the oil between piston and valves is compressed
                 for k in 0..self.n {
-                    next.gas[k] = self.finish(k, &prep[k], s.oil_received_m3[k]).map_err(|e| err(k, e))?;
+                    next.gas[k] = self
+                        .finish(k, &prep[k], s.oil_received_m3[k])
+                        .map_err(|e| err(k, e))?;
                 }
                 next.flow_m3_s = [0.0; 2];
                 next.oil_stored_m3 = stored + dv3;

@@ -25,8 +25,8 @@
 //!
 //! Sign: `dp > 0` in compression (`v < 0`: oil flows into the accumulator), `dp < 0` in rebound.
 
-use crate::error::{ConfigError, DataError};
 use super::{HermiteTable, TableRow};
+use crate::error::{ConfigError, DataError};
 use crate::interp::ThinPlateSpline;
 use crate::table::Table;
 
@@ -71,8 +71,18 @@ fn sinh_cosh(y: f64) -> (f64, f64) {
     if y.abs() < 0.3 {
         // Taylor series to y^11 and y^12: the next terms are below 3e-17 relative
         let y2 = y * y;
-        let sh = y * (1.0 + y2 / 6.0 * (1.0 + y2 / 20.0 * (1.0 + y2 / 42.0 * (1.0 + y2 / 72.0 * (1.0 + y2 / 110.0)))));
-        let ch = 1.0 + y2 / 2.0 * (1.0 + y2 / 12.0 * (1.0 + y2 / 30.0 * (1.0 + y2 / 56.0 * (1.0 + y2 / 90.0 * (1.0 + y2 / 132.0)))));
+        let sh = y
+            * (1.0
+                + y2 / 6.0
+                    * (1.0
+                        + y2 / 20.0 * (1.0 + y2 / 42.0 * (1.0 + y2 / 72.0 * (1.0 + y2 / 110.0)))));
+        let ch = 1.0
+            + y2 / 2.0
+                * (1.0
+                    + y2 / 12.0
+                        * (1.0
+                            + y2 / 30.0
+                                * (1.0 + y2 / 56.0 * (1.0 + y2 / 90.0 * (1.0 + y2 / 132.0)))));
         (sh, ch)
     } else {
         let e = y.exp();
@@ -220,7 +230,13 @@ impl ValveMap {
         // a grid with zero velocity on a node (where the corrected spline is zero)
         // the current direction needs the finer resolution (the map changes fastest across the
         // current lines near lock-up): refine it first
-        for (per_side, ni) in [(120usize, 49usize), (120, 97), (120, 193), (240, 193), (240, 385)] {
+        for (per_side, ni) in [
+            (120usize, 49usize),
+            (120, 97),
+            (120, 193),
+            (240, 193),
+            (240, 385),
+        ] {
             let hv = span.max(v_hi.abs().max(v_lo.abs())) / per_side as f64;
             let a_lo = (v_lo / hv).floor();
             let a_hi = (v_hi / hv).ceil();
@@ -236,7 +252,11 @@ impl ValveMap {
             self.table = HermiteTable::build(node, (a_lo * hv, a_hi * hv), nv, (i_lo, i_hi), ni);
             self.table_deviation = self.measure_table_deviation();
             if std::env::var_os("HYDROSTRUT_TABLE_DEBUG").is_some() {
-                eprintln!("table {:?}: deviation {:e}", self.table.shape(), self.table_deviation);
+                eprintln!(
+                    "table {:?}: deviation {:e}",
+                    self.table.shape(),
+                    self.table_deviation
+                );
             }
             if self.table_deviation <= 1e-3 {
                 break;
@@ -334,7 +354,12 @@ impl ValveMap {
     pub fn at_current(&self, i: f64) -> MapSlice<'_> {
         let i = i.clamp(self.current_min_a, self.current_max_a);
         let (lo, hi) = self.velocity_range(i);
-        MapSlice { map: self, row: self.table.row(i), lo, hi }
+        MapSlice {
+            map: self,
+            row: self.table.row(i),
+            lo,
+            hi,
+        }
     }
 
     /// As [`ValveMap::pressure_drop`], from the spline itself (slower: one kernel evaluation
@@ -347,7 +372,9 @@ impl ValveMap {
             let (p, slope) = self.spline_with_slope(edge, i);
             p + slope * (v - edge)
         } else {
-            self.transform.inverse(self.tps.eval(v, i) - self.tps.eval(0.0, i)).0
+            self.transform
+                .inverse(self.tps.eval(v, i) - self.tps.eval(0.0, i))
+                .0
         }
     }
 
@@ -452,9 +479,14 @@ mod tests {
 
     #[test]
     fn sinh_cosh_matches_the_library() {
-        for &y in &[-12.0, -1.0, -0.31, -0.2999, -0.011, -1e-7, 0.0, 3e-4, 0.0099, 0.29, 0.3, 0.5, 20.0] {
+        for &y in &[
+            -12.0, -1.0, -0.31, -0.2999, -0.011, -1e-7, 0.0, 3e-4, 0.0099, 0.29, 0.3, 0.5, 20.0,
+        ] {
             let (s, c) = sinh_cosh(y);
-            assert!((s - f64::sinh(y)).abs() <= 2e-15 * f64::sinh(y).abs(), "sinh {y}");
+            assert!(
+                (s - f64::sinh(y)).abs() <= 2e-15 * f64::sinh(y).abs(),
+                "sinh {y}"
+            );
             assert!((c - f64::cosh(y)).abs() <= 2e-15 * f64::cosh(y), "cosh {y}");
         }
     }
@@ -527,7 +559,9 @@ mod tests {
         // independent check at random points inside the measured range
         let mut seed = 12345u64;
         let mut rnd = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (seed >> 11) as f64 / (1u64 << 53) as f64
         };
         for _ in 0..5000 {
@@ -535,7 +569,10 @@ mod tests {
             let (lo, hi) = m.velocity_range(i);
             let v = lo + (hi - lo) * rnd();
             let (a, b) = (m.pressure_drop(v, i), m.pressure_drop_spline(v, i));
-            assert!((a - b).abs() <= 1e-3 * b.abs().max(1e3), "v {v} i {i}: {a} vs {b}");
+            assert!(
+                (a - b).abs() <= 1e-3 * b.abs().max(1e3),
+                "v {v} i {i}: {a} vs {b}"
+            );
         }
     }
 

@@ -58,7 +58,10 @@ impl CurrentResponse {
     #[inline]
     pub fn factors(&self, dt: f64) -> (f64, f64) {
         let f = |tau: f64| if tau <= 0.0 { 0.0 } else { (-dt / tau).exp() };
-        (f(self.closing_time_constant_s), f(self.opening_time_constant_s))
+        (
+            f(self.closing_time_constant_s),
+            f(self.opening_time_constant_s),
+        )
     }
 
     /// As [`CurrentResponse::advance`] with precomputed [`CurrentResponse::factors`].
@@ -104,7 +107,10 @@ mod tests {
 
     #[test]
     fn precomputed_factors_give_the_same_step() {
-        let r = CurrentResponse { closing_time_constant_s: 0.05, opening_time_constant_s: 0.0 };
+        let r = CurrentResponse {
+            closing_time_constant_s: 0.05,
+            opening_time_constant_s: 0.0,
+        };
         for (a, b) in [(0.0, 1.2), (1.2, 0.3)] {
             assert_eq!(r.advance(a, b, 1e-3), r.advance_with(a, b, r.factors(1e-3)));
         }

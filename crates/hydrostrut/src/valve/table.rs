@@ -44,18 +44,36 @@ fn basis(s: f64) -> ([f64; 2], [f64; 2], [f64; 2], [f64; 2]) {
 impl HermiteTable {
     /// Tabulates `f(v, i) -> [y, dy/dv, dy/di, d2y/dvdi]` on `nv x ni` nodes over
     /// `[v_lo, v_hi] x [i_lo, i_hi]`.
-    pub fn build(f: impl Fn(f64, f64) -> [f64; 4], (v_lo, v_hi): (f64, f64), nv: usize, (i_lo, i_hi): (f64, f64), ni: usize) -> Self {
+    pub fn build(
+        f: impl Fn(f64, f64) -> [f64; 4],
+        (v_lo, v_hi): (f64, f64),
+        nv: usize,
+        (i_lo, i_hi): (f64, f64),
+        ni: usize,
+    ) -> Self {
         let nv = nv.max(2);
         let ni = ni.max(2);
         let hv = (v_hi - v_lo) / (nv - 1) as f64;
-        let hi = if i_hi > i_lo { (i_hi - i_lo) / (ni - 1) as f64 } else { 1.0 };
+        let hi = if i_hi > i_lo {
+            (i_hi - i_lo) / (ni - 1) as f64
+        } else {
+            1.0
+        };
         let mut nodes = Vec::with_capacity(nv * ni);
         for b in 0..ni {
             for a in 0..nv {
                 nodes.push(f(v_lo + a as f64 * hv, i_lo + b as f64 * hi));
             }
         }
-        Self { v0: v_lo, hv, nv, i0: i_lo, hi, ni, nodes }
+        Self {
+            v0: v_lo,
+            hv,
+            nv,
+            i0: i_lo,
+            hi,
+            ni,
+            nodes,
+        }
     }
 
     /// Value and velocity derivative at `(v, i)`; `v` and `i` are clamped to the grid.
@@ -72,7 +90,10 @@ impl HermiteTable {
         let b = (si as usize).min(self.ni - 2);
         let t = si - b as f64;
         let (ht, dt, _, _) = basis(t);
-        TableRow { b, w: [(ht[0], dt[0] * self.hi), (ht[1], dt[1] * self.hi)] }
+        TableRow {
+            b,
+            w: [(ht[0], dt[0] * self.hi), (ht[1], dt[1] * self.hi)],
+        }
     }
 
     /// As [`HermiteTable::eval`] at the current of `row`.
@@ -110,7 +131,14 @@ mod tests {
     #[test]
     fn reproduces_bicubic_polynomials_exactly() {
         let f = |v: f64, i: f64| v * v * v - 2.0 * v * i * i + 3.0 * i * i * i + v * i;
-        let g = |v: f64, i: f64| [f(v, i), 3.0 * v * v - 2.0 * i * i + i, -4.0 * v * i + 9.0 * i * i + v, -4.0 * i + 1.0];
+        let g = |v: f64, i: f64| {
+            [
+                f(v, i),
+                3.0 * v * v - 2.0 * i * i + i,
+                -4.0 * v * i + 9.0 * i * i + v,
+                -4.0 * i + 1.0,
+            ]
+        };
         let t = HermiteTable::build(g, (-1.0, 1.0), 5, (0.0, 1.5), 4);
         for &(v, i) in &[(0.13, 0.7), (-0.77, 1.41), (0.999, 0.01)] {
             let (y, yv) = t.eval(v, i);

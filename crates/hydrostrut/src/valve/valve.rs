@@ -91,15 +91,33 @@ pub struct Valve {
 
 impl Valve {
     /// Builds the valve; `prefix` names its configuration section in messages.
-    pub fn new(map: ValveMap, params: ValveParams, area_m2: f64, prefix: &str) -> Result<Self, ConfigError> {
+    pub fn new(
+        map: ValveMap,
+        params: ValveParams,
+        area_m2: f64,
+        prefix: &str,
+    ) -> Result<Self, ConfigError> {
         params.response.validate(prefix)?;
-        let bad = |name: &str, value: f64, reason: String| ConfigError::Invalid { name: format!("{prefix}{name}"), value, unit: "A", reason };
+        let bad = |name: &str, value: f64, reason: String| ConfigError::Invalid {
+            name: format!("{prefix}{name}"),
+            value,
+            unit: "A",
+            reason,
+        };
         if !(params.max_current_a.is_finite() && params.max_current_a > 0.0) {
-            return Err(bad("max_current_a", params.max_current_a, "must be finite and positive".into()));
+            return Err(bad(
+                "max_current_a",
+                params.max_current_a,
+                "must be finite and positive".into(),
+            ));
         }
         let (lo, hi) = map.current_range();
         if lo < 0.0 || hi > params.max_current_a {
-            return Err(ConfigError::Other(format!("{}: valve map currents {lo}..{hi} A exceed {prefix}max_current_a = {} A", map.source(), params.max_current_a)));
+            return Err(ConfigError::Other(format!(
+                "{}: valve map currents {lo}..{hi} A exceed {prefix}max_current_a = {} A",
+                map.source(),
+                params.max_current_a
+            )));
         }
         let t = params.blocking_threshold_a;
         if !(t.is_finite() && t > hi && t <= params.max_current_a) {
@@ -111,7 +129,11 @@ impl Valve {
                 map.source()
             )));
         }
-        Ok(Self { map, params, area_m2 })
+        Ok(Self {
+            map,
+            params,
+            area_m2,
+        })
     }
 
     /// The parameters.
@@ -148,7 +170,10 @@ impl Valve {
     /// The valve at one effective damping current `i_d`, for many evaluations (a flow split).
     #[inline]
     pub fn at(&self, i_d: f64) -> ValveSlice<'_> {
-        ValveSlice { map: self.map.at_current(i_d), inv_area: 1.0 / self.area_m2 }
+        ValveSlice {
+            map: self.map.at_current(i_d),
+            inv_area: 1.0 / self.area_m2,
+        }
     }
 
     /// Pressure drop `p_strut - p_accumulator`, Pa, for a flow `q` (m3/s, positive into the
