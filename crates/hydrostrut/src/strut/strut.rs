@@ -27,7 +27,7 @@ use crate::accumulator::{
 };
 use crate::error::{ConfigError, StepError};
 use crate::friction::FrictionCurve;
-use crate::valve::{Valve, ValveMap, ValveParams, ValveSlice};
+use crate::valve::{SliceKey, Valve, ValveMap, ValveParams, ValveSlice};
 
 /// Hydraulic oil filling the strut.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -96,6 +96,8 @@ pub struct StrutState {
     /// Decay factors of that step: heat exchange of each accumulator, closing and opening of
     /// each valve.
     pub decay: [f64; 6],
+    /// Each valve's map at its last damping current (kept while the current is unchanged).
+    pub map_cache: [Option<SliceKey>; 2],
 }
 
 /// A strut built from its parameters: immutable, shared by any number of states.
@@ -461,7 +463,7 @@ impl Strut {
         dv3: f64,
         s: &StrutState,
         prep: &[Prepared; 2],
-        id: &[f64; 2],
+        vs: &[ValveSlice; 2],
         dt: f64,
         time_s: f64,
     ) -> Result<(f64, f64, Trial), StepError> {
@@ -478,11 +480,10 @@ impl Strut {
             .max(1e-3 * s.flow_m3_s[0].abs())
             .max(self.area_m2 * 1e-6);
         let tol = self.split.tolerance_pa;
-        let vs = [self.valve[0].at(id[0]), self.valve[1].at(id[1])];
         if self.split.method == flow_split::SplitMethod::Brent {
             let (mut q_a, mut r_a, mut t_a) = {
                 let (r, t) = self
-                    .trial(guess, q3, dv3, s, prep, &vs, dt, false)
+                    .trial(guess, q3, dv3, s, prep, vs, dt, false)
                     .map_err(err)?;
                 (guess, r, t)
             };
@@ -524,7 +525,7 @@ impl Strut {
                 )
                 .map_err(|e| split_error(time_s, e))?;
                 let (r, t) = self
-                    .trial(root.q1, q3, dv3, s, prep, &vs, dt, false)
+                    .trial(root.q1, q3, dv3, s, prep, vs, dt, false)
                     .map_err(err)?;
                 q_a = root.q1;
                 r_a = r;
@@ -533,7 +534,7 @@ impl Strut {
         }
         // the exact residual throughout
         let mut failure = None;
-        let residual = |q1: f64| match self.trial(q1, q3, dv3, s, prep, &vs, dt, false) {
+        let residual = |q1: f64| match self.trial(q1, q3, dv3, s, prep, vs, dt, false) {
             Ok((r, _)) => Some(r),
             Err(e) => {
                 failure = Some(e);
@@ -546,7 +547,7 @@ impl Strut {
         }
         let split = split.map_err(|e| split_error(time_s, e))?;
         let (r, t) = self
-            .trial(split.q1, q3, dv3, s, prep, &vs, dt, true)
+            .trial(split.q1, q3, dv3, s, prep, vs, dt, true)
             .map_err(err)?;
         Ok((split.q1, r, t))
     }
@@ -670,6 +671,7 @@ impl StrutModel for Strut {
             p_strut_pa: p_strut,
             cached_dt_s: f64::NAN,
             decay: [0.0; 6],
+            map_cache: [None; 2],
         };
         let out = self.output(&state, input, dp, error)?;
         Ok((state, out))
@@ -744,7 +746,8 @@ impl StrutModel for Strut {
         let mut error = 0.0;
         match (open[0], open[1]) {
             (true, true) => {
-                let (q1, r, t) = self.split(q3, dv3, s, &prep, &id, dt, time_s)?;
+                let vs = [self.valve[0].at_cached(id[0], &mut next.map_cache[0]), self.valve[1].at_cached(id[1], &mut next.map_cache[1])];
+                let (q1, r, t) = self.split(q3, dv3, s, &prep, &vs, dt, time_s)?;
                 next.gas = [
                     self.acc[0].with_carry(&t.fin[0]),
                     self.acc[1].with_carry(&t.fin[1]),
@@ -768,7 +771,7 @@ impl StrutModel for Strut {
                 }
                 next.flow_m3_s = [0.0; 2];
                 next.flow_m3_s[j] = q3;
-                dp[j] = self.valve[j].pressure_drop(q3, id[j]);
+                dp[j] = self.valve[j].at_cached(id[j], &mut next.map_cache[j]).pressure_drop(q3);
                 next.p_strut_pa = next.gas[j].pressure_pa + dp[j];
             }
             _ => {
@@ -785,9 +788,6 @@ impl StrutModel for Strut {
         }
         if open[0] || open[1] {
             next.oil_stored_m3 = 0.0;
-        }
-        if self.n == 1 {
-            next.gas[1] = next.gas[0];
         }
         let out = self.output(&next, input, dp, error)?;
         *state = next;

@@ -91,6 +91,16 @@ fn sinh_cosh(y: f64) -> (f64, f64) {
     }
 }
 
+/// The current-dependent data of a [`MapSlice`], from [`ValveMap::slice_key`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SliceKey {
+    /// The current it was made for, A.
+    pub current_a: f64,
+    row: TableRow,
+    lo: f64,
+    hi: f64,
+}
+
 /// The map at one current, from [`ValveMap::at_current`].
 #[derive(Debug, Clone, Copy)]
 pub struct MapSlice<'a> {
@@ -352,14 +362,22 @@ impl ValveMap {
     /// split): the current's part of the work is done once.
     #[inline]
     pub fn at_current(&self, i: f64) -> MapSlice<'_> {
-        let i = i.clamp(self.current_min_a, self.current_max_a);
-        let (lo, hi) = self.velocity_range(i);
-        MapSlice {
-            map: self,
-            row: self.table.row(i),
-            lo,
-            hi,
-        }
+        self.slice_from(self.slice_key(i))
+    }
+
+    /// The current-dependent part of [`ValveMap::at_current`] as plain data, to keep between
+    /// steps while the current does not change ([`ValveMap::slice_from`]).
+    #[inline]
+    pub fn slice_key(&self, i: f64) -> SliceKey {
+        let ic = i.clamp(self.current_min_a, self.current_max_a);
+        let (lo, hi) = self.velocity_range(ic);
+        SliceKey { current_a: i, row: self.table.row(ic), lo, hi }
+    }
+
+    /// The slice of a key made by [`ValveMap::slice_key`] of this map.
+    #[inline]
+    pub fn slice_from(&self, key: SliceKey) -> MapSlice<'_> {
+        MapSlice { map: self, row: key.row, lo: key.lo, hi: key.hi }
     }
 
     /// As [`ValveMap::pressure_drop`], from the spline itself (slower: one kernel evaluation

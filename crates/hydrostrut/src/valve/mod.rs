@@ -12,7 +12,7 @@ mod table;
 #[allow(clippy::module_inception)]
 mod valve;
 
-pub use map::{MapSlice, MapTransform, ValveMap};
+pub use map::{MapSlice, MapTransform, SliceKey, ValveMap};
 pub use response::CurrentResponse;
 pub use table::{HermiteTable, TableRow};
 pub use valve::{Normally, Valve, ValveParams, ValveSlice};

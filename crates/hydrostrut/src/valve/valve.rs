@@ -176,6 +176,21 @@ impl Valve {
         }
     }
 
+    /// The valve at damping current `i_d`, reusing `cache` when it was made for the same
+    /// current (and renewing it otherwise).
+    #[inline]
+    pub fn at_cached(&self, i_d: f64, cache: &mut Option<super::SliceKey>) -> ValveSlice<'_> {
+        let key = match cache {
+            Some(k) if k.current_a == i_d => *k,
+            _ => {
+                let k = self.map.slice_key(i_d);
+                *cache = Some(k);
+                k
+            }
+        };
+        ValveSlice { map: self.map.slice_from(key), inv_area: 1.0 / self.area_m2 }
+    }
+
     /// Pressure drop `p_strut - p_accumulator`, Pa, for a flow `q` (m3/s, positive into the
     /// accumulator) at damping current `i_d`: the map at the equivalent velocity `-q / A`.
     #[inline]
