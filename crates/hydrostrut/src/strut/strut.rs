@@ -737,6 +737,28 @@ impl StrutModel for Strut {
             },
         ];
         let err = |k: usize, e| self.advance_error(time_s, k, e);
+        if self.n == 1 && open[0] {
+            // the single-accumulator strut with its valve open: updated in place, after every
+            // check has passed, so that an error leaves the state as it was
+            let received = s.oil_received_m3[0] + dv3;
+            let displaced = s.oil_displaced_m3 - self.area_m2 * (x - s.displacement_m);
+            let gas = self.finish(0, &prep[0], received).map_err(|e| err(0, e))?;
+            let dp0 = self.valve[0].at_cached(id[0], &mut state.map_cache[0]).pressure_drop(q3);
+            let p_strut = gas.pressure_pa + dp0;
+            if p_strut.is_nan() || p_strut <= 0.0 {
+                return Err(StepError::Cavitation { time_s, p_strut_pa: p_strut, p_gas_pa: gas.pressure_pa, dp_valve_pa: dp0, velocity_m_s: input.velocity_m_s });
+            }
+            state.time_s = time_s;
+            state.displacement_m = x;
+            state.damping_current_a = id;
+            state.gas[0] = gas;
+            state.flow_m3_s = [q3, 0.0];
+            state.oil_received_m3[0] = received;
+            state.oil_displaced_m3 = displaced;
+            state.oil_stored_m3 = 0.0;
+            state.p_strut_pa = p_strut;
+            return self.output(state, input, [dp0, 0.0], 0.0);
+        }
         let mut next = *s;
         next.time_s = time_s;
         next.displacement_m = x;
