@@ -743,10 +743,18 @@ impl StrutModel for Strut {
             let received = s.oil_received_m3[0] + dv3;
             let displaced = s.oil_displaced_m3 - self.area_m2 * (x - s.displacement_m);
             let gas = self.finish(0, &prep[0], received).map_err(|e| err(0, e))?;
-            let dp0 = self.valve[0].at_cached(id[0], &mut state.map_cache[0]).pressure_drop(q3);
+            let dp0 = self.valve[0]
+                .at_cached(id[0], &mut state.map_cache[0])
+                .pressure_drop(q3);
             let p_strut = gas.pressure_pa + dp0;
             if p_strut.is_nan() || p_strut <= 0.0 {
-                return Err(StepError::Cavitation { time_s, p_strut_pa: p_strut, p_gas_pa: gas.pressure_pa, dp_valve_pa: dp0, velocity_m_s: input.velocity_m_s });
+                return Err(StepError::Cavitation {
+                    time_s,
+                    p_strut_pa: p_strut,
+                    p_gas_pa: gas.pressure_pa,
+                    dp_valve_pa: dp0,
+                    velocity_m_s: input.velocity_m_s,
+                });
             }
             state.time_s = time_s;
             state.displacement_m = x;
@@ -768,7 +776,10 @@ impl StrutModel for Strut {
         let mut error = 0.0;
         match (open[0], open[1]) {
             (true, true) => {
-                let vs = [self.valve[0].at_cached(id[0], &mut next.map_cache[0]), self.valve[1].at_cached(id[1], &mut next.map_cache[1])];
+                let vs = [
+                    self.valve[0].at_cached(id[0], &mut next.map_cache[0]),
+                    self.valve[1].at_cached(id[1], &mut next.map_cache[1]),
+                ];
                 let (q1, r, t) = self.split(q3, dv3, s, &prep, &vs, dt, time_s)?;
                 next.gas = [
                     self.acc[0].with_carry(&t.fin[0]),
@@ -793,7 +804,9 @@ impl StrutModel for Strut {
                 }
                 next.flow_m3_s = [0.0; 2];
                 next.flow_m3_s[j] = q3;
-                dp[j] = self.valve[j].at_cached(id[j], &mut next.map_cache[j]).pressure_drop(q3);
+                dp[j] = self.valve[j]
+                    .at_cached(id[j], &mut next.map_cache[j])
+                    .pressure_drop(q3);
                 next.p_strut_pa = next.gas[j].pressure_pa + dp[j];
             }
             _ => {

@@ -371,13 +371,23 @@ impl ValveMap {
     pub fn slice_key(&self, i: f64) -> SliceKey {
         let ic = i.clamp(self.current_min_a, self.current_max_a);
         let (lo, hi) = self.velocity_range(ic);
-        SliceKey { current_a: i, row: self.table.row(ic), lo, hi }
+        SliceKey {
+            current_a: i,
+            row: self.table.row(ic),
+            lo,
+            hi,
+        }
     }
 
     /// The slice of a key made by [`ValveMap::slice_key`] of this map.
     #[inline]
     pub fn slice_from(&self, key: SliceKey) -> MapSlice<'_> {
-        MapSlice { map: self, row: key.row, lo: key.lo, hi: key.hi }
+        MapSlice {
+            map: self,
+            row: key.row,
+            lo: key.lo,
+            hi: key.hi,
+        }
     }
 
     /// As [`ValveMap::pressure_drop`], from the spline itself (slower: one kernel evaluation

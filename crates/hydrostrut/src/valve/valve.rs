@@ -188,7 +188,10 @@ impl Valve {
                 k
             }
         };
-        ValveSlice { map: self.map.slice_from(key), inv_area: 1.0 / self.area_m2 }
+        ValveSlice {
+            map: self.map.slice_from(key),
+            inv_area: 1.0 / self.area_m2,
+        }
     }
 
     /// Pressure drop `p_strut - p_accumulator`, Pa, for a flow `q` (m3/s, positive into the
