@@ -89,30 +89,18 @@ fn full_layout(a: &DemoArgs) -> Result<()> {
         strut.valve(0).physical_current(0.9),
         strut.valve(1).physical_current(0.9),
     );
-    let mut s = signal::triangle(0.04, 0.4, 1.0, 0.001, i1, Some(i2))?;
-    let keep = s
+    let s = signal::stop_and_hold(
+        signal::triangle(0.04, 0.4, 1.0, 0.001, i1, Some(i2))?,
+        0.25,
+        1.5,
+        0.001,
+    )?;
+    let t_end = s
         .time_s
         .iter()
-        .position(|&t| t >= 0.25)
-        .unwrap_or(s.len() - 1);
-    for v in [
-        &mut s.time_s,
-        &mut s.displacement_m,
-        &mut s.velocity_m_s,
-        &mut s.current_1_a,
-        &mut s.current_2_a,
-    ] {
-        v.truncate(keep + 1);
-    }
-    let (t_end, x_end) = (s.time_s[keep], s.displacement_m[keep]);
-    s.velocity_m_s[keep] = 0.0;
-    for k in 1..=1500 {
-        s.time_s.push(t_end + 0.001 * k as f64);
-        s.displacement_m.push(x_end);
-        s.velocity_m_s.push(0.0);
-        s.current_1_a.push(i1);
-        s.current_2_a.push(i2);
-    }
+        .copied()
+        .find(|&t| t >= 0.25)
+        .unwrap_or(0.25);
     let name = "full_400mm_s_0.9A_stop";
     write_series(&a.out.join(format!("{name}_input.csv")), &s)?;
     let rows = simulate_config_to_csv(

@@ -188,8 +188,16 @@ fn interpolation() {
     );
 }
 
+fn valve_table() {
+    let m = hydrostrut::valve::ValveMap::embedded_default();
+    let (nv, ni) = m.table_shape();
+    println!("\n4. Tabulated valve map ({nv} x {ni} bicubic Hermite nodes) against its thin-plate spline:");
+    println!("   largest deviation over the measured range {:.2e} of the local pressure drop (target 1e-3)", m.table_deviation());
+}
+
 fn main() {
     gas();
     isentrope();
     interpolation();
+    valve_table();
 }

@@ -21,28 +21,9 @@ fn nc(damping_current: f64) -> f64 {
 /// The triangle of Section 5.2 (400 mm/s, damping current 0.9 A on both valves), then 1.5 s at
 /// rest.
 fn section_5_2_input() -> InputSeries {
-    let mut s = signal::triangle(0.04, 0.4, 1.0, 0.001, 0.9, Some(nc(0.9))).unwrap();
-    // stop at the bottom of the stroke: keep the first quarter and a half, then hold
-    let keep = s.time_s.iter().position(|&t| t >= 0.25).unwrap();
-    for v in [
-        &mut s.time_s,
-        &mut s.displacement_m,
-        &mut s.velocity_m_s,
-        &mut s.current_1_a,
-        &mut s.current_2_a,
-    ] {
-        v.truncate(keep + 1);
-    }
-    let (t_end, x_end) = (*s.time_s.last().unwrap(), *s.displacement_m.last().unwrap());
-    *s.velocity_m_s.last_mut().unwrap() = 0.0;
-    for k in 1..=1500 {
-        s.time_s.push(t_end + 0.001 * k as f64);
-        s.displacement_m.push(x_end);
-        s.velocity_m_s.push(0.0);
-        s.current_1_a.push(0.9);
-        s.current_2_a.push(nc(0.9));
-    }
-    s
+    let s = signal::triangle(0.04, 0.4, 1.0, 0.001, 0.9, Some(nc(0.9))).unwrap();
+    // stop at the bottom of the stroke, then hold
+    signal::stop_and_hold(s, 0.25, 1.5, 0.001).unwrap()
 }
 
 fn check_conservation(out: &[StepOutput]) {

@@ -207,23 +207,8 @@ impl IdealTable {
     /// correlation outside.
     #[inline]
     pub fn eval(&self, t: f64) -> (f64, f64) {
-        let s = (t - self.t0) / self.h;
-        if !(s >= 0.0 && s < (self.nodes.len() - 1) as f64) {
-            return (self.source.cv0(t), self.source.entropy_integral(t));
-        }
-        let k = s as usize;
-        let x = s - k as f64;
-        let (a, b) = (&self.nodes[k], &self.nodes[k + 1]);
-        let x2 = x * x;
-        let x3 = x2 * x;
-        let h00 = 2.0 * x3 - 3.0 * x2 + 1.0;
-        let h10 = (x3 - 2.0 * x2 + x) * self.h;
-        let h01 = -2.0 * x3 + 3.0 * x2;
-        let h11 = (x3 - x2) * self.h;
-        (
-            h00 * a[0] + h10 * a[1] + h01 * b[0] + h11 * b[1],
-            h00 * a[2] + h10 * a[3] + h01 * b[2] + h11 * b[3],
-        )
+        let (cv0, s0, _) = self.eval3(t);
+        (cv0, s0)
     }
 }
 

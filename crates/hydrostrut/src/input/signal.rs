@@ -206,6 +206,49 @@ pub fn current_step(
     Ok(series(t, x, v, i, None))
 }
 
+/// `series` cut at the first sample at or after `t_stop` (s), where the velocity is set to zero,
+/// then held there at rest for `hold` (s) in steps of `dt` with the last currents: a stroke that
+/// stops (the paper's Section 5.2 scenario: the accumulators equalise after the piston stops).
+pub fn stop_and_hold(
+    mut series: InputSeries,
+    t_stop: f64,
+    hold: f64,
+    dt: f64,
+) -> Result<InputSeries, SignalError> {
+    need_positive("hold", hold)?;
+    need_positive("dt", dt)?;
+    let keep = series
+        .time_s
+        .iter()
+        .position(|&t| t >= t_stop)
+        .unwrap_or(series.len() - 1);
+    for v in [
+        &mut series.time_s,
+        &mut series.displacement_m,
+        &mut series.velocity_m_s,
+        &mut series.current_1_a,
+        &mut series.current_2_a,
+    ] {
+        v.truncate(keep + 1);
+    }
+    let (t_end, x_end, i1, i2) = (
+        series.time_s[keep],
+        series.displacement_m[keep],
+        series.current_1_a[keep],
+        series.current_2_a[keep],
+    );
+    series.velocity_m_s[keep] = 0.0;
+    let n = (hold / dt).round() as usize;
+    for k in 1..=n {
+        series.time_s.push(t_end + dt * k as f64);
+        series.displacement_m.push(x_end);
+        series.velocity_m_s.push(0.0);
+        series.current_1_a.push(i1);
+        series.current_2_a.push(i2);
+    }
+    Ok(series)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
