@@ -1,0 +1,67 @@
+"""Type stubs of hydrostrut's Python bindings."""
+
+import os
+from typing import Any, Dict, List, Optional, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+class HydrostrutError(Exception):
+    """A bad configuration, a bad input, or a state the model does not cover."""
+
+def default_config(layout_name: str = "single") -> Dict[str, Any]:
+    """The default configuration of a layout ("single" or "full") as a dict."""
+
+def gas(
+    temperature_k: float,
+    density_kg_m3: Optional[float] = None,
+    specific_volume_m3_kg: Optional[float] = None,
+) -> Dict[str, float]:
+    """Nitrogen (BWR): pressure_pa, cv_j_kg_k, cv0_j_kg_k, dp_dt_pa_k, dp_dv_pa_kg_m3."""
+
+def output_table(accumulators: int) -> List[Tuple[str, str, str]]:
+    """Name, unit and meaning of each output column."""
+
+class Strut:
+    """A strut built from a configuration dict, a TOML file, or a layout's default."""
+
+    def __init__(
+        self,
+        config: Union[None, Dict[str, Any], str, os.PathLike] = None,
+        *,
+        layout: str = "single",
+        base_dir: Union[None, str, os.PathLike] = None,
+    ) -> None: ...
+    @property
+    def accumulators(self) -> int: ...
+    @property
+    def area_m2(self) -> float: ...
+    @property
+    def columns(self) -> List[str]: ...
+    def start(
+        self,
+        displacement_m: float = 0.0,
+        velocity_m_s: float = 0.0,
+        current_1_a: float = 0.0,
+        current_2_a: float = 0.0,
+        time_s: float = 0.0,
+    ) -> Dict[str, float]:
+        """Start in equilibrium at the inputs; the outputs there."""
+    def step(
+        self,
+        dt: float,
+        displacement_m: float,
+        velocity_m_s: float,
+        current_1_a: float = 0.0,
+        current_2_a: float = 0.0,
+    ) -> Dict[str, float]:
+        """Advance by dt with the currents held; the outputs at the end of the step."""
+    def simulate(
+        self,
+        time_s: npt.ArrayLike,
+        displacement_m: npt.ArrayLike,
+        current_1_a: npt.ArrayLike,
+        velocity_m_s: Optional[npt.ArrayLike] = None,
+        current_2_a: Optional[npt.ArrayLike] = None,
+    ) -> Dict[str, "np.ndarray"]:
+        """A whole run (GIL released): one array per output column."""

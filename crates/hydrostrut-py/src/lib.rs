@@ -1,0 +1,211 @@
+//! Python bindings of hydrostrut: the configuration as a dict or TOML file, the nitrogen
+//! functions, and the strut both as a stepper for co-simulation and as a whole-run simulation
+//! on NumPy arrays that releases the GIL. Errors are `hydrostrut.HydrostrutError` with the
+//! library's messages. No physics here: every call goes to the `hydrostrut` crate.
+
+use hydrostrut::config::{Layout, StrutConfig};
+use hydrostrut::gas::Nitrogen;
+use hydrostrut::input::{velocity_from_displacement, InputSeries};
+use hydrostrut::simulate::simulate_collect;
+use hydrostrut::strut::{output_columns, StepOutput, StrutInput, StrutModel, StrutState};
+use numpy::{IntoPyArray, PyReadonlyArray1};
+use pyo3::create_exception;
+use pyo3::exceptions::PyException;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::path::PathBuf;
+
+create_exception!(_hydrostrut, HydrostrutError, PyException, "An error of the hydrostrut library (bad configuration, bad input, or a state the model does not cover).");
+
+fn err(e: impl std::fmt::Display) -> PyErr {
+    HydrostrutError::new_err(e.to_string())
+}
+
+fn layout(name: &str) -> PyResult<Layout> {
+    match name {
+        "single" => Ok(Layout::Single),
+        "full" => Ok(Layout::Full),
+        other => Err(err(format!("layout `{other}`: expected \"single\" or \"full\""))),
+    }
+}
+
+/// The default configuration of a layout (`"single"` or `"full"`) as a dict.
+#[pyfunction]
+#[pyo3(signature = (layout_name = "single"))]
+fn default_config(py: Python<'_>, layout_name: &str) -> PyResult<Py<PyAny>> {
+    let cfg = StrutConfig::default_for(layout(layout_name)?);
+    Ok(pythonize::pythonize(py, &cfg).map_err(err)?.unbind())
+}
+
+/// Nitrogen properties at temperature `temperature_k` and density or specific volume.
+#[pyfunction]
+#[pyo3(signature = (temperature_k, density_kg_m3 = None, specific_volume_m3_kg = None))]
+fn gas(py: Python<'_>, temperature_k: f64, density_kg_m3: Option<f64>, specific_volume_m3_kg: Option<f64>) -> PyResult<Py<PyDict>> {
+    let v = match (density_kg_m3, specific_volume_m3_kg) {
+        (Some(rho), None) => 1.0 / rho,
+        (None, Some(v)) => v,
+        _ => return Err(err("give exactly one of density_kg_m3 and specific_volume_m3_kg")),
+    };
+    let n = Nitrogen::default();
+    n.check(temperature_k, v).map_err(err)?;
+    let g = n.point(temperature_k, v);
+    let d = PyDict::new(py);
+    d.set_item("temperature_k", temperature_k)?;
+    d.set_item("specific_volume_m3_kg", v)?;
+    d.set_item("pressure_pa", g.pressure_pa)?;
+    d.set_item("cv_j_kg_k", g.cv_j_kg_k)?;
+    d.set_item("cv0_j_kg_k", g.cv0_j_kg_k)?;
+    d.set_item("dp_dt_pa_k", g.dp_dt_pa_k)?;
+    d.set_item("dp_dv_pa_kg_m3", g.dp_dv_pa_kg_m3)?;
+    Ok(d.unbind())
+}
+
+/// Name, unit and meaning of the output columns of a strut with 1 or 2 accumulators.
+#[pyfunction]
+fn output_table(accumulators: usize) -> Vec<(String, String, String)> {
+    output_columns(accumulators).iter().map(|(n, u, d)| (n.to_string(), u.to_string(), d.to_string())).collect()
+}
+
+/// A strut built from a configuration.
+#[pyclass(module = "hydrostrut._hydrostrut")]
+struct Strut {
+    strut: hydrostrut::strut::Strut,
+    state: Option<StrutState>,
+}
+
+fn out_dict<'py>(py: Python<'py>, n: usize, o: &StepOutput) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for ((name, _, _), v) in output_columns(n).iter().zip(o.values()) {
+        d.set_item(*name, v)?;
+    }
+    Ok(d)
+}
+
+#[pymethods]
+impl Strut {
+    /// `Strut(config=None, *, layout="single", base_dir=None)`: `config` is a dict (as
+    /// `default_config()` returns), a path to a TOML file, or None for the layout's default.
+    /// Relative data-file paths are taken from `base_dir` (default: the TOML file's folder, or
+    /// the working directory).
+    #[new]
+    #[pyo3(signature = (config = None, *, layout = "single", base_dir = None))]
+    fn new(config: Option<&Bound<'_, PyAny>>, layout: &str, base_dir: Option<PathBuf>) -> PyResult<Self> {
+        let (cfg, dir) = match config {
+            None => (StrutConfig::default_for(self::layout(layout)?), PathBuf::from(".")),
+            Some(obj) if obj.is_instance_of::<PyDict>() => (pythonize::depythonize::<StrutConfig>(obj).map_err(|e| err(format!("configuration: {e}")))?, PathBuf::from(".")),
+            Some(obj) => {
+                let path: PathBuf = obj.extract().map_err(|_| err("config must be a dict, a path to a TOML file, or None"))?;
+                let text = std::fs::read_to_string(&path).map_err(|e| err(format!("{}: cannot read: {e}", path.display())))?;
+                let cfg: StrutConfig = toml::from_str(&text).map_err(|e| err(format!("{}: {}", path.display(), e.to_string().trim_end())))?;
+                let dir = path.parent().map(PathBuf::from).filter(|p| !p.as_os_str().is_empty()).unwrap_or_else(|| PathBuf::from("."));
+                (cfg, dir)
+            }
+        };
+        let dir = base_dir.unwrap_or(dir);
+        let strut = cfg.build(&dir).map_err(err)?;
+        Ok(Self { strut, state: None })
+    }
+
+    /// Number of accumulators (1 or 2).
+    #[getter]
+    fn accumulators(&self) -> usize {
+        self.strut.accumulators()
+    }
+
+    /// Piston area, m2.
+    #[getter]
+    fn area_m2(&self) -> f64 {
+        self.strut.area_m2()
+    }
+
+    /// Names of the output columns.
+    #[getter]
+    fn columns(&self) -> Vec<&'static str> {
+        output_columns(self.strut.accumulators()).iter().map(|c| c.0).collect()
+    }
+
+    /// Starts the stepper in equilibrium at the given inputs; returns the outputs there.
+    #[pyo3(signature = (displacement_m = 0.0, velocity_m_s = 0.0, current_1_a = 0.0, current_2_a = 0.0, time_s = 0.0))]
+    fn start<'py>(&mut self, py: Python<'py>, displacement_m: f64, velocity_m_s: f64, current_1_a: f64, current_2_a: f64, time_s: f64) -> PyResult<Bound<'py, PyDict>> {
+        let input = StrutInput { displacement_m, velocity_m_s, current_1_a, current_2_a };
+        let (state, out) = self.strut.start(time_s, &input).map_err(err)?;
+        self.state = Some(state);
+        out_dict(py, self.strut.accumulators(), &out)
+    }
+
+    /// Advances the stepper by `dt` (s) to the given displacement and velocity with the currents
+    /// held over the step; returns the outputs at the end of the step.
+    #[pyo3(signature = (dt, displacement_m, velocity_m_s, current_1_a = 0.0, current_2_a = 0.0))]
+    fn step<'py>(&mut self, py: Python<'py>, dt: f64, displacement_m: f64, velocity_m_s: f64, current_1_a: f64, current_2_a: f64) -> PyResult<Bound<'py, PyDict>> {
+        let state = self.state.as_mut().ok_or_else(|| err("call start() before step()"))?;
+        let input = StrutInput { displacement_m, velocity_m_s, current_1_a, current_2_a };
+        let out = self.strut.step(state, dt, &input).map_err(err)?;
+        out_dict(py, self.strut.accumulators(), &out)
+    }
+
+    /// Runs the strut over whole arrays (time_s strictly increasing; velocity from the
+    /// displacement by central differences when not given) with the GIL released; returns a
+    /// dict of NumPy arrays, one per output column.
+    #[pyo3(signature = (time_s, displacement_m, current_1_a, velocity_m_s = None, current_2_a = None))]
+    fn simulate<'py>(
+        &self,
+        py: Python<'py>,
+        time_s: PyReadonlyArray1<'py, f64>,
+        displacement_m: PyReadonlyArray1<'py, f64>,
+        current_1_a: PyReadonlyArray1<'py, f64>,
+        velocity_m_s: Option<PyReadonlyArray1<'py, f64>>,
+        current_2_a: Option<PyReadonlyArray1<'py, f64>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let t = time_s.as_slice().map_err(err)?.to_vec();
+        let n = t.len();
+        let get = |name: &str, a: &PyReadonlyArray1<'py, f64>| -> PyResult<Vec<f64>> {
+            let v = a.as_slice().map_err(err)?.to_vec();
+            if v.len() != n {
+                return Err(err(format!("{name} has {} samples, time_s has {n}", v.len())));
+            }
+            if let Some(k) = v.iter().position(|x| !x.is_finite()) {
+                return Err(err(format!("{name}[{k}] = {} is not finite", v[k])));
+            }
+            Ok(v)
+        };
+        let x = get("displacement_m", &displacement_m)?;
+        let i1 = get("current_1_a", &current_1_a)?;
+        if n < 2 {
+            return Err(err(format!("time_s has {n} samples, at least 2 needed")));
+        }
+        for k in 1..n {
+            if !(t[k] > t[k - 1]) {
+                return Err(err(format!("time_s[{k}] = {} does not increase strictly (previous {})", t[k], t[k - 1])));
+            }
+        }
+        let velocity_given = velocity_m_s.is_some();
+        let v = match &velocity_m_s {
+            Some(a) => get("velocity_m_s", a)?,
+            None => velocity_from_displacement(&t, &x),
+        };
+        let i2 = match &current_2_a {
+            Some(a) => get("current_2_a", a)?,
+            None => vec![0.0; n],
+        };
+        let series = InputSeries { time_s: t, displacement_m: x, velocity_m_s: v, current_1_a: i1, current_2_a: i2, velocity_given, current_2_given: current_2_a.is_some() };
+        let strut = &self.strut;
+        let rows = py.detach(|| simulate_collect(strut, &series)).map_err(err)?;
+        let cols = output_columns(strut.accumulators());
+        let d = PyDict::new(py);
+        for (c, (name, _, _)) in cols.iter().enumerate() {
+            let col: Vec<f64> = rows.iter().map(|o| o.values()[c]).collect();
+            d.set_item(*name, col.into_pyarray(py))?;
+        }
+        Ok(d)
+    }
+}
+
+#[pymodule]
+fn _hydrostrut(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("HydrostrutError", m.py().get_type::<HydrostrutError>())?;
+    m.add_function(wrap_pyfunction!(default_config, m)?)?;
+    m.add_function(wrap_pyfunction!(gas, m)?)?;
+    m.add_function(wrap_pyfunction!(output_table, m)?)?;
+    m.add_class::<Strut>()?;
+    Ok(())
+}
