@@ -6,6 +6,7 @@
 mod cmd_bench;
 mod cmd_characterise;
 mod cmd_demo;
+mod cmd_fmu;
 mod cmd_gas;
 mod cmd_input;
 mod cmd_simulate;
@@ -44,6 +45,8 @@ enum Command {
     Characterise(cmd_characterise::CharacteriseCommand),
     /// Nanoseconds per step of a fixed scenario, single and full strut.
     Bench(cmd_bench::BenchArgs),
+    /// Package an FMI 2.0 co-simulation FMU of the strut.
+    Fmu(cmd_fmu::FmuArgs),
     /// Run the paper's validation scenarios on the embedded default data; write CSVs and plots.
     Demo(cmd_demo::DemoArgs),
 }
@@ -56,6 +59,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Simulate(a) => cmd_simulate::run(a),
         Command::Characterise(c) => cmd_characterise::run(c),
         Command::Bench(a) => cmd_bench::run(a),
+        Command::Fmu(a) => cmd_fmu::run(a),
         Command::Demo(a) => cmd_demo::run(a),
     }
 }

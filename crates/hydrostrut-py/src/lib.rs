@@ -25,7 +25,9 @@ fn layout(name: &str) -> PyResult<Layout> {
     match name {
         "single" => Ok(Layout::Single),
         "full" => Ok(Layout::Full),
-        other => Err(err(format!("layout `{other}`: expected \"single\" or \"full\""))),
+        other => Err(err(format!(
+            "layout `{other}`: expected \"single\" or \"full\""
+        ))),
     }
 }
 
@@ -40,11 +42,20 @@ fn default_config(py: Python<'_>, layout_name: &str) -> PyResult<Py<PyAny>> {
 /// Nitrogen properties at temperature `temperature_k` and density or specific volume.
 #[pyfunction]
 #[pyo3(signature = (temperature_k, density_kg_m3 = None, specific_volume_m3_kg = None))]
-fn gas(py: Python<'_>, temperature_k: f64, density_kg_m3: Option<f64>, specific_volume_m3_kg: Option<f64>) -> PyResult<Py<PyDict>> {
+fn gas(
+    py: Python<'_>,
+    temperature_k: f64,
+    density_kg_m3: Option<f64>,
+    specific_volume_m3_kg: Option<f64>,
+) -> PyResult<Py<PyDict>> {
     let v = match (density_kg_m3, specific_volume_m3_kg) {
         (Some(rho), None) => 1.0 / rho,
         (None, Some(v)) => v,
-        _ => return Err(err("give exactly one of density_kg_m3 and specific_volume_m3_kg")),
+        _ => {
+            return Err(err(
+                "give exactly one of density_kg_m3 and specific_volume_m3_kg",
+            ))
+        }
     };
     let n = Nitrogen::default();
     n.check(temperature_k, v).map_err(err)?;
@@ -63,7 +74,10 @@ fn gas(py: Python<'_>, temperature_k: f64, density_kg_m3: Option<f64>, specific_
 /// Name, unit and meaning of the output columns of a strut with 1 or 2 accumulators.
 #[pyfunction]
 fn output_table(accumulators: usize) -> Vec<(String, String, String)> {
-    output_columns(accumulators).iter().map(|(n, u, d)| (n.to_string(), u.to_string(), d.to_string())).collect()
+    output_columns(accumulators)
+        .iter()
+        .map(|(n, u, d)| (n.to_string(), u.to_string(), d.to_string()))
+        .collect()
 }
 
 /// A strut built from a configuration.
@@ -89,15 +103,35 @@ impl Strut {
     /// the working directory).
     #[new]
     #[pyo3(signature = (config = None, *, layout = "single", base_dir = None))]
-    fn new(config: Option<&Bound<'_, PyAny>>, layout: &str, base_dir: Option<PathBuf>) -> PyResult<Self> {
+    fn new(
+        config: Option<&Bound<'_, PyAny>>,
+        layout: &str,
+        base_dir: Option<PathBuf>,
+    ) -> PyResult<Self> {
         let (cfg, dir) = match config {
-            None => (StrutConfig::default_for(self::layout(layout)?), PathBuf::from(".")),
-            Some(obj) if obj.is_instance_of::<PyDict>() => (pythonize::depythonize::<StrutConfig>(obj).map_err(|e| err(format!("configuration: {e}")))?, PathBuf::from(".")),
+            None => (
+                StrutConfig::default_for(self::layout(layout)?),
+                PathBuf::from("."),
+            ),
+            Some(obj) if obj.is_instance_of::<PyDict>() => (
+                pythonize::depythonize::<StrutConfig>(obj)
+                    .map_err(|e| err(format!("configuration: {e}")))?,
+                PathBuf::from("."),
+            ),
             Some(obj) => {
-                let path: PathBuf = obj.extract().map_err(|_| err("config must be a dict, a path to a TOML file, or None"))?;
-                let text = std::fs::read_to_string(&path).map_err(|e| err(format!("{}: cannot read: {e}", path.display())))?;
-                let cfg: StrutConfig = toml::from_str(&text).map_err(|e| err(format!("{}: {}", path.display(), e.to_string().trim_end())))?;
-                let dir = path.parent().map(PathBuf::from).filter(|p| !p.as_os_str().is_empty()).unwrap_or_else(|| PathBuf::from("."));
+                let path: PathBuf = obj
+                    .extract()
+                    .map_err(|_| err("config must be a dict, a path to a TOML file, or None"))?;
+                let text = std::fs::read_to_string(&path)
+                    .map_err(|e| err(format!("{}: cannot read: {e}", path.display())))?;
+                let cfg: StrutConfig = toml::from_str(&text).map_err(|e| {
+                    err(format!("{}: {}", path.display(), e.to_string().trim_end()))
+                })?;
+                let dir = path
+                    .parent()
+                    .map(PathBuf::from)
+                    .filter(|p| !p.as_os_str().is_empty())
+                    .unwrap_or_else(|| PathBuf::from("."));
                 (cfg, dir)
             }
         };
@@ -121,13 +155,29 @@ impl Strut {
     /// Names of the output columns.
     #[getter]
     fn columns(&self) -> Vec<&'static str> {
-        output_columns(self.strut.accumulators()).iter().map(|c| c.0).collect()
+        output_columns(self.strut.accumulators())
+            .iter()
+            .map(|c| c.0)
+            .collect()
     }
 
     /// Starts the stepper in equilibrium at the given inputs; returns the outputs there.
     #[pyo3(signature = (displacement_m = 0.0, velocity_m_s = 0.0, current_1_a = 0.0, current_2_a = 0.0, time_s = 0.0))]
-    fn start<'py>(&mut self, py: Python<'py>, displacement_m: f64, velocity_m_s: f64, current_1_a: f64, current_2_a: f64, time_s: f64) -> PyResult<Bound<'py, PyDict>> {
-        let input = StrutInput { displacement_m, velocity_m_s, current_1_a, current_2_a };
+    fn start<'py>(
+        &mut self,
+        py: Python<'py>,
+        displacement_m: f64,
+        velocity_m_s: f64,
+        current_1_a: f64,
+        current_2_a: f64,
+        time_s: f64,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let input = StrutInput {
+            displacement_m,
+            velocity_m_s,
+            current_1_a,
+            current_2_a,
+        };
         let (state, out) = self.strut.start(time_s, &input).map_err(err)?;
         self.state = Some(state);
         out_dict(py, self.strut.accumulators(), &out)
@@ -136,9 +186,25 @@ impl Strut {
     /// Advances the stepper by `dt` (s) to the given displacement and velocity with the currents
     /// held over the step; returns the outputs at the end of the step.
     #[pyo3(signature = (dt, displacement_m, velocity_m_s, current_1_a = 0.0, current_2_a = 0.0))]
-    fn step<'py>(&mut self, py: Python<'py>, dt: f64, displacement_m: f64, velocity_m_s: f64, current_1_a: f64, current_2_a: f64) -> PyResult<Bound<'py, PyDict>> {
-        let state = self.state.as_mut().ok_or_else(|| err("call start() before step()"))?;
-        let input = StrutInput { displacement_m, velocity_m_s, current_1_a, current_2_a };
+    fn step<'py>(
+        &mut self,
+        py: Python<'py>,
+        dt: f64,
+        displacement_m: f64,
+        velocity_m_s: f64,
+        current_1_a: f64,
+        current_2_a: f64,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let state = self
+            .state
+            .as_mut()
+            .ok_or_else(|| err("call start() before step()"))?;
+        let input = StrutInput {
+            displacement_m,
+            velocity_m_s,
+            current_1_a,
+            current_2_a,
+        };
         let out = self.strut.step(state, dt, &input).map_err(err)?;
         out_dict(py, self.strut.accumulators(), &out)
     }
@@ -161,7 +227,10 @@ impl Strut {
         let get = |name: &str, a: &PyReadonlyArray1<'py, f64>| -> PyResult<Vec<f64>> {
             let v = a.as_slice().map_err(err)?.to_vec();
             if v.len() != n {
-                return Err(err(format!("{name} has {} samples, time_s has {n}", v.len())));
+                return Err(err(format!(
+                    "{name} has {} samples, time_s has {n}",
+                    v.len()
+                )));
             }
             if let Some(k) = v.iter().position(|x| !x.is_finite()) {
                 return Err(err(format!("{name}[{k}] = {} is not finite", v[k])));
@@ -175,7 +244,11 @@ impl Strut {
         }
         for k in 1..n {
             if !(t[k] > t[k - 1]) {
-                return Err(err(format!("time_s[{k}] = {} does not increase strictly (previous {})", t[k], t[k - 1])));
+                return Err(err(format!(
+                    "time_s[{k}] = {} does not increase strictly (previous {})",
+                    t[k],
+                    t[k - 1]
+                )));
             }
         }
         let velocity_given = velocity_m_s.is_some();
@@ -187,9 +260,19 @@ impl Strut {
             Some(a) => get("current_2_a", a)?,
             None => vec![0.0; n],
         };
-        let series = InputSeries { time_s: t, displacement_m: x, velocity_m_s: v, current_1_a: i1, current_2_a: i2, velocity_given, current_2_given: current_2_a.is_some() };
+        let series = InputSeries {
+            time_s: t,
+            displacement_m: x,
+            velocity_m_s: v,
+            current_1_a: i1,
+            current_2_a: i2,
+            velocity_given,
+            current_2_given: current_2_a.is_some(),
+        };
         let strut = &self.strut;
-        let rows = py.detach(|| simulate_collect(strut, &series)).map_err(err)?;
+        let rows = py
+            .detach(|| simulate_collect(strut, &series))
+            .map_err(err)?;
         let cols = output_columns(strut.accumulators());
         let d = PyDict::new(py);
         for (c, (name, _, _)) in cols.iter().enumerate() {

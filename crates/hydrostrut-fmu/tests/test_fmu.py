@@ -1,0 +1,187 @@
+"""Tests of the FMI 2.0 co-simulation FMU with FMPy: validation, a simulation, equality with
+`hydrostrut simulate` on the same input, independent instances, and errors for bad calls."""
+
+import csv
+import math
+import os
+import pathlib
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, extract, simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave
+from fmpy.validation import validate_fmu
+
+ROOT = pathlib.Path(__file__).resolve().parents[3]
+
+
+def cli():
+    path = os.environ.get("HYDROSTRUT_BIN", str(ROOT / "target" / "release" / "hydrostrut"))
+    if not os.path.exists(path):
+        pytest.fail(f"the hydrostrut binary is not built at {path}")
+    return path
+
+
+@pytest.fixture(scope="module")
+def fmu(tmp_path_factory):
+    d = tmp_path_factory.mktemp("fmu")
+    path = d / "strut.fmu"
+    subprocess.run([cli(), "fmu", "--output", str(path)], check=True)
+    return path
+
+
+def inputs(n=1501, dt=1e-3):
+    t = np.arange(n) * dt
+    w = 2 * math.pi * 1.5
+    x = -0.05 * np.sin(w * t)
+    v = -0.05 * w * np.cos(w * t)
+    return t, x, v, np.full_like(t, 0.6), np.full_like(t, 0.9)
+
+
+def cli_run(tmp, t, x, v, i1, i2):
+    inp = tmp / "in.csv"
+    with open(inp, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["time_s", "displacement_m", "velocity_m_s", "current_1_a", "current_2_a"])
+        for row in zip(t, x, v, i1, i2):
+            w.writerow([repr(float(c)) for c in row])
+    cfg = tmp / "full.toml"
+    cfg.write_text(subprocess.run([cli(), "config", "--layout", "full"], check=True, capture_output=True, text=True).stdout)
+    out = tmp / "out.csv"
+    subprocess.run([cli(), "simulate", "--config", str(cfg), "--input", str(inp), "--output", str(out)], check=True)
+    with open(out) as f:
+        return list(csv.DictReader(f))
+
+
+class Driver:
+    """Steps an FMU instance the way `hydrostrut simulate` steps the strut."""
+
+    def __init__(self, fmu_path, unzipdir, name):
+        md = read_model_description(str(fmu_path))
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+        self.slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        self.slave.instantiate()
+
+    def set_inputs(self, x, v, i1, i2):
+        names = ["displacement_m", "velocity_m_s", "current_1_a", "current_2_a"]
+        self.slave.setReal([self.vr[n] for n in names], [float(x), float(v), float(i1), float(i2)])
+
+    def get(self):
+        return dict(zip(self.outputs, self.slave.getReal([self.vr[n] for n in self.outputs])))
+
+    def run(self, t, x, v, i1, i2):
+        s = self.slave
+        s.setupExperiment(startTime=float(t[0]))
+        s.enterInitializationMode()
+        self.set_inputs(x[0], v[0], i1[0], i2[0])
+        s.exitInitializationMode()
+        rows = [self.get()]
+        for k in range(1, len(t)):
+            self.set_inputs(x[k], v[k], i1[k], i2[k])
+            s.doStep(currentCommunicationPoint=float(t[k - 1]), communicationStepSize=float(t[k] - t[k - 1]))
+            rows.append(self.get())
+        return rows
+
+
+def test_the_fmu_validates(fmu):
+    assert validate_fmu(str(fmu)) == []
+    md = read_model_description(str(fmu))
+    units = {v.name: v.unit for v in md.modelVariables}
+    assert units["force_n"] == "N" and units["accumulator_1.charge_pressure_pa"] == "Pa"
+    assert len(md.outputs) == len([v for v in md.modelVariables if v.causality == "output"])
+
+
+def test_fmpy_simulates_it(fmu):
+    t, x, v, i1, i2 = inputs(n=501)
+    signals = np.array(list(zip(t, x, v, i1, i2)), dtype=[("time", float), ("displacement_m", float), ("velocity_m_s", float), ("current_1_a", float), ("current_2_a", float)])
+    r = simulate_fmu(str(fmu), start_time=0.0, stop_time=0.5, step_size=1e-3, input=signals, output=["force_n", "p_strut_pa", "equilibrium_error_pa"])
+    assert len(r) > 400
+    assert np.all(np.isfinite(r["force_n"])) and np.all(r["force_n"] < 0)
+    assert r["equilibrium_error_pa"].max() <= 0.1
+
+
+def test_outputs_equal_hydrostrut_simulate(fmu, tmp_path):
+    t, x, v, i1, i2 = inputs()
+    expected = cli_run(tmp_path, t, x, v, i1, i2)
+    unzipdir = extract(str(fmu))
+    try:
+        d = Driver(fmu, unzipdir, "a")
+        rows = d.run(t, x, v, i1, i2)
+        d.slave.terminate()
+        d.slave.freeInstance()
+    finally:
+        shutil.rmtree(unzipdir, ignore_errors=True)
+    assert len(rows) == len(expected)
+    worst = 0.0
+    for got, want in zip(rows, expected):
+        for name, value in got.items():
+            w = float(want[name])
+            worst = max(worst, abs(value - w) / max(abs(w), 1e-300))
+    assert worst <= 1e-9, worst
+
+
+def test_instances_are_independent(fmu, tmp_path):
+    t, x, v, i1, i2 = inputs(n=301)
+    unzipdir = extract(str(fmu))
+    try:
+        a = Driver(fmu, unzipdir, "a")
+        b = Driver(fmu, unzipdir, "b")
+        for d in (a, b):
+            d.slave.setupExperiment(startTime=0.0)
+            d.slave.enterInitializationMode()
+        a.set_inputs(x[0], v[0], i1[0], i2[0])
+        b.set_inputs(0.0, 0.0, 0.0, 1.5)
+        a.slave.exitInitializationMode()
+        b.slave.exitInitializationMode()
+        fa, fb = [], []
+        for k in range(1, len(t)):
+            h = float(t[k] - t[k - 1])
+            a.set_inputs(x[k], v[k], i1[k], i2[k])
+            a.slave.doStep(float(t[k - 1]), h)
+            fa.append(a.get()["force_n"])
+            b.slave.doStep(float(t[k - 1]), h)
+            fb.append(b.get()["force_n"])
+        # b stands still: its force stays constant (up to heat exchange); a oscillates
+        assert np.ptp(fb) < 1.0 < np.ptp(fa)
+        # a alone gives the same forces as a beside b
+        c = Driver(fmu, unzipdir, "c")
+        alone = [r["force_n"] for r in c.run(t, x, v, i1, i2)][1:]
+        assert alone == fa
+        for d in (a, b, c):
+            d.slave.freeInstance()
+    finally:
+        shutil.rmtree(unzipdir, ignore_errors=True)
+
+
+def test_bad_calls_return_errors(fmu):
+    unzipdir = extract(str(fmu))
+    try:
+        d = Driver(fmu, unzipdir, "bad")
+        with pytest.raises(FMICallException):
+            d.slave.doStep(0.0, 1e-3)  # before initialisation
+        d.slave.setupExperiment(startTime=0.0)
+        d.slave.enterInitializationMode()
+        d.slave.exitInitializationMode()
+        with pytest.raises(FMICallException):
+            d.slave.doStep(0.0, -1e-3)  # negative step
+        with pytest.raises(FMICallException):
+            d.slave.setReal([d.vr["accumulator_1.charge_volume_m3"]], [1e-4])  # parameter after init
+        with pytest.raises(FMICallException):
+            d.slave.setReal([d.vr["force_n"]], [0.0])  # an output
+        with pytest.raises(FMICallException):
+            d.slave.getReal([999999])  # unknown value reference
+        d.slave.freeInstance()
+        # a parameter set before initialisation takes effect
+        e = Driver(fmu, unzipdir, "param")
+        e.slave.setupExperiment(startTime=0.0)
+        e.slave.enterInitializationMode()
+        e.slave.setReal([e.vr["accumulator_1.charge_pressure_pa"], e.vr["accumulator_2.charge_pressure_pa"]], [5e6, 5e6])
+        e.slave.exitInitializationMode()
+        assert e.get()["p_gas_1_pa"] > 4.9e6
+        e.slave.freeInstance()
+    finally:
+        shutil.rmtree(unzipdir, ignore_errors=True)
