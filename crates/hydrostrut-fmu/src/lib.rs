@@ -238,7 +238,7 @@ fn uri_to_path(uri: &str) -> PathBuf {
     let mut out = Vec::with_capacity(bytes.len());
     let mut k = 0;
     while k < bytes.len() {
-        if bytes[k] == b'%' && k + 2 < bytes.len() + 0 && k + 2 <= bytes.len() - 1 {
+        if bytes[k] == b'%' && k + 2 < bytes.len() {
             if let Ok(v) = u8::from_str_radix(
                 std::str::from_utf8(&bytes[k + 1..k + 3]).unwrap_or("zz"),
                 16,

@@ -243,7 +243,7 @@ impl Strut {
             return Err(err(format!("time_s has {n} samples, at least 2 needed")));
         }
         for k in 1..n {
-            if !(t[k] > t[k - 1]) {
+            if !t[k].is_finite() || t[k] <= t[k - 1] {
                 return Err(err(format!(
                     "time_s[{k}] = {} does not increase strictly (previous {})",
                     t[k],
