@@ -89,6 +89,10 @@ class Driver:
 
 def test_the_fmu_validates(fmu):
     assert validate_fmu(str(fmu)) == []
+    import zipfile
+    names = zipfile.ZipFile(fmu).namelist()
+    for f in ["modelDescription.xml", "binaries/linux64/hydrostrut_fmu.so", "resources/config.toml", "resources/valve_1_map.csv", "resources/valve_2_map.csv", "resources/friction.csv"]:
+        assert f in names, f
     md = read_model_description(str(fmu))
     units = {v.name: v.unit for v in md.modelVariables}
     assert units["force_n"] == "N" and units["accumulator_1.charge_pressure_pa"] == "Pa"
