@@ -65,23 +65,36 @@ pub fn run(a: FmuArgs) -> Result<()> {
     let lib = library(a.library.as_deref())?;
     let lib_bytes =
         std::fs::read(&lib).with_context(|| format!("{}: cannot read", lib.display()))?;
-    // data files travel as resources, named after their field
+    // the data files travel as resources (the embedded defaults too), named after their field
     let mut resources: Vec<(String, Vec<u8>)> = Vec::new();
-    let mut take = |field: &mut String, name: &str| -> Result<()> {
-        if field != EMBEDDED {
+    let mut take = |field: &mut String, name: &str, embedded: &str| -> Result<()> {
+        let bytes = if field == EMBEDDED {
+            embedded.as_bytes().to_vec()
+        } else {
             let path = dir.join(&*field);
-            let bytes =
-                std::fs::read(&path).with_context(|| format!("{}: cannot read", path.display()))?;
-            resources.push((name.to_string(), bytes));
-            *field = name.to_string();
-        }
+            std::fs::read(&path).with_context(|| format!("{}: cannot read", path.display()))?
+        };
+        resources.push((name.to_string(), bytes));
+        *field = name.to_string();
         Ok(())
     };
-    take(&mut cfg.valve_1.map_file, "valve_1_map.csv")?;
+    take(
+        &mut cfg.valve_1.map_file,
+        "valve_1_map.csv",
+        hydrostrut::data::VALVE_MAP_CSV,
+    )?;
     if let Some(v) = cfg.valve_2.as_mut() {
-        take(&mut v.map_file, "valve_2_map.csv")?;
+        take(
+            &mut v.map_file,
+            "valve_2_map.csv",
+            hydrostrut::data::VALVE_MAP_CSV,
+        )?;
     }
-    take(&mut cfg.friction.table_file, "friction.csv")?;
+    take(
+        &mut cfg.friction.table_file,
+        "friction.csv",
+        hydrostrut::data::FRICTION_CSV,
+    )?;
     let config_text = toml::to_string(&cfg).context("serialising the configuration")?;
     let description = model_description(&cfg, &config_text);
 
