@@ -16,25 +16,7 @@ pub struct AtomicFile {
 impl AtomicFile {
     /// Starts writing `target` (through a temporary file in the same directory).
     pub fn create(target: &Path) -> Result<Self> {
-        let dir = target
-            .parent()
-            .filter(|p| !p.as_os_str().is_empty())
-            .unwrap_or(Path::new("."));
-        if !dir.is_dir() {
-            anyhow::bail!(
-                "{}: the directory {} does not exist",
-                target.display(),
-                dir.display()
-            );
-        }
-        let name = target
-            .file_name()
-            .with_context(|| format!("{}: not a file name", target.display()))?;
-        let temp = dir.join(format!(
-            ".{}.tmp-{}",
-            name.to_string_lossy(),
-            std::process::id()
-        ));
+        let temp = temp_path(target)?;
         let file =
             File::create(&temp).with_context(|| format!("{}: cannot create", temp.display()))?;
         Ok(Self {
@@ -69,6 +51,30 @@ impl Drop for AtomicFile {
             let _ = std::fs::remove_file(&self.temp);
         }
     }
+}
+
+/// A temporary file name beside `target` that keeps its extension (plot backends choose the
+/// format by it); the directory must exist.
+pub fn temp_path(target: &Path) -> Result<PathBuf> {
+    let dir = target
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    if !dir.is_dir() {
+        anyhow::bail!(
+            "{}: the directory {} does not exist",
+            target.display(),
+            dir.display()
+        );
+    }
+    let name = target
+        .file_name()
+        .with_context(|| format!("{}: not a file name", target.display()))?;
+    Ok(dir.join(format!(
+        ".tmp-{}-{}",
+        std::process::id(),
+        name.to_string_lossy()
+    )))
 }
 
 /// Formats a number for CSV: the shortest representation that reads back to the same value.

@@ -1,6 +1,7 @@
 //! Line plots of simulation results, as PNG or SVG by the file extension. Text uses the DejaVu
 //! Sans font compiled into the binary, so plots need no system fonts.
 
+use crate::output::temp_path;
 use anyhow::{bail, Context, Result};
 use plotters::prelude::*;
 use std::path::Path;
@@ -151,26 +152,4 @@ pub fn line_plot(
     }
     std::fs::rename(&temp, path)
         .with_context(|| format!("{}: cannot move into place", path.display()))
-}
-
-fn temp_path(target: &Path) -> Result<std::path::PathBuf> {
-    let dir = target
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    if !dir.is_dir() {
-        bail!(
-            "{}: the directory {} does not exist",
-            target.display(),
-            dir.display()
-        );
-    }
-    let name = target
-        .file_name()
-        .with_context(|| format!("{}: not a file name", target.display()))?;
-    Ok(dir.join(format!(
-        ".tmp-{}-{}",
-        std::process::id(),
-        name.to_string_lossy()
-    )))
 }
