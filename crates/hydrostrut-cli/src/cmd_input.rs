@@ -1,9 +1,10 @@
 //! `hydrostrut input`: write displacement and current profiles.
 
 use crate::output::write_csv;
+use anyhow::Context;
 use anyhow::Result;
 use clap::{Args, Subcommand};
-use hydrostrut::input::{signal, InputSeries};
+use hydrostrut::input::{road, signal, InputSeries};
 use std::path::{Path, PathBuf};
 
 /// The profiles.
@@ -15,6 +16,45 @@ pub enum InputCommand {
     Sine(SineArgs),
     /// Current step during a constant-velocity compression stroke (response-time test).
     Steps(StepsArgs),
+    /// A random ISO 8608 road profile (harmonic superposition) driven at a speed.
+    Road(RoadArgs),
+}
+
+/// `input road`.
+#[derive(Args, Debug)]
+pub struct RoadArgs {
+    /// ISO 8608 class A..H (geometric-mean roughness).
+    #[arg(long, conflicts_with = "gd_n0")]
+    class: Option<char>,
+    /// Displacement spectral density at 0.1 cycles/m, m3 (instead of --class).
+    #[arg(long)]
+    gd_n0: Option<f64>,
+    /// Road length, m.
+    #[arg(long)]
+    length: f64,
+    /// Vehicle speed, km/h.
+    #[arg(long)]
+    speed_kmh: f64,
+    /// Seed of the random phases (the same seed gives the same road).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Factor on the displacement (the paper scaled its class D road by 0.44).
+    #[arg(long, default_value_t = 1.0)]
+    scale: f64,
+    /// Waviness w of G_d(n) = G_d(n0) (n/n0)^-w.
+    #[arg(long, default_value_t = 2.0)]
+    waviness: f64,
+    /// Highest spatial frequency, cycles/m (at most the sampling's Nyquist frequency).
+    #[arg(long, default_value_t = 10.0)]
+    n_max: f64,
+    /// Valve 1 current, A.
+    #[arg(long, default_value_t = 0.0)]
+    current: f64,
+    /// Valve 2 current, A (adds a `current_2_a` column).
+    #[arg(long)]
+    current_2: Option<f64>,
+    #[command(flatten)]
+    common: Common,
 }
 
 /// Options common to every profile.
@@ -124,6 +164,38 @@ pub fn write_series(path: &Path, s: &InputSeries) -> Result<()> {
 
 pub fn run(c: InputCommand) -> Result<()> {
     let (series, out) = match c {
+        InputCommand::Road(a) => {
+            let gd = match (a.class, a.gd_n0) {
+                (Some(c), None) => road::class_gd_n0(c)
+                    .with_context(|| format!("--class {c}: ISO 8608 classes are A to H"))?,
+                (None, Some(g)) => g,
+                _ => anyhow::bail!("give --class or --gd-n0"),
+            };
+            for (name, i) in [("--current", Some(a.current)), ("--current-2", a.current_2)] {
+                if let Some(i) = i {
+                    if !(0.0..=1.5).contains(&i) {
+                        anyhow::bail!("{name} {i}: must be between 0 and 1.5 A");
+                    }
+                }
+            }
+            if !(a.speed_kmh.is_finite() && a.speed_kmh > 0.0) {
+                anyhow::bail!("--speed-kmh {}: must be positive", a.speed_kmh);
+            }
+            let speed = a.speed_kmh / 3.6;
+            let r = road::Road::generate(
+                gd,
+                a.waviness,
+                a.length,
+                speed * a.common.dt,
+                a.n_max,
+                a.seed,
+            )
+            .map_err(anyhow::Error::msg)?;
+            (
+                r.to_series(speed, a.common.dt, a.scale, a.current, a.current_2),
+                a.common.output,
+            )
+        }
         InputCommand::Triangle(a) => (
             signal::triangle(
                 a.amplitude,
