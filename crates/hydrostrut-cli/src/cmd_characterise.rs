@@ -17,6 +17,38 @@ pub enum CharacteriseCommand {
     Spring(SpringArgs),
     /// Force against velocity from the valve pressure drop of a sine (Figure 22).
     Damping(DampingArgs),
+    /// Valve response time: 63 % of the pressure-drop change after a current step during a
+    /// constant-velocity stroke (Figure 8), simulated or from a measured recording.
+    Response(ResponseArgs),
+}
+
+/// `characterise response`.
+#[derive(Args, Debug)]
+pub struct ResponseArgs {
+    /// Compression speed of the stroke, m/s (the paper: 100 mm/s).
+    #[arg(long, default_value_t = 0.1)]
+    velocity: f64,
+    /// Stroke length, m (the step comes half-way).
+    #[arg(long, default_value_t = 0.06)]
+    stroke: f64,
+    /// Damping currents to step between, A, comma separated (every ordered pair).
+    #[arg(long, value_delimiter = ',', default_value = "0,0.6,0.9,1.2")]
+    currents: Vec<f64>,
+    /// A measured recording to extract the response from instead of simulating (CSV with
+    /// `time_s` and the column of --column).
+    #[arg(long, requires = "step_time")]
+    measured: Option<PathBuf>,
+    /// Time of the current step in the recording, s.
+    #[arg(long)]
+    step_time: Option<f64>,
+    /// Column of the recording holding the pressure drop, Pa.
+    #[arg(long, default_value = "dp_valve_1_pa")]
+    column: String,
+    /// Averaging window before the step and at the end of the record, s.
+    #[arg(long, default_value_t = 0.03)]
+    window: f64,
+    #[command(flatten)]
+    common: Common,
 }
 
 /// Options of both.
@@ -188,8 +220,130 @@ pub fn write_damping(dir: &Path, curves: &[DampingCurve], accumulators: usize) -
     Ok(())
 }
 
+fn response(a: ResponseArgs) -> Result<()> {
+    std::fs::create_dir_all(&a.common.out)
+        .map_err(|e| anyhow::anyhow!("{}: cannot create: {e}", a.common.out.display()))?;
+    if let Some(path) = &a.measured {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| anyhow::anyhow!("{}: cannot read: {e}", path.display()))?;
+        let t = hydrostrut::table::Table::read(
+            text.as_bytes(),
+            &path.display().to_string(),
+            &["time_s", a.column.as_str()],
+            &[],
+        )?;
+        t.require_increasing("time_s")?;
+        let step = a.step_time.unwrap_or_default();
+        let r = characterise::response_time(
+            t.column("time_s").unwrap_or(&[]),
+            t.column(&a.column).unwrap_or(&[]),
+            step,
+            a.window,
+        )
+        .ok_or_else(|| {
+            anyhow::anyhow!(
+                "{}: `{}` does not change by more than 1 % after {step} s",
+                path.display(),
+                a.column
+            )
+        })?;
+        println!(
+            "{}: {} from {:.4e} to {:.4e}: response time (63 %) {:.1} ms",
+            path.display(),
+            a.column,
+            r.before,
+            r.after,
+            1e3 * r.response_time_s
+        );
+        return Ok(());
+    }
+    let (cfg, dir) = load(&a.common)?;
+    let tests = characterise::response(&cfg, &dir, a.velocity, a.stroke, &a.currents, a.common.dt)?;
+    let rows = tests.iter().map(|t| {
+        let (before, after, rt) = t
+            .response
+            .map(|r| (r.before, r.after, r.response_time_s))
+            .unwrap_or((f64::NAN, f64::NAN, f64::NAN));
+        vec![
+            t.from_a,
+            t.to_a,
+            if t.to_a > t.from_a { 1.0 } else { 0.0 },
+            before,
+            after,
+            rt,
+        ]
+    });
+    write_csv(
+        &a.common.out.join("response_times.csv"),
+        &[
+            "from_a",
+            "to_a",
+            "closing",
+            "dp_before_pa",
+            "dp_after_pa",
+            "response_time_s",
+        ],
+        rows,
+    )?;
+    let labels: Vec<String> = tests
+        .iter()
+        .map(|t| format!("{} -> {} A", t.from_a, t.to_a))
+        .collect();
+    let series: Vec<Series> = tests
+        .iter()
+        .zip(&labels)
+        .filter(|(t, _)| t.response.is_some())
+        .map(|(t, l)| {
+            let r = t.response.expect("filtered");
+            let span = r.after - r.before;
+            Series {
+                label: l,
+                points: t
+                    .time_s
+                    .iter()
+                    .zip(&t.dp_valve_pa)
+                    .filter(|(x, _)| **x >= t.step_time_s - 0.05)
+                    .map(|(x, y)| (x - t.step_time_s, (y - r.before) / span))
+                    .collect(),
+            }
+        })
+        .collect();
+    line_plot(
+        &a.common.out.join("response_times.png"),
+        "valve response: pressure-drop change after the current step",
+        "time after the step (s)",
+        "fraction of the change",
+        &series,
+    )?;
+    println!(
+        "{:<14} {:>8} {:>14} {:>14} {:>12}",
+        "step", "kind", "dp before (Pa)", "dp after (Pa)", "63 % (ms)"
+    );
+    for (t, l) in tests.iter().zip(&labels) {
+        let kind = if t.to_a > t.from_a {
+            "closing"
+        } else {
+            "opening"
+        };
+        match t.response {
+            Some(r) => println!(
+                "{l:<14} {kind:>8} {:>14.0} {:>14.0} {:>12.1}",
+                r.before,
+                r.after,
+                1e3 * r.response_time_s
+            ),
+            None => println!(
+                "{l:<14} {kind:>8} {:>14} {:>14} {:>12}",
+                "-", "-", "no change"
+            ),
+        }
+    }
+    Ok(())
+}
+
 pub fn run(c: CharacteriseCommand) -> Result<()> {
     match c {
+        CharacteriseCommand::Response(a) => response(a)?,
         CharacteriseCommand::Spring(a) => {
             let (cfg, dir) = load(&a.common)?;
             let n = cfg.build(&dir)?.accumulators();

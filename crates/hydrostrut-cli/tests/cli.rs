@@ -491,3 +491,55 @@ fn road_input_is_reproducible_and_scaled() {
     );
     assert!(!o.status.success() && stderr(&o).contains("A to H"));
 }
+
+#[test]
+fn response_times_are_simulated_and_extracted_from_recordings() {
+    let d = tempfile::tempdir().unwrap();
+    let o = hydrostrut(
+        &[
+            "characterise",
+            "response",
+            "--out",
+            "r",
+            "--currents",
+            "0,1.2",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(d.path().join("r/response_times.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 3);
+    assert!(d.path().join("r/response_times.png").exists());
+    // the same extraction on a recording: a first-order rise with a 40 ms time constant
+    let mut rec = String::from("time_s,dp_valve_1_pa\n");
+    for k in 0..=600 {
+        let t = k as f64 * 1e-3;
+        let dp = if t < 0.3 {
+            1e5
+        } else {
+            1e5 + 9e5 * (1.0 - (-(t - 0.3) / 0.04).exp())
+        };
+        rec.push_str(&format!("{t},{dp}\n"));
+    }
+    std::fs::write(d.path().join("rec.csv"), rec).unwrap();
+    let o = hydrostrut(
+        &[
+            "characterise",
+            "response",
+            "--measured",
+            "rec.csv",
+            "--step-time",
+            "0.3",
+            "--out",
+            "r",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        text.contains("response time (63 %) 39.8 ms")
+            || text.contains("response time (63 %) 39.7 ms"),
+        "{text}"
+    );
+}

@@ -133,7 +133,11 @@ impl Road {
         let z0 = self.height_m[0];
         InputSeries {
             time_s: (0..n).map(|k| k as f64 * dt).collect(),
-            displacement_m: self.height_m.iter().map(|z| -scale * (z - z0) + 0.0).collect(),
+            displacement_m: self
+                .height_m
+                .iter()
+                .map(|z| -scale * (z - z0) + 0.0)
+                .collect(),
             velocity_m_s: self.slope.iter().map(|s| -scale * s * speed_m_s).collect(),
             current_1_a: vec![current_1; n],
             current_2_a: vec![current_2.unwrap_or(0.0); n],
