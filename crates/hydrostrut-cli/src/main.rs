@@ -5,6 +5,7 @@
 
 mod cmd_bench;
 mod cmd_characterise;
+mod cmd_compare;
 mod cmd_demo;
 mod cmd_fmu;
 mod cmd_gas;
@@ -43,6 +44,8 @@ enum Command {
     /// Spring and damping characteristics (the paper's Figures 21 and 22).
     #[command(subcommand)]
     Characterise(cmd_characterise::CharacteriseCommand),
+    /// Run the model on a measured recording and compare force and pressures.
+    Compare(cmd_compare::CompareArgs),
     /// Nanoseconds per step of a fixed scenario, single and full strut.
     Bench(cmd_bench::BenchArgs),
     /// Package an FMI 2.0 co-simulation FMU of the strut.
@@ -58,6 +61,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Input(c) => cmd_input::run(c),
         Command::Simulate(a) => cmd_simulate::run(a),
         Command::Characterise(c) => cmd_characterise::run(c),
+        Command::Compare(a) => cmd_compare::run(a),
         Command::Bench(a) => cmd_bench::run(a),
         Command::Fmu(a) => cmd_fmu::run(a),
         Command::Demo(a) => cmd_demo::run(a),

@@ -28,6 +28,7 @@ pub use error::{ConfigError, DataError, GasError, StepError};
 pub mod accumulator;
 pub mod bench;
 pub mod characterise;
+pub mod compare;
 pub mod config;
 pub mod data;
 pub mod friction;

@@ -1,0 +1,148 @@
+//! Model against measurement (the paper's Section 4): the model runs on the measured
+//! displacement and current channels, and each measured output (force, pressures) is compared
+//! with the model's by RMS error, normalised RMS error, correlation and largest error.
+
+use crate::config::StrutConfig;
+use crate::error::{ConfigError, DataError, StepError};
+use crate::input::InputSeries;
+use crate::simulate::simulate_collect;
+use crate::strut::{output_columns, StepOutput};
+use crate::table::Table;
+use std::path::Path;
+
+/// Outputs a recording may hold for comparison (the model's column names).
+pub const COMPARED: [&str; 6] = [
+    "force_n",
+    "p_strut_pa",
+    "p_gas_1_pa",
+    "p_gas_2_pa",
+    "dp_valve_1_pa",
+    "dp_valve_2_pa",
+];
+
+/// Agreement of one channel.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Metric {
+    /// Column name.
+    pub name: String,
+    /// Root-mean-square error, in the column's unit.
+    pub rms: f64,
+    /// RMS error over the measured range (max - min).
+    pub nrmse: f64,
+    /// Pearson correlation of model and measurement.
+    pub correlation: f64,
+    /// Largest absolute error, in the column's unit.
+    pub max_abs: f64,
+}
+
+/// The agreement of `model` with `measured`.
+pub fn metric(name: &str, measured: &[f64], model: &[f64]) -> Metric {
+    let n = measured.len().min(model.len()).max(1) as f64;
+    let (mut se, mut max_abs) = (0.0, 0.0f64);
+    for (a, b) in measured.iter().zip(model) {
+        se += (b - a) * (b - a);
+        max_abs = max_abs.max((b - a).abs());
+    }
+    let rms = (se / n).sqrt();
+    let lo = measured.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = measured.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let ma = measured.iter().sum::<f64>() / n;
+    let mb = model.iter().sum::<f64>() / n;
+    let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
+    for (a, b) in measured.iter().zip(model) {
+        sab += (a - ma) * (b - mb);
+        saa += (a - ma) * (a - ma);
+        sbb += (b - mb) * (b - mb);
+    }
+    Metric {
+        name: name.to_string(),
+        rms,
+        nrmse: rms / (hi - lo).max(f64::MIN_POSITIVE),
+        correlation: sab / (saa * sbb).sqrt(),
+        max_abs,
+    }
+}
+
+/// Why a comparison failed.
+#[derive(Debug, thiserror::Error)]
+pub enum CompareError {
+    /// The configuration cannot make a strut.
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    /// The recording is not usable.
+    #[error(transparent)]
+    Data(#[from] DataError),
+    /// The model met a state it does not cover.
+    #[error("model on the recording: {0}")]
+    Step(#[from] StepError),
+}
+
+/// The model's run on a recording and the agreement per measured channel.
+#[derive(Debug, Clone)]
+pub struct Comparison {
+    /// The model's outputs, one per recorded sample.
+    pub model: Vec<StepOutput>,
+    /// The recording's inputs.
+    pub inputs: InputSeries,
+    /// The measured channels `(name, values)`.
+    pub measured: Vec<(String, Vec<f64>)>,
+    /// The agreement per channel.
+    pub metrics: Vec<Metric>,
+}
+
+/// Reads a recording (CSV text; `time_s, displacement_m, current_1_a, force_n` required,
+/// `velocity_m_s, current_2_a` and the pressures of [`COMPARED`] optional, other columns
+/// ignored), runs the model of `config` on it and compares.
+pub fn compare(
+    config: &StrutConfig,
+    base_dir: &Path,
+    recording: &str,
+    source: &str,
+) -> Result<Comparison, CompareError> {
+    let strut = config.build(base_dir)?;
+    let mut required: Vec<&str> = InputSeries::REQUIRED.to_vec();
+    required.push("force_n");
+    let mut optional: Vec<&str> = InputSeries::OPTIONAL.to_vec();
+    let names: Vec<&str> = output_columns(strut.accumulators())
+        .iter()
+        .map(|c| c.0)
+        .collect();
+    optional.extend(COMPARED.iter().skip(1).filter(|c| names.contains(c)));
+    let table = Table::read(recording.as_bytes(), source, &required, &optional)?;
+    let inputs = InputSeries::from_table(&table)?;
+    let model = simulate_collect(&strut, &inputs)?;
+    let mut measured = Vec::new();
+    let mut metrics = Vec::new();
+    for name in COMPARED {
+        if let (Some(col), Some(k)) = (table.column(name), names.iter().position(|c| *c == name)) {
+            let m: Vec<f64> = model.iter().map(|o| o.values()[k]).collect();
+            metrics.push(metric(name, col, &m));
+            measured.push((name.to_string(), col.to_vec()));
+        }
+    }
+    Ok(Comparison {
+        model,
+        inputs,
+        measured,
+        metrics,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn metrics_of_known_signals() {
+        let a: Vec<f64> = (0..1000).map(|k| (k as f64 * 0.01).sin()).collect();
+        let m = metric("x", &a, &a);
+        assert_eq!(m.rms, 0.0);
+        assert!((m.correlation - 1.0).abs() < 1e-12);
+        let b: Vec<f64> = a.iter().map(|x| x + 0.1).collect();
+        let m = metric("x", &a, &b);
+        assert!((m.rms - 0.1).abs() < 1e-12 && (m.max_abs - 0.1).abs() < 1e-12);
+        assert!((m.correlation - 1.0).abs() < 1e-12);
+        let neg: Vec<f64> = a.iter().map(|x| -x).collect();
+        assert!((metric("x", &a, &neg).correlation + 1.0).abs() < 1e-12);
+    }
+}
