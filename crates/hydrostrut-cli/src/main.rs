@@ -7,6 +7,7 @@ mod cmd_bench;
 mod cmd_characterise;
 mod cmd_compare;
 mod cmd_demo;
+mod cmd_fit;
 mod cmd_fmu;
 mod cmd_gas;
 mod cmd_input;
@@ -44,6 +45,9 @@ enum Command {
     /// Spring and damping characteristics (the paper's Figures 21 and 22).
     #[command(subcommand)]
     Characterise(cmd_characterise::CharacteriseCommand),
+    /// Fit the valve map or the friction table to test-bench recordings.
+    #[command(subcommand)]
+    Fit(cmd_fit::FitCommand),
     /// Run the model on a measured recording and compare force and pressures.
     Compare(cmd_compare::CompareArgs),
     /// Nanoseconds per step of a fixed scenario, single and full strut.
@@ -61,6 +65,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Input(c) => cmd_input::run(c),
         Command::Simulate(a) => cmd_simulate::run(a),
         Command::Characterise(c) => cmd_characterise::run(c),
+        Command::Fit(c) => cmd_fit::run(c),
         Command::Compare(a) => cmd_compare::run(a),
         Command::Bench(a) => cmd_bench::run(a),
         Command::Fmu(a) => cmd_fmu::run(a),

@@ -616,3 +616,86 @@ fn compare_reports_agreement_with_a_recording() {
         stderr(&o)
     );
 }
+
+#[test]
+fn fits_write_tables_the_model_reads() {
+    let d = tempfile::tempdir().unwrap();
+    std::fs::create_dir(d.path().join("recs")).unwrap();
+    for (i, v) in [("0", "0.1"), ("0", "0.2"), ("0.6", "0.1"), ("0.6", "0.3")] {
+        hydrostrut(
+            &[
+                "input",
+                "triangle",
+                "--amplitude",
+                "0.03",
+                "--velocity",
+                v,
+                "--current",
+                i,
+                "--output",
+                "in.csv",
+            ],
+            d.path(),
+        );
+        let out = format!("recs/rec_{i}_{v}.csv");
+        assert!(hydrostrut(
+            &["simulate", "--input", "in.csv", "--output", &out],
+            d.path()
+        )
+        .status
+        .success());
+    }
+    let o = hydrostrut(
+        &[
+            "fit",
+            "valve",
+            "--recordings",
+            "recs",
+            "--output",
+            "map.csv",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let map = std::fs::read_to_string(d.path().join("map.csv")).unwrap();
+    assert!(
+        map.starts_with("# Fitted by `hydrostrut fit valve`")
+            && map.contains("velocity_m_s,current_a,pressure_drop_pa")
+    );
+    // 0 A at -0.2 m/s: the synthetic map's orifice law, 1.6e6 * 0.04 Pa
+    let row = map
+        .lines()
+        .find(|l| l.starts_with("-0.19999") || l.starts_with("-0.2,"))
+        .unwrap();
+    let dp: f64 = row.split(',').nth(2).unwrap().parse().unwrap();
+    assert!((dp / 64_000.0 - 1.0).abs() < 1e-6, "{row}");
+    let o = hydrostrut(
+        &[
+            "fit",
+            "friction",
+            "--recordings",
+            "recs",
+            "--output",
+            "friction.csv",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::read_to_string(d.path().join("friction.csv"))
+        .unwrap()
+        .contains("velocity_m_s,friction_n"));
+    std::fs::create_dir(d.path().join("empty")).unwrap();
+    let o = hydrostrut(
+        &[
+            "fit",
+            "valve",
+            "--recordings",
+            "empty",
+            "--output",
+            "m2.csv",
+        ],
+        d.path(),
+    );
+    assert!(!o.status.success() && stderr(&o).contains("no .csv recordings"));
+    assert!(!d.path().join("m2.csv").exists());
+}

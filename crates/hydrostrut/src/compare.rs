@@ -92,7 +92,8 @@ pub struct Comparison {
 
 /// Reads a recording (CSV text; `time_s, displacement_m, current_1_a, force_n` required,
 /// `velocity_m_s, current_2_a` and the pressures of [`COMPARED`] optional, other columns
-/// ignored), runs the model of `config` on it and compares.
+/// ignored; the model's own output, which names the currents `current_cmd_1_a`, also serves),
+/// runs the model of `config` on it and compares.
 pub fn compare(
     config: &StrutConfig,
     base_dir: &Path,
@@ -100,15 +101,26 @@ pub fn compare(
     source: &str,
 ) -> Result<Comparison, CompareError> {
     let strut = config.build(base_dir)?;
-    let mut required: Vec<&str> = InputSeries::REQUIRED.to_vec();
-    required.push("force_n");
-    let mut optional: Vec<&str> = InputSeries::OPTIONAL.to_vec();
+    let required = ["time_s", "displacement_m", "force_n"];
+    let mut optional: Vec<&str> = vec!["current_1_a", "current_cmd_1_a", "current_cmd_2_a"];
+    optional.extend(InputSeries::OPTIONAL);
     let names: Vec<&str> = output_columns(strut.accumulators())
         .iter()
         .map(|c| c.0)
         .collect();
     optional.extend(COMPARED.iter().skip(1).filter(|c| names.contains(c)));
-    let table = Table::read(recording.as_bytes(), source, &required, &optional)?;
+    let mut table = Table::read(recording.as_bytes(), source, &required, &optional)?;
+    // the model's output names the current commands current_cmd_*
+    table.alias("current_cmd_1_a", "current_1_a");
+    table.alias("current_cmd_2_a", "current_2_a");
+    if table.column("current_1_a").is_none() {
+        return Err(DataError::MissingColumn {
+            source_name: source.to_string(),
+            column: "current_1_a".into(),
+            present: table.names.join(", "),
+        }
+        .into());
+    }
     let inputs = InputSeries::from_table(&table)?;
     let model = simulate_collect(&strut, &inputs)?;
     let mut measured = Vec::new();

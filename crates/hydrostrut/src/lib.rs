@@ -19,6 +19,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod error;
+pub mod fit;
 pub mod gas;
 pub mod simulate;
 pub mod solve;

@@ -131,6 +131,16 @@ impl Table {
             .map(|i| self.columns[i].as_slice())
     }
 
+    /// Renames column `from` to `to` if `to` was not read and `from` was (the model's output
+    /// names `current_cmd_1_a` what inputs name `current_1_a`).
+    pub fn alias(&mut self, from: &str, to: &str) {
+        if self.column(to).is_none() {
+            if let Some(k) = self.names.iter().position(|n| n == from) {
+                self.names[k] = to.to_string();
+            }
+        }
+    }
+
     /// Number of data rows.
     pub fn len(&self) -> usize {
         self.lines.len()
