@@ -16,6 +16,95 @@ pub enum FitCommand {
     Valve(FitArgs),
     /// The friction table from slow tests: force less the pressure force, per segment.
     Friction(FitArgs),
+    /// The uncertain physical parameters (charge volume, oil volume or bulk modulus, thermal
+    /// time constant) from a slow spring test, by least squares on the force.
+    Spring(SpringArgs),
+}
+
+/// `fit spring`.
+#[derive(Args, Debug)]
+pub struct SpringArgs {
+    /// The spring test: time_s, displacement_m (velocity_m_s), current_1_a, force_n.
+    #[arg(long)]
+    recording: PathBuf,
+    /// Starting configuration (default: the embedded test layout).
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// Parameters to fit, comma separated: charge_volume_m3, volume_m3 (oil), bulk_modulus_pa,
+    /// thermal_time_constant_s. The oil volume and bulk modulus enter only as their ratio: fit
+    /// one of them.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "charge_volume_m3,volume_m3,thermal_time_constant_s"
+    )]
+    parameters: Vec<String>,
+    /// Print the fitted values as JSON under their configuration field names.
+    #[arg(long)]
+    json: bool,
+    /// Write the fitted configuration (TOML) to this file.
+    #[arg(long)]
+    output: Option<PathBuf>,
+}
+
+fn spring(a: SpringArgs) -> Result<()> {
+    use hydrostrut::fit::{fit_spring, SpringParameter as P};
+    let (cfg, dir) = config_file::load(a.config.as_deref())?;
+    let mut params = Vec::new();
+    for name in &a.parameters {
+        params.push(match name.as_str() {
+            "charge_volume_m3" => P::ChargeVolume,
+            "volume_m3" | "oil.volume_m3" => P::OilVolume,
+            "bulk_modulus_pa" | "oil.bulk_modulus_pa" => P::BulkModulus,
+            "thermal_time_constant_s" => P::ThermalTimeConstant,
+            other => bail!("--parameters: unknown parameter `{other}` (charge_volume_m3, volume_m3, bulk_modulus_pa, thermal_time_constant_s)"),
+        });
+    }
+    let text = std::fs::read_to_string(&a.recording)
+        .with_context(|| format!("{}: cannot read", a.recording.display()))?;
+    let fit = fit_spring(
+        &cfg,
+        &dir,
+        &text,
+        &a.recording.display().to_string(),
+        &params,
+    )
+    .map_err(anyhow::Error::msg)?;
+    if a.json {
+        let mut m = serde_json::Map::new();
+        for f in &fit.parameters {
+            m.insert(
+                f.parameter.field().to_string(),
+                serde_json::json!({"value": f.value, "sigma": f.sigma}),
+            );
+        }
+        m.insert("rms_error_n".into(), serde_json::json!(fit.rms_n));
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&serde_json::Value::Object(m))?
+        );
+    } else {
+        for f in &fit.parameters {
+            println!(
+                "{:<26} {:>14.6e} +- {:.2e}",
+                f.parameter.field(),
+                f.value,
+                f.sigma
+            );
+        }
+        println!(
+            "remaining RMS force error {:.3} N after {} iterations",
+            fit.rms_n, fit.iterations
+        );
+    }
+    if let Some(out) = &a.output {
+        let mut file = AtomicFile::create(out)?;
+        file.writer()
+            .write_all(config_file::render(&fit.config)?.as_bytes())?;
+        file.commit()?;
+        eprintln!("wrote the fitted configuration to {}", out.display());
+    }
+    Ok(())
 }
 
 /// Options of both fits.
@@ -65,6 +154,7 @@ pub fn run(c: FitCommand) -> Result<()> {
     let (a, valve) = match c {
         FitCommand::Valve(a) => (a, true),
         FitCommand::Friction(a) => (a, false),
+        FitCommand::Spring(a) => return spring(a),
     };
     let (cfg, dir) = config_file::load(a.config.as_deref())?;
     let recs = read_dir(&a.recordings)?;

@@ -699,3 +699,80 @@ fn fits_write_tables_the_model_reads() {
     assert!(!o.status.success() && stderr(&o).contains("no .csv recordings"));
     assert!(!d.path().join("m2.csv").exists());
 }
+
+#[test]
+fn fit_spring_reports_field_names_and_writes_a_configuration() {
+    let d = tempfile::tempdir().unwrap();
+    // a recording made with a 0.15 l charge volume, fitted from the default 0.16 l
+    let text = String::from_utf8(hydrostrut(&["config"], d.path()).stdout).unwrap();
+    std::fs::write(
+        d.path().join("truth.toml"),
+        text.replace("charge_volume_m3 = 0.00016", "charge_volume_m3 = 0.00015"),
+    )
+    .unwrap();
+    hydrostrut(
+        &[
+            "input",
+            "triangle",
+            "--amplitude",
+            "0.03",
+            "--velocity",
+            "0.02",
+            "--dt",
+            "0.002",
+            "--output",
+            "in.csv",
+        ],
+        d.path(),
+    );
+    assert!(hydrostrut(
+        &[
+            "simulate",
+            "--config",
+            "truth.toml",
+            "--input",
+            "in.csv",
+            "--output",
+            "rec.csv"
+        ],
+        d.path()
+    )
+    .status
+    .success());
+    let o = hydrostrut(
+        &[
+            "fit",
+            "spring",
+            "--recording",
+            "rec.csv",
+            "--parameters",
+            "charge_volume_m3",
+            "--json",
+            "--output",
+            "fitted.toml",
+        ],
+        d.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let j: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let v = j["charge_volume_m3"]["value"].as_f64().unwrap();
+    assert!((v / 0.15e-3 - 1.0).abs() < 1e-4, "{v}");
+    let fitted = std::fs::read_to_string(d.path().join("fitted.toml")).unwrap();
+    assert!(
+        fitted.contains("charge_volume_m3 = 0.0001499")
+            || fitted.contains("charge_volume_m3 = 0.00015"),
+        "{fitted}"
+    );
+    let o = hydrostrut(
+        &[
+            "fit",
+            "spring",
+            "--recording",
+            "rec.csv",
+            "--parameters",
+            "volume_m3,bulk_modulus_pa",
+        ],
+        d.path(),
+    );
+    assert!(!o.status.success() && stderr(&o).contains("ratio"));
+}

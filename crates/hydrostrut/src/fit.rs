@@ -256,3 +256,213 @@ mod tests {
         assert!((s[1].velocity_m_s - 0.2).abs() < 1e-12 && (s[1].means[0] + 2e5).abs() < 1e-6);
     }
 }
+
+/// A parameter of the spring fit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SpringParameter {
+    /// `accumulator_1.charge_volume_m3`.
+    ChargeVolume,
+    /// `oil.volume_m3`.
+    OilVolume,
+    /// `oil.bulk_modulus_pa`.
+    BulkModulus,
+    /// `accumulator_1.thermal_time_constant_s`.
+    ThermalTimeConstant,
+}
+
+impl SpringParameter {
+    /// The configuration field name.
+    pub fn field(self) -> &'static str {
+        match self {
+            Self::ChargeVolume => "charge_volume_m3",
+            Self::OilVolume => "volume_m3",
+            Self::BulkModulus => "bulk_modulus_pa",
+            Self::ThermalTimeConstant => "thermal_time_constant_s",
+        }
+    }
+
+    fn get(self, c: &crate::config::StrutConfig) -> f64 {
+        match self {
+            Self::ChargeVolume => c.accumulator_1.charge_volume_m3,
+            Self::OilVolume => c.oil.volume_m3,
+            Self::BulkModulus => c.oil.bulk_modulus_pa,
+            Self::ThermalTimeConstant => c.accumulator_1.thermal_time_constant_s,
+        }
+    }
+
+    fn set(self, c: &mut crate::config::StrutConfig, v: f64) {
+        match self {
+            Self::ChargeVolume => c.accumulator_1.charge_volume_m3 = v,
+            Self::OilVolume => c.oil.volume_m3 = v,
+            Self::BulkModulus => c.oil.bulk_modulus_pa = v,
+            Self::ThermalTimeConstant => c.accumulator_1.thermal_time_constant_s = v,
+        }
+    }
+}
+
+/// A fitted spring parameter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fitted {
+    /// Which.
+    pub parameter: SpringParameter,
+    /// Value, in the field's unit.
+    pub value: f64,
+    /// Standard uncertainty (one sigma, from the covariance of the fit), in the field's unit.
+    pub sigma: f64,
+}
+
+/// Result of [`fit_spring`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpringFit {
+    /// Fitted parameters.
+    pub parameters: Vec<Fitted>,
+    /// RMS of the remaining force error, N.
+    pub rms_n: f64,
+    /// The fitted configuration.
+    pub config: crate::config::StrutConfig,
+    /// Levenberg-Marquardt iterations.
+    pub iterations: usize,
+}
+
+/// Fits `parameters` of `config` to a slow spring test (`time_s`, `displacement_m`,
+/// `current_1_a` or `current_cmd_1_a`, `force_n`) by Levenberg-Marquardt least squares on the
+/// force residual, with parameters scaled by their starting values and the Jacobian by central
+/// differences. The uncertainty is `sigma = sqrt(diag((J'J)^-1) s^2)`, `s^2` the residual
+/// variance. `V_oil` and `beta` enter the model only as `V_oil / beta`, so fitting both at once
+/// is refused: fit one with the other fixed.
+pub fn fit_spring(
+    config: &crate::config::StrutConfig,
+    base_dir: &std::path::Path,
+    recording: &str,
+    source: &str,
+    parameters: &[SpringParameter],
+) -> Result<SpringFit, String> {
+    use crate::input::InputSeries;
+    use crate::simulate::simulate_collect;
+    use nalgebra::{DMatrix, DVector};
+    if parameters.contains(&SpringParameter::OilVolume)
+        && parameters.contains(&SpringParameter::BulkModulus)
+    {
+        return Err("oil.volume_m3 and oil.bulk_modulus_pa enter the model only as their ratio: fit one of them, not both".into());
+    }
+    if parameters.is_empty() {
+        return Err("no parameter to fit".into());
+    }
+    let mut t = Table::read(
+        recording.as_bytes(),
+        source,
+        &["time_s", "displacement_m", "force_n"],
+        &["current_1_a", "current_cmd_1_a", "velocity_m_s"],
+    )
+    .map_err(|e| e.to_string())?;
+    t.alias("current_cmd_1_a", "current_1_a");
+    if t.column("current_1_a").is_none() {
+        t.names.push("current_1_a".into());
+        t.columns.push(vec![0.0; t.len()]);
+    }
+    let series = InputSeries::from_table(&t).map_err(|e| e.to_string())?;
+    let measured = t.column("force_n").unwrap_or(&[]).to_vec();
+    let x0: Vec<f64> = parameters.iter().map(|p| p.get(config)).collect();
+    for (p, v) in parameters.iter().zip(&x0) {
+        if !(v.is_finite() && *v > 0.0) {
+            return Err(format!(
+                "the starting value of {} ({v}) must be finite and positive",
+                p.field()
+            ));
+        }
+    }
+    // scaled parameters: x = x0 * exp(u), so they stay positive
+    let model = |u: &[f64]| -> Result<Vec<f64>, String> {
+        let mut c = config.clone();
+        for ((p, x), ui) in parameters.iter().zip(&x0).zip(u) {
+            p.set(&mut c, x * ui.exp());
+        }
+        let strut = c.build(base_dir).map_err(|e| e.to_string())?;
+        let rows = simulate_collect(&strut, &series).map_err(|e| e.to_string())?;
+        Ok(rows
+            .iter()
+            .zip(&measured)
+            .map(|(o, m)| o.force_n - m)
+            .collect())
+    };
+    let np = parameters.len();
+    let mut u = vec![0.0; np];
+    let mut r = model(&u)?;
+    let cost = |r: &[f64]| r.iter().map(|x| x * x).sum::<f64>();
+    let mut c0 = cost(&r);
+    let mut lambda = 1e-3;
+    let mut iterations = 0;
+    let mut jac = DMatrix::<f64>::zeros(r.len(), np);
+    for it in 0..60 {
+        iterations = it + 1;
+        let h = 1e-4;
+        for j in 0..np {
+            let mut up = u.clone();
+            up[j] += h;
+            let mut um = u.clone();
+            um[j] -= h;
+            let (rp, rm) = (model(&up)?, model(&um)?);
+            for k in 0..r.len() {
+                jac[(k, j)] = (rp[k] - rm[k]) / (2.0 * h);
+            }
+        }
+        let jt = jac.transpose();
+        let jtj = &jt * &jac;
+        let g = &jt * DVector::from_column_slice(&r);
+        let mut improved = false;
+        for _ in 0..20 {
+            let mut a = jtj.clone();
+            for j in 0..np {
+                a[(j, j)] *= 1.0 + lambda;
+                a[(j, j)] += 1e-30;
+            }
+            let Some(step) = a.lu().solve(&(-&g)) else {
+                lambda *= 10.0;
+                continue;
+            };
+            let trial: Vec<f64> = u.iter().zip(step.iter()).map(|(a, b)| a + b).collect();
+            match model(&trial) {
+                Ok(rt) if cost(&rt) < c0 => {
+                    let rel = (c0 - cost(&rt)) / c0.max(1e-300);
+                    u = trial;
+                    r = rt;
+                    c0 = cost(&r);
+                    lambda = (lambda * 0.3).max(1e-12);
+                    improved = true;
+                    if rel < 1e-10 || step.amax() < 1e-9 {
+                        improved = false;
+                    }
+                    break;
+                }
+                _ => lambda *= 10.0,
+            }
+        }
+        if !improved {
+            break;
+        }
+    }
+    let dof = (r.len() as f64 - np as f64).max(1.0);
+    let s2 = c0 / dof;
+    let cov = (jac.transpose() * &jac)
+        .try_inverse()
+        .unwrap_or_else(|| DMatrix::from_element(np, np, f64::INFINITY));
+    let mut fitted = config.clone();
+    let mut out = Vec::new();
+    for (j, p) in parameters.iter().enumerate() {
+        let value = x0[j] * u[j].exp();
+        p.set(&mut fitted, value);
+        // d value / d u = value
+        let sigma = value * (cov[(j, j)] * s2).sqrt();
+        out.push(Fitted {
+            parameter: *p,
+            value,
+            sigma,
+        });
+    }
+    Ok(SpringFit {
+        parameters: out,
+        rms_n: (c0 / r.len() as f64).sqrt(),
+        config: fitted,
+        iterations,
+    })
+}
