@@ -102,6 +102,42 @@ fn velocity(t: &Table) -> Vec<f64> {
     }
 }
 
+/// Reads a recording for a fit: `time_s` increasing, `displacement_m` or `velocity_m_s`, the
+/// current as `current_1_a` or `current_cmd_1_a` (required if `need_current`), plus `required`
+/// and `optional` columns.
+fn read_recording(
+    text: &str,
+    name: &str,
+    required: &[&str],
+    optional: &[&str],
+    need_current: bool,
+) -> Result<Table, DataError> {
+    let mut req = vec!["time_s"];
+    req.extend_from_slice(required);
+    let mut opt = vec![
+        "current_1_a",
+        "current_cmd_1_a",
+        "displacement_m",
+        "velocity_m_s",
+    ];
+    opt.extend_from_slice(optional);
+    let mut t = Table::read(text.as_bytes(), name, &req, &opt)?;
+    t.alias("current_cmd_1_a", "current_1_a");
+    let missing = |column: &str, t: &Table| DataError::MissingColumn {
+        source_name: name.to_string(),
+        column: column.into(),
+        present: t.names.join(", "),
+    };
+    if need_current && t.column("current_1_a").is_none() {
+        return Err(missing("current_1_a", &t));
+    }
+    t.require_increasing("time_s")?;
+    if t.column("velocity_m_s").is_none() && t.column("displacement_m").is_none() {
+        return Err(missing("displacement_m", &t));
+    }
+    Ok(t)
+}
+
 /// Valve-map points `(velocity, current, pressure drop)` from recordings with `time_s`,
 /// `displacement_m` (or `velocity_m_s`), `current_1_a` and either `dp_valve_1_pa` or both
 /// `p_strut_pa` and `p_gas_1_pa`. Points whose current does not stay constant are skipped.
@@ -111,36 +147,13 @@ pub fn valve_points(
 ) -> Result<Vec<[f64; 3]>, DataError> {
     let mut pts = Vec::new();
     for (name, text) in recordings {
-        let mut t = Table::read(
-            text.as_bytes(),
+        let t = read_recording(
+            text,
             name,
-            &["time_s"],
-            &[
-                "current_1_a",
-                "current_cmd_1_a",
-                "displacement_m",
-                "velocity_m_s",
-                "dp_valve_1_pa",
-                "p_strut_pa",
-                "p_gas_1_pa",
-            ],
+            &[],
+            &["dp_valve_1_pa", "p_strut_pa", "p_gas_1_pa"],
+            true,
         )?;
-        t.alias("current_cmd_1_a", "current_1_a");
-        if t.column("current_1_a").is_none() {
-            return Err(DataError::MissingColumn {
-                source_name: name.clone(),
-                column: "current_1_a".into(),
-                present: t.names.join(", "),
-            });
-        }
-        t.require_increasing("time_s")?;
-        if t.column("velocity_m_s").is_none() && t.column("displacement_m").is_none() {
-            return Err(DataError::MissingColumn {
-                source_name: name.clone(),
-                column: "displacement_m".into(),
-                present: t.names.join(", "),
-            });
-        }
         let dp: Vec<f64> = match (
             t.column("dp_valve_1_pa"),
             t.column("p_strut_pa"),
@@ -181,26 +194,7 @@ pub fn friction_points(
 ) -> Result<Vec<[f64; 2]>, DataError> {
     let mut pts = Vec::new();
     for (name, text) in recordings {
-        let mut t = Table::read(
-            text.as_bytes(),
-            name,
-            &["time_s", "force_n", "p_strut_pa"],
-            &[
-                "displacement_m",
-                "velocity_m_s",
-                "current_1_a",
-                "current_cmd_1_a",
-            ],
-        )?;
-        t.alias("current_cmd_1_a", "current_1_a");
-        t.require_increasing("time_s")?;
-        if t.column("velocity_m_s").is_none() && t.column("displacement_m").is_none() {
-            return Err(DataError::MissingColumn {
-                source_name: name.clone(),
-                column: "displacement_m".into(),
-                present: t.names.join(", "),
-            });
-        }
+        let t = read_recording(text, name, &["force_n", "p_strut_pa"], &[], false)?;
         let f: Vec<f64> = t
             .column("force_n")
             .unwrap_or(&[])
