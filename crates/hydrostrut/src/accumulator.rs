@@ -149,8 +149,6 @@ pub struct Carry {
     pub point: GasPoint,
     /// `(dc_v/dT)_v` there, J/(kg K2).
     pub dcv_dt: f64,
-    /// `dc_v0/dT` there, J/(kg K2).
-    pub dcv0_dt: f64,
     /// Isentrope curvature there, K kg2/m6.
     pub curvature: f64,
     /// The state temperature this belongs to, K.
@@ -431,7 +429,6 @@ impl Accumulator {
         let carry = Carry {
             point,
             dcv_dt,
-            dcv0_dt: dcv0,
             curvature: self.gas.isentrope_curvature(&point),
             for_temperature_k: fin.temperature_k,
         };
@@ -464,13 +461,12 @@ impl Accumulator {
         kappa_m3_pa: f64,
         p_fill_pa: f64,
     ) -> Result<GasState, AdvanceError> {
-        self.finish_with(prep, v_geom_m3, kappa_m3_pa, p_fill_pa, true)
+        self.finish_with(prep, v_geom_m3, kappa_m3_pa, p_fill_pa)
             .map(|f| self.with_carry(&f))
     }
 
     /// As [`Accumulator::finish`], returning the raw result with the sensitivity of the end
     /// pressure to the geometric gas volume ([`Accumulator::with_carry`] makes the state).
-    /// `carry` is reserved (the carry is attached by `with_carry`).
     #[inline]
     pub fn finish_with(
         &self,
@@ -478,7 +474,6 @@ impl Accumulator {
         v_geom_m3: f64,
         kappa_m3_pa: f64,
         p_fill_pa: f64,
-        carry: bool,
     ) -> Result<Finished, AdvanceError> {
         if v_geom_m3.is_nan() || v_geom_m3 <= 0.0 {
             return Err(AdvanceError::Bottoming {
@@ -558,7 +553,6 @@ impl Accumulator {
                 // dP/dV_geom from the Jacobian: J d(t_b, v)/dV_geom = (0, 1)
                 let dp_dvgeom = (ge.dp_dt * eps * -j12 + ge.dp_dv * j11) * idet;
                 let pressure_pa = ge.pressure + ge.dp_dt * eps * dt_b + ge.dp_dv * dv;
-                let _ = carry;
                 return Ok(Finished {
                     temperature_k: t_e,
                     specific_volume_m3_kg: v,
@@ -686,14 +680,14 @@ mod tests {
             let s1 = acc.advance(&s0, 1e-3, 0.1595e-3, kappa, 101325.0).unwrap();
             let prep = acc.prepare(&s1, 1e-3);
             let v = 0.1590e-3;
-            let f = acc.finish_with(&prep, v, kappa, 101325.0, false).unwrap();
+            let f = acc.finish_with(&prep, v, kappa, 101325.0).unwrap();
             let h = 1e-10;
             let hi = acc
-                .finish_with(&prep, v + h, kappa, 101325.0, false)
+                .finish_with(&prep, v + h, kappa, 101325.0)
                 .unwrap()
                 .pressure_pa;
             let lo = acc
-                .finish_with(&prep, v - h, kappa, 101325.0, false)
+                .finish_with(&prep, v - h, kappa, 101325.0)
                 .unwrap()
                 .pressure_pa;
             let fd = (hi - lo) / (2.0 * h);

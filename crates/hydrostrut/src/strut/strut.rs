@@ -419,7 +419,6 @@ impl Strut {
         prep: &[Prepared; 2],
         vs: &[ValveSlice; 2],
         dt: f64,
-        carry: bool,
     ) -> Result<(f64, Trial), (usize, AdvanceError)> {
         let d1 = 0.5 * (s.flow_m3_s[0] + q1) * dt;
         let received = [s.oil_received_m3[0] + d1, s.oil_received_m3[1] + dv3 - d1];
@@ -430,7 +429,6 @@ impl Strut {
                     self.v0[k] - received[k],
                     self.kappa[k],
                     self.p_atm,
-                    carry,
                 )
                 .map_err(|e| (k, e))
         };
@@ -482,9 +480,7 @@ impl Strut {
         let tol = self.split.tolerance_pa;
         if self.split.method == flow_split::SplitMethod::Brent {
             let (mut q_a, mut r_a, mut t_a) = {
-                let (r, t) = self
-                    .trial(guess, q3, dv3, s, prep, vs, dt, false)
-                    .map_err(err)?;
+                let (r, t) = self.trial(guess, q3, dv3, s, prep, vs, dt).map_err(err)?;
                 (guess, r, t)
             };
             for _ in 0..6 {
@@ -524,9 +520,7 @@ impl Strut {
                     },
                 )
                 .map_err(|e| split_error(time_s, e))?;
-                let (r, t) = self
-                    .trial(root.q1, q3, dv3, s, prep, vs, dt, false)
-                    .map_err(err)?;
+                let (r, t) = self.trial(root.q1, q3, dv3, s, prep, vs, dt).map_err(err)?;
                 q_a = root.q1;
                 r_a = r;
                 t_a = t;
@@ -534,7 +528,7 @@ impl Strut {
         }
         // the exact residual throughout
         let mut failure = None;
-        let residual = |q1: f64| match self.trial(q1, q3, dv3, s, prep, vs, dt, false) {
+        let residual = |q1: f64| match self.trial(q1, q3, dv3, s, prep, vs, dt) {
             Ok((r, _)) => Some(r),
             Err(e) => {
                 failure = Some(e);
@@ -547,7 +541,7 @@ impl Strut {
         }
         let split = split.map_err(|e| split_error(time_s, e))?;
         let (r, t) = self
-            .trial(split.q1, q3, dv3, s, prep, vs, dt, true)
+            .trial(split.q1, q3, dv3, s, prep, vs, dt)
             .map_err(err)?;
         Ok((split.q1, r, t))
     }
@@ -832,7 +826,7 @@ impl StrutModel for Strut {
 
 fn split_error(time_s: f64, e: SplitError) -> StepError {
     match e {
-        SplitError::NotBracketed { q1, residual_pa } => StepError::NoConvergence { time_s, what: "flow split (no sign change of the equilibrium residual: is a valve map not monotonic in velocity?)", iterations: 80, residual: residual_pa.abs().max(q1 * 0.0) },
+        SplitError::NotBracketed { residual_pa, .. } => StepError::NoConvergence { time_s, what: "flow split (no sign change of the equilibrium residual: is a valve map not monotonic in velocity?)", iterations: 80, residual: residual_pa.abs() },
         SplitError::Evaluation => StepError::NoConvergence { time_s, what: "flow split (an accumulator left its domain)", iterations: 0, residual: f64::NAN },
     }
 }
