@@ -171,13 +171,7 @@ pub fn run(c: InputCommand) -> Result<()> {
                 (None, Some(g)) => g,
                 _ => anyhow::bail!("give --class or --gd-n0"),
             };
-            for (name, i) in [("--current", Some(a.current)), ("--current-2", a.current_2)] {
-                if let Some(i) = i {
-                    if !(0.0..=1.5).contains(&i) {
-                        anyhow::bail!("{name} {i}: must be between 0 and 1.5 A");
-                    }
-                }
-            }
+            signal::check_current("current", a.current)?;
             if !(a.speed_kmh.is_finite() && a.speed_kmh > 0.0) {
                 anyhow::bail!("--speed-kmh {}: must be positive", a.speed_kmh);
             }
@@ -192,7 +186,13 @@ pub fn run(c: InputCommand) -> Result<()> {
             )
             .map_err(anyhow::Error::msg)?;
             (
-                r.to_series(speed, a.common.dt, a.scale, a.current, a.current_2),
+                match a.current_2 {
+                    Some(c) => signal::with_current_2(
+                        r.to_series(speed, a.common.dt, a.scale, a.current, None),
+                        c,
+                    )?,
+                    None => r.to_series(speed, a.common.dt, a.scale, a.current, None),
+                },
                 a.common.output,
             )
         }
@@ -219,15 +219,11 @@ pub fn run(c: InputCommand) -> Result<()> {
             a.common.output,
         ),
         InputCommand::Steps(a) => {
-            let mut s =
-                signal::current_step(a.stroke, a.velocity, a.from, a.to, a.at, a.common.dt)?;
-            if let Some(c) = a.current_2 {
-                if !(0.0..=1.5).contains(&c) {
-                    anyhow::bail!("--current-2 {c}: must be between 0 and 1.5 A");
-                }
-                s.current_2_a = vec![c; s.len()];
-                s.current_2_given = true;
-            }
+            let s = signal::current_step(a.stroke, a.velocity, a.from, a.to, a.at, a.common.dt)?;
+            let s = match a.current_2 {
+                Some(c) => signal::with_current_2(s, c)?,
+                None => s,
+            };
             (s, a.common.output)
         }
     };

@@ -31,7 +31,8 @@ fn need_positive(name: &'static str, value: f64) -> Result<(), SignalError> {
     }
 }
 
-fn need_current(name: &'static str, value: f64) -> Result<(), SignalError> {
+/// Checks that a current `value` (A) of the option `name` lies in 0..=1.5 A.
+pub fn check_current(name: &'static str, value: f64) -> Result<(), SignalError> {
     if value.is_finite() && (0.0..=1.5).contains(&value) {
         Ok(())
     } else {
@@ -83,6 +84,31 @@ fn series(
     }
 }
 
+/// A series with constant currents (checked), valve 2's column only if `current_2` is given.
+fn constant_currents(
+    t: Vec<f64>,
+    x: Vec<f64>,
+    v: Vec<f64>,
+    current_1: f64,
+    current_2: Option<f64>,
+) -> Result<InputSeries, SignalError> {
+    check_current("current", current_1)?;
+    let n = t.len();
+    let s = series(t, x, v, vec![current_1; n], None);
+    match current_2 {
+        Some(c) => with_current_2(s, c),
+        None => Ok(s),
+    }
+}
+
+/// `series` with valve 2's current held at `current_2` (A, checked) and its column given.
+pub fn with_current_2(mut series: InputSeries, current_2: f64) -> Result<InputSeries, SignalError> {
+    check_current("current-2", current_2)?;
+    series.current_2_a = vec![current_2; series.len()];
+    series.current_2_given = true;
+    Ok(series)
+}
+
 /// Constant-velocity triangle: 0 to `-amplitude`, to `+amplitude`, back to 0, `cycles` times,
 /// at `velocity` (m/s), sampled every `dt` (s), with constant currents.
 ///
@@ -103,10 +129,6 @@ pub fn triangle(
     need_positive("amplitude", amplitude)?;
     need_positive("velocity", velocity)?;
     need_positive("cycles", cycles)?;
-    need_current("current", current_1)?;
-    if let Some(c) = current_2 {
-        need_current("current-2", c)?;
-    }
     let quarter = amplitude / velocity;
     let period = 4.0 * quarter;
     let t = times(cycles * period, dt)?;
@@ -132,13 +154,7 @@ pub fn triangle(
             vk
         });
     }
-    Ok(series(
-        t,
-        x,
-        v,
-        vec![current_1; n + 1],
-        current_2.map(|c| vec![c; n + 1]),
-    ))
+    constant_currents(t, x, v, current_1, current_2)
 }
 
 /// Sine `x = -amplitude sin(2 pi f t)` for `cycles` periods, sampled every `dt`.
@@ -153,22 +169,11 @@ pub fn sine(
     need_positive("amplitude", amplitude)?;
     need_positive("frequency", frequency)?;
     need_positive("cycles", cycles)?;
-    need_current("current", current_1)?;
-    if let Some(c) = current_2 {
-        need_current("current-2", c)?;
-    }
     let t = times(cycles / frequency, dt)?;
-    let n = t.len() - 1;
     let w = std::f64::consts::TAU * frequency;
     let x = t.iter().map(|t| -amplitude * (w * t).sin()).collect();
     let v = t.iter().map(|t| -amplitude * w * (w * t).cos()).collect();
-    Ok(series(
-        t,
-        x,
-        v,
-        vec![current_1; n + 1],
-        current_2.map(|c| vec![c; n + 1]),
-    ))
+    constant_currents(t, x, v, current_1, current_2)
 }
 
 /// A constant-velocity compression stroke of length `stroke` (m) at `velocity` (m/s), with the
@@ -184,8 +189,8 @@ pub fn current_step(
 ) -> Result<InputSeries, SignalError> {
     need_positive("stroke", stroke)?;
     need_positive("velocity", velocity)?;
-    need_current("from", current_from)?;
-    need_current("to", current_to)?;
+    check_current("from", current_from)?;
+    check_current("to", current_to)?;
     let duration = stroke / velocity;
     let at = step_time.unwrap_or(0.5 * duration);
     if !(at.is_finite() && at >= 0.0 && at <= duration) {
