@@ -5,9 +5,14 @@ use hydrostrut::table::Table;
 
 /// Reads a committed reference table from `tests/data/`.
 pub fn reference(name: &str, columns: &[&str]) -> Table {
+    reference_with(name, columns, &[])
+}
+
+/// As [`reference`], also reading the `optional` columns where the table has them.
+pub fn reference_with(name: &str, columns: &[&str], optional: &[&str]) -> Table {
     let path = format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    Table::read(text.as_bytes(), name, columns, &[]).unwrap()
+    Table::read(text.as_bytes(), name, columns, optional).unwrap()
 }
 
 /// Linear interpolation in a table sorted by `x`.
