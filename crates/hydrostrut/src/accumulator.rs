@@ -167,6 +167,8 @@ pub enum AdvanceError {
     NoConvergence {
         /// Last residual of the volume constraint, m3.
         residual_m3: f64,
+        /// Iterations spent.
+        iterations: usize,
     },
 }
 
@@ -298,7 +300,10 @@ impl Accumulator {
                 });
             }
         }
-        Err(AdvanceError::NoConvergence { residual_m3: r })
+        Err(AdvanceError::NoConvergence {
+            residual_m3: r,
+            iterations: 50,
+        })
     }
 
     /// Advances the gas by `dt` (s) to the end state that satisfies
@@ -567,6 +572,7 @@ impl Accumulator {
         }
         Err(AdvanceError::NoConvergence {
             residual_m3: residual,
+            iterations: 30,
         })
     }
 }

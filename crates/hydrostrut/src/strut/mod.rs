@@ -1,24 +1,42 @@
 //! The strut: the sub-models of the paper's Figure 6 combined and stepped in time.
 //!
-//! - [`Strut`]: one accumulator behind one valve (the test layout, the paper's Eq. 1) or two
-//!   accumulators behind two valves with the flow split of Section 5 (the full layout).
-//! - [`flow_split`]: the equilibrium of the two flow paths.
+//! Read in this order:
+//! - [`params`](StrutParams): what a strut is built from;
+//! - `cylinder`: piston, friction and the rod force `F = -A (p_strut - p_atm) + F_f(v)`;
+//! - `branch`: one accumulator behind its valve, `p_strut = P_i + dp_Vi(Q_i)`;
+//! - [`flow_split`]: the equilibrium of two open paths (Eqs. 10-14), a problem type and its
+//!   solver;
+//! - [`SingleStrut`] (the test layout) and [`DualStrut`] (the full layout): the two models,
+//!   each a [`StrutModel`];
+//! - [`Strut`]: either model, built from [`StrutParams`] with one or two branches.
 //!
 //! A strut is built once from its parameters (every configuration error is found then) and is
 //! immutable; its state is small `Copy` data that the caller owns and passes to
 //! [`StrutModel::step`], so that a vehicle model, an FMU or a design sweep can run many struts
-//! and keep, copy or reset their states freely. A step allocates nothing.
+//! and keep, copy or reset their states freely. Caches that save work between steps live
+//! inside the state, private. A step allocates nothing.
 
+mod branch;
+mod cylinder;
+mod dual;
 pub mod flow_split;
-mod io;
-#[allow(clippy::module_inception)]
-mod strut;
+mod output;
+mod params;
+mod single;
 
+pub use branch::BranchState;
+pub use dual::{DualState, DualStrut};
 pub use flow_split::{SplitMethod, SplitParams};
-pub use io::{output_columns, StepOutput, StrutInput, OUTPUT_COLUMNS, SINGLE_COLUMNS};
-pub use strut::{BranchParams, OilParams, Strut, StrutParams, StrutState};
+pub use output::{output_columns, StepOutput, StrutInput, OUTPUT_COLUMNS, SINGLE_COLUMNS};
+pub use params::{BranchParams, OilParams, StrutParams};
+pub use single::{SingleState, SingleStrut};
 
-use crate::error::StepError;
+use crate::accumulator::Accumulator;
+use crate::error::{ConfigError, StepError};
+use crate::friction::FrictionCurve;
+use crate::valve::{Valve, ValveMap};
+use branch::Branch;
+use cylinder::Cylinder;
 
 /// A strut model that can be stepped in time.
 pub trait StrutModel {
@@ -42,4 +60,192 @@ pub trait StrutModel {
         dt: f64,
         input: &StrutInput,
     ) -> Result<StepOutput, StepError>;
+}
+
+/// A strut of either layout: what a configuration builds.
+// built once and shared: the size of the smaller variant does not matter
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug, Clone)]
+pub enum Strut {
+    /// One accumulator behind one valve (the test layout).
+    Single(SingleStrut),
+    /// Two accumulators behind two valves (the full layout).
+    Dual(DualStrut),
+}
+
+/// State of a [`Strut`]: the state of its model.
+// `Copy` data that callers keep by value (boxing would allocate on every copy)
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StrutState {
+    /// State of a single-accumulator strut.
+    Single(SingleState),
+    /// State of a two-accumulator strut.
+    Dual(DualState),
+}
+
+impl StrutState {
+    /// Simulated time, s.
+    pub fn time_s(&self) -> f64 {
+        match self {
+            StrutState::Single(s) => s.time_s(),
+            StrutState::Dual(s) => s.time_s(),
+        }
+    }
+}
+
+impl Strut {
+    /// Builds the strut: a [`SingleStrut`] from one branch, a [`DualStrut`] from two.
+    ///
+    /// ```
+    /// use hydrostrut::config::StrutConfig;
+    /// use hydrostrut::strut::{StrutInput, StrutModel};
+    /// let strut = StrutConfig::test_layout().build(std::path::Path::new(".")).unwrap();
+    /// let rest = StrutInput::default();
+    /// let (mut state, out) = strut.start(0.0, &rest).unwrap();
+    /// assert!(out.force_n < -5000.0); // the gas spring carries about 5.5 kN
+    /// // one 1 ms step compressing at 0.1 m/s
+    /// let input = StrutInput { displacement_m: -1e-4, velocity_m_s: -0.1, ..rest };
+    /// let out = strut.step(&mut state, 1e-3, &input).unwrap();
+    /// assert!(out.friction_n < 0.0 && out.damping_force_n < 0.0);
+    /// ```
+    pub fn new(p: StrutParams) -> Result<Self, ConfigError> {
+        let cylinder = Cylinder::new(&p)?;
+        if p.branches.is_empty() || p.branches.len() > 2 {
+            return Err(ConfigError::Other(format!(
+                "a strut has 1 or 2 accumulators, not {}",
+                p.branches.len()
+            )));
+        }
+        let total_v0: f64 = p
+            .branches
+            .iter()
+            .map(|b| b.accumulator.charge_volume_m3)
+            .sum();
+        let oil = p.oil;
+        let branch = |k: usize| {
+            let b = &p.branches[k];
+            let kappa =
+                oil.volume_m3 / oil.bulk_modulus_pa * b.accumulator.charge_volume_m3 / total_v0;
+            Branch::new(k + 1, b, cylinder.area_m2, kappa)
+        };
+        Ok(if p.branches.len() == 1 {
+            Strut::Single(SingleStrut {
+                branch: branch(0)?,
+                cylinder,
+            })
+        } else {
+            Strut::Dual(DualStrut {
+                branches: [branch(0)?, branch(1)?],
+                cylinder,
+                split: p.split,
+            })
+        })
+    }
+
+    fn cylinder(&self) -> &Cylinder {
+        match self {
+            Strut::Single(s) => &s.cylinder,
+            Strut::Dual(s) => &s.cylinder,
+        }
+    }
+
+    fn branch(&self, k: usize) -> &Branch {
+        match self {
+            Strut::Single(s) if k == 0 => &s.branch,
+            Strut::Single(_) => panic!("a single-accumulator strut has no branch {}", k + 1),
+            Strut::Dual(s) => &s.branches[k],
+        }
+    }
+
+    /// Piston area `A`, m2.
+    pub fn area_m2(&self) -> f64 {
+        self.cylinder().area_m2
+    }
+
+    /// Compliance of the oil between piston and valves, `V_strut_side / beta`, m3/Pa.
+    pub fn strut_side_compliance_m3_pa(&self) -> f64 {
+        self.cylinder().kappa_strut_m3_pa
+    }
+
+    /// Atmospheric pressure, Pa.
+    pub fn atmospheric_pressure_pa(&self) -> f64 {
+        self.cylinder().p_atm
+    }
+
+    /// Number of accumulators (1 or 2).
+    pub fn accumulators(&self) -> usize {
+        match self {
+            Strut::Single(_) => 1,
+            Strut::Dual(_) => 2,
+        }
+    }
+
+    /// Accumulator `k` (0-based). Panics if the strut has no such accumulator.
+    pub fn accumulator(&self, k: usize) -> &Accumulator {
+        &self.branch(k).acc
+    }
+
+    /// Valve `k` (0-based). Panics if the strut has no such valve.
+    pub fn valve(&self, k: usize) -> &Valve {
+        &self.branch(k).valve
+    }
+
+    /// The valve map of valve 1.
+    pub fn valve_map(&self) -> &ValveMap {
+        self.valve(0).map()
+    }
+
+    /// The friction curve.
+    pub fn friction(&self) -> &FrictionCurve {
+        &self.cylinder().friction
+    }
+
+    /// The flow-split settings (`None` for a single-accumulator strut).
+    pub fn split_params(&self) -> Option<&SplitParams> {
+        match self {
+            Strut::Single(_) => None,
+            Strut::Dual(s) => Some(&s.split),
+        }
+    }
+}
+
+impl StrutModel for Strut {
+    type State = StrutState;
+
+    fn start(
+        &self,
+        time_s: f64,
+        input: &StrutInput,
+    ) -> Result<(StrutState, StepOutput), StepError> {
+        Ok(match self {
+            Strut::Single(m) => {
+                let (s, o) = m.start(time_s, input)?;
+                (StrutState::Single(s), o)
+            }
+            Strut::Dual(m) => {
+                let (s, o) = m.start(time_s, input)?;
+                (StrutState::Dual(s), o)
+            }
+        })
+    }
+
+    #[inline]
+    fn step(
+        &self,
+        state: &mut StrutState,
+        dt: f64,
+        input: &StrutInput,
+    ) -> Result<StepOutput, StepError> {
+        match (self, state) {
+            (Strut::Single(m), StrutState::Single(s)) => m.step(s, dt, input),
+            (Strut::Dual(m), StrutState::Dual(s)) => m.step(s, dt, input),
+            (_, s) => Err(StepError::BadInput {
+                time_s: s.time_s(),
+                name: "state",
+                value: f64::NAN,
+                reason: "belongs to a strut of the other layout",
+            }),
+        }
+    }
 }

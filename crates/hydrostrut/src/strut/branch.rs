@@ -1,0 +1,248 @@
+//! A branch of the strut: one accumulator behind its own valve (the paper's Figure 2).
+//!
+//! ```text
+//! p_strut = P_i + dp_Vi(Q_i)                                          (Eq. 11)
+//! V_gas,i = V_0,i - V_oil,in,i + kappa_i (P_i - p_atm)                (Eqs. 7-8)
+//! ```
+//!
+//! The oil's compressibility is lumped with the accumulators as in Eq. (8): `kappa_i = V_oil /
+//! beta`, shared in proportion to the charge volumes. The valve's damping current follows its
+//! command with the first-order response of [`crate::valve::CurrentResponse`]; a valve whose
+//! damping current reaches its blocking threshold passes no flow.
+
+use super::BranchParams;
+use crate::accumulator::{Accumulator, AdvanceError, Finished, GasState, Prepared};
+use crate::error::{ConfigError, StepError};
+use crate::valve::{SliceKey, Valve, ValveSlice};
+
+/// An accumulator with its valve, built for a strut of piston area `A`.
+#[derive(Debug, Clone)]
+pub(crate) struct Branch {
+    /// Branch number in messages (1 or 2).
+    pub number: usize,
+    /// The accumulator.
+    pub acc: Accumulator,
+    /// The valve.
+    pub valve: Valve,
+    /// Oil compliance lumped with this accumulator, m3/Pa.
+    pub kappa_m3_pa: f64,
+    /// Charge volume `V_0`, m3.
+    pub v0_m3: f64,
+}
+
+/// State of a branch: the gas, the valve's effective current, the flow, the oil received.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BranchState {
+    /// Gas state of the accumulator.
+    pub gas: GasState,
+    /// Effective damping current of the valve, A.
+    pub damping_current_a: f64,
+    /// Valve flow at the end of the last step, m3/s (positive into the accumulator).
+    pub flow_m3_s: f64,
+    /// Oil volume the accumulator has received since the start, m3.
+    pub oil_received_m3: f64,
+    cache: StepCache,
+}
+
+/// What a branch keeps between steps to save work: the exponentials of the step size and the
+/// valve map at the last damping current.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct StepCache {
+    /// Step for which the factors hold, s (NaN: none yet).
+    dt_s: f64,
+    /// Heat exchange of a half step, `exp(-dt / (2 tau))`.
+    heat_decay: f64,
+    /// Closing and opening factors of the valve response.
+    response: (f64, f64),
+    /// The valve map at the last damping current.
+    slice: Option<SliceKey>,
+}
+
+impl BranchState {
+    /// A branch state with nothing cached.
+    pub(crate) fn new(
+        gas: GasState,
+        damping_current_a: f64,
+        flow_m3_s: f64,
+        received: f64,
+    ) -> Self {
+        Self {
+            gas,
+            damping_current_a,
+            flow_m3_s,
+            oil_received_m3: received,
+            cache: StepCache {
+                dt_s: f64::NAN,
+                heat_decay: 0.0,
+                response: (0.0, 0.0),
+                slice: None,
+            },
+        }
+    }
+}
+
+impl Branch {
+    /// Builds branch `number` (1-based, names the `accumulator_N` and `valve_N` sections).
+    pub fn new(
+        number: usize,
+        p: &BranchParams,
+        area_m2: f64,
+        kappa_m3_pa: f64,
+    ) -> Result<Self, ConfigError> {
+        let acc = Accumulator::with_prefix(p.accumulator, &format!("accumulator_{number}."))?;
+        let valve = Valve::new(p.map.clone(), p.valve, area_m2, &format!("valve_{number}."))?;
+        Ok(Self {
+            number,
+            v0_m3: acc.params().charge_volume_m3,
+            acc,
+            valve,
+            kappa_m3_pa,
+        })
+    }
+
+    /// Renews the cached step factors when the step size changed.
+    #[inline]
+    pub fn refresh(&self, s: &mut BranchState, dt: f64) {
+        if s.cache.dt_s != dt {
+            s.cache.heat_decay = self.acc.half_step_decay(dt);
+            s.cache.response = self.valve.params().response.factors(dt);
+            s.cache.dt_s = dt;
+        }
+    }
+
+    /// The effective damping current after a step towards the command `current_a` (needs
+    /// [`Branch::refresh`] for this step).
+    #[inline]
+    pub fn damping_current(&self, s: &BranchState, current_a: f64) -> f64 {
+        let target = self.valve.damping_current(current_a);
+        self.valve
+            .params()
+            .response
+            .advance_with(s.damping_current_a, target, s.cache.response)
+    }
+
+    /// Whether the valve is blocked at damping current `i_d`.
+    #[inline]
+    pub fn is_blocked(&self, i_d: f64) -> bool {
+        self.valve.is_blocked(i_d)
+    }
+
+    /// The volume-independent part of the accumulator's step (needs [`Branch::refresh`]).
+    #[inline]
+    pub fn prepare(&self, s: &BranchState) -> Prepared {
+        self.acc.prepare_with(&s.gas, s.cache.heat_decay)
+    }
+
+    /// The valve at damping current `i_d`, through the state's cache.
+    #[inline]
+    pub fn slice<'a>(&'a self, s: &mut BranchState, i_d: f64) -> ValveSlice<'a> {
+        self.valve.at_cached(i_d, &mut s.cache.slice)
+    }
+
+    /// The end state of the accumulator having received `received` m3 of oil in total.
+    #[inline]
+    pub fn finish(
+        &self,
+        prep: &Prepared,
+        received: f64,
+        p_atm: f64,
+    ) -> Result<GasState, AdvanceError> {
+        self.acc
+            .finish(prep, self.v0_m3 - received, self.kappa_m3_pa, p_atm)
+    }
+
+    /// As [`Branch::finish`], with the sensitivity of the end pressure (for the flow split).
+    #[inline]
+    pub fn finish_with(
+        &self,
+        prep: &Prepared,
+        received: f64,
+        p_atm: f64,
+    ) -> Result<Finished, AdvanceError> {
+        self.acc
+            .finish_with(prep, self.v0_m3 - received, self.kappa_m3_pa, p_atm)
+    }
+
+    /// Equilibrium at ambient temperature with `received` m3 of oil in the accumulator.
+    pub fn equilibrium(&self, received: f64, p_atm: f64) -> Result<GasState, AdvanceError> {
+        self.acc
+            .equilibrium(self.v0_m3 - received, self.kappa_m3_pa, p_atm)
+    }
+
+    /// The step error of a failed accumulator step.
+    pub fn advance_error(&self, time_s: f64, e: AdvanceError) -> StepError {
+        match e {
+            AdvanceError::Bottoming { gas_volume_m3 } => StepError::Bottoming {
+                time_s,
+                accumulator: self.number,
+                gas_volume_m3,
+                reason: format!(
+                    "no gas volume left that the equation of state covers (charge volume {} m3)",
+                    self.v0_m3
+                ),
+            },
+            AdvanceError::NoConvergence {
+                residual_m3,
+                iterations,
+            } => StepError::NoConvergence {
+                time_s,
+                what: if self.number == 1 {
+                    "accumulator 1 state"
+                } else {
+                    "accumulator 2 state"
+                },
+                iterations,
+                residual: residual_m3,
+            },
+        }
+    }
+
+    /// The branch's columns of a step's outputs (branch 1 or 2).
+    pub fn output(
+        &self,
+        s: &BranchState,
+        dp_pa: f64,
+        current_cmd_a: f64,
+        o: &mut super::StepOutput,
+    ) {
+        let gas = &s.gas;
+        let v_gas = self.acc.gas_volume_m3(gas);
+        let i_eff = self.valve.physical_current(s.damping_current_a);
+        if self.number == 1 {
+            o.p_gas_1_pa = gas.pressure_pa;
+            o.t_gas_1_k = gas.temperature_k;
+            o.v_gas_1_m3 = v_gas;
+            o.dp_valve_1_pa = dp_pa;
+            o.current_cmd_1_a = current_cmd_a;
+            o.current_eff_1_a = i_eff;
+            o.q_1_m3_s = s.flow_m3_s;
+            o.oil_received_1_m3 = s.oil_received_m3;
+        } else {
+            o.p_gas_2_pa = gas.pressure_pa;
+            o.t_gas_2_k = gas.temperature_k;
+            o.v_gas_2_m3 = v_gas;
+            o.dp_valve_2_pa = dp_pa;
+            o.current_cmd_2_a = current_cmd_a;
+            o.current_eff_2_a = i_eff;
+            o.q_2_m3_s = s.flow_m3_s;
+            o.oil_received_2_m3 = s.oil_received_m3;
+        }
+    }
+}
+
+impl Branch {
+    /// A current command must lie in the valve's range `0..=max_current_a`.
+    pub fn check_current(&self, time_s: f64, current_a: f64) -> Result<(), StepError> {
+        let max = self.valve.params().max_current_a;
+        if current_a >= 0.0 && current_a <= max {
+            Ok(())
+        } else {
+            Err(StepError::CurrentOutOfRange {
+                time_s,
+                valve: self.number,
+                current_a,
+                max_a: max,
+            })
+        }
+    }
+}

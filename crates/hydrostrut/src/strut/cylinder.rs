@@ -1,0 +1,172 @@
+//! The cylinder: piston, rod seal friction and the oil between the piston and the valves.
+//!
+//! ```text
+//! F = -A (p_strut - p_atm) + F_f(v)                                  (Eqs. 1 and 13)
+//! ```
+//!
+//! `A` is the piston area (rod force and displaced volume, as in the paper), `p_atm` the
+//! atmospheric pressure outside the rod and at oil filling (0 recovers the paper's Eq. 1). With
+//! every valve blocked only the oil between the piston and the valves is compressed:
+//! `dp_strut = (beta / V_strut_side) dV_displaced`. The force is split into a gas-spring part,
+//! `-A (P_gas - p_atm)` of the first open path, friction, and the rest (damping).
+
+use super::{StepOutput, StrutInput, StrutParams};
+use crate::error::{ConfigError, StepError};
+use crate::friction::FrictionCurve;
+
+/// The part of a strut that both layouts share.
+#[derive(Debug, Clone)]
+pub(crate) struct Cylinder {
+    /// Piston area `A`, m2.
+    pub area_m2: f64,
+    /// Atmospheric pressure, Pa.
+    pub p_atm: f64,
+    /// Compliance of the strut-side oil, `V_strut_side / beta`, m3/Pa.
+    pub kappa_strut_m3_pa: f64,
+    /// Friction.
+    pub friction: FrictionCurve,
+}
+
+/// The state both layouts share: small `Copy` data.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct CylinderState {
+    /// Simulated time, s.
+    pub time_s: f64,
+    /// Displacement at the end of the last step, m.
+    pub displacement_m: f64,
+    /// Oil volume displaced by the piston since the start, `-A (x - x_0)`, m3.
+    pub oil_displaced_m3: f64,
+    /// Oil volume held compressed in the strut while every valve blocks, m3.
+    pub oil_stored_m3: f64,
+    /// Strut pressure at the end of the last step, Pa.
+    pub p_strut_pa: f64,
+}
+
+pub(crate) fn positive(name: &str, value: f64, unit: &'static str) -> Result<(), ConfigError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(ConfigError::Invalid {
+            name: name.into(),
+            value,
+            unit,
+            reason: "must be finite and positive".into(),
+        })
+    }
+}
+
+fn not_negative(name: &str, value: f64, unit: &'static str) -> Result<(), ConfigError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(ConfigError::Invalid {
+            name: name.into(),
+            value,
+            unit,
+            reason: "must be finite and not negative".into(),
+        })
+    }
+}
+
+impl Cylinder {
+    /// Checks the strut-level parameters and builds the cylinder.
+    pub fn new(p: &StrutParams) -> Result<Self, ConfigError> {
+        positive("strut.piston_diameter_m", p.piston_diameter_m, "m")?;
+        not_negative(
+            "strut.atmospheric_pressure_pa",
+            p.atmospheric_pressure_pa,
+            "Pa",
+        )?;
+        not_negative("oil.volume_m3", p.oil.volume_m3, "m3")?;
+        positive("oil.bulk_modulus_pa", p.oil.bulk_modulus_pa, "Pa")?;
+        positive("oil.strut_side_volume_m3", p.oil.strut_side_volume_m3, "m3")?;
+        positive("flow_split.tolerance_pa", p.split.tolerance_pa, "Pa")?;
+        positive(
+            "flow_split.paper_threshold_pa",
+            p.split.paper_threshold_pa,
+            "Pa",
+        )?;
+        Ok(Self {
+            area_m2: std::f64::consts::PI * p.piston_diameter_m.powi(2) / 4.0,
+            p_atm: p.atmospheric_pressure_pa,
+            kappa_strut_m3_pa: p.oil.strut_side_volume_m3 / p.oil.bulk_modulus_pa,
+            friction: p.friction.clone(),
+        })
+    }
+
+    /// Displacement and velocity must be finite.
+    pub fn check_kinematics(time_s: f64, input: &StrutInput) -> Result<(), StepError> {
+        for (name, value) in [
+            ("displacement_m", input.displacement_m),
+            ("velocity_m_s", input.velocity_m_s),
+        ] {
+            if !value.is_finite() {
+                return Err(StepError::BadInput {
+                    time_s,
+                    name,
+                    value,
+                    reason: "must be finite",
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The step size must be finite and positive (`time_s`: the time the step starts from).
+    pub fn check_step(time_s: f64, dt: f64) -> Result<(), StepError> {
+        if dt.is_finite() && dt > 0.0 {
+            Ok(())
+        } else {
+            Err(StepError::BadInput {
+                time_s,
+                name: "dt",
+                value: dt,
+                reason: "must be finite and positive",
+            })
+        }
+    }
+
+    /// The strut pressure must stay positive: the model does not cover cavitation.
+    pub fn check_cavitation(
+        time_s: f64,
+        p_strut_pa: f64,
+        p_gas_pa: f64,
+        dp_valve_pa: f64,
+        velocity_m_s: f64,
+    ) -> Result<(), StepError> {
+        if p_strut_pa.is_nan() || p_strut_pa <= 0.0 {
+            Err(StepError::Cavitation {
+                time_s,
+                p_strut_pa,
+                p_gas_pa,
+                dp_valve_pa,
+                velocity_m_s,
+            })
+        } else {
+            Ok(())
+        }
+    }
+
+    /// The cylinder's part of a step's outputs: force, its spring, friction and damping parts,
+    /// and the oil bookkeeping; `p_spring_pa` is the gas pressure of the first open path.
+    pub fn output(&self, s: &CylinderState, input: &StrutInput, p_spring_pa: f64) -> StepOutput {
+        let v = input.velocity_m_s;
+        let friction = self.friction.force(v);
+        let force = -self.area_m2 * (s.p_strut_pa - self.p_atm) + friction;
+        let spring = -self.area_m2 * (p_spring_pa - self.p_atm);
+        StepOutput {
+            time_s: s.time_s,
+            displacement_m: input.displacement_m,
+            velocity_m_s: v,
+            force_n: force,
+            p_strut_pa: s.p_strut_pa,
+            friction_n: friction,
+            spring_force_n: spring,
+            damping_force_n: force - spring - friction,
+            oil_displaced_m3: s.oil_displaced_m3,
+            oil_stored_m3: s.oil_stored_m3,
+            current_cmd_1_a: input.current_1_a,
+            ..StepOutput::default()
+        }
+    }
+}

@@ -1,0 +1,207 @@
+//! The flow-split problem of one step: the residual `R(Q1)` with both valves open, and the
+//! solver called on it.
+//!
+//! Each trial end flow `Q1` gives accumulator 1 the trapezoidal integral of its valve flow over
+//! the step, `(Q1_prev + Q1) dt / 2`, and accumulator 2 the rest of the displaced oil, so that
+//! oil is conserved exactly; both accumulators are then finished to their end states and
+//! `R(Q1) = [P1 + dp_V1(Q1)] - [P2 + dp_V2(Q3 - Q1)]`.
+
+use super::{solve, SplitError, SplitMethod, SplitParams};
+use crate::accumulator::{AdvanceError, Finished, Prepared};
+use crate::error::StepError;
+use crate::strut::branch::Branch;
+use crate::valve::ValveSlice;
+
+/// The flow split of one step with both valves open.
+pub(crate) struct FlowSplit<'a> {
+    /// The two branches.
+    pub branches: &'a [Branch; 2],
+    /// Their prepared accumulator steps.
+    pub prep: [Prepared; 2],
+    /// Their valves at this step's damping currents.
+    pub slices: [ValveSlice<'a>; 2],
+    /// Valve flows at the end of the last step, m3/s.
+    pub flow_prev: [f64; 2],
+    /// Oil received by each accumulator up to the last step, m3.
+    pub received_prev: [f64; 2],
+    /// Piston flow at the end of the step, `Q3 = -A v`, m3/s.
+    pub q3: f64,
+    /// Oil volume the step sends to the accumulators, m3.
+    pub dv3: f64,
+    /// Step, s.
+    pub dt: f64,
+    /// Atmospheric pressure (oil filling), Pa.
+    pub p_atm: f64,
+    /// Piston area, m2 (sets the smallest flow scale).
+    pub area_m2: f64,
+}
+
+/// What a residual evaluation produces.
+#[derive(Clone, Copy)]
+pub(crate) struct Trial {
+    /// The two accumulators' end states.
+    pub fin: [Finished; 2],
+    /// The two valves' pressure drops, Pa.
+    pub dp: [f64; 2],
+    /// Oil received by each accumulator, m3.
+    pub received: [f64; 2],
+    /// `dP_i / d(received_i)`, Pa/m3.
+    stiffness: [f64; 2],
+    /// `d dp_i / dQ_i`, Pa s/m3.
+    dp_slope: [f64; 2],
+}
+
+/// A solved split: the flow into accumulator 1, the residual there and the trial that gave it.
+pub(crate) struct Solved {
+    /// Flow into accumulator 1 at the end of the step, m3/s.
+    pub q1: f64,
+    /// Residual there, Pa.
+    pub residual_pa: f64,
+    /// The states and drops there.
+    pub trial: Trial,
+}
+
+impl FlowSplit<'_> {
+    /// Residual of the flow split for a trial end flow `q1` into accumulator 1.
+    #[inline]
+    fn residual(&self, q1: f64) -> Result<(f64, Trial), (usize, AdvanceError)> {
+        let d1 = 0.5 * (self.flow_prev[0] + q1) * self.dt;
+        let received = [
+            self.received_prev[0] + d1,
+            self.received_prev[1] + self.dv3 - d1,
+        ];
+        let fin = |k: usize| {
+            self.branches[k]
+                .finish_with(&self.prep[k], received[k], self.p_atm)
+                .map_err(|e| (k, e))
+        };
+        let (f1, f2) = (fin(0)?, fin(1)?);
+        let (d1, s1) = self.slices[0].pressure_drop_with_slope(q1);
+        let (d2, s2) = self.slices[1].pressure_drop_with_slope(self.q3 - q1);
+        let r = (f1.pressure_pa + d1) - (f2.pressure_pa + d2);
+        Ok((
+            r,
+            Trial {
+                fin: [f1, f2],
+                dp: [d1, d2],
+                received,
+                stiffness: [-f1.dp_dvgeom_pa_m3, -f2.dp_dvgeom_pa_m3],
+                dp_slope: [s1, s2],
+            },
+        ))
+    }
+
+    /// Solves the split. Brent's method (the default) runs on the residual with the two
+    /// accumulators linearised around the latest exact trial (their end pressures are smooth
+    /// and nearly linear over the step's tiny volume corrections); each root is checked with the
+    /// exact residual and the linearisation renewed until the exact residual meets the
+    /// tolerance (in practice after one or two). The paper's method, and Brent's should the
+    /// linearisation not converge, run on the exact residual throughout.
+    pub fn solve(&self, p: &SplitParams, time_s: f64) -> Result<Solved, StepError> {
+        let err = |(k, e): (usize, AdvanceError)| self.branches[k].advance_error(time_s, e);
+        let q3 = self.q3;
+        // previous flow into accumulator 1, moved with the change of the piston flow
+        let q3_prev = self.flow_prev[0] + self.flow_prev[1];
+        let fraction = if q3_prev != 0.0 {
+            (self.flow_prev[0] / q3_prev).clamp(0.0, 1.0)
+        } else {
+            0.5
+        };
+        let guess = self.flow_prev[0] + fraction * (q3 - q3_prev);
+        let scale = (1e-3 * q3.abs())
+            .max(1e-3 * self.flow_prev[0].abs())
+            .max(self.area_m2 * 1e-6);
+        let tol = p.tolerance_pa;
+        if p.method == SplitMethod::Brent {
+            let (mut q_a, mut r_a, mut t_a) = {
+                let (r, t) = self.residual(guess).map_err(err)?;
+                (guess, r, t)
+            };
+            for _ in 0..6 {
+                if r_a.abs() <= tol {
+                    return Ok(Solved {
+                        q1: q_a,
+                        residual_pa: r_a,
+                        trial: t_a,
+                    });
+                }
+                let (p1, p2, k1, k2) = (
+                    t_a.fin[0].pressure_pa,
+                    t_a.fin[1].pressure_pa,
+                    t_a.stiffness[0],
+                    t_a.stiffness[1],
+                );
+                let half = 0.5 * self.dt;
+                let vs = &self.slices;
+                let lin = |q: f64| {
+                    let d = (q - q_a) * half;
+                    Some(
+                        (p1 + k1 * d + vs[0].pressure_drop(q))
+                            - (p2 - k2 * d + vs[1].pressure_drop(q3 - q)),
+                    )
+                };
+                // start the bracket at the Newton estimate of the linearised root
+                let slope = (k1 + k2) * half + t_a.dp_slope[0] + t_a.dp_slope[1];
+                let (start, width) = if slope > 0.0 && slope.is_finite() {
+                    let q_n = q_a - r_a / slope;
+                    (q_n, (0.05 * (q_n - q_a).abs()).max(1e-14))
+                } else {
+                    (q_a, scale)
+                };
+                let root = solve(
+                    lin,
+                    q3,
+                    start,
+                    width,
+                    &SplitParams {
+                        tolerance_pa: 0.1 * tol,
+                        ..*p
+                    },
+                )
+                .map_err(|e| split_error(time_s, e))?;
+                let (r, t) = self.residual(root.q1).map_err(err)?;
+                q_a = root.q1;
+                r_a = r;
+                t_a = t;
+            }
+        }
+        // the exact residual throughout
+        let mut failure = None;
+        let residual = |q1: f64| match self.residual(q1) {
+            Ok((r, _)) => Some(r),
+            Err(e) => {
+                failure = Some(e);
+                None
+            }
+        };
+        let split = solve(residual, q3, guess, scale, p);
+        if let Some(e) = failure {
+            return Err(err(e));
+        }
+        let split = split.map_err(|e| split_error(time_s, e))?;
+        let (r, t) = self.residual(split.q1).map_err(err)?;
+        Ok(Solved {
+            q1: split.q1,
+            residual_pa: r,
+            trial: t,
+        })
+    }
+}
+
+/// The step error of a failed split.
+pub(crate) fn split_error(time_s: f64, e: SplitError) -> StepError {
+    match e {
+        SplitError::NotBracketed { residual_pa, .. } => StepError::NoConvergence {
+            time_s,
+            what: "flow split (no sign change of the equilibrium residual: is a valve map not monotonic in velocity?)",
+            iterations: 80,
+            residual: residual_pa.abs(),
+        },
+        SplitError::Evaluation => StepError::NoConvergence {
+            time_s,
+            what: "flow split (an accumulator left its domain)",
+            iterations: 0,
+            residual: f64::NAN,
+        },
+    }
+}

@@ -1,0 +1,164 @@
+//! The single-accumulator strut: one accumulator behind one valve (the paper's test layout,
+//! Eq. 1).
+//!
+//! ```text
+//! p_strut = P_1 + dp_V1(Q3),   Q3 = -A v                              (Eqs. 1, 11)
+//! ```
+//!
+//! The oil the piston displaces over a step, `-A (x_n+1 - x_n)`, goes to the accumulator while
+//! its valve is open; while it blocks, the strut-side oil is compressed and released into the
+//! accumulator when the valve opens again.
+
+use super::branch::{Branch, BranchState};
+use super::cylinder::{Cylinder, CylinderState};
+use super::{StepOutput, StrutInput, StrutModel};
+use crate::error::StepError;
+
+/// The single-accumulator strut.
+#[derive(Debug, Clone)]
+pub struct SingleStrut {
+    pub(crate) cylinder: Cylinder,
+    pub(crate) branch: Branch,
+}
+
+/// State of a single-accumulator strut: small `Copy` data owned by the caller.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SingleState {
+    pub(crate) cylinder: CylinderState,
+    /// The accumulator and its valve.
+    pub branch: BranchState,
+}
+
+impl SingleState {
+    /// Simulated time, s.
+    pub fn time_s(&self) -> f64 {
+        self.cylinder.time_s
+    }
+}
+
+impl SingleStrut {
+    fn check_input(&self, time_s: f64, input: &StrutInput) -> Result<(), StepError> {
+        Cylinder::check_kinematics(time_s, input)?;
+        self.branch.check_current(time_s, input.current_1_a)
+    }
+
+    fn output(
+        &self,
+        s: &SingleState,
+        input: &StrutInput,
+        dp: f64,
+    ) -> Result<StepOutput, StepError> {
+        let gas = &s.branch.gas;
+        Cylinder::check_cavitation(
+            s.cylinder.time_s,
+            s.cylinder.p_strut_pa,
+            gas.pressure_pa,
+            dp,
+            input.velocity_m_s,
+        )?;
+        let mut o = self.cylinder.output(&s.cylinder, input, gas.pressure_pa);
+        self.branch.output(&s.branch, dp, input.current_1_a, &mut o);
+        Ok(o)
+    }
+}
+
+impl StrutModel for SingleStrut {
+    type State = SingleState;
+
+    fn start(
+        &self,
+        time_s: f64,
+        input: &StrutInput,
+    ) -> Result<(SingleState, StepOutput), StepError> {
+        self.check_input(time_s, input)?;
+        let (c, b) = (&self.cylinder, &self.branch);
+        let x = input.displacement_m;
+        let displaced = -c.area_m2 * x;
+        let id = b.valve.damping_current(input.current_1_a);
+        let open = !b.is_blocked(id);
+        // the displaced oil sits in the accumulator while the valve is open
+        let (received, stored) = if open {
+            (displaced, 0.0)
+        } else {
+            (0.0, displaced)
+        };
+        let gas = b
+            .equilibrium(received, c.p_atm)
+            .map_err(|e| b.advance_error(time_s, e))?;
+        let q3 = -c.area_m2 * input.velocity_m_s;
+        let (flow, dp, p_strut) = if open {
+            let dp = b.valve.pressure_drop(q3, id);
+            (q3, dp, gas.pressure_pa + dp)
+        } else {
+            // blocked from the start: the strut-side oil holds the accumulator's pressure at
+            // rest, compressed by the displacement
+            (
+                0.0,
+                0.0,
+                gas.pressure_pa.max(0.0) + stored / c.kappa_strut_m3_pa,
+            )
+        };
+        let state = SingleState {
+            cylinder: CylinderState {
+                time_s,
+                displacement_m: x,
+                oil_displaced_m3: displaced,
+                oil_stored_m3: stored,
+                p_strut_pa: p_strut,
+            },
+            branch: BranchState::new(gas, id, flow, received),
+        };
+        let out = self.output(&state, input, dp)?;
+        Ok((state, out))
+    }
+
+    fn step(
+        &self,
+        state: &mut SingleState,
+        dt: f64,
+        input: &StrutInput,
+    ) -> Result<StepOutput, StepError> {
+        let (c, b) = (&self.cylinder, &self.branch);
+        let time_s = state.cylinder.time_s + dt;
+        Cylinder::check_step(state.cylinder.time_s, dt)?;
+        self.check_input(time_s, input)?;
+        let mut next = *state;
+        b.refresh(&mut next.branch, dt);
+        let id = b.damping_current(&next.branch, input.current_1_a);
+        let x = input.displacement_m;
+        let s = &state.cylinder;
+        let moved = -c.area_m2 * (x - s.displacement_m);
+        let prep = b.prepare(&next.branch);
+        next.cylinder.time_s = time_s;
+        next.cylinder.displacement_m = x;
+        next.cylinder.oil_displaced_m3 = s.oil_displaced_m3 - c.area_m2 * (x - s.displacement_m);
+        next.branch.damping_current_a = id;
+        let dp = if !b.is_blocked(id) {
+            // the oil displaced this step, and any released from compression in the strut
+            let q3 = -c.area_m2 * input.velocity_m_s;
+            let received = state.branch.oil_received_m3 + (moved + s.oil_stored_m3);
+            next.branch.gas = b
+                .finish(&prep, received, c.p_atm)
+                .map_err(|e| b.advance_error(time_s, e))?;
+            let dp = b.slice(&mut next.branch, id).pressure_drop(q3);
+            next.branch.flow_m3_s = q3;
+            next.branch.oil_received_m3 = received;
+            next.cylinder.oil_stored_m3 = 0.0;
+            next.cylinder.p_strut_pa = next.branch.gas.pressure_pa + dp;
+            dp
+        } else {
+            // the valve blocks: the oil between piston and valve is compressed
+            next.branch.gas = b
+                .finish(&prep, state.branch.oil_received_m3, c.p_atm)
+                .map_err(|e| b.advance_error(time_s, e))?;
+            next.branch.flow_m3_s = 0.0;
+            next.cylinder.oil_stored_m3 = s.oil_stored_m3 + moved;
+            next.cylinder.p_strut_pa = s.p_strut_pa + moved / c.kappa_strut_m3_pa;
+            0.0
+        };
+        // every check passes before the state changes, so that an error leaves it as it was
+        let out = self.output(&next, input, dp)?;
+        *state = next;
+        Ok(out)
+    }
+}
