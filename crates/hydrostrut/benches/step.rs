@@ -68,7 +68,7 @@ fn laws(c: &mut Criterion) {
             )
         })
     });
-    let fresh = hydrostrut::accumulator::GasState { carry: None, ..s1 };
+    let fresh = s1.uncached();
     c.bench_function("accumulator/advance_fresh", |b| {
         b.iter(|| {
             black_box(

@@ -1,0 +1,341 @@
+//! One accumulator step: the Strang splitting of the energy equation (see the
+//! [module docs](super)), as a volume-independent preparation and a completion that a flow split
+//! may call for many trial end volumes.
+
+use super::{in_domain, Accumulator, AdvanceError, GasState};
+use crate::gas::GasPoint;
+
+impl Accumulator {
+    /// The part of a step that does not depend on the end volume (the first half step of heat
+    /// exchange): computed once per step, then [`Accumulator::finish`] may be called for as many
+    /// trial end volumes as a flow split needs.
+    #[inline]
+    pub(crate) fn prepare(&self, state: &GasState, dt: f64) -> Prepared {
+        self.prepare_with(state, self.half_step_decay(dt))
+    }
+
+    /// The heat-exchange factor of a half step, `exp(-dt / (2 tau))` (1 for `tau = inf`, 0 for
+    /// `tau = 0`), for [`Accumulator::prepare_with`].
+    #[inline]
+    pub(crate) fn half_step_decay(&self, dt: f64) -> f64 {
+        let tau = self.params.thermal_time_constant_s;
+        if tau.is_infinite() {
+            1.0
+        } else if tau <= 0.0 {
+            0.0
+        } else {
+            (-0.5 * dt / tau).exp()
+        }
+    }
+
+    /// As [`Accumulator::prepare`] with a precomputed [`Accumulator::half_step_decay`].
+    #[inline]
+    pub(crate) fn prepare_with(&self, state: &GasState, eps: f64) -> Prepared {
+        let ts = self.params.ambient_temperature_k;
+        let t_a = ts + (state.temperature_k - ts) * eps;
+        let (start, curvature) = match state.carry {
+            Some(c) if c.applies(state, t_a) => (self.carried_point(&c, t_a), c.curvature),
+            _ => {
+                let p = self.gas.point(t_a, state.specific_volume_m3_kg);
+                (p, self.gas.isentrope_curvature(&p))
+            }
+        };
+        let dt_dv_a = start.isentropic_dt_dv();
+        Prepared {
+            eps,
+            t_a,
+            s_a: start.entropy_j_kg_k,
+            dt_dv_a,
+            d2t_dv2_a: curvature,
+            dp_dv_s: start.dp_dv_pa_kg_m3 + start.dp_dt_pa_k * dt_dv_a,
+            dp_dt_a: start.dp_dt_pa_k,
+            v_n: state.specific_volume_m3_kg,
+            p_a: start.pressure_pa,
+        }
+    }
+
+    /// Completes a step prepared by [`Accumulator::prepare`]: the adiabatic compression to the
+    /// volume that satisfies the constraint and the second half step of heat exchange.
+    #[inline]
+    pub(crate) fn finish(
+        &self,
+        prep: &Prepared,
+        v_geom_m3: f64,
+        kappa_m3_pa: f64,
+        p_fill_pa: f64,
+    ) -> Result<GasState, AdvanceError> {
+        self.finish_with(prep, v_geom_m3, kappa_m3_pa, p_fill_pa)
+            .map(|f| self.with_carry(&f))
+    }
+
+    /// As [`Accumulator::finish`], returning the raw result with the sensitivity of the end
+    /// pressure to the geometric gas volume ([`Accumulator::with_carry`] makes the state).
+    #[inline]
+    pub(crate) fn finish_with(
+        &self,
+        prep: &Prepared,
+        v_geom_m3: f64,
+        kappa_m3_pa: f64,
+        p_fill_pa: f64,
+    ) -> Result<Finished, AdvanceError> {
+        if v_geom_m3.is_nan() || v_geom_m3 <= 0.0 {
+            return Err(AdvanceError::Bottoming {
+                gas_volume_m3: v_geom_m3,
+            });
+        }
+        let ts = self.params.ambient_temperature_k;
+        let eps = prep.eps;
+        let m = self.mass_kg;
+        let gas = &self.gas;
+        // predictor: the end pressure linear in the volume (along the isentrope, then the second
+        // half step of heat exchange), which makes the volume constraint linear; the temperature
+        // along the isentrope to second order. Newton then starts within ~1e-9 of the solution.
+        let heat = (eps - 1.0) * prep.dp_dt_a;
+        let a0 = prep.p_a + heat * (prep.t_a - ts);
+        let a1 = prep.dp_dv_s + heat * prep.dt_dv_a;
+        let mut v =
+            (v_geom_m3 + kappa_m3_pa * (a0 - a1 * prep.v_n - p_fill_pa)) / (m - kappa_m3_pa * a1);
+        if v.is_nan() || v <= 0.0 {
+            v = v_geom_m3 / m;
+        }
+        let dv0 = v - prep.v_n;
+        let mut t_b = prep.t_a + dv0 * (prep.dt_dv_a + 0.5 * prep.d2t_dv2_a * dv0);
+        if t_b.is_nan() || t_b <= 0.0 {
+            t_b = prep.t_a;
+        }
+        let mut residual = f64::INFINITY;
+        for _ in 0..30 {
+            if !in_domain(v) {
+                return Err(AdvanceError::Bottoming {
+                    gas_volume_m3: m * v,
+                });
+            }
+            let gb = gas.point(t_b, v);
+            let t_e = ts + (t_b - ts) * eps;
+            // the equation of state at the end temperature: a second-order Taylor step from the
+            // point just evaluated when the second half step of heat exchange changes the
+            // temperature by less than 0.01 K (error below 1e-12 of the pressure), else anew
+            let d_t = t_e - t_b;
+            let ge = if d_t.abs() < 0.01 {
+                let p_tt = gb.d2p_dt2;
+                crate::gas::BwrPoint {
+                    pressure: gb.pressure_pa + d_t * (gb.dp_dt_pa_k + 0.5 * p_tt * d_t),
+                    dp_dt: gb.dp_dt_pa_k + p_tt * d_t,
+                    dp_dv: gb.dp_dv_pa_kg_m3 + gb.d2p_dtdv * d_t,
+                    cv_residual: 0.0,
+                    s_residual: 0.0,
+                    d2p_dt2: p_tt,
+                    d2p_dtdv: gb.d2p_dtdv,
+                }
+            } else {
+                gas.bwr.eval(t_e, v)
+            };
+            // residuals: isentrope (J/(kg K)) and volume constraint (m3)
+            let r1 = gb.entropy_j_kg_k - prep.s_a;
+            let r2 = m * v - v_geom_m3 - kappa_m3_pa * (ge.pressure - p_fill_pa);
+            residual = r2;
+            let j11 = gb.cv_j_kg_k / t_b;
+            let j12 = gb.dp_dt_pa_k;
+            let j21 = -kappa_m3_pa * ge.dp_dt * eps;
+            let j22 = m - kappa_m3_pa * ge.dp_dv;
+            let det = j11 * j22 - j12 * j21;
+            let idet = 1.0 / det;
+            let dt_b = -(r1 * j22 - j12 * r2) * idet;
+            let dv = -(j11 * r2 - j21 * r1) * idet;
+            if dt_b.abs() <= 1e-7 * t_b && dv.abs() <= 1e-7 * v.abs() {
+                // Newton converges quadratically: after an update this small the error is of
+                // order 1e-14; the pressure follows the update to first order
+                let t_b = t_b + dt_b;
+                let v = v + dv;
+                if !in_domain(v) {
+                    return Err(AdvanceError::Bottoming {
+                        gas_volume_m3: m * v,
+                    });
+                }
+                let t_e = ts + (t_b - ts) * eps;
+                // dP/dV_geom from the Jacobian: J d(t_b, v)/dV_geom = (0, 1)
+                let dp_dvgeom = (ge.dp_dt * eps * -j12 + ge.dp_dv * j11) * idet;
+                let pressure_pa = ge.pressure + ge.dp_dt * eps * dt_b + ge.dp_dv * dv;
+                return Ok(Finished {
+                    temperature_k: t_e,
+                    specific_volume_m3_kg: v,
+                    pressure_pa,
+                    dp_dvgeom_pa_m3: dp_dvgeom,
+                    last: gb,
+                    update: (dt_b, dv),
+                });
+            }
+            t_b = (t_b + dt_b).clamp(0.5 * t_b, 2.0 * t_b);
+            v += dv;
+        }
+        Err(AdvanceError::NoConvergence {
+            residual_m3: residual,
+            iterations: 30,
+        })
+    }
+}
+
+/// The end of an accumulator step, from [`Accumulator::finish_with`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Finished {
+    /// End temperature, K.
+    pub(crate) temperature_k: f64,
+    /// End specific volume, m3/kg.
+    pub(crate) specific_volume_m3_kg: f64,
+    /// End pressure, Pa.
+    pub(crate) pressure_pa: f64,
+    /// The last evaluation of the equation of state (before the final update).
+    pub(crate) last: GasPoint,
+    /// The final Newton update `(dT_b, dv)`.
+    pub(crate) update: (f64, f64),
+    /// Sensitivity of the end pressure to the geometric gas volume, `dP/dV_geom`, Pa/m3
+    /// (negative: less volume, more pressure).
+    pub(crate) dp_dvgeom_pa_m3: f64,
+}
+
+impl Finished {
+    /// The end state, without the evaluation carried to the next step (see
+    /// [`Accumulator::with_carry`]).
+    #[inline]
+    pub(crate) fn state(&self) -> GasState {
+        GasState {
+            temperature_k: self.temperature_k,
+            specific_volume_m3_kg: self.specific_volume_m3_kg,
+            pressure_pa: self.pressure_pa,
+            carry: None,
+        }
+    }
+}
+
+/// The volume-independent part of an accumulator step, from [`Accumulator::prepare`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Prepared {
+    /// Heat-exchange factor of a half step, `exp(-dt / (2 tau))`.
+    pub(crate) eps: f64,
+    /// Temperature after the first half step, K.
+    pub(crate) t_a: f64,
+    /// Specific entropy after the first half step (conserved by the compression), J/(kg K).
+    pub(crate) s_a: f64,
+    /// Isentropic slope `(dT/dv)_s` there, K kg/m3.
+    pub(crate) dt_dv_a: f64,
+    /// Isentrope curvature `(d2T/dv2)_s` there, K kg2/m6.
+    pub(crate) d2t_dv2_a: f64,
+    /// Isentropic pressure slope `(dP/dv)_s` there, Pa kg/m3.
+    pub(crate) dp_dv_s: f64,
+    /// `(dP/dT)_v` there, Pa/K.
+    pub(crate) dp_dt_a: f64,
+    /// Specific volume at the start of the step, m3/kg.
+    pub(crate) v_n: f64,
+    /// Pressure after the first half step (at `t_a`, `v_n`), Pa.
+    pub(crate) p_a: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::accumulator::{AccumulatorParams, GasMassModel};
+
+    fn params(tau: f64) -> AccumulatorParams {
+        AccumulatorParams {
+            thermal_time_constant_s: tau,
+            ..AccumulatorParams::test_unit()
+        }
+    }
+
+    #[test]
+    fn equilibrium_without_oil_is_the_charge_state() {
+        let acc = Accumulator::new(params(3.0)).unwrap();
+        let s = acc.equilibrium(0.16e-3, 0.0, 101325.0).unwrap();
+        assert!((s.pressure_pa - 7e6).abs() < 1e-3, "{}", s.pressure_pa);
+    }
+
+    #[test]
+    fn ideal_gas_mass_differs_by_the_compressibility_factor() {
+        // Below its Boyle temperature (327 K) nitrogen has Z < 1 at moderate pressure: the
+        // reference equation gives Z = 0.99512 at 7 MPa, 293.15 K (CoolProp), so the ideal-gas
+        // Eq. (6) underestimates the mass by about 0.5 %.
+        let real = Accumulator::new(params(3.0)).unwrap().mass_kg();
+        let ideal = Accumulator::new(AccumulatorParams {
+            gas_mass_model: GasMassModel::IdealGas,
+            ..params(3.0)
+        })
+        .unwrap()
+        .mass_kg();
+        let z = ideal / real;
+        assert!((z - 0.99512).abs() < 0.003, "Z = {z}");
+    }
+
+    #[test]
+    fn oil_compressibility_enlarges_the_gas_volume() {
+        let acc = Accumulator::new(params(3.0)).unwrap();
+        let kappa = 190e-6 / 1.5e9;
+        let s = acc.equilibrium(0.16e-3, kappa, 101325.0).unwrap();
+        let vol = acc.gas_volume_m3(&s);
+        let expect = 0.16e-3 + kappa * (s.pressure_pa - 101325.0);
+        assert!((vol - expect).abs() < 1e-15);
+        assert!(vol > 0.16e-3 && s.pressure_pa < 7e6);
+    }
+
+    #[test]
+    fn pressure_sensitivity_equals_finite_differences() {
+        for tau in [f64::INFINITY, 3.0, 1e-9] {
+            let acc = Accumulator::new(params(tau)).unwrap();
+            let kappa = 1.27e-13;
+            let s0 = acc.equilibrium(0.16e-3, kappa, 101325.0).unwrap();
+            let s1 = acc.advance(&s0, 1e-3, 0.1595e-3, kappa, 101325.0).unwrap();
+            let prep = acc.prepare(&s1, 1e-3);
+            let v = 0.1590e-3;
+            let f = acc.finish_with(&prep, v, kappa, 101325.0).unwrap();
+            let h = 1e-10;
+            let hi = acc
+                .finish_with(&prep, v + h, kappa, 101325.0)
+                .unwrap()
+                .pressure_pa;
+            let lo = acc
+                .finish_with(&prep, v - h, kappa, 101325.0)
+                .unwrap()
+                .pressure_pa;
+            let fd = (hi - lo) / (2.0 * h);
+            assert!(
+                (f.dp_dvgeom_pa_m3 / fd - 1.0).abs() < 1e-5,
+                "tau {tau}: {} vs {fd}",
+                f.dp_dvgeom_pa_m3
+            );
+        }
+    }
+
+    #[test]
+    fn bottoming_is_reported() {
+        let acc = Accumulator::new(params(f64::INFINITY)).unwrap();
+        let s = acc.equilibrium(0.16e-3, 0.0, 0.0).unwrap();
+        assert!(matches!(
+            acc.advance(&s, 1e-3, -1e-6, 0.0, 0.0),
+            Err(AdvanceError::Bottoming { .. })
+        ));
+        assert!(matches!(
+            acc.advance(&s, 1e-3, 1e-9, 0.0, 0.0),
+            Err(AdvanceError::Bottoming { .. })
+        ));
+    }
+
+    #[test]
+    fn rejects_bad_parameters() {
+        let e = Accumulator::with_prefix(
+            AccumulatorParams {
+                charge_volume_m3: -1.0,
+                ..params(1.0)
+            },
+            "accumulator_1.",
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("accumulator_1.charge_volume_m3"),
+            "{e}"
+        );
+        assert!(Accumulator::new(AccumulatorParams {
+            thermal_time_constant_s: -1.0,
+            ..params(1.0)
+        })
+        .is_err());
+    }
+}
