@@ -253,7 +253,7 @@ impl StrutModel for DualStrut {
                 let [n0, n1] = &mut next.branches;
                 let problem = FlowSplit {
                     branches: b,
-                    prep,
+                    prep: &prep,
                     slices: [b[0].slice(n0, id[0]), b[1].slice(n1, id[1])],
                     flow_prev: [prev[0].flow_m3_s, prev[1].flow_m3_s],
                     received_prev: [prev[0].oil_received_m3, prev[1].oil_received_m3],

@@ -56,9 +56,17 @@ impl SingleStrut {
             dp,
             input.velocity_m_s,
         )?;
-        let mut o = self.cylinder.output(&s.cylinder, input, gas.pressure_pa);
+        Ok(self.outputs(s, input, dp))
+    }
+
+    /// The outputs of a state whose pressure has been checked.
+    #[inline]
+    fn outputs(&self, s: &SingleState, input: &StrutInput, dp: f64) -> StepOutput {
+        let mut o = self
+            .cylinder
+            .output(&s.cylinder, input, s.branch.gas.pressure_pa);
         self.branch.output(&s.branch, dp, input.current_1_a, &mut o);
-        Ok(o)
+        o
     }
 }
 
@@ -122,43 +130,45 @@ impl StrutModel for SingleStrut {
         let time_s = state.cylinder.time_s + dt;
         Cylinder::check_step(state.cylinder.time_s, dt)?;
         self.check_input(time_s, input)?;
-        let mut next = *state;
-        b.refresh(&mut next.branch, dt);
-        let id = b.damping_current(&next.branch, input.current_1_a);
+        b.refresh(&mut state.branch, dt);
+        let id = b.damping_current(&state.branch, input.current_1_a);
         let x = input.displacement_m;
-        let s = &state.cylinder;
+        let s = state.cylinder;
         let moved = -c.area_m2 * (x - s.displacement_m);
-        let prep = b.prepare(&next.branch);
-        next.cylinder.time_s = time_s;
-        next.cylinder.displacement_m = x;
-        next.cylinder.oil_displaced_m3 = s.oil_displaced_m3 - c.area_m2 * (x - s.displacement_m);
-        next.branch.damping_current_a = id;
-        let dp = if !b.is_blocked(id) {
+        let prep = b.prepare(&state.branch);
+        let open = !b.is_blocked(id);
+        // everything is computed before the state changes, so that an error leaves it as it was
+        let (gas, received, flow, stored, p_strut, dp) = if open {
             // the oil displaced this step, and any released from compression in the strut
             let q3 = -c.area_m2 * input.velocity_m_s;
             let received = state.branch.oil_received_m3 + (moved + s.oil_stored_m3);
-            next.branch.gas = b
+            let gas = b
                 .finish(&prep, received, c.p_atm)
                 .map_err(|e| b.advance_error(time_s, e))?;
-            let dp = b.slice(&mut next.branch, id).pressure_drop(q3);
-            next.branch.flow_m3_s = q3;
-            next.branch.oil_received_m3 = received;
-            next.cylinder.oil_stored_m3 = 0.0;
-            next.cylinder.p_strut_pa = next.branch.gas.pressure_pa + dp;
-            dp
+            let dp = b.slice(&mut state.branch, id).pressure_drop(q3);
+            (gas, received, q3, 0.0, gas.pressure_pa + dp, dp)
         } else {
             // the valve blocks: the oil between piston and valve is compressed
-            next.branch.gas = b
-                .finish(&prep, state.branch.oil_received_m3, c.p_atm)
+            let received = state.branch.oil_received_m3;
+            let gas = b
+                .finish(&prep, received, c.p_atm)
                 .map_err(|e| b.advance_error(time_s, e))?;
-            next.branch.flow_m3_s = 0.0;
-            next.cylinder.oil_stored_m3 = s.oil_stored_m3 + moved;
-            next.cylinder.p_strut_pa = s.p_strut_pa + moved / c.kappa_strut_m3_pa;
-            0.0
+            let p_strut = s.p_strut_pa + moved / c.kappa_strut_m3_pa;
+            (gas, received, 0.0, s.oil_stored_m3 + moved, p_strut, 0.0)
         };
-        // every check passes before the state changes, so that an error leaves it as it was
-        let out = self.output(&next, input, dp)?;
-        *state = next;
-        Ok(out)
+        Cylinder::check_cavitation(time_s, p_strut, gas.pressure_pa, dp, input.velocity_m_s)?;
+        state.cylinder = CylinderState {
+            time_s,
+            displacement_m: x,
+            oil_displaced_m3: s.oil_displaced_m3 - c.area_m2 * (x - s.displacement_m),
+            oil_stored_m3: stored,
+            p_strut_pa: p_strut,
+        };
+        let n = &mut state.branch;
+        n.gas = gas;
+        n.damping_current_a = id;
+        n.flow_m3_s = flow;
+        n.oil_received_m3 = received;
+        Ok(self.outputs(state, input, dp))
     }
 }

@@ -17,7 +17,7 @@ pub(crate) struct FlowSplit<'a> {
     /// The two branches.
     pub branches: &'a [Branch; 2],
     /// Their prepared accumulator steps.
-    pub prep: [Prepared; 2],
+    pub prep: &'a [Prepared; 2],
     /// Their valves at this step's damping currents.
     pub slices: [ValveSlice<'a>; 2],
     /// Valve flows at the end of the last step, m3/s.
