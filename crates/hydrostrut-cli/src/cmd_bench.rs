@@ -3,9 +3,9 @@
 
 use anyhow::Result;
 use clap::Args;
-use hydrostrut::bench::{inputs, run as run_bench, strut};
 use hydrostrut::config::Layout;
 use hydrostrut::strut::SplitMethod;
+use hydrostrut_lab::bench::{inputs, run as run_bench, strut};
 
 /// `hydrostrut bench`.
 #[derive(Args, Debug)]

@@ -6,8 +6,8 @@ use crate::output::write_csv;
 use crate::plot::{line_plot, Series};
 use anyhow::Result;
 use clap::{Args, Subcommand};
-use hydrostrut::characterise::{self, DampingCurve, SpringCurve};
-use hydrostrut::config::StrutConfig;
+use hydrostrut::strut::Strut;
+use hydrostrut_lab::characterise::{self, DampingCurve, SpringCurve};
 use std::path::{Path, PathBuf};
 
 /// The characteristics.
@@ -95,10 +95,10 @@ pub struct DampingArgs {
     common: Common,
 }
 
-fn load(common: &Common) -> Result<(StrutConfig, PathBuf)> {
+fn load(common: &Common) -> Result<Strut> {
     std::fs::create_dir_all(&common.out)
         .map_err(|e| anyhow::anyhow!("{}: cannot create: {e}", common.out.display()))?;
-    config_file::load(common.config.as_deref())
+    Ok(config_file::load_strut(common.config.as_deref())?.2)
 }
 
 /// Writes spring characteristics into `dir`: `spring_characteristics.csv` and `.png`.
@@ -257,8 +257,8 @@ fn response(a: ResponseArgs) -> Result<()> {
         );
         return Ok(());
     }
-    let (cfg, dir) = load(&a.common)?;
-    let tests = characterise::response(&cfg, &dir, a.velocity, a.stroke, &a.currents, a.common.dt)?;
+    let strut = load(&a.common)?;
+    let tests = characterise::response(&strut, a.velocity, a.stroke, &a.currents, a.common.dt)?;
     let rows = tests.iter().map(|t| {
         let (before, after, rt) = t
             .response
@@ -345,22 +345,16 @@ pub fn run(c: CharacteriseCommand) -> Result<()> {
     match c {
         CharacteriseCommand::Response(a) => response(a)?,
         CharacteriseCommand::Spring(a) => {
-            let (cfg, dir) = load(&a.common)?;
-            let n = cfg.build(&dir)?.accumulators();
-            let curves = characterise::spring(&cfg, &dir, a.amplitude, a.speed, a.common.dt)?;
+            let strut = load(&a.common)?;
+            let n = strut.accumulators();
+            let curves = characterise::spring(&strut, a.amplitude, a.speed, a.common.dt)?;
             write_spring(&a.common.out, &curves, n)?;
         }
         CharacteriseCommand::Damping(a) => {
-            let (cfg, dir) = load(&a.common)?;
-            let n = cfg.build(&dir)?.accumulators();
-            let curves = characterise::damping(
-                &cfg,
-                &dir,
-                a.amplitude,
-                a.frequency,
-                &a.currents,
-                a.common.dt,
-            )?;
+            let strut = load(&a.common)?;
+            let n = strut.accumulators();
+            let curves =
+                characterise::damping(&strut, a.amplitude, a.frequency, &a.currents, a.common.dt)?;
             write_damping(&a.common.out, &curves, n)?;
         }
     }

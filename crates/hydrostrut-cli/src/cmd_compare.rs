@@ -4,7 +4,7 @@ use crate::config_file;
 use crate::plot::{line_plot, Series};
 use anyhow::{Context, Result};
 use clap::Args;
-use hydrostrut::compare::compare;
+use hydrostrut_lab::compare::compare;
 use std::path::PathBuf;
 
 /// `hydrostrut compare`.
@@ -27,10 +27,10 @@ pub struct CompareArgs {
 }
 
 pub fn run(a: CompareArgs) -> Result<()> {
-    let (cfg, dir) = config_file::load(a.config.as_deref())?;
+    let (_, _, strut) = config_file::load_strut(a.config.as_deref())?;
     let text = std::fs::read_to_string(&a.measured)
         .with_context(|| format!("{}: cannot read", a.measured.display()))?;
-    let c = compare(&cfg, &dir, &text, &a.measured.display().to_string())?;
+    let c = compare(&strut, &text, &a.measured.display().to_string())?;
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("{}: cannot create", a.out.display()))?;
     let force = &c

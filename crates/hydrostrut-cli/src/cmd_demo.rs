@@ -9,9 +9,9 @@ use crate::cmd_simulate::{plot_force, simulate_config_to_csv, simulate_to_csv};
 use crate::plot::{line_plot, Series};
 use anyhow::{Context, Result};
 use clap::Args;
-use hydrostrut::characterise;
 use hydrostrut::config::StrutConfig;
 use hydrostrut::input::signal;
+use hydrostrut_lab::characterise;
 use std::path::Path;
 use std::path::PathBuf;
 
@@ -154,13 +154,13 @@ fn full_layout(a: &DemoArgs) -> Result<()> {
     let n = strut.accumulators();
     write_spring(
         &a.out,
-        &characterise::spring(&cfg, dir, 0.04, 0.001, 0.001)?,
+        &characterise::spring(&strut, 0.04, 0.001, 0.001)?,
         n,
     )?;
     println!("full layout damping characteristics:");
     write_damping(
         &a.out,
-        &characterise::damping(&cfg, dir, 0.05, 1.5, &[0.0, 0.3, 0.6, 0.9, 1.2], 0.001)?,
+        &characterise::damping(&strut, 0.05, 1.5, &[0.0, 0.3, 0.6, 0.9, 1.2], 0.001)?,
         n,
     )?;
     Ok(())

@@ -4,7 +4,11 @@ use crate::config_file;
 use crate::output::AtomicFile;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
-use hydrostrut::fit::{friction_points, valve_points, SegmentOptions};
+use hydrostrut::config::StrutConfig;
+use hydrostrut_lab::fit::{
+    friction_points, friction_table_points, read_recording, valve_map_points, valve_points,
+    SegmentOptions,
+};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -48,7 +52,7 @@ pub struct SpringArgs {
 }
 
 fn spring(a: SpringArgs) -> Result<()> {
-    use hydrostrut::fit::{fit_spring, SpringParameter as P};
+    use hydrostrut_lab::fit::{fit_spring, SpringParameter as P};
     let (cfg, dir) = config_file::load(a.config.as_deref())?;
     let mut params = Vec::new();
     for name in &a.parameters {
@@ -62,14 +66,14 @@ fn spring(a: SpringArgs) -> Result<()> {
     }
     let text = std::fs::read_to_string(&a.recording)
         .with_context(|| format!("{}: cannot read", a.recording.display()))?;
-    let fit = fit_spring(
-        &cfg,
-        &dir,
+    let recording = read_recording(
         &text,
         &a.recording.display().to_string(),
-        &params,
-    )
-    .map_err(anyhow::Error::msg)?;
+        &["time_s", "displacement_m", "force_n"],
+        &["velocity_m_s"],
+    )?;
+    let data = hydrostrut::io::load_data(&cfg, &dir)?;
+    let fit = fit_spring(&cfg, &data, &recording, &params)?;
     if a.json {
         let mut m = serde_json::Map::new();
         for f in &fit.parameters {
@@ -156,22 +160,23 @@ pub fn run(c: FitCommand) -> Result<()> {
         FitCommand::Friction(a) => (a, false),
         FitCommand::Spring(a) => return spring(a),
     };
-    let (cfg, dir) = config_file::load(a.config.as_deref())?;
+    let (cfg, _) = config_file::load(a.config.as_deref())?;
     let recs = read_dir(&a.recordings)?;
     let opts = SegmentOptions {
         velocity_tolerance: a.velocity_tolerance,
         min_duration_s: a.min_duration,
         ..SegmentOptions::default()
     };
-    let mut file = AtomicFile::create(&a.output)?;
     let header = format!(
         "# Fitted by `hydrostrut fit {}` from {} recordings in {}.\n",
         if valve { "valve" } else { "friction" },
         recs.len(),
         a.recordings.display()
     );
-    if valve {
-        let mut pts = valve_points(&recs, &opts)?;
+    let name = a.output.display().to_string();
+    // the table is checked before it is written: a fit that cannot make a model writes nothing
+    let text = if valve {
+        let pts = valve_points(&recs, &opts)?;
         if pts.len() < 3 {
             bail!(
                 "{}: found {} constant-velocity segments, at least 3 needed",
@@ -179,53 +184,33 @@ pub fn run(c: FitCommand) -> Result<()> {
                 pts.len()
             );
         }
-        // no flow, no drop: a zero point per current
-        let mut currents: Vec<f64> = pts.iter().map(|p| p[1]).collect();
-        currents.sort_by(|x, y| x.total_cmp(y));
-        currents.dedup();
-        for &i in &currents {
-            pts.push([0.0, i, 0.0]);
-        }
-        pts.sort_by(|x, y| x[1].total_cmp(&y[1]).then(x[0].total_cmp(&y[0])));
-        // merge repeated (velocity, current) points
-        pts.dedup_by(|x, y| {
-            if (x[0] - y[0]).abs() < 1e-9 && x[1] == y[1] {
-                y[2] = 0.5 * (x[2] + y[2]);
-                true
-            } else {
-                false
-            }
-        });
-        let w = file.writer();
-        w.write_all(header.as_bytes())?;
-        writeln!(w, "velocity_m_s,current_a,pressure_drop_pa")?;
+        let (pts, currents) = valve_map_points(pts);
+        let mut text = header;
+        text.push_str("velocity_m_s,current_a,pressure_drop_pa\n");
         for [v, i, dp] in &pts {
-            writeln!(w, "{v},{i},{dp}")?;
+            text.push_str(&format!("{v},{i},{dp}\n"));
         }
-        file.commit()?;
-        // check that it makes a map
-        let mut check = cfg.valve_1.clone();
-        check.map_file = a.output.canonicalize()?.display().to_string();
-        let map = hydrostrut::config::StrutConfig::valve_map(&check, &dir).with_context(|| {
-            format!(
-                "{}: the fitted points do not make a valve map",
-                a.output.display()
-            )
-        })?;
+        let map = hydrostrut::io::valve_map_from_csv(
+            &text,
+            &name,
+            StrutConfig::map_transform(&cfg.valve_1),
+            cfg.valve_1.max_current_a,
+        )
+        .with_context(|| format!("{name}: the fitted points do not make a valve map"))?;
         let mono = if map.monotonicity_violation().is_some() {
             " (not monotonic in velocity: add data or use map_transform = \"asinh\")"
         } else {
             ""
         };
         println!(
-            "wrote {} points at currents {:?} A to {}{mono}",
+            "wrote {} points at currents {:?} A to {name}{mono}",
             pts.len(),
-            currents,
-            a.output.display()
+            currents
         );
+        text
     } else {
         let area = std::f64::consts::PI * cfg.strut.piston_diameter_m.powi(2) / 4.0;
-        let mut pts = friction_points(&recs, area, cfg.strut.atmospheric_pressure_pa, &opts)?;
+        let pts = friction_points(&recs, area, cfg.strut.atmospheric_pressure_pa, &opts)?;
         if pts.len() < 2 {
             bail!(
                 "{}: found {} constant-velocity segments, at least 2 needed",
@@ -233,30 +218,19 @@ pub fn run(c: FitCommand) -> Result<()> {
                 pts.len()
             );
         }
-        if !pts.iter().any(|p| p[0] == 0.0) {
-            pts.push([0.0, 0.0]);
-            pts.sort_by(|x, y| x[0].total_cmp(&y[0]));
-        }
-        let w = file.writer();
-        w.write_all(header.as_bytes())?;
-        writeln!(w, "velocity_m_s,friction_n")?;
+        let pts = friction_table_points(pts);
+        let mut text = header;
+        text.push_str("velocity_m_s,friction_n\n");
         for [v, f] in &pts {
-            writeln!(w, "{v},{f}")?;
+            text.push_str(&format!("{v},{f}\n"));
         }
-        file.commit()?;
-        let text = std::fs::read_to_string(&a.output)?;
-        hydrostrut::friction::FrictionCurve::from_csv(&text, &a.output.display().to_string())
-            .with_context(|| {
-                format!(
-                    "{}: the fitted points do not make a friction table",
-                    a.output.display()
-                )
-            })?;
-        println!(
-            "wrote {} friction points to {}",
-            pts.len(),
-            a.output.display()
-        );
-    }
+        hydrostrut::io::friction_from_csv(&text, &name)
+            .with_context(|| format!("{name}: the fitted points do not make a friction table"))?;
+        println!("wrote {} points to {name}", pts.len());
+        text
+    };
+    let mut file = AtomicFile::create(&a.output)?;
+    file.writer().write_all(text.as_bytes())?;
+    file.commit()?;
     Ok(())
 }

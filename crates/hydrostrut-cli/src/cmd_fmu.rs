@@ -81,19 +81,19 @@ pub fn run(a: FmuArgs) -> Result<()> {
     take(
         &mut cfg.valve_1.map_file,
         "valve_1_map.csv",
-        hydrostrut::data::VALVE_MAP_CSV,
+        hydrostrut::io::data::VALVE_MAP_CSV,
     )?;
     if let Some(v) = cfg.valve_2.as_mut() {
         take(
             &mut v.map_file,
             "valve_2_map.csv",
-            hydrostrut::data::VALVE_MAP_CSV,
+            hydrostrut::io::data::VALVE_MAP_CSV,
         )?;
     }
     take(
         &mut cfg.friction.table_file,
         "friction.csv",
-        hydrostrut::data::FRICTION_CSV,
+        hydrostrut::io::data::FRICTION_CSV,
     )?;
     let config_text = toml::to_string(&cfg).context("serialising the configuration")?;
     let description = model_description(&cfg, &config_text);

@@ -109,7 +109,7 @@ fn isentrope() {
 fn interpolation() {
     println!("\n3. Interpolants against SciPy on the same data");
     let valve = Table::read(
-        hydrostrut::data::VALVE_MAP_CSV.as_bytes(),
+        hydrostrut::io::data::VALVE_MAP_CSV.as_bytes(),
         "valve",
         &["velocity_m_s", "current_a", "pressure_drop_pa"],
         &[],
@@ -156,7 +156,7 @@ fn interpolation() {
         );
     }
     let fr = Table::read(
-        hydrostrut::data::FRICTION_CSV.as_bytes(),
+        hydrostrut::io::data::FRICTION_CSV.as_bytes(),
         "f",
         &["velocity_m_s", "friction_n"],
         &[],
@@ -189,7 +189,7 @@ fn interpolation() {
 }
 
 fn valve_table() {
-    let m = hydrostrut::valve::ValveMap::embedded_default();
+    let m = hydrostrut::io::embedded_valve_map();
     let (nv, ni) = m.table_shape();
     println!("\n4. Tabulated valve map ({nv} x {ni} bicubic Hermite nodes) against its thin-plate spline:");
     println!("   largest deviation over the measured range {:.2e} of the local pressure drop (target 1e-3)", m.table_deviation());

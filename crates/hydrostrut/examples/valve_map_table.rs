@@ -3,10 +3,8 @@
 //!
 //! Run: `cargo run --release -p hydrostrut --example valve_map_table`
 
-use hydrostrut::valve::ValveMap;
-
 fn main() {
-    let map = ValveMap::embedded_default();
+    let map = hydrostrut::io::embedded_valve_map();
     let (nv, ni) = map.table_shape();
     println!(
         "table of {nv} x {ni} nodes; largest deviation from the thin-plate spline over the measured range: {:.3e} of the local pressure drop",

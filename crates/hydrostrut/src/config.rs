@@ -3,14 +3,14 @@
 //! documentation read.
 //!
 //! Data files (`map_file`, `table_file`) are paths relative to the configuration file, or
-//! `"embedded"` for the synthetic defaults compiled into the library.
+//! `"embedded"` for the synthetic defaults compiled into the library; [`crate::io`] reads them
+//! into [`StrutData`], from which [`StrutConfig::build_with`] builds the strut.
 
 use crate::accumulator::{AccumulatorParams, GasMassModel};
-use crate::error::{ConfigError, DataError};
+use crate::error::ConfigError;
 use crate::friction::FrictionCurve;
 use crate::strut::{BranchParams, OilParams, SplitParams, Strut, StrutParams};
 use crate::valve::{CurrentResponse, MapTransform, Normally, ValveMap, ValveParams};
-use std::path::Path;
 
 /// The value of a data-file field that selects the embedded default data set.
 pub const EMBEDDED: &str = "embedded";
@@ -309,39 +309,26 @@ impl StrutConfig {
         }
     }
 
-    /// Reads and builds a valve map; relative paths are taken from `base_dir`.
-    pub fn valve_map(v: &ValveSection, base_dir: &Path) -> Result<ValveMap, ConfigError> {
-        let transform = match v.map_transform {
+    /// The valve map's transform as the library uses it.
+    pub fn map_transform(v: &ValveSection) -> MapTransform {
+        match v.map_transform {
             TransformName::None => MapTransform::None,
             TransformName::Asinh => MapTransform::Asinh {
                 scale_pa: v.map_transform_scale_pa,
             },
+        }
+    }
+
+    /// The strut parameters, with the data tables in `data`.
+    pub fn strut_params(&self, data: &StrutData) -> Result<StrutParams, ConfigError> {
+        let map = |k: usize| {
+            data.valve_maps.get(k).cloned().ok_or_else(|| {
+                ConfigError::Other(format!("no valve map given for valve {}", k + 1))
+            })
         };
-        let (text, name) = load(
-            &v.map_file,
-            base_dir,
-            crate::data::VALVE_MAP_CSV,
-            crate::data::VALVE_MAP_NAME,
-        )?;
-        ValveMap::from_csv(&text, &name, transform, v.max_current_a)
-    }
-
-    /// Reads and builds the friction curve.
-    pub fn friction_curve(&self, base_dir: &Path) -> Result<FrictionCurve, ConfigError> {
-        let (text, name) = load(
-            &self.friction.table_file,
-            base_dir,
-            crate::data::FRICTION_CSV,
-            crate::data::FRICTION_NAME,
-        )?;
-        FrictionCurve::from_csv(&text, &name)
-    }
-
-    /// The strut parameters, with data files read relative to `base_dir`.
-    pub fn strut_params(&self, base_dir: &Path) -> Result<StrutParams, ConfigError> {
         let mut branches = vec![BranchParams {
             accumulator: self.accumulator_1,
-            map: Self::valve_map(&self.valve_1, base_dir)?,
+            map: map(0)?,
             valve: Self::valve_params(&self.valve_1),
         }];
         match (self.layout, &self.accumulator_2, &self.valve_2) {
@@ -351,22 +338,11 @@ impl StrutConfig {
                     "layout = \"single\" takes no [accumulator_2] or [valve_2] section".into(),
                 ))
             }
-            (Layout::Full, Some(a), Some(v)) => {
-                let same = v.map_file == self.valve_1.map_file
-                    && v.map_transform == self.valve_1.map_transform
-                    && v.map_transform_scale_pa == self.valve_1.map_transform_scale_pa
-                    && v.max_current_a == self.valve_1.max_current_a;
-                let map = if same {
-                    branches[0].map.clone()
-                } else {
-                    Self::valve_map(v, base_dir)?
-                };
-                branches.push(BranchParams {
-                    accumulator: *a,
-                    map,
-                    valve: Self::valve_params(v),
-                })
-            }
+            (Layout::Full, Some(a), Some(v)) => branches.push(BranchParams {
+                accumulator: *a,
+                map: map(1)?,
+                valve: Self::valve_params(v),
+            }),
             (Layout::Full, None, _) => {
                 return Err(ConfigError::Other(
                     "layout = \"full\" needs an [accumulator_2] section".into(),
@@ -383,50 +359,28 @@ impl StrutConfig {
             atmospheric_pressure_pa: self.strut.atmospheric_pressure_pa,
             oil: self.oil,
             branches,
-            friction: self.friction_curve(base_dir)?,
+            friction: data.friction.clone(),
             split: self.flow_split,
         })
     }
 
-    /// Builds the strut, reading data files relative to `base_dir`.
-    pub fn build(&self, base_dir: &Path) -> Result<Strut, ConfigError> {
-        Strut::new(self.strut_params(base_dir)?)
+    /// Builds the strut with the data tables in `data`.
+    pub fn build_with(&self, data: &StrutData) -> Result<Strut, ConfigError> {
+        Strut::new(self.strut_params(data)?)
+    }
+
+    /// The valve sections, valve 1 first.
+    pub fn valves(&self) -> impl Iterator<Item = &ValveSection> {
+        std::iter::once(&self.valve_1).chain(self.valve_2.as_ref())
     }
 }
 
-fn load(
-    field: &str,
-    base_dir: &Path,
-    embedded: &str,
-    embedded_name: &str,
-) -> Result<(String, String), ConfigError> {
-    if field == EMBEDDED {
-        return Ok((embedded.to_string(), embedded_name.to_string()));
-    }
-    let path = base_dir.join(field);
-    let name = path.display().to_string();
-    let text = std::fs::read_to_string(&path).map_err(|e| DataError::Io {
-        source_name: name.clone(),
-        message: e.to_string(),
-    })?;
-    Ok((text, name))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn default_configuration_builds() {
-        let s = StrutConfig::test_layout().build(Path::new(".")).unwrap();
-        assert!((s.area_m2() - 8.0425e-4).abs() < 1e-7);
-    }
-
-    #[test]
-    fn missing_data_file_is_named() {
-        let mut c = StrutConfig::test_layout();
-        c.valve_1.map_file = "no/such/map.csv".into();
-        let e = c.build(Path::new("/tmp")).unwrap_err();
-        assert!(e.to_string().contains("/tmp/no/such/map.csv"), "{e}");
-    }
+/// The data tables a configuration refers to, loaded: one valve map per valve and the friction
+/// curve (see `crate::io::load_data` for reading them from the configured files).
+#[derive(Debug, Clone)]
+pub struct StrutData {
+    /// Valve maps, valve 1 first.
+    pub valve_maps: Vec<ValveMap>,
+    /// Friction curve.
+    pub friction: FrictionCurve,
 }

@@ -1,13 +1,10 @@
-//! Numeric CSV tables with named columns: the one reader behind every data file (valve maps,
-//! friction tables, input signals, measurements), so that every file error names the file, the
-//! row (the line number in the file) and the column.
-//!
-//! Lines starting with `#` are comments (provenance headers). Extra columns are ignored.
+//! Numeric tables with named columns and their provenance (source name and the line of each
+//! row), so that every data error names the file, the row and the column. Reading them from CSV
+//! is the job of [`crate::io`] (`Table::read`, behind the default `io` feature).
 
 use crate::error::DataError;
-use std::io::Read;
 
-/// Numeric columns read from a CSV file.
+/// Numeric columns with their provenance.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {
     /// Where the data came from (a file name), for messages.
@@ -22,107 +19,6 @@ pub struct Table {
 }
 
 impl Table {
-    /// Reads the `required` columns (an error if one is missing) and those of `optional` that
-    /// are present. Every cell must be a finite number.
-    ///
-    /// ```
-    /// use hydrostrut::table::Table;
-    /// let csv = "# a comment\ntime_s,force_n,note\n0,1.5,x\n0.001,2.5,y\n";
-    /// let t = Table::read(csv.as_bytes(), "example.csv", &["time_s", "force_n"], &["p_pa"]).unwrap();
-    /// assert_eq!(t.column("force_n").unwrap(), &[1.5, 2.5]);
-    /// assert!(t.column("p_pa").is_none());
-    /// let err = Table::read(csv.as_bytes(), "example.csv", &["velocity_m_s"], &[]).unwrap_err();
-    /// assert!(err.to_string().contains("missing column `velocity_m_s`"));
-    /// ```
-    pub fn read<R: Read>(
-        reader: R,
-        source: &str,
-        required: &[&str],
-        optional: &[&str],
-    ) -> Result<Self, DataError> {
-        let mut rdr = csv::ReaderBuilder::new()
-            .comment(Some(b'#'))
-            .trim(csv::Trim::All)
-            .flexible(false)
-            .from_reader(reader);
-        let malformed = |e: csv::Error| {
-            let row = e.position().map(|p| p.line() as usize).unwrap_or(0);
-            match e.kind() {
-                csv::ErrorKind::Io(io) => DataError::Io {
-                    source_name: source.to_string(),
-                    message: io.to_string(),
-                },
-                _ => DataError::Malformed {
-                    source_name: source.to_string(),
-                    row,
-                    message: e.to_string(),
-                },
-            }
-        };
-        let header: Vec<String> = rdr
-            .headers()
-            .map_err(malformed)?
-            .iter()
-            .map(|s| s.to_string())
-            .collect();
-        let mut names = Vec::new();
-        let mut index = Vec::new();
-        for &name in required {
-            match header.iter().position(|h| h == name) {
-                Some(i) => {
-                    names.push(name.to_string());
-                    index.push(i);
-                }
-                None => {
-                    return Err(DataError::MissingColumn {
-                        source_name: source.to_string(),
-                        column: name.to_string(),
-                        present: header.join(", "),
-                    })
-                }
-            }
-        }
-        for &name in optional {
-            if let Some(i) = header.iter().position(|h| h == name) {
-                names.push(name.to_string());
-                index.push(i);
-            }
-        }
-        let mut columns = vec![Vec::new(); names.len()];
-        let mut lines = Vec::new();
-        let mut record = csv::StringRecord::new();
-        loop {
-            match rdr.read_record(&mut record) {
-                Ok(false) => break,
-                Ok(true) => {}
-                Err(e) => return Err(malformed(e)),
-            }
-            let line = record.position().map(|p| p.line() as usize).unwrap_or(0);
-            for (c, &i) in index.iter().enumerate() {
-                let text = record.get(i).unwrap_or("");
-                let bad = |problem| DataError::BadValue {
-                    source_name: source.to_string(),
-                    row: line,
-                    column: names[c].clone(),
-                    text: text.to_string(),
-                    problem,
-                };
-                let v: f64 = text.parse().map_err(|_| bad("not a number"))?;
-                if !v.is_finite() {
-                    return Err(bad("not a finite number"));
-                }
-                columns[c].push(v);
-            }
-            lines.push(line);
-        }
-        Ok(Self {
-            source: source.to_string(),
-            names,
-            columns,
-            lines,
-        })
-    }
-
     /// The values of column `name`, if it was read.
     pub fn column(&self, name: &str) -> Option<&[f64]> {
         self.names
@@ -151,43 +47,94 @@ impl Table {
         self.lines.is_empty()
     }
 
+    /// Where the rows came from.
+    pub fn origin(&self) -> Origin<'_> {
+        Origin {
+            source: &self.source,
+            lines: &self.lines,
+        }
+    }
+
     /// Requires at least `needed` rows.
     pub fn require_rows(&self, needed: usize) -> Result<(), DataError> {
-        if self.len() < needed {
+        self.origin().require_rows(needed)
+    }
+
+    /// Requires column `name` to increase strictly from row to row.
+    pub fn require_increasing(&self, name: &str) -> Result<(), DataError> {
+        self.origin()
+            .require_increasing(name, self.column(name).unwrap_or(&[]))
+    }
+
+    /// Requires every value of column `name` to lie in `[lo, hi]`.
+    pub fn require_range(&self, name: &str, lo: f64, hi: f64, unit: &str) -> Result<(), DataError> {
+        self.origin()
+            .require_range(name, self.column(name).unwrap_or(&[]), lo, hi, unit)
+    }
+}
+
+/// Where data rows came from: the source's name and each row's line, for messages. Data made
+/// in code (a fit) numbers its rows from 1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Origin<'a> {
+    /// Source name (a file name).
+    pub source: &'a str,
+    /// Line of each row (1-based); empty: rows numbered from 1.
+    pub lines: &'a [usize],
+}
+
+impl Origin<'_> {
+    /// The line of row `k` (0-based).
+    pub fn line(&self, k: usize) -> usize {
+        self.lines.get(k).copied().unwrap_or(k + 1)
+    }
+
+    /// Requires at least `needed` rows of `rows`.
+    pub fn require_rows_of(&self, rows: usize, needed: usize) -> Result<(), DataError> {
+        if rows < needed {
             return Err(DataError::TooFewRows {
-                source_name: self.source.clone(),
-                rows: self.len(),
+                source_name: self.source.to_string(),
+                rows,
                 needed,
             });
         }
         Ok(())
     }
 
-    /// Requires column `name` to increase strictly from row to row.
-    pub fn require_increasing(&self, name: &str) -> Result<(), DataError> {
-        let col = self.column(name).unwrap_or(&[]);
-        for k in 1..col.len() {
-            if col[k] <= col[k - 1] {
+    fn require_rows(&self, needed: usize) -> Result<(), DataError> {
+        self.require_rows_of(self.lines.len(), needed)
+    }
+
+    /// Requires the values of quantity `name` to increase strictly from row to row.
+    pub fn require_increasing(&self, name: &str, values: &[f64]) -> Result<(), DataError> {
+        for k in 1..values.len() {
+            if values[k] <= values[k - 1] {
                 return Err(DataError::NotIncreasing {
-                    source_name: self.source.clone(),
-                    row: self.lines[k],
+                    source_name: self.source.to_string(),
+                    row: self.line(k),
                     column: name.to_string(),
-                    value: col[k],
-                    previous: col[k - 1],
+                    value: values[k],
+                    previous: values[k - 1],
                 });
             }
         }
         Ok(())
     }
 
-    /// Requires every value of column `name` to lie in `[lo, hi]`.
-    pub fn require_range(&self, name: &str, lo: f64, hi: f64, unit: &str) -> Result<(), DataError> {
-        let col = self.column(name).unwrap_or(&[]);
-        for (k, &v) in col.iter().enumerate() {
+    /// Requires every value of quantity `name` to lie in `[lo, hi]`.
+    pub fn require_range(
+        &self,
+        name: &str,
+        values: &[f64],
+        lo: f64,
+        hi: f64,
+        unit: &str,
+    ) -> Result<(), DataError> {
+        for (k, &v) in values.iter().enumerate() {
             if !(lo..=hi).contains(&v) {
                 return Err(DataError::OutOfRange {
-                    source_name: self.source.clone(),
-                    row: self.lines[k],
+                    source_name: self.source.to_string(),
+                    row: self.line(k),
                     column: name.to_string(),
                     value: v,
                     problem: format!("is outside {lo}..={hi} {unit}"),
@@ -195,31 +142,5 @@ impl Table {
             }
         }
         Ok(())
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn errors_name_file_row_and_column() {
-        let csv = "time_s,displacement_m\n0,0\n0.001,abc\n";
-        let e =
-            Table::read(csv.as_bytes(), "in.csv", &["time_s", "displacement_m"], &[]).unwrap_err();
-        assert_eq!(
-            e.to_string(),
-            "in.csv: row 3, column `displacement_m`: not a number (`abc`)"
-        );
-        let csv = "time_s\n0\nNaN\n";
-        let e = Table::read(csv.as_bytes(), "in.csv", &["time_s"], &[]).unwrap_err();
-        assert!(e.to_string().contains("row 3") && e.to_string().contains("not a finite number"));
-        let csv = "time_s\n0\n0.002\n0.001\n";
-        let t = Table::read(csv.as_bytes(), "in.csv", &["time_s"], &[]).unwrap();
-        let e = t.require_increasing("time_s").unwrap_err();
-        assert!(e.to_string().contains("row 4"), "{e}");
-        let csv = "a,b\n1,2\n3\n";
-        let e = Table::read(csv.as_bytes(), "in.csv", &["a"], &[]).unwrap_err();
-        assert!(matches!(e, DataError::Malformed { .. }), "{e}");
     }
 }

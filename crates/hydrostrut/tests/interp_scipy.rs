@@ -6,7 +6,7 @@ use hydrostrut::interp::{Pchip, ThinPlateSpline};
 #[test]
 fn thin_plate_spline_matches_scipy_rbf_interpolator() {
     let valve = hydrostrut::table::Table::read(
-        hydrostrut::data::VALVE_MAP_CSV.as_bytes(),
+        hydrostrut::io::data::VALVE_MAP_CSV.as_bytes(),
         "valve",
         &["velocity_m_s", "current_a", "pressure_drop_pa"],
         &[],
@@ -63,7 +63,7 @@ fn thin_plate_spline_matches_scipy_rbf_interpolator() {
 #[test]
 fn pchip_matches_scipy_pchip_interpolator() {
     let fr = hydrostrut::table::Table::read(
-        hydrostrut::data::FRICTION_CSV.as_bytes(),
+        hydrostrut::io::data::FRICTION_CSV.as_bytes(),
         "f",
         &["velocity_m_s", "friction_n"],
         &[],

@@ -1,10 +1,13 @@
-//! Scalar root finders, written by hand because no maintained crate offers a bracketed,
-//! allocation-free solver usable in a hot loop: Brent's root finder (SciPy `brentq`) and Brent's
-//! bounded minimiser (MATLAB `fminbnd`, SciPy `minimize_scalar(method="bounded")`), each tested
-//! against SciPy's results.
+//! Solvers written by hand because no maintained crate offers them with the semantics needed:
+//! Brent's root finder (SciPy `brentq`) and Brent's bounded minimiser (MATLAB `fminbnd`, SciPy
+//! `minimize_scalar(method="bounded")`), bracketed and allocation-free for the hot loop and each
+//! tested against SciPy's results; and Levenberg-Marquardt least squares for fits whose residual
+//! is a whole simulation.
 
 mod brent;
 mod fminbnd;
+mod levenberg_marquardt;
 
 pub use brent::{brent, BrentError, BrentOptions, Root};
 pub use fminbnd::{fminbnd, FminbndOptions, Minimum};
+pub use levenberg_marquardt::{levenberg_marquardt, LmOptions, LmResult};

@@ -24,10 +24,11 @@ mod output;
 mod params;
 mod single;
 
+pub use crate::input::StrutInput;
 pub use branch::BranchState;
 pub use dual::{DualState, DualStrut};
 pub use flow_split::{SplitMethod, SplitParams};
-pub use output::{output_columns, StepOutput, StrutInput, OUTPUT_COLUMNS, SINGLE_COLUMNS};
+pub use output::{output_columns, StepOutput, OUTPUT_COLUMNS, SINGLE_COLUMNS};
 pub use params::{BranchParams, OilParams, StrutParams};
 pub use single::{SingleState, SingleStrut};
 

@@ -28,7 +28,7 @@
 use super::{HermiteTable, TableRow};
 use crate::error::{ConfigError, DataError};
 use crate::interp::ThinPlateSpline;
-use crate::table::Table;
+use crate::table::Origin;
 
 /// Transform applied to the pressure drop before spline interpolation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -160,28 +160,35 @@ pub struct ValveMap {
 }
 
 impl ValveMap {
-    /// Column names of a valve map table.
-    pub const COLUMNS: [&'static str; 3] = ["velocity_m_s", "current_a", "pressure_drop_pa"];
-
-    /// Builds the map from a table with columns [`ValveMap::COLUMNS`].
+    /// Builds the map from characterisation points: velocity `v` (m/s), damping current `i`
+    /// (A) and pressure drop `dp` (Pa), one point per row of `origin`.
     ///
     /// Each data point must have `dp * v <= 0` (the valve resists the flow: positive drop in
     /// compression); currents must be in `0..=max_current_a`.
-    pub fn from_table(
-        table: &Table,
+    pub fn new(
+        origin: Origin<'_>,
+        v: &[f64],
+        i: &[f64],
+        dp: &[f64],
         transform: MapTransform,
         max_current_a: f64,
     ) -> Result<Self, ConfigError> {
-        table.require_rows(3)?;
-        table.require_range("current_a", 0.0, max_current_a, "A")?;
-        let v = table.column("velocity_m_s").unwrap_or(&[]);
-        let i = table.column("current_a").unwrap_or(&[]);
-        let dp = table.column("pressure_drop_pa").unwrap_or(&[]);
+        if v.len() != i.len() || v.len() != dp.len() {
+            return Err(ConfigError::Other(format!(
+                "{}: valve map: {} velocities, {} currents and {} pressure drops",
+                origin.source,
+                v.len(),
+                i.len(),
+                dp.len()
+            )));
+        }
+        origin.require_rows_of(v.len(), 3)?;
+        origin.require_range("current_a", i, 0.0, max_current_a, "A")?;
         for k in 0..v.len() {
             if dp[k] * v[k] > 0.0 {
                 return Err(DataError::OutOfRange {
-                    source_name: table.source.clone(),
-                    row: table.lines[k],
+                    source_name: origin.source.to_string(),
+                    row: origin.line(k),
                     column: "pressure_drop_pa".into(),
                     value: dp[k],
                     problem: format!(
@@ -208,11 +215,12 @@ impl ValveMap {
             let msg = match e {
                 crate::interp::tps::TpsError::Duplicate(a, b) => format!(
                     "rows {} and {} hold the same (velocity, current) point",
-                    table.lines[a], table.lines[b]
+                    origin.line(a),
+                    origin.line(b)
                 ),
                 other => other.to_string(),
             };
-            ConfigError::Other(format!("{}: valve map: {msg}", table.source))
+            ConfigError::Other(format!("{}: valve map: {msg}", origin.source))
         })?;
         let lines = current_lines(v, i);
         let current_min_a = i.iter().copied().fold(f64::INFINITY, f64::min);
@@ -225,7 +233,7 @@ impl ValveMap {
             lines,
             current_min_a,
             current_max_a,
-            source: table.source.clone(),
+            source: origin.source.to_string(),
         };
         map.build_table();
         Ok(map)
@@ -261,13 +269,6 @@ impl ValveMap {
             };
             self.table = HermiteTable::build(node, (a_lo * hv, a_hi * hv), nv, (i_lo, i_hi), ni);
             self.table_deviation = self.measure_table_deviation();
-            if std::env::var_os("HYDROSTRUT_TABLE_DEBUG").is_some() {
-                eprintln!(
-                    "table {:?}: deviation {:e}",
-                    self.table.shape(),
-                    self.table_deviation
-                );
-            }
             if self.table_deviation <= 1e-3 {
                 break;
             }
@@ -303,38 +304,8 @@ impl ValveMap {
         self.table.shape()
     }
 
-    /// Reads a map from CSV text.
-    pub fn from_csv(
-        text: &str,
-        source: &str,
-        transform: MapTransform,
-        max_current_a: f64,
-    ) -> Result<Self, ConfigError> {
-        let t = Table::read(text.as_bytes(), source, &Self::COLUMNS, &[])?;
-        Self::from_table(&t, transform, max_current_a)
-    }
-
-    /// The embedded synthetic default ([`crate::data::VALVE_MAP_CSV`]) with the `asinh`
-    /// transform at 0.1 MPa.
-    ///
-    /// ```
-    /// let m = hydrostrut::valve::ValveMap::embedded_default();
-    /// let area = std::f64::consts::PI * 0.016f64.powi(2);
-    /// let f = area * m.pressure_drop(-0.4, 0.9); // damping force at 0.4 m/s, 0.9 A
-    /// assert!(f > 2000.0 && f < 3000.0);
-    /// ```
-    pub fn embedded_default() -> Self {
-        Self::from_csv(
-            crate::data::VALVE_MAP_CSV,
-            crate::data::VALVE_MAP_NAME,
-            MapTransform::Asinh { scale_pa: 1e5 },
-            1.5,
-        )
-        .expect("embedded valve map is valid")
-    }
-
     /// Velocity range `(v_min, v_max)` measured at current `i` (clamped to the data range).
-    fn velocity_range(&self, i: f64) -> (f64, f64) {
+    pub fn velocity_range(&self, i: f64) -> (f64, f64) {
         let l = &self.lines;
         if l.len() == 1 {
             return (l[0].v_min, l[0].v_max);
@@ -501,10 +472,6 @@ fn current_lines(v: &[f64], i: &[f64]) -> Vec<CurrentLine> {
 mod tests {
     use super::*;
 
-    fn area() -> f64 {
-        std::f64::consts::PI * 0.016f64.powi(2)
-    }
-
     #[test]
     fn sinh_cosh_matches_the_library() {
         for &y in &[
@@ -517,135 +484,5 @@ mod tests {
             );
             assert!((c - f64::cosh(y)).abs() <= 2e-15 * f64::cosh(y), "cosh {y}");
         }
-    }
-
-    #[test]
-    fn default_map_has_the_papers_shape() {
-        let m = ValveMap::embedded_default();
-        let a = area();
-        // 0 A: the lowest damping, a few hundred newtons at 0.5 m/s
-        let f0 = a * m.pressure_drop(-0.5, 0.0);
-        assert!((150.0..600.0).contains(&f0), "{f0}");
-        // 0.9 A: roughly 2-3 kN at 0.4 m/s
-        let f9 = a * m.pressure_drop(-0.4, 0.9);
-        assert!((2000.0..3000.0).contains(&f9), "{f9}");
-        // 1.2 A: almost none below 0.15 m/s, lock-up above 0.2 m/s
-        let f12_slow = a * m.pressure_drop(-0.1, 1.2);
-        let f12_fast = a * m.pressure_drop(-0.25, 1.2);
-        assert!(f12_slow < 200.0, "{f12_slow}");
-        assert!(f12_fast > 10_000.0, "{f12_fast}");
-        // damping rises with current at 0.4 m/s in both directions
-        let mut last = 0.0;
-        for k in 0..=12 {
-            let p = m.pressure_drop(-0.4, 0.1 * k as f64);
-            assert!(p > last);
-            last = p;
-        }
-    }
-
-    #[test]
-    fn default_map_is_monotonic_in_velocity_and_passes_zero() {
-        let m = ValveMap::embedded_default();
-        assert_eq!(m.monotonicity_violation(), None);
-        for k in 0..=12 {
-            let p0 = m.pressure_drop(0.0, 0.1 * k as f64);
-            assert!(p0.abs() < 1e-6, "{p0}");
-        }
-    }
-
-    #[test]
-    fn map_is_exact_at_the_data_points() {
-        let t = Table::read(
-            crate::data::VALVE_MAP_CSV.as_bytes(),
-            "m",
-            &ValveMap::COLUMNS,
-            &[],
-        )
-        .unwrap();
-        for tr in [MapTransform::None, MapTransform::Asinh { scale_pa: 1e5 }] {
-            let m = ValveMap::from_table(&t, tr, 1.5).unwrap();
-            let (v, i, dp) = (
-                t.column("velocity_m_s").unwrap(),
-                t.column("current_a").unwrap(),
-                t.column("pressure_drop_pa").unwrap(),
-            );
-            for k in 0..t.len() {
-                let got = m.pressure_drop_spline(v[k], i[k]);
-                assert!(
-                    (got - dp[k]).abs() <= 1e-7 * dp[k].abs().max(1e3),
-                    "{tr:?} row {k}: {got} vs {}",
-                    dp[k]
-                );
-            }
-        }
-    }
-
-    #[test]
-    fn table_is_within_a_tenth_of_a_percent_of_the_spline() {
-        let m = ValveMap::embedded_default();
-        assert!(m.table_deviation() <= 1e-3, "{}", m.table_deviation());
-        // independent check at random points inside the measured range
-        let mut seed = 12345u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
-        for _ in 0..5000 {
-            let i = 1.2 * rnd();
-            let (lo, hi) = m.velocity_range(i);
-            let v = lo + (hi - lo) * rnd();
-            let (a, b) = (m.pressure_drop(v, i), m.pressure_drop_spline(v, i));
-            assert!(
-                (a - b).abs() <= 1e-3 * b.abs().max(1e3),
-                "v {v} i {i}: {a} vs {b}"
-            );
-        }
-    }
-
-    #[test]
-    fn the_papers_direct_spline_undulates_on_lock_up_data() {
-        // Documents why `asinh` is the default: the raw spline is not monotonic on these data.
-        let t = Table::read(
-            crate::data::VALVE_MAP_CSV.as_bytes(),
-            "m",
-            &ValveMap::COLUMNS,
-            &[],
-        )
-        .unwrap();
-        let m = ValveMap::from_table(&t, MapTransform::None, 1.5).unwrap();
-        assert!(m.monotonicity_violation().is_some());
-    }
-
-    #[test]
-    fn rejects_bad_maps() {
-        let e = ValveMap::from_csv(
-            "velocity_m_s,current_a,pressure_drop_pa\n-0.1,0,100\n0.1,0,100\n0,0.5,0\n",
-            "m.csv",
-            MapTransform::None,
-            1.5,
-        )
-        .unwrap_err();
-        assert!(e.to_string().contains("m.csv: row 3"), "{e}");
-        let e = ValveMap::from_csv(
-            "velocity_m_s,current_a,pressure_drop_pa\n-0.1,0,100\n0.1,2.0,-100\n0,0.5,0\n",
-            "m.csv",
-            MapTransform::None,
-            1.5,
-        )
-        .unwrap_err();
-        assert!(
-            e.to_string().contains("row 3") && e.to_string().contains("current_a"),
-            "{e}"
-        );
-        let e = ValveMap::from_csv(
-            "velocity_m_s,current_a,pressure_drop_pa\n-0.1,0,100\n-0.1,0,100\n0,0.5,0\n0.1,1,-5\n",
-            "m.csv",
-            MapTransform::None,
-            1.5,
-        )
-        .unwrap_err();
-        assert!(e.to_string().contains("rows 2 and 3"), "{e}");
     }
 }

@@ -1,9 +1,9 @@
 //! The fixed benchmark scenario of `hydrostrut bench` and the criterion benchmarks: 1 kHz steps
 //! of a 50 mm, 1.5 Hz sine with a damping current of 0.6 A on every valve.
 
-use crate::config::{Layout, StrutConfig};
-use crate::error::StepError;
-use crate::strut::{SplitMethod, Strut, StrutInput, StrutModel};
+use hydrostrut::config::{Layout, StrutConfig};
+use hydrostrut::error::StepError;
+use hydrostrut::strut::{SplitMethod, Strut, StrutInput, StrutModel};
 use std::time::Instant;
 
 /// Step of the scenario, s (1 kHz).

@@ -2,13 +2,10 @@
 //! displacement and current channels, and each measured output (force, pressures) is compared
 //! with the model's by RMS error, normalised RMS error, correlation and largest error.
 
-use crate::config::StrutConfig;
-use crate::error::{ConfigError, DataError, StepError};
-use crate::input::InputSeries;
-use crate::simulate::simulate_collect;
-use crate::strut::{output_columns, StepOutput};
-use crate::table::Table;
-use std::path::Path;
+use hydrostrut::error::{ConfigError, DataError, StepError};
+use hydrostrut::input::InputSeries;
+use hydrostrut::simulate::simulate_collect;
+use hydrostrut::strut::{output_columns, StepOutput, Strut};
 
 /// Outputs a recording may hold for comparison (the model's column names).
 pub const COMPARED: [&str; 6] = [
@@ -94,35 +91,20 @@ pub struct Comparison {
 /// `velocity_m_s, current_2_a` and the pressures of [`COMPARED`] optional, other columns
 /// ignored; the model's own output, which names the currents `current_cmd_1_a`, also serves),
 /// runs the model of `config` on it and compares.
-pub fn compare(
-    config: &StrutConfig,
-    base_dir: &Path,
-    recording: &str,
-    source: &str,
-) -> Result<Comparison, CompareError> {
-    let strut = config.build(base_dir)?;
+pub fn compare(strut: &Strut, recording: &str, source: &str) -> Result<Comparison, CompareError> {
     let required = ["time_s", "displacement_m", "force_n"];
-    let mut optional: Vec<&str> = vec!["current_1_a", "current_cmd_1_a", "current_cmd_2_a"];
-    optional.extend(InputSeries::OPTIONAL);
+    let mut optional: Vec<&str> = InputSeries::OPTIONAL.to_vec();
     let names: Vec<&str> = output_columns(strut.accumulators())
         .iter()
         .map(|c| c.0)
         .collect();
     optional.extend(COMPARED.iter().skip(1).filter(|c| names.contains(c)));
-    let mut table = Table::read(recording.as_bytes(), source, &required, &optional)?;
-    // the model's output names the current commands current_cmd_*
-    table.alias("current_cmd_1_a", "current_1_a");
-    table.alias("current_cmd_2_a", "current_2_a");
+    let table = crate::fit::read_recording(recording, source, &required, &optional)?;
     if table.column("current_1_a").is_none() {
-        return Err(DataError::MissingColumn {
-            source_name: source.to_string(),
-            column: "current_1_a".into(),
-            present: table.names.join(", "),
-        }
-        .into());
+        return Err(crate::fit::missing(&table, "current_1_a").into());
     }
     let inputs = InputSeries::from_table(&table)?;
-    let model = simulate_collect(&strut, &inputs)?;
+    let model = simulate_collect(strut, &inputs)?;
     let mut measured = Vec::new();
     let mut metrics = Vec::new();
     for name in COMPARED {

@@ -1,10 +1,10 @@
 //! Runs the benchmark scenario for profiling (`valgrind --tool=callgrind` or `perf`).
 //!
-//! Run: `cargo run --release -p hydrostrut --example profile_step -- single|full|paper [steps]`
+//! Run: `cargo run --release -p hydrostrut-lab --example profile_step -- single|full|paper [steps]`
 
-use hydrostrut::bench::{inputs, run, strut};
 use hydrostrut::config::Layout;
 use hydrostrut::strut::SplitMethod;
+use hydrostrut_lab::bench::{inputs, run, strut};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();

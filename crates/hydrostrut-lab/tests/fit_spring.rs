@@ -3,10 +3,10 @@
 //! stated uncertainty and within 1 % (charge volume), 10 % (oil volume), 15 % (time constant).
 
 use hydrostrut::config::StrutConfig;
-use hydrostrut::fit::{fit_spring, SpringParameter};
 use hydrostrut::input::road::SplitMix64;
 use hydrostrut::input::signal;
 use hydrostrut::simulate::simulate_collect;
+use hydrostrut_lab::fit::{fit_spring, read_recording, SpringParameter};
 use std::path::Path;
 
 #[test]
@@ -38,7 +38,15 @@ fn spring_parameters_are_recovered() {
         SpringParameter::OilVolume,
         SpringParameter::ThermalTimeConstant,
     ];
-    let fit = fit_spring(&start, Path::new("."), &rec, "rec.csv", &params).unwrap();
+    let data = hydrostrut::io::load_data(&start, Path::new(".")).unwrap();
+    let rec = read_recording(
+        &rec,
+        "rec.csv",
+        &["time_s", "displacement_m", "force_n"],
+        &["velocity_m_s"],
+    )
+    .unwrap();
+    let fit = fit_spring(&start, &data, &rec, &params).unwrap();
     let expect = [(0.15e-3, 0.01), (0.25e-3, 0.10), (5.0, 0.15)];
     for (f, (v, tol)) in fit.parameters.iter().zip(expect) {
         assert!(
@@ -62,9 +70,8 @@ fn spring_parameters_are_recovered() {
     assert!(fit.rms_n < 6.0, "remaining error {} N", fit.rms_n);
     assert!(fit_spring(
         &start,
-        Path::new("."),
+        &data,
         &rec,
-        "rec.csv",
         &[SpringParameter::OilVolume, SpringParameter::BulkModulus]
     )
     .is_err());

@@ -2,12 +2,10 @@
 //! (Figure 21) and damping characteristics extracted from the valve pressure drop of a sine
 //! (Figure 22).
 
-use crate::config::StrutConfig;
-use crate::error::{ConfigError, StepError};
-use crate::input::signal;
-use crate::simulate::simulate_collect;
-use crate::strut::Strut;
-use std::path::Path;
+use hydrostrut::error::{ConfigError, StepError};
+use hydrostrut::input::signal;
+use hydrostrut::simulate::simulate_collect;
+use hydrostrut::strut::Strut;
 
 /// Which flow paths are open.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -114,18 +112,16 @@ pub enum CharacteriseError {
 /// a fraction of a millimetre: that characteristic's amplitude is limited to 80 % of the
 /// extension that would bring the strut pressure to zero.
 pub fn spring(
-    config: &StrutConfig,
-    base_dir: &Path,
+    strut: &Strut,
     amplitude: f64,
     speed: f64,
     dt: f64,
 ) -> Result<Vec<SpringCurve>, CharacteriseError> {
-    let strut = config.build(base_dir)?;
     let mut out = Vec::new();
     for &paths in Paths::all(strut.accumulators()) {
-        let (i1, i2) = paths.currents(&strut, 0.0);
+        let (i1, i2) = paths.currents(strut, 0.0);
         let a = if paths == Paths::None {
-            use crate::strut::{StrutInput, StrutModel};
+            use hydrostrut::strut::{StrutInput, StrutModel};
             let rest = StrutInput {
                 current_1_a: i1,
                 current_2_a: i2,
@@ -143,7 +139,7 @@ pub fn spring(
             amplitude
         };
         let series = signal::triangle(a, speed.min(a / 4.0), 1.0, dt, i1, Some(i2))?;
-        let rows = simulate_collect(&strut, &series).map_err(|error| CharacteriseError::Step {
+        let rows = simulate_collect(strut, &series).map_err(|error| CharacteriseError::Step {
             what: format!(
                 "spring characteristic `{}`",
                 paths.label(strut.accumulators())
@@ -180,14 +176,12 @@ pub struct DampingCurve {
 /// `frequency` (Hz). A sine whose rebound would cavitate the oil is repeated at half the
 /// frequency, up to four times.
 pub fn damping(
-    config: &StrutConfig,
-    base_dir: &Path,
+    strut: &Strut,
     amplitude: f64,
     frequency: f64,
     currents: &[f64],
     dt: f64,
 ) -> Result<Vec<DampingCurve>, CharacteriseError> {
-    let strut = config.build(base_dir)?;
     let springs: &[Paths] = if strut.accumulators() == 1 {
         &[Paths::OnlyFirst]
     } else {
@@ -196,13 +190,13 @@ pub fn damping(
     let mut out = Vec::new();
     for &paths in springs {
         for &i_d in currents {
-            let (i1, i2) = paths.currents(&strut, i_d);
+            let (i1, i2) = paths.currents(strut, i_d);
             let mut f = frequency;
             let mut attempt = 0;
             loop {
                 // settle one period, then record one
                 let series = signal::sine(amplitude, f, 2.0, dt, i1, Some(i2))?;
-                match simulate_collect(&strut, &series) {
+                match simulate_collect(strut, &series) {
                     Ok(rows) => {
                         let half = rows.len() / 2;
                         let a = strut.area_m2();
@@ -261,8 +255,9 @@ mod tests {
 
     #[test]
     fn damping_force_sign_and_order() {
-        let c = StrutConfig::full_layout();
-        let curves = damping(&c, Path::new("."), 0.05, 1.0, &[0.0, 0.9], 1e-3).unwrap();
+        let c = hydrostrut::config::StrutConfig::full_layout();
+        let strut = c.build(std::path::Path::new(".")).unwrap();
+        let curves = damping(&strut, 0.05, 1.0, &[0.0, 0.9], 1e-3).unwrap();
         assert_eq!(curves.len(), 4);
         // the valves dissipate: away from the reversals (where the accumulators exchange oil
         // through the valves) the damping force has the sign of the velocity
@@ -378,29 +373,27 @@ pub struct ResponseTest {
 /// compression at `velocity` (m/s) over `stroke` (m), the step half-way. In the full layout
 /// valve 2 is blocked so that all the flow passes valve 1, as in the paper's test layout.
 pub fn response(
-    config: &StrutConfig,
-    base_dir: &Path,
+    strut: &Strut,
     velocity: f64,
     stroke: f64,
     currents: &[f64],
     dt: f64,
 ) -> Result<Vec<ResponseTest>, CharacteriseError> {
-    let strut = config.build(base_dir)?;
     let mut out = Vec::new();
     for &from in currents {
         for &to in currents {
             if from == to {
                 continue;
             }
-            let (a, i2) = Paths::OnlyFirst.currents(&strut, from);
-            let (b, _) = Paths::OnlyFirst.currents(&strut, to);
+            let (a, i2) = Paths::OnlyFirst.currents(strut, from);
+            let (b, _) = Paths::OnlyFirst.currents(strut, to);
             let mut series = signal::current_step(stroke, velocity, a, b, None, dt)?;
             let step_time = stroke / velocity * 0.5;
             if strut.accumulators() == 2 {
                 series.current_2_a = vec![i2; series.len()];
             }
             let rows =
-                simulate_collect(&strut, &series).map_err(|error| CharacteriseError::Step {
+                simulate_collect(strut, &series).map_err(|error| CharacteriseError::Step {
                     what: format!("response test {from} A to {to} A"),
                     error,
                 })?;
@@ -463,13 +456,20 @@ mod response_tests {
                 csv.push_str(&format!("{v},{i},{}\n", -2e6 * v * (1.0 + i)));
             }
         }
-        let dir = std::env::temp_dir().join(format!("hydrostrut-resp-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        std::fs::write(dir.join("lin.csv"), csv).unwrap();
-        let mut c = StrutConfig::test_layout();
-        c.valve_1.map_file = "lin.csv".into();
-        c.valve_1.map_transform = crate::config::TransformName::None;
-        let tests = response(&c, &dir, 0.1, 0.06, &[0.0, 1.2], 1e-3).unwrap();
+        let mut c = hydrostrut::config::StrutConfig::test_layout();
+        c.valve_1.map_transform = hydrostrut::config::TransformName::None;
+        let map = hydrostrut::io::valve_map_from_csv(
+            &csv,
+            "lin.csv",
+            hydrostrut::valve::MapTransform::None,
+            1.5,
+        )
+        .unwrap();
+        let data = hydrostrut::config::StrutData {
+            valve_maps: vec![map],
+            friction: hydrostrut::io::embedded_friction(),
+        };
+        let tests = response(&c.build_with(&data).unwrap(), 0.1, 0.06, &[0.0, 1.2], 1e-3).unwrap();
         let closing = tests
             .iter()
             .find(|t| t.to_a > t.from_a)
@@ -490,6 +490,5 @@ mod response_tests {
                 r.response_time_s
             );
         }
-        std::fs::remove_dir_all(dir).ok();
     }
 }

@@ -2,9 +2,9 @@
 //! of the benchmark scenario for the single strut and the full strut with both flow-split
 //! methods (and a run through a blocked valve and back).
 
-use hydrostrut::bench::{inputs, strut, DT_S};
 use hydrostrut::config::Layout;
 use hydrostrut::strut::{SplitMethod, StrutInput, StrutModel};
+use hydrostrut_lab::bench::{inputs, strut, DT_S};
 use std::alloc::{GlobalAlloc, Layout as AllocLayout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 

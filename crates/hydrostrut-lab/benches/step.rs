@@ -3,11 +3,10 @@
 //! constitutive laws on their own.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use hydrostrut::bench::{inputs, strut, DT_S};
 use hydrostrut::config::Layout;
 use hydrostrut::gas::Nitrogen;
 use hydrostrut::strut::{SplitMethod, StrutModel};
-use hydrostrut::valve::ValveMap;
+use hydrostrut_lab::bench::{inputs, strut, DT_S};
 
 fn steps(c: &mut Criterion) {
     for (name, layout, method) in [
@@ -38,11 +37,11 @@ fn laws(c: &mut Criterion) {
     c.bench_function("gas/point", |b| {
         b.iter(|| black_box(n.point(black_box(320.0), black_box(0.01))))
     });
-    let m = ValveMap::embedded_default();
+    let m = hydrostrut::io::embedded_valve_map();
     c.bench_function("valve/pressure_drop", |b| {
         b.iter(|| black_box(m.pressure_drop(black_box(-0.31), black_box(0.6))))
     });
-    let f = hydrostrut::friction::FrictionCurve::embedded_default();
+    let f = hydrostrut::io::embedded_friction();
     c.bench_function("friction/force", |b| {
         b.iter(|| black_box(f.force(black_box(-0.31))))
     });

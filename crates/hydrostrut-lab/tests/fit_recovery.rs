@@ -3,10 +3,10 @@
 //! 2 % (+ 2 N) of the table that made it.
 
 use hydrostrut::config::StrutConfig;
-use hydrostrut::fit::{friction_points, valve_points, SegmentOptions};
 use hydrostrut::input::road::SplitMix64;
 use hydrostrut::input::signal;
 use hydrostrut::simulate::simulate_collect;
+use hydrostrut_lab::fit::{friction_points, valve_points, SegmentOptions};
 use std::path::Path;
 
 fn noise(r: &mut SplitMix64) -> f64 {

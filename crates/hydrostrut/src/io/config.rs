@@ -1,0 +1,220 @@
+//! Configuration files: reading a TOML configuration and the data files it names, and writing
+//! the commented TOML that `hydrostrut config` prints. The one loader behind the CLI, the
+//! Python package and the FMU.
+
+use super::data::{
+    friction_from_csv, valve_map_from_csv, FRICTION_CSV, FRICTION_NAME, VALVE_MAP_CSV,
+    VALVE_MAP_NAME,
+};
+use crate::config::{StrutConfig, StrutData, ValveSection, EMBEDDED, PARAMETERS};
+use crate::error::{ConfigError, DataError};
+use crate::strut::Strut;
+use std::path::{Path, PathBuf};
+
+/// The text of a data-file field: the embedded default, or the file relative to `base_dir`.
+fn read_data(
+    field: &str,
+    base_dir: &Path,
+    embedded: &str,
+    embedded_name: &str,
+) -> Result<(String, String), ConfigError> {
+    if field == EMBEDDED {
+        return Ok((embedded.to_string(), embedded_name.to_string()));
+    }
+    let path = base_dir.join(field);
+    let name = path.display().to_string();
+    let text = std::fs::read_to_string(&path).map_err(|e| DataError::Io {
+        source_name: name.clone(),
+        message: e.to_string(),
+    })?;
+    Ok((text, name))
+}
+
+fn valve_map(v: &ValveSection, base_dir: &Path) -> Result<crate::valve::ValveMap, ConfigError> {
+    let (text, name) = read_data(&v.map_file, base_dir, VALVE_MAP_CSV, VALVE_MAP_NAME)?;
+    valve_map_from_csv(&text, &name, StrutConfig::map_transform(v), v.max_current_a)
+}
+
+/// Reads the data files of `cfg` (relative paths from `base_dir`): a valve that uses the same
+/// map file, transform and current range as valve 1 shares its map.
+pub fn load_data(cfg: &StrutConfig, base_dir: &Path) -> Result<StrutData, ConfigError> {
+    let mut valve_maps: Vec<crate::valve::ValveMap> = Vec::new();
+    for v in cfg.valves() {
+        let first = &cfg.valve_1;
+        let same = !valve_maps.is_empty()
+            && v.map_file == first.map_file
+            && v.map_transform == first.map_transform
+            && v.map_transform_scale_pa == first.map_transform_scale_pa
+            && v.max_current_a == first.max_current_a;
+        let map = if same {
+            valve_maps[0].clone()
+        } else {
+            valve_map(v, base_dir)?
+        };
+        valve_maps.push(map);
+    }
+    let (text, name) = read_data(
+        &cfg.friction.table_file,
+        base_dir,
+        FRICTION_CSV,
+        FRICTION_NAME,
+    )?;
+    Ok(StrutData {
+        valve_maps,
+        friction: friction_from_csv(&text, &name)?,
+    })
+}
+
+impl StrutConfig {
+    /// Builds the strut, reading data files relative to `base_dir`.
+    pub fn build(&self, base_dir: &Path) -> Result<Strut, ConfigError> {
+        self.build_with(&load_data(self, base_dir)?)
+    }
+
+    /// The strut parameters, with data files read relative to `base_dir`.
+    pub fn strut_params_from(
+        &self,
+        base_dir: &Path,
+    ) -> Result<crate::strut::StrutParams, ConfigError> {
+        self.strut_params(&load_data(self, base_dir)?)
+    }
+}
+
+/// Parses a configuration from TOML text; `source` names it in messages.
+pub fn parse_config(text: &str, source: &str) -> Result<StrutConfig, ConfigError> {
+    toml::from_str(text)
+        .map_err(|e| ConfigError::Other(format!("{source}: {}", e.to_string().trim_end())))
+}
+
+/// The configuration in `path` (or the default test layout) and the folder that relative
+/// data-file paths are taken from (the file's folder, or `.`).
+pub fn load_config(path: Option<&Path>) -> Result<(StrutConfig, PathBuf), ConfigError> {
+    match path {
+        None => Ok((StrutConfig::test_layout(), PathBuf::from("."))),
+        Some(p) => {
+            let text = std::fs::read_to_string(p).map_err(|e| DataError::Io {
+                source_name: p.display().to_string(),
+                message: e.to_string(),
+            })?;
+            let cfg = parse_config(&text, &p.display().to_string())?;
+            let dir = p
+                .parent()
+                .map(Path::to_path_buf)
+                .filter(|d| !d.as_os_str().is_empty())
+                .unwrap_or_else(|| PathBuf::from("."));
+            Ok((cfg, dir))
+        }
+    }
+}
+
+/// The configuration as TOML with a comment on every parameter (unit, meaning, source), in the
+/// order of the parameter table.
+pub fn render_config(cfg: &StrutConfig) -> Result<String, ConfigError> {
+    let value = toml::Value::try_from(cfg)
+        .map_err(|e| ConfigError::Other(format!("serialising the configuration: {e}")))?;
+    let table = value
+        .as_table()
+        .ok_or_else(|| ConfigError::Other("the configuration is not a table".into()))?;
+    let mut out = String::new();
+    out.push_str("# hydrostrut configuration. SI units; pressures absolute.\n");
+    out.push_str("# Sign convention: compression (negative displacement) and the force resisting it are negative.\n");
+    let mut section = "";
+    for p in PARAMETERS {
+        if !p.section.is_empty() && table.get(p.section).is_none() {
+            continue; // a section of the other layout
+        }
+        if p.section != section {
+            section = p.section;
+            out.push_str(&format!("\n[{section}]\n"));
+        }
+        let v = if p.section.is_empty() {
+            table.get(p.key)
+        } else {
+            table.get(p.section).and_then(|s| s.get(p.key))
+        }
+        .ok_or_else(|| {
+            ConfigError::Other(format!(
+                "parameter {}.{} missing from the configuration",
+                p.section, p.key
+            ))
+        })?;
+        out.push_str(&format!(
+            "# {} [{}]; default: {}\n{} = {}\n",
+            p.description, p.unit, p.source, p.key, v
+        ));
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_configuration_builds() {
+        let s = StrutConfig::test_layout().build(Path::new(".")).unwrap();
+        assert!((s.area_m2() - 8.0425e-4).abs() < 1e-7);
+    }
+
+    #[test]
+    fn missing_data_file_is_named() {
+        let mut c = StrutConfig::test_layout();
+        c.valve_1.map_file = "no/such/map.csv".into();
+        let e = c.build(Path::new("/tmp")).unwrap_err();
+        assert!(e.to_string().contains("/tmp/no/such/map.csv"), "{e}");
+    }
+
+    #[test]
+    fn rendered_default_reads_back_identically_and_documents_every_field() {
+        for cfg in [StrutConfig::test_layout(), StrutConfig::full_layout()] {
+            let text = render_config(&cfg).unwrap();
+            assert_eq!(parse_config(&text, "rendered").unwrap(), cfg);
+            // every serialised field has an entry in the parameter table, and no entry is
+            // missing from the serialised configuration
+            let value = toml::Value::try_from(&cfg).unwrap();
+            let mut fields = 0;
+            for (k, v) in value.as_table().unwrap() {
+                let keys: Vec<(&str, &str)> = match v.as_table() {
+                    Some(t) => t.keys().map(|key| (k.as_str(), key.as_str())).collect(),
+                    None => vec![("", k.as_str())],
+                };
+                for (section, key) in keys {
+                    assert!(
+                        PARAMETERS
+                            .iter()
+                            .any(|p| p.section == section && p.key == key),
+                        "{section}.{key} undocumented"
+                    );
+                    fields += 1;
+                }
+            }
+            let expected = PARAMETERS
+                .iter()
+                .filter(|p| p.section.is_empty() || value.get(p.section).is_some())
+                .count();
+            assert_eq!(fields, expected);
+        }
+    }
+
+    #[test]
+    fn unknown_and_missing_fields_are_named() {
+        let text = render_config(&StrutConfig::test_layout()).unwrap();
+        let e = parse_config(
+            &text.replace("charge_volume_m3", "charge_volume_l"),
+            "c.toml",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("charge_volume_l") && e.starts_with("c.toml"),
+            "{e}"
+        );
+        let removed: String = text
+            .lines()
+            .filter(|l| !l.starts_with("bulk_modulus_pa"))
+            .map(|l| format!("{l}\n"))
+            .collect();
+        let e = parse_config(&removed, "c.toml").unwrap_err().to_string();
+        assert!(e.contains("bulk_modulus_pa"), "{e}");
+    }
+}

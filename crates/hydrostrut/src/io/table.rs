@@ -1,0 +1,137 @@
+//! Reading [`Table`]s from CSV: the one reader behind every data file (valve maps, friction
+//! tables, input signals, measurements).
+//!
+//! Lines starting with `#` are comments (provenance headers). Extra columns are ignored.
+
+use crate::error::DataError;
+use crate::table::Table;
+use std::io::Read;
+
+impl Table {
+    /// Reads the `required` columns (an error if one is missing) and those of `optional` that
+    /// are present. Every cell must be a finite number.
+    ///
+    /// ```
+    /// use hydrostrut::table::Table;
+    /// let csv = "# a comment\ntime_s,force_n,note\n0,1.5,x\n0.001,2.5,y\n";
+    /// let t = Table::read(csv.as_bytes(), "example.csv", &["time_s", "force_n"], &["p_pa"]).unwrap();
+    /// assert_eq!(t.column("force_n").unwrap(), &[1.5, 2.5]);
+    /// assert!(t.column("p_pa").is_none());
+    /// let err = Table::read(csv.as_bytes(), "example.csv", &["velocity_m_s"], &[]).unwrap_err();
+    /// assert!(err.to_string().contains("missing column `velocity_m_s`"));
+    /// ```
+    pub fn read<R: Read>(
+        reader: R,
+        source: &str,
+        required: &[&str],
+        optional: &[&str],
+    ) -> Result<Self, DataError> {
+        let mut rdr = csv::ReaderBuilder::new()
+            .comment(Some(b'#'))
+            .trim(csv::Trim::All)
+            .flexible(false)
+            .from_reader(reader);
+        let malformed = |e: csv::Error| {
+            let row = e.position().map(|p| p.line() as usize).unwrap_or(0);
+            match e.kind() {
+                csv::ErrorKind::Io(io) => DataError::Io {
+                    source_name: source.to_string(),
+                    message: io.to_string(),
+                },
+                _ => DataError::Malformed {
+                    source_name: source.to_string(),
+                    row,
+                    message: e.to_string(),
+                },
+            }
+        };
+        let header: Vec<String> = rdr
+            .headers()
+            .map_err(malformed)?
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        let mut names = Vec::new();
+        let mut index = Vec::new();
+        for &name in required {
+            match header.iter().position(|h| h == name) {
+                Some(i) => {
+                    names.push(name.to_string());
+                    index.push(i);
+                }
+                None => {
+                    return Err(DataError::MissingColumn {
+                        source_name: source.to_string(),
+                        column: name.to_string(),
+                        present: header.join(", "),
+                    })
+                }
+            }
+        }
+        for &name in optional {
+            if let Some(i) = header.iter().position(|h| h == name) {
+                names.push(name.to_string());
+                index.push(i);
+            }
+        }
+        let mut columns = vec![Vec::new(); names.len()];
+        let mut lines = Vec::new();
+        let mut record = csv::StringRecord::new();
+        loop {
+            match rdr.read_record(&mut record) {
+                Ok(false) => break,
+                Ok(true) => {}
+                Err(e) => return Err(malformed(e)),
+            }
+            let line = record.position().map(|p| p.line() as usize).unwrap_or(0);
+            for (c, &i) in index.iter().enumerate() {
+                let text = record.get(i).unwrap_or("");
+                let bad = |problem| DataError::BadValue {
+                    source_name: source.to_string(),
+                    row: line,
+                    column: names[c].clone(),
+                    text: text.to_string(),
+                    problem,
+                };
+                let v: f64 = text.parse().map_err(|_| bad("not a number"))?;
+                if !v.is_finite() {
+                    return Err(bad("not a finite number"));
+                }
+                columns[c].push(v);
+            }
+            lines.push(line);
+        }
+        Ok(Self {
+            source: source.to_string(),
+            names,
+            columns,
+            lines,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn errors_name_file_row_and_column() {
+        let csv = "time_s,displacement_m\n0,0\n0.001,abc\n";
+        let e =
+            Table::read(csv.as_bytes(), "in.csv", &["time_s", "displacement_m"], &[]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "in.csv: row 3, column `displacement_m`: not a number (`abc`)"
+        );
+        let csv = "time_s\n0\nNaN\n";
+        let e = Table::read(csv.as_bytes(), "in.csv", &["time_s"], &[]).unwrap_err();
+        assert!(e.to_string().contains("row 3") && e.to_string().contains("not a finite number"));
+        let csv = "time_s\n0\n0.002\n0.001\n";
+        let t = Table::read(csv.as_bytes(), "in.csv", &["time_s"], &[]).unwrap();
+        let e = t.require_increasing("time_s").unwrap_err();
+        assert!(e.to_string().contains("row 4"), "{e}");
+        let csv = "a,b\n1,2\n3\n";
+        let e = Table::read(csv.as_bytes(), "in.csv", &["a"], &[]).unwrap_err();
+        assert!(matches!(e, DataError::Malformed { .. }), "{e}");
+    }
+}
