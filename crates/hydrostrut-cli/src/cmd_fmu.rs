@@ -7,7 +7,7 @@ use crate::output::AtomicFile;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use hydrostrut::config::EMBEDDED;
-use hydrostrut_fmu::variables::{model_description, MODEL_IDENTIFIER};
+use hydrostrut_fmu::model_description::{model_description, MODEL_IDENTIFIER};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 

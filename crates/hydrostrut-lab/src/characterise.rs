@@ -457,7 +457,7 @@ mod response_tests {
             }
         }
         let mut c = hydrostrut::config::StrutConfig::test_layout();
-        c.valve_1.map_transform = hydrostrut::config::TransformName::None;
+        c.valve_1.map_transform = hydrostrut::valve::TransformKind::None;
         let map = hydrostrut::io::valve_map_from_csv(
             &csv,
             "lin.csv",

@@ -34,6 +34,7 @@ pub mod input;
 pub mod interp;
 #[cfg(feature = "io")]
 pub mod io;
+pub mod params;
 pub mod simulate;
 pub mod solve;
 pub mod strut;

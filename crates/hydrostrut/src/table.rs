@@ -4,6 +4,10 @@
 
 use crate::error::DataError;
 
+/// The value of a data-file field (`map_file`, `table_file`) that selects the embedded default
+/// data set.
+pub const EMBEDDED: &str = "embedded";
+
 /// Numeric columns with their provenance.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {

@@ -40,7 +40,7 @@ mod carry;
 mod params;
 mod step;
 
-pub use params::{AccumulatorParams, GasMassModel};
+pub use params::{AccumulatorKeys, AccumulatorParams, GasMassModel};
 pub(crate) use step::{Finished, Prepared};
 
 use crate::error::{ConfigError, GasError};
@@ -118,9 +118,10 @@ impl Accumulator {
         Self::with_prefix(params, "")
     }
 
-    /// As [`Accumulator::new`], naming the configuration section `prefix` in messages.
-    pub fn with_prefix(params: AccumulatorParams, prefix: &str) -> Result<Self, ConfigError> {
-        params.validate(prefix)?;
+    /// As [`Accumulator::new`], naming the configuration section `section` (such as
+    /// `"accumulator_1"`) in messages.
+    pub fn with_prefix(params: AccumulatorParams, section: &str) -> Result<Self, ConfigError> {
+        params.validate(section)?;
         let gas = Nitrogen::default();
         let t = params.ambient_temperature_k;
         let mass_kg = match params.gas_mass_model {
@@ -131,7 +132,10 @@ impl Accumulator {
                 let v = gas
                     .specific_volume(params.charge_pressure_pa, t)
                     .map_err(|e| ConfigError::Invalid {
-                        name: format!("{prefix}charge_pressure_pa"),
+                        name: crate::params::qualified(
+                            section,
+                            AccumulatorParams::KEYS.charge_pressure_pa,
+                        ),
                         value: params.charge_pressure_pa,
                         unit: "Pa",
                         reason: e.to_string(),

@@ -1,6 +1,7 @@
 //! Parameters of an accumulator: its charge state, heat transfer and gas-mass model.
 
 use crate::error::ConfigError;
+use crate::params::{Bound, Parameters};
 
 /// How the gas mass follows from the charge state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -13,78 +14,47 @@ pub enum GasMassModel {
     IdealGas,
 }
 
-/// Parameters of one accumulator.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
-pub struct AccumulatorParams {
-    /// Charge pressure `P_0`, Pa absolute. Paper: 7 MPa (test layout), 3.65 MPa (full layout).
-    pub charge_pressure_pa: f64,
-    /// Charge volume `V_0` (gas volume at charge), m3. Not given by the paper for the test unit.
-    pub charge_volume_m3: f64,
-    /// Thermal time constant `tau`, s: `inf` for adiabatic, 0 for isothermal. Typically 1-10 s.
-    pub thermal_time_constant_s: f64,
-    /// Ambient (wall) temperature `T_s`, K, also the charge temperature.
-    pub ambient_temperature_k: f64,
-    /// How the gas mass follows from the charge state.
-    pub gas_mass_model: GasMassModel,
+crate::choice_parameter!(GasMassModel, ["real_gas", "ideal_gas"]);
+
+crate::parameters! {
+    /// Parameters of one accumulator: its nitrogen charge and its heat exchange.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+    #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+    pub struct AccumulatorParams, keys AccumulatorKeys {
+        /// Charge pressure `P_0`, absolute.
+        charge_pressure_pa: f64 = 7e6, "Pa", Bound::Positive,
+            "nitrogen charge pressure, absolute",
+            "paper: 7 MPa (test layout, Section 2); 3.65 MPa in both accumulators of the full layout (Section 5.3)";
+        /// Charge volume `V_0`: the gas volume at charge.
+        charge_volume_m3: f64 = 0.16e-3, "m3", Bound::Positive,
+            "gas volume at charge (V_0 of Eq. 7)",
+            "assumed 0.16 l for the test unit (not given); full layout: 0.11 l (accumulator 1) and 0.16 l (accumulator 2), paper Section 5.3";
+        /// Thermal time constant `tau`: `inf` for adiabatic, 0 for isothermal. Typically 1-10 s.
+        thermal_time_constant_s: f64 = 3.0, "s", Bound::TimeConstant,
+            "thermal time constant of Eq. (3): inf adiabatic, 0 isothermal",
+            "assumed: 3 s, within the 1-10 s that Pourmovahed & Otis report for accumulators";
+        /// Ambient (wall) temperature `T_s`, also the charge temperature.
+        ambient_temperature_k: f64 = 293.15, "K", Bound::Between(100.0, 600.0),
+            "ambient (wall) temperature T_s, also the charge temperature",
+            "assumed: 293.15 K";
+        /// How the gas mass follows from the charge state.
+        gas_mass_model: GasMassModel = GasMassModel::RealGas, "-", Bound::Any,
+            "gas mass from the charge state: \"real_gas\" (BWR) or \"ideal_gas\" (the paper's Eq. 6)",
+            "real gas, consistent with the BWR spring";
+    }
 }
 
 impl AccumulatorParams {
-    /// The test unit of the paper: 7 MPa charge, 0.16 l (assumed), 3 s, 293.15 K, real gas.
+    /// The test unit of the paper: 7 MPa charge, 0.16 l (assumed), 3 s, 293.15 K, real gas
+    /// (the defaults of the parameter table).
     pub fn test_unit() -> Self {
-        Self {
-            charge_pressure_pa: 7e6,
-            charge_volume_m3: 0.16e-3,
-            thermal_time_constant_s: 3.0,
-            ambient_temperature_k: 293.15,
-            gas_mass_model: GasMassModel::RealGas,
-        }
+        Self::default()
     }
 
-    /// Checks the parameters; `prefix` names the configuration section in messages.
-    pub fn validate(&self, prefix: &str) -> Result<(), ConfigError> {
-        let bad = |name: &str, value: f64, unit: &'static str, reason: &str| ConfigError::Invalid {
-            name: format!("{prefix}{name}"),
-            value,
-            unit,
-            reason: reason.into(),
-        };
-        if !(self.charge_pressure_pa.is_finite() && self.charge_pressure_pa > 0.0) {
-            return Err(bad(
-                "charge_pressure_pa",
-                self.charge_pressure_pa,
-                "Pa",
-                "must be finite and positive (absolute pressure)",
-            ));
-        }
-        if !(self.charge_volume_m3.is_finite() && self.charge_volume_m3 > 0.0) {
-            return Err(bad(
-                "charge_volume_m3",
-                self.charge_volume_m3,
-                "m3",
-                "must be finite and positive",
-            ));
-        }
-        if self.thermal_time_constant_s.is_nan() || self.thermal_time_constant_s < 0.0 {
-            return Err(bad(
-                "thermal_time_constant_s",
-                self.thermal_time_constant_s,
-                "s",
-                "must be 0 (isothermal), positive, or inf (adiabatic)",
-            ));
-        }
-        if !(self.ambient_temperature_k.is_finite()
-            && self.ambient_temperature_k > 100.0
-            && self.ambient_temperature_k < 600.0)
-        {
-            return Err(bad(
-                "ambient_temperature_k",
-                self.ambient_temperature_k,
-                "K",
-                "must be between 100 and 600 K",
-            ));
-        }
-        Ok(())
+    /// Checks the parameters against the table's bounds; `section` (such as
+    /// `"accumulator_1"`, or empty) names them in messages.
+    pub fn validate(&self, section: &str) -> Result<(), ConfigError> {
+        Parameters::validate(self, section)
     }
 }

@@ -325,7 +325,7 @@ mod tests {
                 charge_volume_m3: -1.0,
                 ..params(1.0)
             },
-            "accumulator_1.",
+            "accumulator_1",
         )
         .unwrap_err();
         assert!(

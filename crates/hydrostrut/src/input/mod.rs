@@ -14,4 +14,4 @@ pub mod signal;
 mod step_input;
 
 pub use series::{velocity_from_displacement, InputSeries};
-pub use step_input::StrutInput;
+pub use step_input::{StrutInput, INPUT_COLUMNS};

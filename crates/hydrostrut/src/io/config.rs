@@ -6,9 +6,10 @@ use super::data::{
     friction_from_csv, valve_map_from_csv, FRICTION_CSV, FRICTION_NAME, VALVE_MAP_CSV,
     VALVE_MAP_NAME,
 };
-use crate::config::{StrutConfig, StrutData, ValveSection, EMBEDDED, PARAMETERS};
+use crate::config::{parameters, StrutConfig, StrutData, EMBEDDED};
 use crate::error::{ConfigError, DataError};
 use crate::strut::Strut;
+use crate::valve::ValveParams;
 use std::path::{Path, PathBuf};
 
 /// The text of a data-file field: the embedded default, or the file relative to `base_dir`.
@@ -30,7 +31,7 @@ fn read_data(
     Ok((text, name))
 }
 
-fn valve_map(v: &ValveSection, base_dir: &Path) -> Result<crate::valve::ValveMap, ConfigError> {
+fn valve_map(v: &ValveParams, base_dir: &Path) -> Result<crate::valve::ValveMap, ConfigError> {
     let (text, name) = read_data(&v.map_file, base_dir, VALVE_MAP_CSV, VALVE_MAP_NAME)?;
     valve_map_from_csv(&text, &name, StrutConfig::map_transform(v), v.max_current_a)
 }
@@ -119,7 +120,8 @@ pub fn render_config(cfg: &StrutConfig) -> Result<String, ConfigError> {
     out.push_str("# hydrostrut configuration. SI units; pressures absolute.\n");
     out.push_str("# Sign convention: compression (negative displacement) and the force resisting it are negative.\n");
     let mut section = "";
-    for p in PARAMETERS {
+    for p in parameters() {
+        let (key, spec) = (p.spec.key, p.spec);
         if !p.section.is_empty() && table.get(p.section).is_none() {
             continue; // a section of the other layout
         }
@@ -128,19 +130,19 @@ pub fn render_config(cfg: &StrutConfig) -> Result<String, ConfigError> {
             out.push_str(&format!("\n[{section}]\n"));
         }
         let v = if p.section.is_empty() {
-            table.get(p.key)
+            table.get(key)
         } else {
-            table.get(p.section).and_then(|s| s.get(p.key))
+            table.get(p.section).and_then(|s| s.get(key))
         }
         .ok_or_else(|| {
             ConfigError::Other(format!(
-                "parameter {}.{} missing from the configuration",
-                p.section, p.key
+                "parameter {} missing from the configuration",
+                crate::params::qualified(p.section, key)
             ))
         })?;
         out.push_str(&format!(
-            "# {} [{}]; default: {}\n{} = {}\n",
-            p.description, p.unit, p.source, p.key, v
+            "# {} [{}]; default: {}\n{key} = {v}\n",
+            spec.meaning, spec.unit, spec.source
         ));
     }
     Ok(out)
@@ -180,16 +182,13 @@ mod tests {
                 };
                 for (section, key) in keys {
                     assert!(
-                        PARAMETERS
-                            .iter()
-                            .any(|p| p.section == section && p.key == key),
+                        parameters().any(|p| p.section == section && p.spec.key == key),
                         "{section}.{key} undocumented"
                     );
                     fields += 1;
                 }
             }
-            let expected = PARAMETERS
-                .iter()
+            let expected = parameters()
                 .filter(|p| p.section.is_empty() || value.get(p.section).is_some())
                 .count();
             assert_eq!(fields, expected);

@@ -89,8 +89,9 @@ impl Branch {
         area_m2: f64,
         kappa_m3_pa: f64,
     ) -> Result<Self, ConfigError> {
-        let acc = Accumulator::with_prefix(p.accumulator, &format!("accumulator_{number}."))?;
-        let valve = Valve::new(p.map.clone(), p.valve, area_m2, &format!("valve_{number}."))?;
+        let (acc_section, valve_section) = crate::config::branch_sections(number);
+        let acc = Accumulator::with_prefix(p.accumulator, acc_section)?;
+        let valve = Valve::new(p.map.clone(), p.valve.clone(), area_m2, valve_section)?;
         Ok(Self {
             number,
             v0_m3: acc.params().charge_volume_m3,
@@ -105,7 +106,7 @@ impl Branch {
     pub fn refresh(&self, s: &mut BranchState, dt: f64) {
         if s.cache.dt_s != dt {
             s.cache.heat_decay = self.acc.half_step_decay(dt);
-            s.cache.response = self.valve.params().response.factors(dt);
+            s.cache.response = self.valve.response().factors(dt);
             s.cache.dt_s = dt;
         }
     }
@@ -116,8 +117,7 @@ impl Branch {
     pub fn damping_current(&self, s: &BranchState, current_a: f64) -> f64 {
         let target = self.valve.damping_current(current_a);
         self.valve
-            .params()
-            .response
+            .response()
             .advance_with(s.damping_current_a, target, s.cache.response)
     }
 

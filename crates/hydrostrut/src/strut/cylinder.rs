@@ -11,8 +11,10 @@
 //! `-A (P_gas - p_atm)` of the first open path, friction, and the rest (damping).
 
 use super::{StepOutput, StrutInput, StrutParams};
+use crate::config::{FLOW_SPLIT, OIL, STRUT};
 use crate::error::{ConfigError, StepError};
 use crate::friction::FrictionCurve;
+use crate::params::Parameters;
 
 /// The part of a strut that both layouts share.
 #[derive(Debug, Clone)]
@@ -42,53 +44,15 @@ pub(crate) struct CylinderState {
     pub p_strut_pa: f64,
 }
 
-pub(crate) fn positive(name: &str, value: f64, unit: &'static str) -> Result<(), ConfigError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(ConfigError::Invalid {
-            name: name.into(),
-            value,
-            unit,
-            reason: "must be finite and positive".into(),
-        })
-    }
-}
-
-fn not_negative(name: &str, value: f64, unit: &'static str) -> Result<(), ConfigError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(())
-    } else {
-        Err(ConfigError::Invalid {
-            name: name.into(),
-            value,
-            unit,
-            reason: "must be finite and not negative".into(),
-        })
-    }
-}
-
 impl Cylinder {
     /// Checks the strut-level parameters and builds the cylinder.
     pub fn new(p: &StrutParams) -> Result<Self, ConfigError> {
-        positive("strut.piston_diameter_m", p.piston_diameter_m, "m")?;
-        not_negative(
-            "strut.atmospheric_pressure_pa",
-            p.atmospheric_pressure_pa,
-            "Pa",
-        )?;
-        not_negative("oil.volume_m3", p.oil.volume_m3, "m3")?;
-        positive("oil.bulk_modulus_pa", p.oil.bulk_modulus_pa, "Pa")?;
-        positive("oil.strut_side_volume_m3", p.oil.strut_side_volume_m3, "m3")?;
-        positive("flow_split.tolerance_pa", p.split.tolerance_pa, "Pa")?;
-        positive(
-            "flow_split.paper_threshold_pa",
-            p.split.paper_threshold_pa,
-            "Pa",
-        )?;
+        p.cylinder.validate(STRUT)?;
+        p.oil.validate(OIL)?;
+        p.split.validate(FLOW_SPLIT)?;
         Ok(Self {
-            area_m2: std::f64::consts::PI * p.piston_diameter_m.powi(2) / 4.0,
-            p_atm: p.atmospheric_pressure_pa,
+            area_m2: std::f64::consts::PI * p.cylinder.piston_diameter_m.powi(2) / 4.0,
+            p_atm: p.cylinder.atmospheric_pressure_pa,
             kappa_strut_m3_pa: p.oil.strut_side_volume_m3 / p.oil.bulk_modulus_pa,
             friction: p.friction.clone(),
         })

@@ -27,9 +27,9 @@ mod single;
 pub use crate::input::StrutInput;
 pub use branch::BranchState;
 pub use dual::{DualState, DualStrut};
-pub use flow_split::{SplitMethod, SplitParams};
+pub use flow_split::{SplitKeys, SplitMethod, SplitParams};
 pub use output::{output_columns, StepOutput, OUTPUT_COLUMNS, SINGLE_COLUMNS};
-pub use params::{BranchParams, OilParams, StrutParams};
+pub use params::{BranchParams, CylinderKeys, CylinderParams, OilKeys, OilParams, StrutParams};
 pub use single::{SingleState, SingleStrut};
 
 use crate::accumulator::Accumulator;

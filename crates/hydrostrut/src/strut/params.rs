@@ -4,19 +4,45 @@
 use super::SplitParams;
 use crate::accumulator::AccumulatorParams;
 use crate::friction::FrictionCurve;
+use crate::params::Bound;
 use crate::valve::{ValveMap, ValveParams};
 
-/// Hydraulic oil filling the strut.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
-pub struct OilParams {
-    /// Oil volume the unit was filled with, `V_oil`, m3. Paper: 190 ml (test layout).
-    pub volume_m3: f64,
-    /// Effective bulk modulus `beta`, Pa (mineral oil 1.4-1.8 GPa; entrained air lowers it).
-    pub bulk_modulus_pa: f64,
-    /// Oil between the piston and the valves, m3: the only compliance when every valve blocks.
-    pub strut_side_volume_m3: f64,
+crate::parameters! {
+    /// Hydraulic oil filling the strut.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+    #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+    pub struct OilParams, keys OilKeys {
+        /// Oil volume the unit was filled with, `V_oil`.
+        volume_m3: f64 = 190e-6, "m3", Bound::NonNegative,
+            "oil volume the unit was filled with (V_oil of Eq. 8), lumped with the accumulators",
+            "paper, Section 2: 190 ml";
+        /// Effective bulk modulus `beta` (mineral oil 1.4-1.8 GPa; entrained air lowers it).
+        bulk_modulus_pa: f64 = 1.5e9, "Pa", Bound::Positive,
+            "effective bulk modulus of the oil (beta of Eq. 8); air in the oil lowers it",
+            "assumed: 1.5 GPa, mineral oil ISO VG 46 (Shell Tellus S2 V46) 1.4-1.8 GPa";
+        /// Oil between the piston and the valves: the only compliance when every valve blocks.
+        strut_side_volume_m3: f64 = 0.12e-3, "m3", Bound::Positive,
+            "oil between piston and valves: the only spring when every valve blocks",
+            "assumed: 0.12 l";
+    }
+}
+
+crate::parameters! {
+    /// The cylinder: piston and the atmosphere outside the rod.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+    #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+    pub struct CylinderParams, keys CylinderKeys {
+        /// Piston diameter; its area serves both rod force and displaced volume.
+        piston_diameter_m: f64 = 0.032, "m", Bound::Positive,
+            "piston diameter; its area serves both rod force and displaced volume",
+            "paper, Section 1: 32 mm";
+        /// Atmospheric pressure outside the rod and at oil filling.
+        atmospheric_pressure_pa: f64 = 101_325.0, "Pa", Bound::NonNegative,
+            "pressure outside the rod and at oil filling; 0 gives the paper's Eq. (1) literally",
+            "standard atmosphere";
+    }
 }
 
 /// One accumulator with its valve.
@@ -33,10 +59,8 @@ pub struct BranchParams {
 /// Physical and numerical parameters of a strut.
 #[derive(Debug, Clone)]
 pub struct StrutParams {
-    /// Piston diameter, m. Paper: 32 mm.
-    pub piston_diameter_m: f64,
-    /// Atmospheric pressure outside the rod and at oil filling, Pa.
-    pub atmospheric_pressure_pa: f64,
+    /// Piston and atmosphere.
+    pub cylinder: CylinderParams,
     /// The oil.
     pub oil: OilParams,
     /// One (test layout) or two (full layout) accumulators with their valves.

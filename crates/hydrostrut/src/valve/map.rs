@@ -30,6 +30,19 @@ use crate::error::{ConfigError, DataError};
 use crate::interp::ThinPlateSpline;
 use crate::table::Origin;
 
+/// Which transform the map interpolates in, as the configuration names it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum TransformKind {
+    /// The paper's direct spline of the pressure drop.
+    None,
+    /// Spline of `asinh(dp / scale)`.
+    Asinh,
+}
+
+crate::choice_parameter!(TransformKind, ["none", "asinh"]);
+
 /// Transform applied to the pressure drop before spline interpolation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum MapTransform {
@@ -43,6 +56,14 @@ pub enum MapTransform {
 }
 
 impl MapTransform {
+    /// The transform of `kind` with the scale `scale_pa` (Pa; used by `asinh`).
+    pub fn new(kind: TransformKind, scale_pa: f64) -> Self {
+        match kind {
+            TransformKind::None => Self::None,
+            TransformKind::Asinh => Self::Asinh { scale_pa },
+        }
+    }
+
     #[inline]
     fn forward(&self, dp: f64) -> f64 {
         match *self {

@@ -7,12 +7,14 @@
 //! - [`Valve`]: a map and a response with the normally-open / normally-closed convention.
 
 mod map;
+mod params;
 mod response;
 mod table;
 #[allow(clippy::module_inception)]
 mod valve;
 
-pub use map::{MapSlice, MapTransform, SliceKey, ValveMap};
+pub use map::{MapSlice, MapTransform, SliceKey, TransformKind, ValveMap};
+pub use params::{ValveKeys, ValveParams};
 pub use response::CurrentResponse;
 pub use table::{HermiteTable, TableRow};
-pub use valve::{Normally, Valve, ValveParams, ValveSlice};
+pub use valve::{Normally, Valve, ValveSlice};

@@ -13,8 +13,6 @@
 
 /// Time constants of the current response.
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct CurrentResponse {
     /// Time constant when the current rises (the valve closes: more damping), s. Paper: 0.04.
     pub closing_time_constant_s: f64,
@@ -23,10 +21,12 @@ pub struct CurrentResponse {
 }
 
 impl Default for CurrentResponse {
+    /// The time constants of the default [`super::ValveParams`].
     fn default() -> Self {
+        let p = super::ValveParams::default();
         Self {
-            closing_time_constant_s: 0.04,
-            opening_time_constant_s: 0.04,
+            closing_time_constant_s: p.closing_time_constant_s,
+            opening_time_constant_s: p.opening_time_constant_s,
         }
     }
 }
@@ -69,24 +69,6 @@ impl CurrentResponse {
     pub fn advance_with(&self, i_eff: f64, i_cmd: f64, (close, open): (f64, f64)) -> f64 {
         let f = if i_cmd > i_eff { close } else { open };
         i_cmd + (i_eff - i_cmd) * f
-    }
-
-    /// Checks that both time constants are finite and not negative.
-    pub fn validate(&self, prefix: &str) -> Result<(), crate::ConfigError> {
-        for (name, v) in [
-            ("closing_time_constant_s", self.closing_time_constant_s),
-            ("opening_time_constant_s", self.opening_time_constant_s),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(crate::ConfigError::Invalid {
-                    name: format!("{prefix}{name}"),
-                    value: v,
-                    unit: "s",
-                    reason: "must be finite and not negative".into(),
-                });
-            }
-        }
-        Ok(())
     }
 }
 

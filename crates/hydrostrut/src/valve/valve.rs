@@ -20,7 +20,8 @@
 //! and the strut becomes a single-accumulator spring on the accumulator behind the normally-open
 //! valve. hydrostrut's full layout puts the smaller accumulator there, so it is the stiffer spring.
 
-use super::{CurrentResponse, MapSlice, ValveMap};
+use super::{CurrentResponse, MapSlice, ValveMap, ValveParams};
+use crate::params::Parameters;
 
 /// A valve at one damping current, from [`Valve::at`].
 #[derive(Debug, Clone, Copy)]
@@ -56,72 +57,49 @@ pub enum Normally {
     Closed,
 }
 
-/// Parameters of one valve (besides its map).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ValveParams {
-    /// Normally open or closed.
-    pub normally: Normally,
-    /// Response of the damping current to its command.
-    pub response: CurrentResponse,
-    /// Largest current, A, which is also the blocking damping current. Paper: 1.5 A.
-    pub max_current_a: f64,
-    /// Effective damping current at and above which the valve passes no flow, A.
-    pub blocking_threshold_a: f64,
-}
-
-impl ValveParams {
-    /// A normally-open valve with the paper's 40 ms response, 0-1.5 A, blocked from 1.35 A.
-    pub fn normally_open() -> Self {
-        Self {
-            normally: Normally::Open,
-            response: CurrentResponse::default(),
-            max_current_a: 1.5,
-            blocking_threshold_a: 1.35,
-        }
-    }
-}
+crate::choice_parameter!(Normally, ["open", "closed"]);
 
 /// A valve: map, response and convention, for a strut of piston area `A`.
 #[derive(Debug, Clone)]
 pub struct Valve {
     map: ValveMap,
     params: ValveParams,
+    response: CurrentResponse,
     area_m2: f64,
 }
 
 impl Valve {
-    /// Builds the valve; `prefix` names its configuration section in messages.
+    /// Builds the valve; `section` names its configuration section in messages.
     pub fn new(
         map: ValveMap,
         params: ValveParams,
         area_m2: f64,
-        prefix: &str,
+        section: &str,
     ) -> Result<Self, ConfigError> {
-        params.response.validate(prefix)?;
-        let bad = |name: &str, value: f64, reason: String| ConfigError::Invalid {
-            name: format!("{prefix}{name}"),
-            value,
-            unit: "A",
-            reason,
-        };
-        if !(params.max_current_a.is_finite() && params.max_current_a > 0.0) {
-            return Err(bad(
-                "max_current_a",
-                params.max_current_a,
-                "must be finite and positive".into(),
-            ));
-        }
+        params.validate(section)?;
+        let keys = ValveParams::KEYS;
+        let name = |key: &str| crate::params::qualified(section, key);
         let (lo, hi) = map.current_range();
         if lo < 0.0 || hi > params.max_current_a {
             return Err(ConfigError::Other(format!(
-                "{}: valve map currents {lo}..{hi} A exceed {prefix}max_current_a = {} A",
+                "{}: valve map currents {lo}..{hi} A exceed {} = {} A",
                 map.source(),
+                name(keys.max_current_a),
                 params.max_current_a
             )));
         }
         let t = params.blocking_threshold_a;
-        if !(t.is_finite() && t > hi && t <= params.max_current_a) {
-            return Err(bad("blocking_threshold_a", t, format!("must lie above the highest characterised current {hi} A and at most max_current_a = {} A", params.max_current_a)));
+        if !(t > hi && t <= params.max_current_a) {
+            return Err(ConfigError::Invalid {
+                name: name(keys.blocking_threshold_a),
+                value: t,
+                unit: "A",
+                reason: format!(
+                    "must lie above the highest characterised current {hi} A and at most {} = {} A",
+                    name(keys.max_current_a),
+                    params.max_current_a
+                ),
+            });
         }
         if let Some((v, i, rise)) = map.monotonicity_violation() {
             return Err(ConfigError::Other(format!(
@@ -131,6 +109,10 @@ impl Valve {
         }
         Ok(Self {
             map,
+            response: CurrentResponse {
+                closing_time_constant_s: params.closing_time_constant_s,
+                opening_time_constant_s: params.opening_time_constant_s,
+            },
             params,
             area_m2,
         })
@@ -139,6 +121,11 @@ impl Valve {
     /// The parameters.
     pub fn params(&self) -> &ValveParams {
         &self.params
+    }
+
+    /// The response of its damping current to the command.
+    pub fn response(&self) -> &CurrentResponse {
+        &self.response
     }
 
     /// The map.

@@ -27,4 +27,4 @@ mod problem;
 mod solver;
 
 pub(crate) use problem::{split_error, FlowSplit};
-pub use solver::{solve, Split, SplitError, SplitMethod, SplitParams};
+pub use solver::{solve, Split, SplitError, SplitKeys, SplitMethod, SplitParams};

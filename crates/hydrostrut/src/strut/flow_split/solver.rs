@@ -1,6 +1,7 @@
 //! The root finder of the flow split: Brent's method on the signed residual, or the paper's
 //! bounded minimisation of its absolute value (see the [module docs](super)).
 
+use crate::params::Bound;
 use crate::solve::{brent, fminbnd, BrentError, BrentOptions, FminbndOptions};
 
 /// How the flow split is solved.
@@ -14,29 +15,30 @@ pub enum SplitMethod {
     Paper,
 }
 
-/// Numerical settings of the flow split.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
-pub struct SplitParams {
-    /// Method.
-    pub method: SplitMethod,
-    /// Equilibrium residual at which the solver stops, Pa.
-    pub tolerance_pa: f64,
-    /// Paper method: residual above which the inter-accumulator stage runs, Pa. Paper: 10 Pa.
-    pub paper_threshold_pa: f64,
-    /// Paper method: largest number of evaluations of each minimisation. Paper: 500.
-    pub paper_max_evaluations: usize,
-}
+crate::choice_parameter!(SplitMethod, ["brent", "paper"]);
 
-impl Default for SplitParams {
-    fn default() -> Self {
-        Self {
-            method: SplitMethod::Brent,
-            tolerance_pa: 0.01,
-            paper_threshold_pa: 10.0,
-            paper_max_evaluations: 500,
-        }
+crate::parameters! {
+    /// Numerical settings of the flow split.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+    #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+    pub struct SplitParams, keys SplitKeys {
+        /// Method.
+        method: SplitMethod = SplitMethod::Brent, "-", Bound::Any,
+            "\"brent\": root of the signed equilibrium residual; \"paper\": fminbnd on |residual| over the flow fraction, then inter-accumulator flow (Eq. 14)",
+            "brent";
+        /// Equilibrium residual at which the solver stops.
+        tolerance_pa: f64 = 0.01, "Pa", Bound::Positive,
+            "equilibrium residual at which the solver stops",
+            "0.01 Pa";
+        /// Paper method: residual above which the inter-accumulator stage runs. Paper: 10 Pa.
+        paper_threshold_pa: f64 = 10.0, "Pa", Bound::Positive,
+            "paper method: residual above which the inter-accumulator stage runs",
+            "paper, Section 5.2: 10 Pa";
+        /// Paper method: largest number of evaluations of each minimisation. Paper: 500.
+        paper_max_evaluations: usize = 500, "-", Bound::Any,
+            "paper method: evaluations of each minimisation at most",
+            "paper, Section 5.1: 500";
     }
 }
 

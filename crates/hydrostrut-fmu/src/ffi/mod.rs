@@ -1,0 +1,138 @@
+//! The C boundary of the FMU: FMI 2.0 types, the component that wraps an [`Instance`] with the
+//! importer's logger, and the exported functions ([`lifecycle`], [`values`]).
+//!
+//! Every exported function catches panics and checks its arguments (null pointers, negative
+//! steps, calls in the wrong state), returning `fmi2Error` with a logged message instead of
+//! aborting the host.
+
+pub mod lifecycle;
+pub mod values;
+
+use crate::instance::Instance;
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// `fmi2Status`.
+pub type fmi2Status = c_int;
+/// `fmi2OK`.
+pub const FMI2_OK: fmi2Status = 0;
+/// `fmi2Warning`.
+pub const FMI2_WARNING: fmi2Status = 1;
+/// `fmi2Discard`.
+pub const FMI2_DISCARD: fmi2Status = 2;
+/// `fmi2Error`.
+pub const FMI2_ERROR: fmi2Status = 3;
+/// `fmi2Fatal`.
+pub const FMI2_FATAL: fmi2Status = 4;
+
+/// `fmi2CallbackLogger` (variadic in C; called here with a `"%s"` format).
+pub type Logger = Option<
+    unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char, ...),
+>;
+
+/// `fmi2CallbackFunctions`.
+#[repr(C)]
+pub struct CallbackFunctions {
+    /// Logger.
+    pub logger: Logger,
+    /// Allocator (unused: the FMU uses Rust's allocator).
+    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    /// Deallocator (unused).
+    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
+    /// Asynchronous step callback (unused).
+    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, fmi2Status)>,
+    /// The importer's environment pointer, passed back to the logger.
+    pub component_environment: *mut c_void,
+}
+
+/// What the importer holds as `fmi2Component`: an instance with the importer's logger.
+pub struct Component {
+    pub(crate) name: CString,
+    pub(crate) logger: Logger,
+    pub(crate) env: *mut c_void,
+    pub(crate) logging: bool,
+    pub(crate) instance: Instance,
+}
+
+/// Sends `message` to the importer's logger, if it has one.
+pub(crate) fn log_to(
+    logger: Logger,
+    env: *mut c_void,
+    name: *const c_char,
+    status: fmi2Status,
+    message: &str,
+) {
+    if let Some(logger) = logger {
+        let msg = CString::new(message.replace('\0', " ")).unwrap_or_default();
+        let category = if status >= FMI2_ERROR {
+            c"logStatusError"
+        } else {
+            c"logAll"
+        };
+        // SAFETY: the importer gave us this logger; we pass a "%s" format and C strings.
+        unsafe {
+            logger(
+                env,
+                name,
+                status,
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                msg.as_ptr(),
+            )
+        };
+    }
+}
+
+impl Component {
+    /// Logs `message` (at OK only when logging is on).
+    pub(crate) fn log(&self, status: fmi2Status, message: &str) {
+        if status == FMI2_OK && !self.logging {
+            return;
+        }
+        log_to(self.logger, self.env, self.name.as_ptr(), status, message);
+    }
+
+    /// Logs an error and returns `fmi2Error`.
+    pub(crate) fn fail(&self, message: &str) -> fmi2Status {
+        self.log(FMI2_ERROR, message);
+        FMI2_ERROR
+    }
+
+    /// The status of a result: OK, or the error logged.
+    pub(crate) fn status(&self, r: Result<(), String>) -> fmi2Status {
+        match r {
+            Ok(()) => FMI2_OK,
+            Err(e) => self.fail(&e),
+        }
+    }
+}
+
+/// Runs `f` on the component behind `c`, catching panics; a null component is an error.
+pub(crate) fn with<F: FnOnce(&mut Component) -> fmi2Status>(c: *mut c_void, f: F) -> fmi2Status {
+    if c.is_null() {
+        return FMI2_ERROR;
+    }
+    // SAFETY: `c` was returned by fmi2Instantiate (a boxed Component) and not yet freed.
+    let comp = unsafe { &mut *(c as *mut Component) };
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *comp))) {
+        Ok(s) => s,
+        Err(_) => {
+            comp.instance.fail();
+            comp.log(FMI2_FATAL, "internal error (panic) caught");
+            FMI2_ERROR
+        }
+    }
+}
+
+/// A string from the importer (`None` for a null pointer or text that is not UTF-8).
+///
+/// # Safety
+/// `p` must be null or point to a NUL-terminated string.
+pub(crate) unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: the importer passes NUL-terminated strings.
+        unsafe { CStr::from_ptr(p) }.to_str().ok()
+    }
+}

@@ -1,0 +1,227 @@
+//! The exported functions that read and write variables and save and restore states.
+
+use super::{fmi2Status, with, FMI2_OK};
+use crate::instance::Saved;
+use std::ffi::{c_char, c_int, c_uint, c_void};
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: *mut c_void,
+    vr: *const c_uint,
+    nvr: usize,
+    value: *mut f64,
+) -> fmi2Status {
+    with(c, |i| {
+        if nvr == 0 {
+            return FMI2_OK;
+        }
+        if vr.is_null() || value.is_null() {
+            return i.fail("fmi2GetReal: null vr or value array");
+        }
+        // SAFETY: the importer passes arrays of nvr elements.
+        let (vr, value) = unsafe {
+            (
+                std::slice::from_raw_parts(vr, nvr),
+                std::slice::from_raw_parts_mut(value, nvr),
+            )
+        };
+        for (r, v) in vr.iter().zip(value.iter_mut()) {
+            match i.instance.get_real(*r) {
+                Ok(x) => *v = x,
+                Err(e) => return i.fail(&format!("fmi2GetReal: {e}")),
+            }
+        }
+        FMI2_OK
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: *mut c_void,
+    vr: *const c_uint,
+    nvr: usize,
+    value: *const f64,
+) -> fmi2Status {
+    with(c, |i| {
+        if nvr == 0 {
+            return FMI2_OK;
+        }
+        if vr.is_null() || value.is_null() {
+            return i.fail("fmi2SetReal: null vr or value array");
+        }
+        // SAFETY: the importer passes arrays of nvr elements.
+        let (vr, value) = unsafe {
+            (
+                std::slice::from_raw_parts(vr, nvr),
+                std::slice::from_raw_parts(value, nvr),
+            )
+        };
+        for (r, v) in vr.iter().zip(value) {
+            if let Err(e) = i.instance.set_real(*r, *v) {
+                return i.fail(&format!("fmi2SetReal: {e}"));
+            }
+        }
+        FMI2_OK
+    })
+}
+
+macro_rules! no_variables_of_type {
+    ($get:ident, $set:ident, $t:ty) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $get(
+            c: *mut c_void,
+            _vr: *const c_uint,
+            nvr: usize,
+            _value: *mut $t,
+        ) -> fmi2Status {
+            with(c, |i| {
+                if nvr == 0 {
+                    FMI2_OK
+                } else {
+                    i.fail(concat!(
+                        stringify!($get),
+                        ": the FMU has only Real variables"
+                    ))
+                }
+            })
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn $set(
+            c: *mut c_void,
+            _vr: *const c_uint,
+            nvr: usize,
+            _value: *const $t,
+        ) -> fmi2Status {
+            with(c, |i| {
+                if nvr == 0 {
+                    FMI2_OK
+                } else {
+                    i.fail(concat!(
+                        stringify!($set),
+                        ": the FMU has only Real variables"
+                    ))
+                }
+            })
+        }
+    };
+}
+no_variables_of_type!(fmi2GetInteger, fmi2SetInteger, c_int);
+no_variables_of_type!(fmi2GetBoolean, fmi2SetBoolean, c_int);
+no_variables_of_type!(fmi2GetString, fmi2SetString, *const c_char);
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: *mut c_void, state: *mut *mut c_void) -> fmi2Status {
+    with(c, |i| {
+        if state.is_null() {
+            return i.fail("fmi2GetFMUstate: null pointer");
+        }
+        let saved = Box::new(i.instance.save());
+        // SAFETY: non-null out-pointer; an existing saved state there is replaced (freed).
+        unsafe {
+            if !(*state).is_null() {
+                drop(Box::from_raw(*state as *mut Saved));
+            }
+            *state = Box::into_raw(saved) as *mut c_void;
+        }
+        FMI2_OK
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: *mut c_void, state: *mut c_void) -> fmi2Status {
+    with(c, |i| {
+        if state.is_null() {
+            return i.fail("fmi2SetFMUstate: null state");
+        }
+        // SAFETY: made by fmi2GetFMUstate.
+        let s = unsafe { &*(state as *const Saved) };
+        i.instance.restore(s);
+        FMI2_OK
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: *mut c_void, state: *mut *mut c_void) -> fmi2Status {
+    with(c, |_| {
+        if !state.is_null() {
+            // SAFETY: made by fmi2GetFMUstate.
+            unsafe {
+                if !(*state).is_null() {
+                    drop(Box::from_raw(*state as *mut Saved));
+                    *state = std::ptr::null_mut();
+                }
+            }
+        }
+        FMI2_OK
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: *mut c_void,
+    _s: *mut c_void,
+    _size: *mut usize,
+) -> fmi2Status {
+    with(c, |i| {
+        i.fail("serialising the FMU state is not supported (canSerializeFMUstate = false)")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: *mut c_void,
+    _s: *mut c_void,
+    _b: *mut c_char,
+    _n: usize,
+) -> fmi2Status {
+    with(c, |i| i.fail("serialising the FMU state is not supported"))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: *mut c_void,
+    _b: *const c_char,
+    _n: usize,
+    _s: *mut *mut c_void,
+) -> fmi2Status {
+    with(c, |i| i.fail("serialising the FMU state is not supported"))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: *mut c_void,
+    _a: *const c_uint,
+    _na: usize,
+    _b: *const c_uint,
+    _nb: usize,
+    _dv: *const f64,
+    _df: *mut f64,
+) -> fmi2Status {
+    with(c, |i| i.fail("directional derivatives are not provided"))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: *mut c_void,
+    _vr: *const c_uint,
+    _n: usize,
+    _order: *const c_int,
+    _v: *const f64,
+) -> fmi2Status {
+    with(c, |i| {
+        i.fail("input derivatives are not supported (canInterpolateInputs = false)")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: *mut c_void,
+    _vr: *const c_uint,
+    _n: usize,
+    _order: *const c_int,
+    _v: *mut f64,
+) -> fmi2Status {
+    with(c, |i| {
+        i.fail("output derivatives are not provided (maxOutputDerivativeOrder = 0)")
+    })
+}
