@@ -95,7 +95,7 @@ pub fn run(a: FmuArgs) -> Result<()> {
         "friction.csv",
         hydrostrut::io::data::FRICTION_CSV,
     )?;
-    let config_text = toml::to_string(&cfg).context("serialising the configuration")?;
+    let config_text = hydrostrut::io::render_config(&cfg)?;
     let description = model_description(&cfg, &config_text);
 
     let mut file = AtomicFile::create(&a.output)?;

@@ -2,7 +2,7 @@
 
 use anyhow::{bail, Result};
 use clap::Args;
-use hydrostrut::gas::Nitrogen;
+use hydrostrut::gas::{Nitrogen, Volume};
 
 /// Arguments of `hydrostrut gas`.
 #[derive(Args, Debug)]
@@ -23,19 +23,13 @@ pub struct GasArgs {
 }
 
 pub fn run(a: GasArgs) -> Result<()> {
-    let v = match (a.density, a.specific_volume) {
-        (Some(rho), None) => {
-            if !(rho.is_finite() && rho > 0.0) {
-                bail!("--density {rho}: must be a positive number of kg/m3");
-            }
-            1.0 / rho
-        }
-        (None, Some(v)) => v,
+    let volume = match (a.density, a.specific_volume) {
+        (Some(rho), None) => Volume::Density(rho),
+        (None, Some(v)) => Volume::SpecificVolume(v),
         _ => bail!("give either --density or --specific-volume"),
     };
-    let n = Nitrogen::default();
-    n.check(a.temperature, v)?;
-    let g = n.point(a.temperature, v);
+    let g = Nitrogen::default().at(a.temperature, volume)?;
+    let v = g.specific_volume_m3_kg;
     if a.json {
         let j = serde_json::json!({
             "temperature_k": a.temperature,

@@ -23,11 +23,7 @@ pub struct ConfigArgs {
 }
 
 pub fn config(a: ConfigArgs) -> Result<()> {
-    let layout = if a.layout == "full" {
-        Layout::Full
-    } else {
-        Layout::Single
-    };
+    let layout = Layout::parse(&a.layout)?;
     print!(
         "{}",
         config_file::render(&StrutConfig::default_for(layout))?

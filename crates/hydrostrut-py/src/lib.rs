@@ -4,8 +4,8 @@
 //! library's messages. No physics here: every call goes to the `hydrostrut` crate.
 
 use hydrostrut::config::{Layout, StrutConfig};
-use hydrostrut::gas::Nitrogen;
-use hydrostrut::input::{velocity_from_displacement, InputSeries};
+use hydrostrut::gas::{Nitrogen, Volume};
+use hydrostrut::input::InputSeries;
 use hydrostrut::simulate::simulate_collect;
 use hydrostrut::strut::{output_columns, StepOutput, StrutInput, StrutModel, StrutState};
 use numpy::{IntoPyArray, PyReadonlyArray1};
@@ -22,13 +22,7 @@ fn err(e: impl std::fmt::Display) -> PyErr {
 }
 
 fn layout(name: &str) -> PyResult<Layout> {
-    match name {
-        "single" => Ok(Layout::Single),
-        "full" => Ok(Layout::Full),
-        other => Err(err(format!(
-            "layout `{other}`: expected \"single\" or \"full\""
-        ))),
-    }
+    Layout::parse(name).map_err(err)
 }
 
 /// The default configuration of a layout (`"single"` or `"full"`) as a dict.
@@ -48,18 +42,17 @@ fn gas(
     density_kg_m3: Option<f64>,
     specific_volume_m3_kg: Option<f64>,
 ) -> PyResult<Py<PyDict>> {
-    let v = match (density_kg_m3, specific_volume_m3_kg) {
-        (Some(rho), None) => 1.0 / rho,
-        (None, Some(v)) => v,
+    let volume = match (density_kg_m3, specific_volume_m3_kg) {
+        (Some(rho), None) => Volume::Density(rho),
+        (None, Some(v)) => Volume::SpecificVolume(v),
         _ => {
             return Err(err(
                 "give exactly one of density_kg_m3 and specific_volume_m3_kg",
             ))
         }
     };
-    let n = Nitrogen::default();
-    n.check(temperature_k, v).map_err(err)?;
-    let g = n.point(temperature_k, v);
+    let g = Nitrogen::default().at(temperature_k, volume).map_err(err)?;
+    let v = g.specific_volume_m3_kg;
     let d = PyDict::new(py);
     d.set_item("temperature_k", temperature_k)?;
     d.set_item("specific_volume_m3_kg", v)?;
@@ -122,17 +115,7 @@ impl Strut {
                 let path: PathBuf = obj
                     .extract()
                     .map_err(|_| err("config must be a dict, a path to a TOML file, or None"))?;
-                let text = std::fs::read_to_string(&path)
-                    .map_err(|e| err(format!("{}: cannot read: {e}", path.display())))?;
-                let cfg: StrutConfig = toml::from_str(&text).map_err(|e| {
-                    err(format!("{}: {}", path.display(), e.to_string().trim_end()))
-                })?;
-                let dir = path
-                    .parent()
-                    .map(PathBuf::from)
-                    .filter(|p| !p.as_os_str().is_empty())
-                    .unwrap_or_else(|| PathBuf::from("."));
-                (cfg, dir)
+                hydrostrut::io::load_config(Some(&path)).map_err(err)?
             }
         };
         let dir = base_dir.unwrap_or(dir);
@@ -222,53 +205,17 @@ impl Strut {
         velocity_m_s: Option<PyReadonlyArray1<'py, f64>>,
         current_2_a: Option<PyReadonlyArray1<'py, f64>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let t = time_s.as_slice().map_err(err)?.to_vec();
-        let n = t.len();
-        let get = |name: &str, a: &PyReadonlyArray1<'py, f64>| -> PyResult<Vec<f64>> {
-            let v = a.as_slice().map_err(err)?.to_vec();
-            if v.len() != n {
-                return Err(err(format!(
-                    "{name} has {} samples, time_s has {n}",
-                    v.len()
-                )));
-            }
-            if let Some(k) = v.iter().position(|x| !x.is_finite()) {
-                return Err(err(format!("{name}[{k}] = {} is not finite", v[k])));
-            }
-            Ok(v)
+        let vec = |a: &PyReadonlyArray1<'py, f64>| -> PyResult<Vec<f64>> {
+            Ok(a.as_slice().map_err(err)?.to_vec())
         };
-        let x = get("displacement_m", &displacement_m)?;
-        let i1 = get("current_1_a", &current_1_a)?;
-        if n < 2 {
-            return Err(err(format!("time_s has {n} samples, at least 2 needed")));
-        }
-        for k in 1..n {
-            if !t[k].is_finite() || t[k] <= t[k - 1] {
-                return Err(err(format!(
-                    "time_s[{k}] = {} does not increase strictly (previous {})",
-                    t[k],
-                    t[k - 1]
-                )));
-            }
-        }
-        let velocity_given = velocity_m_s.is_some();
-        let v = match &velocity_m_s {
-            Some(a) => get("velocity_m_s", a)?,
-            None => velocity_from_displacement(&t, &x),
-        };
-        let i2 = match &current_2_a {
-            Some(a) => get("current_2_a", a)?,
-            None => vec![0.0; n],
-        };
-        let series = InputSeries {
-            time_s: t,
-            displacement_m: x,
-            velocity_m_s: v,
-            current_1_a: i1,
-            current_2_a: i2,
-            velocity_given,
-            current_2_given: current_2_a.is_some(),
-        };
+        let series = InputSeries::new(
+            vec(&time_s)?,
+            vec(&displacement_m)?,
+            vec(&current_1_a)?,
+            velocity_m_s.as_ref().map(vec).transpose()?,
+            current_2_a.as_ref().map(vec).transpose()?,
+        )
+        .map_err(err)?;
         let strut = &self.strut;
         let rows = py
             .detach(|| simulate_collect(strut, &series))

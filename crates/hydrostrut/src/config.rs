@@ -92,6 +92,19 @@ pub fn branch_sections(n: usize) -> (&'static str, &'static str) {
 
 crate::choice_parameter!(Layout, ["single", "full"]);
 
+impl Layout {
+    /// The layout named `name` (`"single"` or `"full"`, as in configuration files).
+    pub fn parse(name: &str) -> Result<Self, ConfigError> {
+        match name {
+            "single" => Ok(Layout::Single),
+            "full" => Ok(Layout::Full),
+            other => Err(ConfigError::Other(format!(
+                "layout `{other}`: expected \"single\" or \"full\""
+            ))),
+        }
+    }
+}
+
 /// The top-level parameter: the layout.
 pub const LAYOUT: ParamSpec = ParamSpec {
     key: "layout",

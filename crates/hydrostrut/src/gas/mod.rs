@@ -14,4 +14,4 @@ mod nitrogen;
 
 pub use bwr::{BwrConstants, BwrPoint};
 pub use ideal::IdealHeatCapacity;
-pub use nitrogen::{GasPoint, Nitrogen};
+pub use nitrogen::{GasPoint, Nitrogen, Volume};

@@ -13,6 +13,15 @@ use super::{BwrConstants, IdealHeatCapacity};
 use crate::error::GasError;
 use crate::solve::{brent, BrentOptions};
 
+/// How a gas state's volume is given.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Volume {
+    /// Density `rho`, kg/m3.
+    Density(f64),
+    /// Specific volume `v = 1 / rho`, m3/kg.
+    SpecificVolume(f64),
+}
+
 /// Real-gas nitrogen: BWR equation of state plus ideal-gas heat capacity.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Nitrogen {
@@ -167,6 +176,34 @@ impl Nitrogen {
             });
         }
         Ok(())
+    }
+
+    /// The properties at temperature `t` (K) and the given density or specific volume, with the
+    /// state checked against the domain: the one gas query behind the CLI and Python.
+    ///
+    /// ```
+    /// use hydrostrut::gas::{Nitrogen, Volume};
+    /// let g = Nitrogen::default().at(293.15, Volume::Density(80.0)).unwrap();
+    /// assert!(g.pressure_pa > 6.5e6 && g.pressure_pa < 7.5e6);
+    /// assert!(Nitrogen::default().at(293.15, Volume::Density(-1.0)).is_err());
+    /// ```
+    pub fn at(&self, t: f64, volume: Volume) -> Result<GasPoint, GasError> {
+        let v = match volume {
+            Volume::SpecificVolume(v) => v,
+            Volume::Density(rho) => {
+                if !(rho.is_finite() && rho > 0.0) {
+                    return Err(GasError::OutOfDomain {
+                        quantity: "density",
+                        value: rho,
+                        unit: "kg/m3",
+                        reason: "must be finite and positive",
+                    });
+                }
+                1.0 / rho
+            }
+        };
+        self.check(t, v)?;
+        Ok(self.point(t, v))
     }
 
     /// Specific volume `v`, m3/kg, at pressure `p` (Pa) and temperature `t` (K), by Brent's

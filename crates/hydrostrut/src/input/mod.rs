@@ -13,5 +13,5 @@ mod series;
 pub mod signal;
 mod step_input;
 
-pub use series::{velocity_from_displacement, InputSeries};
+pub use series::{velocity_from_displacement, InputSeries, SeriesError};
 pub use step_input::{StrutInput, INPUT_COLUMNS};

@@ -13,6 +13,47 @@
 
 use super::StrutInput;
 
+/// Why sample arrays do not make an input series.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SeriesError {
+    /// Fewer than two samples.
+    #[error("time_s has {samples} samples, at least 2 needed")]
+    TooShort {
+        /// Samples given.
+        samples: usize,
+    },
+    /// An array of the wrong length.
+    #[error("{name} has {samples} samples, time_s has {expected}")]
+    Length {
+        /// Array name.
+        name: &'static str,
+        /// Its length.
+        samples: usize,
+        /// The length of `time_s`.
+        expected: usize,
+    },
+    /// A value that is not finite.
+    #[error("{name}[{index}] = {value} is not finite")]
+    NotFinite {
+        /// Array name.
+        name: &'static str,
+        /// Index.
+        index: usize,
+        /// Value.
+        value: f64,
+    },
+    /// Time that does not increase.
+    #[error("time_s[{index}] = {value} does not increase strictly (previous {previous})")]
+    NotIncreasing {
+        /// Index.
+        index: usize,
+        /// Value.
+        value: f64,
+        /// The value before.
+        previous: f64,
+    },
+}
+
 /// Strut inputs at sample times.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct InputSeries {
@@ -33,6 +74,75 @@ pub struct InputSeries {
 }
 
 impl InputSeries {
+    /// A series from sample arrays, checked: equal lengths, at least two samples, finite
+    /// values, `time_s` strictly increasing, currents finite; the velocity derived from the
+    /// displacement (module docs) when not given, and valve 2's current zero when not given.
+    /// Errors name the array and the index.
+    pub fn new(
+        time_s: Vec<f64>,
+        displacement_m: Vec<f64>,
+        current_1_a: Vec<f64>,
+        velocity_m_s: Option<Vec<f64>>,
+        current_2_a: Option<Vec<f64>>,
+    ) -> Result<Self, SeriesError> {
+        let n = time_s.len();
+        if n < 2 {
+            return Err(SeriesError::TooShort { samples: n });
+        }
+        let check = |name: &'static str, v: &[f64]| -> Result<(), SeriesError> {
+            if v.len() != n {
+                return Err(SeriesError::Length {
+                    name,
+                    samples: v.len(),
+                    expected: n,
+                });
+            }
+            if let Some(k) = v.iter().position(|x| !x.is_finite()) {
+                return Err(SeriesError::NotFinite {
+                    name,
+                    index: k,
+                    value: v[k],
+                });
+            }
+            Ok(())
+        };
+        check("time_s", &time_s)?;
+        check("displacement_m", &displacement_m)?;
+        check("current_1_a", &current_1_a)?;
+        if let Some(k) = (1..n).find(|&k| time_s[k] <= time_s[k - 1]) {
+            return Err(SeriesError::NotIncreasing {
+                index: k,
+                value: time_s[k],
+                previous: time_s[k - 1],
+            });
+        }
+        let velocity_given = velocity_m_s.is_some();
+        let velocity_m_s = match velocity_m_s {
+            Some(v) => {
+                check("velocity_m_s", &v)?;
+                v
+            }
+            None => velocity_from_displacement(&time_s, &displacement_m),
+        };
+        let current_2_given = current_2_a.is_some();
+        let current_2_a = match current_2_a {
+            Some(v) => {
+                check("current_2_a", &v)?;
+                v
+            }
+            None => vec![0.0; n],
+        };
+        Ok(Self {
+            time_s,
+            displacement_m,
+            velocity_m_s,
+            current_1_a,
+            current_2_a,
+            velocity_given,
+            current_2_given,
+        })
+    }
+
     /// Number of samples.
     pub fn len(&self) -> usize {
         self.time_s.len()
