@@ -141,7 +141,7 @@ impl Instance {
         for (v, value) in self.variables.iter().zip(&self.parameters) {
             if let (Causality::Parameter, Some(x)) = (v.causality, value) {
                 let (section, key) = v.name.split_once('.').unwrap_or(("", v.name.as_str()));
-                cfg.set_f64(section, key, *x)?;
+                cfg.set_f64(section, key, *x).map_err(|e| e.to_string())?;
             }
         }
         Ok(cfg)

@@ -9,7 +9,7 @@
 use crate::accumulator::AccumulatorParams;
 use crate::error::ConfigError;
 use crate::friction::FrictionCurve;
-use crate::params::{Bound, ParamSpec, Parameters};
+use crate::params::{Bound, ParamError, ParamSpec, Parameters};
 use crate::strut::{BranchParams, CylinderParams, OilParams, SplitParams, Strut, StrutParams};
 use crate::valve::{MapTransform, Normally, ValveMap, ValveParams};
 
@@ -288,10 +288,10 @@ impl StrutConfig {
     }
 
     /// Sets numeric parameter `key` of `section`; an error names what is wrong.
-    pub fn set_f64(&mut self, section: &str, key: &str, value: f64) -> Result<(), String> {
+    pub fn set_f64(&mut self, section: &str, key: &str, value: f64) -> Result<(), ParamError> {
         let (a1, v1) = branch_sections(1);
         let (a2, v2) = branch_sections(2);
-        let absent = || format!("the configuration has no [{section}] section");
+        let absent = || ParamError::NoSection(section.to_string());
         match section {
             STRUT => self.strut.set_f64(key, value),
             OIL => self.oil.set_f64(key, value),

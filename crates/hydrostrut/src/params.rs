@@ -128,6 +128,25 @@ impl ParamSpec {
     }
 }
 
+/// A parameter that cannot be set.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ParamError {
+    /// No numeric parameter of that key.
+    #[error("no numeric parameter `{0}`")]
+    Unknown(String),
+    /// The value does not fit the parameter's kind (a fraction for a whole number).
+    #[error("{key} cannot take the value {value}")]
+    Value {
+        /// The parameter.
+        key: &'static str,
+        /// The value.
+        value: f64,
+    },
+    /// The configuration has no such section (a `_2` section of the single layout).
+    #[error("the configuration has no [{0}] section")]
+    NoSection(String),
+}
+
 /// `section.key`, or `key` for a top-level parameter.
 pub fn qualified(section: &str, key: &str) -> String {
     if section.is_empty() {
@@ -150,7 +169,7 @@ pub trait Parameters: Sized {
 
     /// Sets numeric field `key`; an error for an unknown or non-numeric key or a value the
     /// kind cannot take (a fraction for a whole number).
-    fn set_f64(&mut self, key: &str, value: f64) -> Result<(), String>;
+    fn set_f64(&mut self, key: &str, value: f64) -> Result<(), ParamError>;
 
     /// The spec of field `key`.
     fn spec(key: &str) -> Option<&'static ParamSpec> {
@@ -305,7 +324,7 @@ macro_rules! parameters {
                 None
             }
 
-            fn set_f64(&mut self, key: &str, value: f64) -> Result<(), String> {
+            fn set_f64(&mut self, key: &str, value: f64) -> Result<(), $crate::params::ParamError> {
                 $(
                     if key == stringify!($field) {
                         return match <$ty as $crate::params::ParamField>::from_f64(value) {
@@ -313,11 +332,14 @@ macro_rules! parameters {
                                 self.$field = v;
                                 Ok(())
                             }
-                            None => Err(format!("{} cannot take the value {value}", stringify!($field))),
+                            None => Err($crate::params::ParamError::Value {
+                                key: stringify!($field),
+                                value,
+                            }),
                         };
                     }
                 )*
-                Err(format!("no numeric parameter `{key}`"))
+                Err($crate::params::ParamError::Unknown(key.to_string()))
             }
         }
     };

@@ -187,15 +187,12 @@ impl IdealTable {
         let k = s as usize;
         let x = s - k as f64;
         let (a, b) = (&self.nodes[k], &self.nodes[k + 1]);
-        let x2 = x * x;
-        let x3 = x2 * x;
-        let h00 = 2.0 * x3 - 3.0 * x2 + 1.0;
-        let h10 = (x3 - 2.0 * x2 + x) * self.h;
-        let h01 = -2.0 * x3 + 3.0 * x2;
-        let h11 = (x3 - x2) * self.h;
-        let d = (6.0 * x2 - 6.0 * x) * (a[0] - b[0]) / self.h
-            + (3.0 * x2 - 4.0 * x + 1.0) * a[1]
-            + (3.0 * x2 - 2.0 * x) * b[1];
+        let w = crate::interp::hermite::basis(x);
+        let h00 = w.h[0];
+        let h10 = w.d[0] * self.h;
+        let h01 = w.h[1];
+        let h11 = w.d[1] * self.h;
+        let d = w.hp[0] * (a[0] - b[0]) / self.h + w.dp[0] * a[1] + w.dp[1] * b[1];
         (
             h00 * a[0] + h10 * a[1] + h01 * b[0] + h11 * b[1],
             h00 * a[2] + h10 * a[3] + h01 * b[2] + h11 * b[3],

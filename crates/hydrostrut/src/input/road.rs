@@ -19,6 +19,21 @@ use super::InputSeries;
 use rustfft::num_complex::Complex;
 use rustfft::FftPlanner;
 
+/// A road that cannot be generated.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RoadError {
+    /// A road parameter is out of range.
+    #[error("road parameter {name} = {value} {reason}")]
+    Invalid {
+        /// Parameter name.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// What is required.
+        reason: String,
+    },
+}
+
 /// Reference spatial frequency `n0`, cycles/m.
 pub const N0: f64 = 0.1;
 
@@ -71,7 +86,7 @@ impl Road {
         dx_m: f64,
         n_max: f64,
         seed: u64,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, RoadError> {
         for (name, v) in [
             ("gd_n0", gd_n0),
             ("length", length_m),
@@ -79,19 +94,27 @@ impl Road {
             ("n_max", n_max),
         ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(format!(
-                    "road parameter {name} = {v} must be finite and positive"
-                ));
+                return Err(RoadError::Invalid {
+                    name,
+                    value: v,
+                    reason: "must be finite and positive".into(),
+                });
             }
         }
         if !(waviness.is_finite() && waviness > 0.0 && waviness < 5.0) {
-            return Err(format!("road waviness {waviness} must be between 0 and 5"));
+            return Err(RoadError::Invalid {
+                name: "waviness",
+                value: waviness,
+                reason: "must be between 0 and 5".into(),
+            });
         }
         let samples = (length_m / dx_m).ceil() as usize + 1;
         if samples > 50_000_000 {
-            return Err(format!(
-                "a road of {length_m} m at {dx_m} m spacing has too many samples"
-            ));
+            return Err(RoadError::Invalid {
+                name: "length",
+                value: length_m,
+                reason: format!("at {dx_m} m spacing gives too many samples (at most 5e7)"),
+            });
         }
         let n = samples.next_power_of_two().max(16);
         let dn = 1.0 / (n as f64 * dx_m);

@@ -31,15 +31,17 @@ fn need_positive(name: &'static str, value: f64) -> Result<(), SignalError> {
     }
 }
 
-/// Checks that a current `value` (A) of the option `name` lies in 0..=1.5 A.
+/// Checks that a current `value` (A) of the option `name` is a finite, non-negative current.
+/// Its upper limit is the valve's own `max_current_a` (the parameter table), which the strut
+/// checks at every step: a signal does not know which valve it will drive.
 pub fn check_current(name: &'static str, value: f64) -> Result<(), SignalError> {
-    if value.is_finite() && (0.0..=1.5).contains(&value) {
+    if value.is_finite() && value >= 0.0 {
         Ok(())
     } else {
         Err(SignalError {
             name,
             value,
-            reason: "must be between 0 and 1.5 A",
+            reason: "must be a finite current of at least 0 A",
         })
     }
 }
@@ -296,6 +298,10 @@ mod tests {
         let s = current_step(0.06, 0.1, 0.0, 1.2, None, 0.001).unwrap();
         assert_eq!(s.current_1_a[299], 0.0);
         assert_eq!(s.current_1_a[300], 1.2);
-        assert!(current_step(0.06, 0.1, 0.0, 1.6, None, 0.001).is_err());
+        // the signal takes any current a valve may have; the valve's own range is checked by the
+        // strut at every step (a 2 A valve can get 1.8 A)
+        assert!(current_step(0.06, 0.1, 0.0, 1.8, None, 0.001).is_ok());
+        assert!(current_step(0.06, 0.1, 0.0, -0.1, None, 0.001).is_err());
+        assert!(current_step(0.06, 0.1, 0.0, f64::NAN, None, 0.001).is_err());
     }
 }

@@ -4,7 +4,9 @@
 //! - [`ThinPlateSpline`]: scattered 2-D data, `scipy.interpolate.RBFInterpolator(kernel="thin_plate_spline")`.
 //! - [`Pchip`]: 1-D monotone piecewise cubic Hermite, `scipy.interpolate.PchipInterpolator`
 //!   (Fritsch-Carlson, MATLAB's `pchip`).
+//! - [`hermite`]: the cubic Hermite basis that PCHIP and the crate's tables share.
 
+pub mod hermite;
 pub mod pchip;
 pub mod tps;
 

@@ -133,17 +133,9 @@ impl Pchip {
         let h = self.x[k + 1] - self.x[k];
         let t = (x - self.x[k]) / h;
         let (y0, y1, d0, d1) = (self.y[k], self.y[k + 1], self.d[k] * h, self.d[k + 1] * h);
-        let t2 = t * t;
-        let t3 = t2 * t;
-        let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
-        let h10 = t3 - 2.0 * t2 + t;
-        let h01 = -2.0 * t3 + 3.0 * t2;
-        let h11 = t3 - t2;
-        let v = h00 * y0 + h10 * d0 + h01 * y1 + h11 * d1;
-        let dv = ((6.0 * t2 - 6.0 * t) * (y0 - y1)
-            + (3.0 * t2 - 4.0 * t + 1.0) * d0
-            + (3.0 * t2 - 2.0 * t) * d1)
-            / h;
+        let w = super::hermite::basis(t);
+        let v = w.h[0] * y0 + w.d[0] * d0 + w.h[1] * y1 + w.d[1] * d1;
+        let dv = (w.hp[0] * (y0 - y1) + w.dp[0] * d0 + w.dp[1] * d1) / h;
         (v, dv)
     }
 

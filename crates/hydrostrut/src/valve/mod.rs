@@ -1,20 +1,26 @@
 //! The proportional flow-control valve: its pressure-drop map and its response to the current.
 //!
-//! - [`ValveMap`]: `dp = p_strut - p_accumulator` as a function of strut velocity and effective
-//!   current, by thin-plate spline interpolation of characterisation data (Section 3.3, Fig. 7).
-//! - [`CurrentResponse`]: the first-order delay of the current seen by the map (Section 3.3,
-//!   Fig. 11: 40 ms by default, separate closing and opening time constants possible).
-//! - [`Valve`]: a map and a response with the normally-open / normally-closed convention.
+//! - [`ValveParams`] (`params`): the valve's parameters in the one parameter table;
+//! - [`ValveMap`] (`map`): `dp = p_strut - p_accumulator` as a function of strut velocity and
+//!   effective current, by thin-plate spline interpolation of characterisation data (Section
+//!   3.3, Fig. 7), in the [`MapTransform`] of `transform`, tabulated as a [`HermiteTable`]
+//!   (`table`) for speed;
+//! - [`CurrentResponse`] (`response`): the first-order delay of the current seen by the map
+//!   (Section 3.3, Fig. 11: 40 ms by default, separate closing and opening time constants);
+//! - [`Valve`] (`valve`): a map and a response with the normally-open / normally-closed
+//!   convention.
 
 mod map;
 mod params;
 mod response;
 mod table;
+mod transform;
 #[allow(clippy::module_inception)]
 mod valve;
 
-pub use map::{MapSlice, MapTransform, SliceKey, TransformKind, ValveMap};
+pub use map::{MapSlice, SliceKey, ValveMap};
 pub use params::{ValveKeys, ValveParams};
 pub use response::CurrentResponse;
 pub use table::{HermiteTable, TableRow};
+pub use transform::{MapTransform, TransformKind};
 pub use valve::{Normally, Valve, ValveSlice};

@@ -9,6 +9,8 @@
 //! time until the table deviates from the spline by at most 0.1 % of the local pressure drop
 //! on a check grid between the nodes, over the measured range.
 
+use crate::interp::hermite::{basis, Basis};
+
 /// The current-direction weights of a table evaluation, from [`HermiteTable::row`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TableRow {
@@ -27,18 +29,6 @@ pub struct HermiteTable {
     ni: usize,
     /// `[y, dy/dv, dy/di, d2y/dvdi]` per node, index `ii * nv + iv`.
     nodes: Vec<[f64; 4]>,
-}
-
-#[inline]
-fn basis(s: f64) -> ([f64; 2], [f64; 2], [f64; 2], [f64; 2]) {
-    let s2 = s * s;
-    let s3 = s2 * s;
-    // value bases for the two ends, derivative bases, and their derivatives in s
-    let h = [2.0 * s3 - 3.0 * s2 + 1.0, -2.0 * s3 + 3.0 * s2];
-    let d = [s3 - 2.0 * s2 + s, s3 - s2];
-    let hp = [6.0 * s2 - 6.0 * s, -6.0 * s2 + 6.0 * s];
-    let dp = [3.0 * s2 - 4.0 * s + 1.0, 3.0 * s2 - 2.0 * s];
-    (h, d, hp, dp)
 }
 
 impl HermiteTable {
@@ -89,7 +79,7 @@ impl HermiteTable {
         let si = ((i - self.i0) / self.hi).clamp(0.0, (self.ni - 1) as f64);
         let b = (si as usize).min(self.ni - 2);
         let t = si - b as f64;
-        let (ht, dt, _, _) = basis(t);
+        let Basis { h: ht, d: dt, .. } = basis(t);
         TableRow {
             b,
             w: [(ht[0], dt[0] * self.hi), (ht[1], dt[1] * self.hi)],
@@ -102,7 +92,12 @@ impl HermiteTable {
         let sv = ((v - self.v0) / self.hv).clamp(0.0, (self.nv - 1) as f64);
         let a = (sv as usize).min(self.nv - 2);
         let s = sv - a as f64;
-        let (hs, ds, hps, dps) = basis(s);
+        let Basis {
+            h: hs,
+            d: ds,
+            hp: hps,
+            dp: dps,
+        } = basis(s);
         let mut c = [[0.0f64; 2]; 2]; // [corner p][value, v-derivative], combined over the current
         for (q, w) in row.w.iter().enumerate() {
             let base = (row.b + q) * self.nv + a;
