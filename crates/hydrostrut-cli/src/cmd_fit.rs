@@ -34,14 +34,11 @@ pub struct SpringArgs {
     /// Starting configuration (default: the embedded test layout).
     #[arg(long)]
     config: Option<PathBuf>,
-    /// Parameters to fit, comma separated: charge_volume_m3, volume_m3 (oil), bulk_modulus_pa,
-    /// thermal_time_constant_s. The oil volume and bulk modulus enter only as their ratio: fit
-    /// one of them.
-    #[arg(
-        long,
-        value_delimiter = ',',
-        default_value = "charge_volume_m3,volume_m3,thermal_time_constant_s"
-    )]
+    /// Parameters to fit, comma separated, by field name or `section.field`: the charge volume
+    /// and thermal time constant of accumulator 1, the oil volume or bulk modulus (they enter
+    /// only as their ratio: fit one of them). Default: charge volume, oil volume, thermal time
+    /// constant.
+    #[arg(long, value_delimiter = ',')]
     parameters: Vec<String>,
     /// Print the fitted values as JSON under their configuration field names.
     #[arg(long)]
@@ -54,16 +51,15 @@ pub struct SpringArgs {
 fn spring(a: SpringArgs) -> Result<()> {
     use hydrostrut_lab::fit::{fit_spring, SpringParameter as P};
     let (cfg, dir) = config_file::load(a.config.as_deref())?;
-    let mut params = Vec::new();
-    for name in &a.parameters {
-        params.push(match name.as_str() {
-            "charge_volume_m3" => P::ChargeVolume,
-            "volume_m3" | "oil.volume_m3" => P::OilVolume,
-            "bulk_modulus_pa" | "oil.bulk_modulus_pa" => P::BulkModulus,
-            "thermal_time_constant_s" => P::ThermalTimeConstant,
-            other => bail!("--parameters: unknown parameter `{other}` (charge_volume_m3, volume_m3, bulk_modulus_pa, thermal_time_constant_s)"),
-        });
-    }
+    let params = if a.parameters.is_empty() {
+        P::DEFAULT.to_vec()
+    } else {
+        a.parameters
+            .iter()
+            .map(|n| P::parse(n))
+            .collect::<Result<Vec<_>, _>>()
+            .context("--parameters")?
+    };
     let text = std::fs::read_to_string(&a.recording)
         .with_context(|| format!("{}: cannot read", a.recording.display()))?;
     let recording = read_recording(

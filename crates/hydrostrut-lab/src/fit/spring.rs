@@ -2,10 +2,12 @@
 //! Levenberg-Marquardt least squares on the force residual ([`hydrostrut::solve`]).
 
 use super::FitError;
-use hydrostrut::config::{StrutConfig, StrutData};
+use hydrostrut::accumulator::AccumulatorParams;
+use hydrostrut::config::{StrutConfig, StrutData, OIL};
 use hydrostrut::input::InputSeries;
 use hydrostrut::simulate::simulate_collect;
 use hydrostrut::solve::{levenberg_marquardt, LmOptions};
+use hydrostrut::strut::OilParams;
 use hydrostrut::table::Table;
 
 /// A parameter of the spring fit.
@@ -22,14 +24,55 @@ pub enum SpringParameter {
 }
 
 impl SpringParameter {
+    /// Every parameter the spring fit can fit.
+    pub const ALL: [SpringParameter; 4] = [
+        Self::ChargeVolume,
+        Self::OilVolume,
+        Self::BulkModulus,
+        Self::ThermalTimeConstant,
+    ];
+
+    /// What `fit spring` fits unless told otherwise: the charge volume, the oil volume and the
+    /// thermal time constant.
+    pub const DEFAULT: [SpringParameter; 3] = [
+        Self::ChargeVolume,
+        Self::OilVolume,
+        Self::ThermalTimeConstant,
+    ];
+
+    /// The configuration section and field name.
+    pub fn qualified(self) -> (&'static str, &'static str) {
+        match self {
+            Self::ChargeVolume => ("accumulator_1", AccumulatorParams::KEYS.charge_volume_m3),
+            Self::OilVolume => (OIL, OilParams::KEYS.volume_m3),
+            Self::BulkModulus => (OIL, OilParams::KEYS.bulk_modulus_pa),
+            Self::ThermalTimeConstant => (
+                "accumulator_1",
+                AccumulatorParams::KEYS.thermal_time_constant_s,
+            ),
+        }
+    }
+
     /// The configuration field name.
     pub fn field(self) -> &'static str {
-        match self {
-            Self::ChargeVolume => "charge_volume_m3",
-            Self::OilVolume => "volume_m3",
-            Self::BulkModulus => "bulk_modulus_pa",
-            Self::ThermalTimeConstant => "thermal_time_constant_s",
-        }
+        self.qualified().1
+    }
+
+    /// The parameter named `name`: its field name, or `section.field`.
+    pub fn parse(name: &str) -> Result<Self, FitError> {
+        Self::ALL
+            .into_iter()
+            .find(|p| {
+                let (section, key) = p.qualified();
+                name == key || name == hydrostrut::params::qualified(section, key)
+            })
+            .ok_or_else(|| {
+                let known: Vec<&str> = Self::ALL.iter().map(|p| p.field()).collect();
+                FitError::Refused(format!(
+                    "unknown spring parameter `{name}` (one of {})",
+                    known.join(", ")
+                ))
+            })
     }
 
     fn get(self, c: &StrutConfig) -> f64 {
