@@ -198,6 +198,7 @@ impl Branch {
     }
 
     /// The branch's columns of a step's outputs (branch 1 or 2).
+    #[inline]
     pub fn output(
         &self,
         s: &BranchState,
@@ -232,6 +233,7 @@ impl Branch {
 
 impl Branch {
     /// A current command must lie in the valve's range `0..=max_current_a`.
+    #[inline]
     pub fn check_current(&self, time_s: f64, current_a: f64) -> Result<(), StepError> {
         let max = self.valve.params().max_current_a;
         if current_a >= 0.0 && current_a <= max {

@@ -59,6 +59,7 @@ impl Cylinder {
     }
 
     /// Displacement and velocity must be finite.
+    #[inline]
     pub fn check_kinematics(time_s: f64, input: &StrutInput) -> Result<(), StepError> {
         for (name, value) in [
             ("displacement_m", input.displacement_m),
@@ -77,6 +78,7 @@ impl Cylinder {
     }
 
     /// The step size must be finite and positive (`time_s`: the time the step starts from).
+    #[inline]
     pub fn check_step(time_s: f64, dt: f64) -> Result<(), StepError> {
         if dt.is_finite() && dt > 0.0 {
             Ok(())
@@ -91,6 +93,7 @@ impl Cylinder {
     }
 
     /// The strut pressure must stay positive: the model does not cover cavitation.
+    #[inline]
     pub fn check_cavitation(
         time_s: f64,
         p_strut_pa: f64,
@@ -113,6 +116,7 @@ impl Cylinder {
 
     /// The cylinder's part of a step's outputs: force, its spring, friction and damping parts,
     /// and the oil bookkeeping; `p_spring_pa` is the gas pressure of the first open path.
+    #[inline]
     pub fn output(&self, s: &CylinderState, input: &StrutInput, p_spring_pa: f64) -> StepOutput {
         let v = input.velocity_m_s;
         let friction = self.friction.force(v);
