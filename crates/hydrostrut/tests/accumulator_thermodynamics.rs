@@ -1,7 +1,7 @@
 //! The accumulator's energy equation against thermodynamic facts: the reference isentrope
 //! (CoolProp), the isothermal limit, a closed adiabatic cycle, and second-order convergence.
 
-mod common;
+mod harness;
 use hydrostrut::accumulator::{Accumulator, AccumulatorParams, GasMassModel, GasState};
 
 const AREA: f64 = std::f64::consts::PI * 0.016 * 0.016;
@@ -31,38 +31,15 @@ fn compress(acc: &Accumulator, v0: f64, speed: f64, dt: f64, p_end: f64) -> Vec<
     out
 }
 
+/// The remaining deviation from the reference isentrope (`tests/accuracy.rs`) is the equation
+/// of state's, not the integrator's: 100 times smaller steps give the same temperature at the
+/// same volume.
 #[test]
-fn fast_adiabatic_compression_follows_the_reference_isentrope() {
-    let r = common::reference(
-        "nitrogen_isentropes_coolprop.csv",
-        &["start_pressure_pa", "temperature_k", "pressure_pa"],
-    );
-    // From the test layout's 7 MPa to 35 MPa the gas reaches 480 K; from the full layout's
-    // 3.65 MPa, 35 MPa means 565 K, far outside the range of the BWR constants, whose c_v error
-    // there brings the deviation to 2 K: that isentrope is checked up to 25 MPa (510 K).
-    for (p0, p_max) in [(7.0e6, 35e6), (3.65e6, 25e6)] {
-        let (mut tp, mut pp) = (Vec::new(), Vec::new());
-        for k in 0..r.len() {
-            if r.column("start_pressure_pa").unwrap()[k] == p0 {
-                tp.push(r.column("temperature_k").unwrap()[k]);
-                pp.push(r.column("pressure_pa").unwrap()[k]);
-            }
-        }
-        // 1 m/s with 1 ms steps: 0.8 ml a step out of 0.16 l
+fn adiabatic_compression_does_not_depend_on_the_step() {
+    for p0 in [7.0e6, 3.65e6] {
         let acc = accumulator(p0, 0.16e-3, f64::INFINITY);
         let states = compress(&acc, 0.16e-3, 1.0, 1e-3, 35e6);
-        let mut worst = 0.0f64;
-        for s in states.iter().filter(|s| s.pressure_pa <= p_max) {
-            let t_ref = common::interp(&pp, &tp, s.pressure_pa);
-            worst = worst.max((s.temperature_k - t_ref).abs());
-        }
-        assert!(
-            worst < 1.5,
-            "from {p0} Pa: worst temperature deviation {worst} K"
-        );
         assert!(states.last().unwrap().pressure_pa >= 35e6);
-        // The remaining deviation is the equation of state's, not the integrator's: 100 times
-        // smaller steps give the same temperature at the same volume.
         let fine = compress(&acc, 0.16e-3, 1.0, 1e-5, 35e6);
         for (k, s) in states
             .iter()

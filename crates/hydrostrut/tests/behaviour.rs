@@ -7,7 +7,7 @@
 //! 1e-12 relative. A deliberate change of physics regenerates them in the same commit, and its
 //! message says why.
 
-mod common;
+mod harness;
 
 use hydrostrut::config::{Layout, StrutConfig};
 use hydrostrut::input::InputSeries;
@@ -22,13 +22,13 @@ fn check(scenario: &str, layout: Layout, method: SplitMethod) {
     let strut = cfg.build(std::path::Path::new(".")).unwrap();
     let columns = output_columns(strut.accumulators());
     let names: Vec<&str> = columns.iter().map(|c| c.0).collect();
-    let input = common::reference_with(
+    let input = harness::reference_with(
         &format!("behaviour/{scenario}_input.csv"),
         &InputSeries::REQUIRED,
         &InputSeries::OPTIONAL,
     );
     let series = InputSeries::from_table(&input).unwrap();
-    let reference = common::reference(&format!("behaviour/{scenario}_output.csv"), &names);
+    let reference = harness::reference(&format!("behaviour/{scenario}_output.csv"), &names);
     let rows = simulate_collect(&strut, &series).unwrap();
     assert_eq!(rows.len(), reference.len(), "{scenario}: number of rows");
     for (c, name) in names.iter().enumerate() {

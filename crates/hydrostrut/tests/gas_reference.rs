@@ -4,7 +4,7 @@
 //! Limits of the Cooper & Goldfrank BWR constant set, 273-350 K, up to 250 kg/m3: pressure within
 //! 0.6 %, c_v within 1.5 % up to 180 kg/m3 and 2.5 % at 250 kg/m3.
 
-mod common;
+mod harness;
 use hydrostrut::gas::Nitrogen;
 
 fn rel(a: f64, b: f64) -> f64 {
@@ -41,77 +41,6 @@ fn notes_table_pressure_and_cv() {
             g.cv_j_kg_k
         );
     }
-}
-
-#[test]
-fn coolprop_grid_pressure_and_cv() {
-    let t = common::reference(
-        "nitrogen_coolprop.csv",
-        &[
-            "temperature_k",
-            "density_kg_m3",
-            "pressure_pa",
-            "cv_j_kg_k",
-            "cv0_j_kg_k",
-        ],
-    );
-    let n = Nitrogen::default();
-    let (tk, rho, p, cv, cv0) = (
-        t.column("temperature_k").unwrap(),
-        t.column("density_kg_m3").unwrap(),
-        t.column("pressure_pa").unwrap(),
-        t.column("cv_j_kg_k").unwrap(),
-        t.column("cv0_j_kg_k").unwrap(),
-    );
-    let mut checked = 0;
-    for k in 0..t.len() {
-        let g = n.point(tk[k], 1.0 / rho[k]);
-        // ideal-gas heat capacity: Younglove's correlation (with this set's R = 8.314/28.013)
-        // and the reference equation's agree to 0.15 % (0.1 % at 300 K)
-        assert!(
-            rel(g.cv0_j_kg_k, cv0[k]) < 1.5e-3,
-            "c_v0 at {} K: {} vs {}",
-            tk[k],
-            g.cv0_j_kg_k,
-            cv0[k]
-        );
-        if (273.0..=350.0).contains(&tk[k]) {
-            assert!(
-                rel(g.pressure_pa, p[k]) < 0.006,
-                "P at {} K {} kg/m3: {} vs {}",
-                tk[k],
-                rho[k],
-                g.pressure_pa,
-                p[k]
-            );
-            let tol = if rho[k] <= 180.0 { 0.015 } else { 0.025 };
-            assert!(
-                rel(g.cv_j_kg_k, cv[k]) < tol,
-                "c_v at {} K {} kg/m3: {} vs {}",
-                tk[k],
-                rho[k],
-                g.cv_j_kg_k,
-                cv[k]
-            );
-            checked += 1;
-        } else {
-            // outside that range (250 K, 400-450 K, reached in fast compressions) the set stays
-            // within 0.6 % in pressure; c_v drifts to 3.2 % at 450 K, 250 kg/m3
-            assert!(
-                rel(g.pressure_pa, p[k]) < 0.006,
-                "P at {} K {} kg/m3",
-                tk[k],
-                rho[k]
-            );
-            assert!(
-                rel(g.cv_j_kg_k, cv[k]) < 0.035,
-                "c_v at {} K {} kg/m3",
-                tk[k],
-                rho[k]
-            );
-        }
-    }
-    assert!(checked >= 50);
 }
 
 #[test]

@@ -1,7 +1,7 @@
 //! Brent's root finder and bounded minimiser against SciPy (`scripts/reference/solvers.py`):
 //! the same iterates, so the same answer and evaluation counts.
 
-mod common;
+mod harness;
 use hydrostrut::solve::{brent, fminbnd, BrentOptions, FminbndOptions};
 
 fn function(k: usize, x: f64) -> f64 {
@@ -27,7 +27,7 @@ const BOUNDS: [(f64, f64); 6] = [
 
 #[test]
 fn brent_and_fminbnd_match_scipy() {
-    let r = common::reference(
+    let r = harness::reference(
         "solvers_scipy.csv",
         &["function", "kind", "x", "evaluations"],
     );
