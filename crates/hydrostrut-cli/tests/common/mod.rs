@@ -1,0 +1,61 @@
+//! The fixture of the CLI tests: a fresh folder to run `hydrostrut` in, with helpers that run a
+//! command and check its outcome, so that each test states only what it is about.
+#![allow(dead_code)]
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+/// A temporary working folder, removed at the end of the test.
+pub struct Dir {
+    tmp: tempfile::TempDir,
+}
+
+impl Dir {
+    /// A new empty folder.
+    pub fn new() -> Self {
+        Self {
+            tmp: tempfile::tempdir().unwrap(),
+        }
+    }
+
+    /// The folder.
+    pub fn path(&self) -> &Path {
+        self.tmp.path()
+    }
+
+    /// Runs `hydrostrut args` in the folder.
+    pub fn run(&self, args: &[&str]) -> Output {
+        Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
+            .args(args)
+            .current_dir(self.path())
+            .output()
+            .expect("runs")
+    }
+
+    /// Runs `hydrostrut args` and requires success (showing its messages otherwise).
+    pub fn ok(&self, args: &[&str]) -> Output {
+        let o = self.run(args);
+        assert!(o.status.success(), "hydrostrut {args:?}: {}", stderr(&o));
+        o
+    }
+
+    /// Writes `text` into the file `name` of the folder.
+    pub fn write(&self, name: &str, text: impl AsRef<[u8]>) {
+        std::fs::write(self.path().join(name), text).unwrap()
+    }
+
+    /// The text of the file `name` of the folder.
+    pub fn read(&self, name: &str) -> String {
+        std::fs::read_to_string(self.path().join(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+    }
+}
+
+/// The standard error of a run.
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).to_string()
+}
+
+/// The standard output of a run.
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).to_string()
+}

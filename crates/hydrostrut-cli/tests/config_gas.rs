@@ -1,0 +1,111 @@
+//! `hydrostrut config` and `hydrostrut gas`, and configuration errors named by field.
+
+mod common;
+
+use common::{stderr, Dir};
+
+#[test]
+fn config_prints_commented_toml_with_units() {
+    let d = Dir::new();
+    let o = d.run(&["config"]);
+    assert!(o.status.success());
+    let text = String::from_utf8(o.stdout).unwrap();
+    for key in [
+        "charge_pressure_pa",
+        "charge_volume_m3",
+        "thermal_time_constant_s",
+        "ambient_temperature_k",
+        "bulk_modulus_pa",
+    ] {
+        assert!(text.contains(&format!("\n{key} = ")), "{key} missing");
+    }
+    assert!(text.contains("[Pa]") && text.contains("[m3]"));
+    // and it runs as a configuration
+    d.write("c.toml", &text);
+    d.run(&[
+        "input",
+        "sine",
+        "--amplitude",
+        "0.02",
+        "--frequency",
+        "1",
+        "--output",
+        "in.csv",
+    ]);
+    d.ok(&[
+        "simulate", "--config", "c.toml", "--input", "in.csv", "--output", "out.csv",
+    ]);
+}
+
+#[test]
+fn gas_json_has_the_documented_keys() {
+    let d = Dir::new();
+    let o = d.ok(&[
+        "gas",
+        "--temperature",
+        "293.15",
+        "--density",
+        "100",
+        "--json",
+    ]);
+    let j: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let p = j["pressure_pa"].as_f64().unwrap();
+    assert!((p / 8.68087e6 - 1.0).abs() < 0.006, "{p}");
+    let cv = j["cv_j_kg_k"].as_f64().unwrap();
+    assert!((cv / 763.31 - 1.0).abs() < 0.015);
+    assert!(j["cv0_j_kg_k"].as_f64().unwrap() > 700.0);
+    assert!(j["dp_dt_pa_k"].as_f64().unwrap() > 0.0);
+    let o = d.run(&[
+        "gas",
+        "--temperature",
+        "293.15",
+        "--specific-volume",
+        "0.01",
+    ]);
+    assert!(o.status.success());
+    let o = d.run(&["gas", "--temperature", "-3", "--density", "100"]);
+    assert!(!o.status.success() && stderr(&o).contains("temperature"));
+}
+
+#[test]
+fn configuration_errors_name_the_field() {
+    let d = Dir::new();
+    let text = String::from_utf8(d.run(&["config"]).stdout).unwrap();
+    std::fs::write(
+        d.path().join("c.toml"),
+        text.replace("charge_volume_m3 = 0.00016", "charge_volume_m3 = -1.0"),
+    )
+    .unwrap();
+    d.run(&[
+        "input",
+        "sine",
+        "--amplitude",
+        "0.02",
+        "--frequency",
+        "1",
+        "--output",
+        "in.csv",
+    ]);
+    let o = d.run(&[
+        "simulate", "--config", "c.toml", "--input", "in.csv", "--output", "o.csv",
+    ]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("accumulator_1.charge_volume_m3"),
+        "{}",
+        stderr(&o)
+    );
+    std::fs::write(
+        d.path().join("c.toml"),
+        text.replace("[oil]", "[oil]\nviscosity_pa_s = 0.04"),
+    )
+    .unwrap();
+    let o = d.run(&[
+        "simulate", "--config", "c.toml", "--input", "in.csv", "--output", "o.csv",
+    ]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("viscosity_pa_s"),
+        "{}",
+        stderr(&o)
+    );
+}

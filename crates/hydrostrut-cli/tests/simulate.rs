@@ -1,0 +1,180 @@
+//! `hydrostrut simulate`: every column, the derived velocity, the full layout, and input files that fail with file, row and column named and nothing written.
+
+mod common;
+
+use common::{stderr, Dir};
+
+#[test]
+fn triangle_then_simulate_writes_every_column() {
+    let d = Dir::new();
+    d.ok(&[
+        "input",
+        "triangle",
+        "--amplitude",
+        "0.04",
+        "--velocity",
+        "0.4",
+        "--cycles",
+        "1",
+        "--current",
+        "0.6",
+        "--output",
+        "tri.csv",
+    ]);
+    d.ok(&[
+        "simulate", "--input", "tri.csv", "--output", "out.csv", "--plot", "f.svg",
+    ]);
+    let text = d.read("out.csv");
+    let header = text.lines().next().unwrap();
+    for c in [
+        "time_s",
+        "displacement_m",
+        "velocity_m_s",
+        "force_n",
+        "p_strut_pa",
+        "p_gas_1_pa",
+        "t_gas_1_k",
+        "dp_valve_1_pa",
+        "current_eff_1_a",
+        "friction_n",
+    ] {
+        assert!(
+            header.split(',').any(|h| h == c),
+            "{c} missing from {header}"
+        );
+    }
+    assert_eq!(text.lines().count(), 402); // header + 0.4 s at 1 ms + 1
+    assert!(d.path().join("f.svg").exists() && d.path().join("f_vs_displacement.svg").exists());
+}
+
+#[test]
+fn simulate_derives_velocity_when_the_input_has_none() {
+    let d = Dir::new();
+    let mut csv = String::from("time_s,displacement_m,current_1_a\n");
+    for k in 0..=100 {
+        let t = k as f64 * 0.001;
+        csv.push_str(&format!("{t},{},0.3\n", -0.1 * t));
+    }
+    d.write("in.csv", csv);
+    let o = d.ok(&["simulate", "--input", "in.csv", "--output", "out.csv"]);
+    assert!(stderr(&o).contains("central differences"));
+    let text = d.read("out.csv");
+    let row: Vec<f64> = text
+        .lines()
+        .nth(50)
+        .unwrap()
+        .split(',')
+        .map(|s| s.parse().unwrap())
+        .collect();
+    assert!((row[2] + 0.1).abs() < 1e-9, "velocity {}", row[2]);
+}
+
+fn expect_failure(input: &str, needles: &[&str]) {
+    let d = Dir::new();
+    d.write("bad.csv", input);
+    let o = d.run(&["simulate", "--input", "bad.csv", "--output", "out.csv"]);
+    assert!(!o.status.success());
+    let e = stderr(&o);
+    for n in needles {
+        assert!(e.contains(n), "`{n}` not in: {e}");
+    }
+    assert!(!e.contains("panicked"), "{e}");
+    // no output, not even a partial or temporary one
+    let left: Vec<_> = std::fs::read_dir(d.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(left.len(), 1, "files left: {left:?}");
+}
+
+#[test]
+fn bad_input_files_name_file_row_and_column() {
+    expect_failure(
+        "time_s,current_1_a\n0,0\n0.001,0\n",
+        &["bad.csv", "missing column `displacement_m`"],
+    );
+    expect_failure(
+        "time_s,displacement_m,current_1_a\n0,0,0\n0.001,x,0\n",
+        &["bad.csv", "row 3", "displacement_m", "not a number"],
+    );
+    expect_failure(
+        "time_s,displacement_m,current_1_a\n0,0,0\n0.001,inf,0\n",
+        &["row 3", "not a finite number"],
+    );
+    expect_failure(
+        "time_s,displacement_m,current_1_a\n0,0,0\n0.002,0,0\n0.001,0,0\n",
+        &["row 4", "time_s", "does not increase"],
+    );
+    expect_failure(
+        "time_s,displacement_m,current_1_a\n0,0,0\n0.001,0,2.0\n",
+        &["t = 0.001 s", "current 2 A"],
+    );
+    // failing half-way through a run leaves no output either: cavitation in rebound at 1.2 A
+    let mut csv = String::from("time_s,displacement_m,velocity_m_s,current_1_a\n");
+    for k in 0..=100 {
+        let t = k as f64 * 0.001;
+        csv.push_str(&format!("{t},{},0.6,1.2\n", 0.6 * t));
+    }
+    expect_failure(&csv, &["cavitate", "t = "]);
+}
+
+#[test]
+fn full_layout_simulation_writes_both_accumulators() {
+    let d = Dir::new();
+    let o = d.run(&["config", "--layout", "full"]);
+    assert!(o.status.success());
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        text.contains("[accumulator_2]")
+            && text.contains("normally = \"closed\"")
+            && text.contains("[flow_split]")
+    );
+    d.write("full.toml", &text);
+    d.ok(&[
+        "input",
+        "triangle",
+        "--amplitude",
+        "0.04",
+        "--velocity",
+        "0.4",
+        "--current",
+        "0.9",
+        "--current-2",
+        "0.6",
+        "--output",
+        "in.csv",
+    ]);
+    let input = d.read("in.csv");
+    assert!(input.lines().next().unwrap().ends_with(",current_2_a"));
+    d.ok(&[
+        "simulate",
+        "--config",
+        "full.toml",
+        "--input",
+        "in.csv",
+        "--output",
+        "out.csv",
+    ]);
+    let out = d.read("out.csv");
+    let header: Vec<&str> = out.lines().next().unwrap().split(',').collect();
+    for c in [
+        "p_gas_2_pa",
+        "t_gas_2_k",
+        "dp_valve_2_pa",
+        "q_1_m3_s",
+        "q_2_m3_s",
+        "equilibrium_error_pa",
+    ] {
+        assert!(header.contains(&c), "{c} missing");
+    }
+    let e = header
+        .iter()
+        .position(|h| *h == "equilibrium_error_pa")
+        .unwrap();
+    let worst = out
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(e).unwrap().parse::<f64>().unwrap())
+        .fold(0.0, f64::max);
+    assert!(worst <= 0.1, "equilibrium error {worst}");
+}
