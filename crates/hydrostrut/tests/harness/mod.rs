@@ -4,6 +4,8 @@
 //! tolerance it must meet, so that the figures the report prints (and the README quotes) and the
 //! limits the tests assert are one computation.
 #![allow(dead_code, unused_imports)]
+// index loops over reference rows mirror the tables they read
+#![allow(clippy::needless_range_loop)]
 
 mod checks;
 
