@@ -8,7 +8,7 @@
 //! - [`fit`]: the valve map, the friction table and the spring parameters from recordings
 //!   (Sections 3.3-3.4), with the one recording reader;
 //! - [`compare`]: the model against a measured recording;
-//! - [`bench`]: the fixed benchmark scenario behind `hydrostrut bench` and the criterion
+//! - [`bench`](mod@bench): the fixed benchmark scenario behind `hydrostrut bench` and the criterion
 //!   benchmarks.
 #![warn(missing_docs)]
 
