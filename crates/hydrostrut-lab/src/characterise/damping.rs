@@ -18,13 +18,14 @@ pub struct DampingCurve {
     pub frequency_hz: f64,
     /// Velocity, m/s.
     pub velocity_m_s: Vec<f64>,
-    /// Damping force `-A dp_valve`, N.
+    /// Damping force, N: the step output `damping_force_n` (force less the gas spring of the
+    /// first open path and friction, `-A (p_strut - P_gas)`).
     pub force_n: Vec<f64>,
 }
 
 /// Damping characteristics (Figure 22): for the soft spring (every path open; the single path
 /// of the test layout) and, in the full layout, the stiff spring (accumulator 1 alone), at each
-/// damping current, the force `-A dp_valve` over one period of a sine of `amplitude` (m) at
+/// damping current, the damping force of the step output over one period of a sine of `amplitude` (m) at
 /// `frequency` (Hz). A sine whose rebound would cavitate the oil is repeated at half the
 /// frequency, up to four times.
 pub fn damping(
@@ -51,23 +52,13 @@ pub fn damping(
                 match simulate_collect(strut, &series) {
                     Ok(rows) => {
                         let half = rows.len() / 2;
-                        let a = strut.area_m2();
                         out.push(DampingCurve {
                             paths,
                             current_a: i_d,
                             frequency_hz: f,
                             velocity_m_s: rows[half..].iter().map(|o| o.velocity_m_s).collect(),
-                            force_n: rows[half..]
-                                .iter()
-                                .map(|o| {
-                                    -a * (o.p_strut_pa
-                                        - if o.q_1_m3_s != 0.0 || strut.accumulators() == 1 {
-                                            o.p_gas_1_pa
-                                        } else {
-                                            o.p_gas_2_pa
-                                        })
-                                })
-                                .collect(),
+                            // the step's own definition of the damping force (one definition)
+                            force_n: rows[half..].iter().map(|o| o.damping_force_n).collect(),
                         });
                         break;
                     }
