@@ -64,6 +64,35 @@ fn gas(
     Ok(d.unbind())
 }
 
+/// The one parameter table: every configuration parameter's section, key, unit, kind, default
+/// (as declared), bounds, meaning and source, in file order.
+#[pyfunction]
+fn parameter_table(py: Python<'_>) -> PyResult<Vec<Py<PyDict>>> {
+    use hydrostrut::params::Kind;
+    hydrostrut::config::parameters()
+        .map(|p| {
+            let s = p.spec;
+            let d = PyDict::new(py);
+            d.set_item("section", p.section)?;
+            d.set_item("key", s.key)?;
+            d.set_item("unit", s.unit)?;
+            let kind = match s.kind {
+                Kind::Real => "real".to_string(),
+                Kind::Integer => "integer".to_string(),
+                Kind::Text => "text".to_string(),
+                Kind::Choice(names) => format!("one of {}", names.join(", ")),
+            };
+            d.set_item("kind", kind)?;
+            d.set_item("default", s.default)?;
+            d.set_item("min", s.bound.min())?;
+            d.set_item("max", s.bound.max())?;
+            d.set_item("meaning", s.meaning)?;
+            d.set_item("source", s.source)?;
+            Ok(d.unbind())
+        })
+        .collect()
+}
+
 /// Name, unit and meaning of the output columns of a strut with 1 or 2 accumulators.
 #[pyfunction]
 fn output_table(accumulators: usize) -> Vec<(String, String, String)> {
@@ -236,6 +265,7 @@ fn _hydrostrut(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(default_config, m)?)?;
     m.add_function(wrap_pyfunction!(gas, m)?)?;
     m.add_function(wrap_pyfunction!(output_table, m)?)?;
+    m.add_function(wrap_pyfunction!(parameter_table, m)?)?;
     m.add_class::<Strut>()?;
     Ok(())
 }

@@ -58,6 +58,20 @@ def test_configuration_as_dict_and_errors_as_exceptions():
         s.step(1e-3, 0.0, 0.0, current_1_a=2.0)
 
 
+def test_every_configuration_field_is_in_the_parameter_table():
+    table = {(p["section"], p["key"]): p for p in hydrostrut.parameter_table()}
+    cfg = hydrostrut.default_config("full")
+    for section, value in cfg.items():
+        if isinstance(value, dict):
+            for key in value:
+                assert (section, key) in table, f"{section}.{key}"
+        else:
+            assert ("", section) in table, section
+    p = table[("accumulator_1", "charge_pressure_pa")]
+    assert p["unit"] == "Pa" and p["min"] == 0.0 and p["kind"] == "real"
+    assert table[("flow_split", "paper_max_evaluations")]["kind"] == "integer"
+
+
 def test_stepper_equals_whole_run_simulation():
     t, x, v = sine()
     i1 = np.full_like(t, 0.6)

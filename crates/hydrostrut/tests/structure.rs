@@ -90,3 +90,81 @@ fn the_core_reads_files_and_prints_only_in_io() {
         }
     }
 }
+
+/// The Python stubs' types of the configuration dict, generated from the parameter table.
+fn config_stubs() -> String {
+    use hydrostrut::config::{sections, LAYOUT};
+    use hydrostrut::params::{Kind, ParamSpec};
+    fn py_type(spec: &ParamSpec) -> String {
+        match spec.kind {
+            Kind::Real => "float".into(),
+            Kind::Integer => "int".into(),
+            Kind::Text => "str".into(),
+            Kind::Choice(names) => {
+                let quoted: Vec<String> = names.iter().map(|n| format!("\"{n}\"")).collect();
+                format!("Literal[{}]", quoted.join(", "))
+            }
+        }
+    }
+    fn class_name(section: &str) -> String {
+        let mut out = String::new();
+        for part in section.split('_') {
+            let mut c = part.chars();
+            if let Some(f) = c.next() {
+                out.extend(f.to_uppercase());
+                out.push_str(c.as_str());
+            }
+        }
+        out + "Section"
+    }
+    let doc = |spec: &ParamSpec| {
+        format!("{} [{}]; default: {}", spec.meaning, spec.unit, spec.source).replace('"', "'")
+    };
+    let mut s = String::from(
+        "\"\"\"Types of the configuration dict, generated from hydrostrut's parameter table.\n\n\
+         Regenerate: HYDROSTRUT_BLESS=1 cargo test -p hydrostrut --test structure\n\"\"\"\n\n\
+         from typing import Literal, TypedDict\n",
+    );
+    let mut fields = vec![format!(
+        "    {}: {}\n    \"\"\"{}\"\"\"\n",
+        LAYOUT.key,
+        py_type(&LAYOUT),
+        doc(&LAYOUT)
+    )];
+    for (section, specs) in sections().into_iter().skip(1) {
+        let name = class_name(section);
+        s.push_str(&format!(
+            "\nclass {name}(TypedDict):\n    \"\"\"[{section}]\"\"\"\n\n"
+        ));
+        for spec in specs {
+            s.push_str(&format!(
+                "    {}: {}\n    \"\"\"{}\"\"\"\n",
+                spec.key,
+                py_type(spec),
+                doc(spec)
+            ));
+        }
+        fields.push(format!("    {section}: {name}\n"));
+    }
+    s.push_str("\nclass StrutConfigDict(TypedDict, total=False):\n    \"\"\"A strut configuration, as default_config() returns it.\"\"\"\n\n");
+    for f in fields {
+        s.push_str(&f);
+    }
+    s
+}
+
+#[test]
+fn the_python_stubs_list_every_parameter_of_the_table() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../hydrostrut-py/python/hydrostrut/_config_types.pyi");
+    let want = config_stubs();
+    if std::env::var_os("HYDROSTRUT_BLESS").is_some() {
+        std::fs::write(&path, &want).unwrap();
+    }
+    let have = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        have == want,
+        "{} is not what the parameter table gives: regenerate it with HYDROSTRUT_BLESS=1 cargo test -p hydrostrut --test structure",
+        path.display()
+    );
+}

@@ -10,6 +10,20 @@ are negative. See the repository README for the model and the sign convention.
     True
 """
 
-from ._hydrostrut import HydrostrutError, Strut, default_config, gas, output_table
+from ._hydrostrut import (
+    HydrostrutError,
+    Strut,
+    default_config,
+    gas,
+    output_table,
+    parameter_table,
+)
 
-__all__ = ["HydrostrutError", "Strut", "default_config", "gas", "output_table"]
+__all__ = [
+    "HydrostrutError",
+    "Strut",
+    "default_config",
+    "gas",
+    "output_table",
+    "parameter_table",
+]

@@ -6,11 +6,17 @@ from typing import Any, Dict, List, Optional, Tuple, Union
 import numpy as np
 import numpy.typing as npt
 
+from ._config_types import StrutConfigDict
+
 class HydrostrutError(Exception):
     """A bad configuration, a bad input, or a state the model does not cover."""
 
-def default_config(layout_name: str = "single") -> Dict[str, Any]:
+def default_config(layout_name: str = "single") -> StrutConfigDict:
     """The default configuration of a layout ("single" or "full") as a dict."""
+
+def parameter_table() -> List[Dict[str, Any]]:
+    """Every configuration parameter: section, key, unit, kind, default, min, max, meaning,
+    source (the table the configuration, the FMU and these stubs are made from)."""
 
 def gas(
     temperature_k: float,
@@ -27,7 +33,7 @@ class Strut:
 
     def __init__(
         self,
-        config: Union[None, Dict[str, Any], str, os.PathLike] = None,
+        config: Union[None, StrutConfigDict, Dict[str, Any], str, os.PathLike] = None,
         *,
         layout: str = "single",
         base_dir: Union[None, str, os.PathLike] = None,

@@ -1,0 +1,124 @@
+"""Types of the configuration dict, generated from hydrostrut's parameter table.
+
+Regenerate: HYDROSTRUT_BLESS=1 cargo test -p hydrostrut --test structure
+"""
+
+from typing import Literal, TypedDict
+
+class StrutSection(TypedDict):
+    """[strut]"""
+
+    piston_diameter_m: float
+    """piston diameter; its area serves both rod force and displaced volume [m]; default: paper, Section 1: 32 mm"""
+    atmospheric_pressure_pa: float
+    """pressure outside the rod and at oil filling; 0 gives the paper's Eq. (1) literally [Pa]; default: standard atmosphere"""
+
+class OilSection(TypedDict):
+    """[oil]"""
+
+    volume_m3: float
+    """oil volume the unit was filled with (V_oil of Eq. 8), lumped with the accumulators [m3]; default: paper, Section 2: 190 ml"""
+    bulk_modulus_pa: float
+    """effective bulk modulus of the oil (beta of Eq. 8); air in the oil lowers it [Pa]; default: assumed: 1.5 GPa, mineral oil ISO VG 46 (Shell Tellus S2 V46) 1.4-1.8 GPa"""
+    strut_side_volume_m3: float
+    """oil between piston and valves: the only spring when every valve blocks [m3]; default: assumed: 0.12 l"""
+
+class Accumulator1Section(TypedDict):
+    """[accumulator_1]"""
+
+    charge_pressure_pa: float
+    """nitrogen charge pressure, absolute [Pa]; default: paper: 7 MPa (test layout, Section 2); 3.65 MPa in both accumulators of the full layout (Section 5.3)"""
+    charge_volume_m3: float
+    """gas volume at charge (V_0 of Eq. 7) [m3]; default: assumed 0.16 l for the test unit (not given); full layout: 0.11 l (accumulator 1) and 0.16 l (accumulator 2), paper Section 5.3"""
+    thermal_time_constant_s: float
+    """thermal time constant of Eq. (3): inf adiabatic, 0 isothermal [s]; default: assumed: 3 s, within the 1-10 s that Pourmovahed & Otis report for accumulators"""
+    ambient_temperature_k: float
+    """ambient (wall) temperature T_s, also the charge temperature [K]; default: assumed: 293.15 K"""
+    gas_mass_model: Literal["real_gas", "ideal_gas"]
+    """gas mass from the charge state: 'real_gas' (BWR) or 'ideal_gas' (the paper's Eq. 6) [-]; default: real gas, consistent with the BWR spring"""
+
+class Valve1Section(TypedDict):
+    """[valve_1]"""
+
+    map_file: str
+    """valve map CSV (velocity_m_s,current_a,pressure_drop_pa; current as damping current), or 'embedded' (synthetic) [-]; default: scripts/generate_default_data.py"""
+    map_transform: Literal["none", "asinh"]
+    """interpolate 'asinh'(dp / scale) or 'none' (the paper's direct spline) [-]; default: asinh: monotonic on lock-up data"""
+    map_transform_scale_pa: float
+    """scale of the asinh transform: linear below, logarithmic above [Pa]; default: 0.1 MPa"""
+    normally: Literal["open", "closed"]
+    """'open': no current gives the lowest damping; 'closed': no current blocks (damping current = max_current_a - current) [-]; default: open for valve 1 (the paper's V1, the tested valve); closed for valve 2 (the paper's V2: the fail-safe)"""
+    closing_time_constant_s: float
+    """first-order time constant when the damping current rises [s]; default: paper, Section 3.3: 40 ms"""
+    opening_time_constant_s: float
+    """first-order time constant when the damping current falls [s]; default: paper, Section 3.3: 40 ms (measured 8-12 ms)"""
+    max_current_a: float
+    """largest current; commands outside 0..max are errors; the damping current that blocks [A]; default: paper, Section 1: 1.5 A"""
+    blocking_threshold_a: float
+    """effective damping current from which the valve passes no flow [A]; default: 1.35 A, between the highest characterised 1.2 A and 1.5 A"""
+
+class Accumulator2Section(TypedDict):
+    """[accumulator_2]"""
+
+    charge_pressure_pa: float
+    """nitrogen charge pressure, absolute [Pa]; default: paper: 7 MPa (test layout, Section 2); 3.65 MPa in both accumulators of the full layout (Section 5.3)"""
+    charge_volume_m3: float
+    """gas volume at charge (V_0 of Eq. 7) [m3]; default: assumed 0.16 l for the test unit (not given); full layout: 0.11 l (accumulator 1) and 0.16 l (accumulator 2), paper Section 5.3"""
+    thermal_time_constant_s: float
+    """thermal time constant of Eq. (3): inf adiabatic, 0 isothermal [s]; default: assumed: 3 s, within the 1-10 s that Pourmovahed & Otis report for accumulators"""
+    ambient_temperature_k: float
+    """ambient (wall) temperature T_s, also the charge temperature [K]; default: assumed: 293.15 K"""
+    gas_mass_model: Literal["real_gas", "ideal_gas"]
+    """gas mass from the charge state: 'real_gas' (BWR) or 'ideal_gas' (the paper's Eq. 6) [-]; default: real gas, consistent with the BWR spring"""
+
+class Valve2Section(TypedDict):
+    """[valve_2]"""
+
+    map_file: str
+    """valve map CSV (velocity_m_s,current_a,pressure_drop_pa; current as damping current), or 'embedded' (synthetic) [-]; default: scripts/generate_default_data.py"""
+    map_transform: Literal["none", "asinh"]
+    """interpolate 'asinh'(dp / scale) or 'none' (the paper's direct spline) [-]; default: asinh: monotonic on lock-up data"""
+    map_transform_scale_pa: float
+    """scale of the asinh transform: linear below, logarithmic above [Pa]; default: 0.1 MPa"""
+    normally: Literal["open", "closed"]
+    """'open': no current gives the lowest damping; 'closed': no current blocks (damping current = max_current_a - current) [-]; default: open for valve 1 (the paper's V1, the tested valve); closed for valve 2 (the paper's V2: the fail-safe)"""
+    closing_time_constant_s: float
+    """first-order time constant when the damping current rises [s]; default: paper, Section 3.3: 40 ms"""
+    opening_time_constant_s: float
+    """first-order time constant when the damping current falls [s]; default: paper, Section 3.3: 40 ms (measured 8-12 ms)"""
+    max_current_a: float
+    """largest current; commands outside 0..max are errors; the damping current that blocks [A]; default: paper, Section 1: 1.5 A"""
+    blocking_threshold_a: float
+    """effective damping current from which the valve passes no flow [A]; default: 1.35 A, between the highest characterised 1.2 A and 1.5 A"""
+
+class FlowSplitSection(TypedDict):
+    """[flow_split]"""
+
+    method: Literal["brent", "paper"]
+    """'brent': root of the signed equilibrium residual; 'paper': fminbnd on |residual| over the flow fraction, then inter-accumulator flow (Eq. 14) [-]; default: brent"""
+    tolerance_pa: float
+    """equilibrium residual at which the solver stops [Pa]; default: 0.01 Pa"""
+    paper_threshold_pa: float
+    """paper method: residual above which the inter-accumulator stage runs [Pa]; default: paper, Section 5.2: 10 Pa"""
+    paper_max_evaluations: int
+    """paper method: evaluations of each minimisation at most [-]; default: paper, Section 5.1: 500"""
+
+class FrictionSection(TypedDict):
+    """[friction]"""
+
+    table_file: str
+    """friction CSV (velocity_m_s,friction_n), or 'embedded' (synthetic) [-]; default: scripts/generate_default_data.py"""
+
+class StrutConfigDict(TypedDict, total=False):
+    """A strut configuration, as default_config() returns it."""
+
+    layout: Literal["single", "full"]
+    """'single' (one accumulator and valve: the paper's test layout) or 'full' (two: the 4S4CVD) [-]; default: paper, Fig. 2"""
+    strut: StrutSection
+    oil: OilSection
+    accumulator_1: Accumulator1Section
+    valve_1: Valve1Section
+    accumulator_2: Accumulator2Section
+    valve_2: Valve2Section
+    flow_split: FlowSplitSection
+    friction: FrictionSection
