@@ -72,23 +72,7 @@ pub struct StrutConfig {
     pub friction: FrictionSection,
 }
 
-/// Section names of the configuration file, each the `section` of its parameters' messages.
-pub const STRUT: &str = "strut";
-/// The `[oil]` section.
-pub const OIL: &str = "oil";
-/// The `[flow_split]` section.
-pub const FLOW_SPLIT: &str = "flow_split";
-/// The `[friction]` section.
-pub const FRICTION: &str = "friction";
-
-/// The sections of accumulator `n` and valve `n` (1 or 2).
-pub fn branch_sections(n: usize) -> (&'static str, &'static str) {
-    if n == 1 {
-        ("accumulator_1", "valve_1")
-    } else {
-        ("accumulator_2", "valve_2")
-    }
-}
+pub use crate::params::{branch_sections, FLOW_SPLIT, FRICTION, OIL, STRUT};
 
 crate::choice_parameter!(Layout, ["single", "full"]);
 

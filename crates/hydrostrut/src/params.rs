@@ -10,6 +10,25 @@
 
 use crate::error::ConfigError;
 
+/// The `[strut]` section. Section names of the configuration file also name its parameters in
+/// messages (`section.key`).
+pub const STRUT: &str = "strut";
+/// The `[oil]` section.
+pub const OIL: &str = "oil";
+/// The `[flow_split]` section.
+pub const FLOW_SPLIT: &str = "flow_split";
+/// The `[friction]` section.
+pub const FRICTION: &str = "friction";
+
+/// The sections of accumulator `n` and valve `n` (1 or 2).
+pub fn branch_sections(n: usize) -> (&'static str, &'static str) {
+    if n == 1 {
+        ("accumulator_1", "valve_1")
+    } else {
+        ("accumulator_2", "valve_2")
+    }
+}
+
 /// What values a parameter takes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {

@@ -89,7 +89,7 @@ impl Branch {
         area_m2: f64,
         kappa_m3_pa: f64,
     ) -> Result<Self, ConfigError> {
-        let (acc_section, valve_section) = crate::config::branch_sections(number);
+        let (acc_section, valve_section) = crate::params::branch_sections(number);
         let acc = Accumulator::with_prefix(p.accumulator, acc_section)?;
         let valve = Valve::new(p.map.clone(), p.valve.clone(), area_m2, valve_section)?;
         Ok(Self {

@@ -11,10 +11,10 @@
 //! `-A (P_gas - p_atm)` of the first open path, friction, and the rest (damping).
 
 use super::{StepOutput, StrutInput, StrutParams};
-use crate::config::{FLOW_SPLIT, OIL, STRUT};
 use crate::error::{ConfigError, StepError};
 use crate::friction::FrictionCurve;
 use crate::params::Parameters;
+use crate::params::{FLOW_SPLIT, OIL, STRUT};
 
 /// The part of a strut that both layouts share.
 #[derive(Debug, Clone)]
