@@ -2,6 +2,21 @@
 //! packaged configuration, parameters, initialisation, steps, saved states. Every method returns
 //! a `Result` whose error message the FFI layer logs; nothing here touches a raw pointer.
 //!
+//! ## Inputs over a communication step
+//! A standard co-simulation master sets the inputs at `t_k`, then calls `fmi2DoStep(t_k, h)`.
+//! The inputs set are the values at `t_k`; the strut steps to `t_k + h` along the inputs' own
+//! trajectory, carried over the step as a Taylor polynomial:
+//!
+//! ```text
+//! u(t_k + h) = u_k + h u'_k + h^2/2 u''_k
+//! ```
+//!
+//! with the derivatives the master sends (`fmi2SetRealInputDerivatives`, orders 1 and 2), or
+//! else: for the displacement `x' = v` (the velocity input) and `x''` the velocity's rate; for
+//! the velocity, the derivatives of the polynomial through its last three samples (two: a line;
+//! one: held). The valve currents are held over the step (zero-order hold), as the valves see
+//! their commands.
+//!
 //! ```text
 //! Instantiated --enter_initialization--> Initialization --exit_initialization--> Stepping
 //!       ^                                                                  |  do_step
@@ -9,7 +24,7 @@
 //! ```
 
 use crate::variables::{self, Causality, Variable};
-use hydrostrut::config::StrutConfig;
+use hydrostrut::config::{StrutConfig, StrutData};
 use hydrostrut::input::StrutInput;
 use hydrostrut::strut::{StepOutput, Strut, StrutModel, StrutState};
 use std::path::{Path, PathBuf};
@@ -37,9 +52,18 @@ pub struct Instance {
     /// Parameter values set by the importer, by variable index.
     parameters: Vec<Option<f64>>,
     inputs: [f64; 4],
+    /// Derivatives of the inputs set by the master for the next step, by input and order.
+    derivatives: [[Option<f64>; 2]; 4],
+    /// The last samples `(t, x, v)` before the current one, newest first.
+    history: [Option<(f64, f64, f64)>; 2],
+    /// The data tables of the configuration, read once.
+    data: Option<StrutData>,
     strut: Option<Strut>,
     state: Option<StrutState>,
     output: StepOutput,
+    /// In initialisation mode, the equilibrium outputs at the inputs set (renewed when a value
+    /// is set).
+    initial: Option<StepOutput>,
     phase: Phase,
     start_time: f64,
     time: f64,
@@ -49,6 +73,7 @@ pub struct Instance {
 #[derive(Debug, Clone, Copy)]
 pub struct Saved {
     inputs: [f64; 4],
+    history: [Option<(f64, f64, f64)>; 2],
     state: Option<StrutState>,
     output: StepOutput,
     phase: Phase,
@@ -85,9 +110,13 @@ impl Instance {
             variables,
             parameters: vec![None; n],
             inputs: [0.0; 4],
+            derivatives: [[None; 2]; 4],
+            history: [None; 2],
+            data: None,
             strut: None,
             state: None,
             output: StepOutput::default(),
+            initial: None,
             phase: Phase::Instantiated,
             start_time: 0.0,
             time: 0.0,
@@ -135,6 +164,47 @@ impl Instance {
         StrutInput::from_values(self.inputs)
     }
 
+    /// The inputs at `t + h`, carried over the step from the inputs at `t` (module docs).
+    fn input_after(&self, t: f64, h: f64) -> StrutInput {
+        let [x, v, i1, i2] = self.inputs;
+        // the velocity's first and second derivatives: the master's, or from the samples
+        let (dv, ddv) = match self.derivatives[1] {
+            [Some(d1), d2] => (d1, d2.unwrap_or(0.0)),
+            _ => velocity_rates(t, v, &self.history),
+        };
+        let taylor = |u: f64, d1: f64, d2: f64| u + h * (d1 + 0.5 * h * d2);
+        let (dx, ddx) = match self.derivatives[0] {
+            [Some(d1), d2] => (d1, d2.unwrap_or(dv)),
+            _ => (v, dv),
+        };
+        StrutInput {
+            displacement_m: taylor(x, dx, ddx),
+            velocity_m_s: taylor(v, dv, ddv),
+            current_1_a: i1,
+            current_2_a: i2,
+        }
+    }
+
+    /// `fmi2SetRealInputDerivatives`: derivative of `order` (1 or 2) of input `vr` over the next
+    /// step.
+    pub fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> Result<(), String> {
+        let (_, v) = self.variable(vr)?;
+        if v.causality != Causality::Input {
+            return Err(format!("{} is not an input", v.name));
+        }
+        if !(order == 1 || order == 2) {
+            return Err(format!(
+                "input derivatives of order {order} are not supported (1 and 2 are)"
+            ));
+        }
+        if !value.is_finite() {
+            return Err(format!("derivative of {} is {value}", v.name));
+        }
+        let index = v.index;
+        self.derivatives[index][order as usize - 1] = Some(value);
+        Ok(())
+    }
+
     /// The configuration with the parameter values set by the importer.
     fn configured(&self) -> Result<StrutConfig, String> {
         let mut cfg = self.config.clone();
@@ -147,25 +217,41 @@ impl Instance {
         Ok(cfg)
     }
 
+    /// The strut of the configuration with the parameters set, started in equilibrium at the
+    /// inputs set.
+    fn started(&mut self) -> Result<(Strut, StrutState, StepOutput), String> {
+        let cfg = self.configured().map_err(|e| format!("parameters: {e}"))?;
+        if self.data.is_none() {
+            let data =
+                hydrostrut::io::load_data(&cfg, &self.base_dir).map_err(|e| e.to_string())?;
+            self.data = Some(data);
+        }
+        let data = self.data.as_ref().expect("loaded");
+        let strut = cfg.build_with(data).map_err(|e| e.to_string())?;
+        let (state, out) = strut
+            .start(self.start_time, &self.input())
+            .map_err(|e| e.to_string())?;
+        Ok((strut, state, out))
+    }
+
     /// `fmi2ExitInitializationMode`: builds the strut with the parameters set and starts it in
     /// equilibrium at the inputs set.
     pub fn exit_initialization(&mut self) -> Result<(), String> {
         if self.phase != Phase::Initialization {
             return Err("fmi2ExitInitializationMode is allowed only in initialisation mode".into());
         }
-        let cfg = self.configured().map_err(|e| format!("parameters: {e}"))?;
-        let strut = cfg.build(&self.base_dir).map_err(|e| e.to_string())?;
-        match strut.start(self.start_time, &self.input()) {
-            Ok((state, out)) => {
+        match self.started() {
+            Ok((strut, state, out)) => {
                 self.state = Some(state);
                 self.output = out;
                 self.strut = Some(strut);
+                self.initial = None;
                 self.phase = Phase::Stepping;
                 Ok(())
             }
             Err(e) => {
                 self.phase = Phase::Failed;
-                Err(e.to_string())
+                Err(e)
             }
         }
     }
@@ -189,13 +275,28 @@ impl Instance {
             .ok_or_else(|| format!("no variable with value reference {vr}"))
     }
 
-    /// The value of variable `vr`.
-    pub fn get_real(&self, vr: u32) -> Result<f64, String> {
+    /// The value of variable `vr`. Outputs are those of the last step; in initialisation mode
+    /// the equilibrium at the inputs and parameters set; before it, an error.
+    pub fn get_real(&mut self, vr: u32) -> Result<f64, String> {
         let (k, v) = self.variable(vr)?;
-        Ok(match v.causality {
-            Causality::Input => self.inputs[v.index],
-            Causality::Output => self.output.values()[v.index],
-            Causality::Parameter => self.parameters[k].or(v.start).unwrap_or(f64::NAN),
+        let (causality, index, name) = (v.causality, v.index, v.name.clone());
+        Ok(match causality {
+            Causality::Input => self.inputs[index],
+            Causality::Output => match self.phase {
+                Phase::Instantiated => {
+                    return Err(format!(
+                        "output {name} is defined from initialisation mode on (fmi2EnterInitializationMode)"
+                    ))
+                }
+                Phase::Initialization => {
+                    if self.initial.is_none() {
+                        self.initial = Some(self.started()?.2);
+                    }
+                    self.initial.expect("computed").values()[index]
+                }
+                _ => self.output.values()[index],
+            },
+            Causality::Parameter => self.parameters[k].or(self.variables[k].start).unwrap_or(f64::NAN),
         })
     }
 
@@ -207,6 +308,7 @@ impl Instance {
         }
         let (k, v) = self.variable(vr)?;
         let (causality, index, name) = (v.causality, v.index, v.name.clone());
+        self.initial = None;
         match causality {
             Causality::Input => {
                 self.inputs[index] = value;
@@ -241,7 +343,7 @@ impl Instance {
                 self.time
             ));
         }
-        let input = self.input();
+        let input = self.input_after(self.time, h);
         let (strut, state) = match (&self.strut, &mut self.state) {
             (Some(s), Some(st)) => (s, st),
             _ => return Err("fmi2DoStep: not initialised".into()),
@@ -249,6 +351,11 @@ impl Instance {
         match strut.step(state, h, &input) {
             Ok(out) => {
                 self.output = out;
+                self.history = [
+                    Some((self.time, self.inputs[0], self.inputs[1])),
+                    self.history[0],
+                ];
+                self.derivatives = [[None; 2]; 4];
                 self.time = t + h;
                 Ok(())
             }
@@ -263,6 +370,7 @@ impl Instance {
     pub fn save(&self) -> Saved {
         Saved {
             inputs: self.inputs,
+            history: self.history,
             state: self.state,
             output: self.output,
             phase: self.phase,
@@ -273,6 +381,7 @@ impl Instance {
     /// `fmi2SetFMUstate`.
     pub fn restore(&mut self, s: &Saved) {
         self.inputs = s.inputs;
+        self.history = s.history;
         self.state = s.state;
         self.output = s.output;
         self.phase = s.phase;
@@ -280,9 +389,27 @@ impl Instance {
     }
 }
 
+/// The first and second time derivatives at `t` of the polynomial through the velocity `v` at
+/// `t` and the samples of `history` (newest first): a parabola through three, a line through
+/// two, constant for one.
+fn velocity_rates(t: f64, v: f64, history: &[Option<(f64, f64, f64)>; 2]) -> (f64, f64) {
+    match *history {
+        [Some((t1, _, v1)), Some((t2, _, v2))] if t > t1 && t1 > t2 => {
+            // Newton's divided differences, differentiated at t
+            let d01 = (v - v1) / (t - t1);
+            let d12 = (v1 - v2) / (t1 - t2);
+            let d012 = (d01 - d12) / (t - t2);
+            (d01 + d012 * (t - t1), 2.0 * d012)
+        }
+        [Some((t1, _, v1)), _] if t > t1 => ((v - v1) / (t - t1), 0.0),
+        _ => (0.0, 0.0),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use hydrostrut::strut::StrutModel;
 
     fn vr(i: &Instance, name: &str) -> u32 {
         i.variables.iter().find(|v| v.name == name).unwrap().vr
@@ -337,5 +464,107 @@ mod tests {
         i.enter_initialization().unwrap();
         let e = i.exit_initialization().unwrap_err();
         assert!(e.contains("oil.bulk_modulus_pa"), "{e}");
+    }
+
+    /// Drives an instance in a standard master's order (inputs at t_k, then doStep(t_k, h)) on a
+    /// 1 Hz, 40 mm sine at 0.6 A, optionally sending the exact input derivatives, and returns
+    /// the largest force deviation from the strut stepped with the exact inputs at t_k + h,
+    /// relative to the force range.
+    fn standard_order_deviation(config: StrutConfig, with_derivatives: bool) -> f64 {
+        let w = std::f64::consts::TAU;
+        let a = 0.04;
+        let at = |t: f64| (-a * (w * t).sin(), -a * w * (w * t).cos());
+        let (i1, i2) = (0.6, 1.5 - 0.6);
+        let mut inst = Instance::new(config.clone(), PathBuf::from("."));
+        let names = [
+            "displacement_m",
+            "velocity_m_s",
+            "current_1_a",
+            "current_2_a",
+        ];
+        let vrs: Vec<u32> = names.iter().map(|n| vr(&inst, n)).collect();
+        let force = vr(&inst, "force_n");
+        let set = |inst: &mut Instance, t: f64| {
+            let (x, v) = at(t);
+            for (r, value) in vrs.iter().zip([x, v, i1, i2]) {
+                inst.set_real(*r, value).unwrap();
+            }
+            if with_derivatives {
+                let acc = a * w * w * (w * t).sin();
+                let jerk = a * w * w * w * (w * t).cos();
+                inst.set_input_derivative(vrs[0], 1, v).unwrap();
+                inst.set_input_derivative(vrs[0], 2, acc).unwrap();
+                inst.set_input_derivative(vrs[1], 1, acc).unwrap();
+                inst.set_input_derivative(vrs[1], 2, jerk).unwrap();
+            }
+        };
+        inst.setup_experiment(0.0).unwrap();
+        inst.enter_initialization().unwrap();
+        set(&mut inst, 0.0);
+        let initial = inst.get_real(force).unwrap();
+        inst.exit_initialization().unwrap();
+        assert_eq!(
+            inst.get_real(force).unwrap(),
+            initial,
+            "initialisation output"
+        );
+        let strut = config.build(std::path::Path::new(".")).unwrap();
+        let exact = |t: f64| {
+            let (x, v) = at(t);
+            StrutInput {
+                displacement_m: x,
+                velocity_m_s: v,
+                current_1_a: i1,
+                current_2_a: i2,
+            }
+        };
+        let (mut state, _) = strut.start(0.0, &exact(0.0)).unwrap();
+        let h = 1e-3;
+        let (mut worst, mut lo, mut hi) = (0.0f64, f64::INFINITY, f64::NEG_INFINITY);
+        for k in 0..1000 {
+            let t = k as f64 * h;
+            set(&mut inst, t);
+            inst.do_step(t, h).unwrap();
+            let want = strut.step(&mut state, h, &exact(t + h)).unwrap().force_n;
+            let got = inst.get_real(force).unwrap();
+            worst = worst.max((got - want).abs());
+            lo = lo.min(want);
+            hi = hi.max(want);
+        }
+        worst / (hi - lo)
+    }
+
+    #[test]
+    fn a_standard_master_gets_the_force_at_the_end_of_the_step() {
+        for config in [StrutConfig::test_layout(), StrutConfig::full_layout()] {
+            let extrapolated = standard_order_deviation(config.clone(), false);
+            assert!(extrapolated < 1e-4, "extrapolated inputs: {extrapolated:e}");
+            let carried = standard_order_deviation(config.clone(), true);
+            assert!(carried < 1e-5, "the master's derivatives: {carried:e}");
+            eprintln!(
+                "{:?}: force deviation / range {extrapolated:.1e} extrapolated, {carried:.1e} with the master's derivatives",
+                config.layout
+            );
+        }
+    }
+
+    #[test]
+    fn outputs_are_defined_from_initialisation_on() {
+        let mut i = Instance::new(StrutConfig::test_layout(), PathBuf::from("."));
+        let force = vr(&i, "force_n");
+        assert!(
+            i.get_real(force).is_err(),
+            "no outputs before initialisation"
+        );
+        i.enter_initialization().unwrap();
+        let at_rest = i.get_real(force).unwrap();
+        assert!(at_rest < -5000.0, "{at_rest}");
+        // the equilibrium follows the inputs set in initialisation mode
+        i.set_real(vr(&i, "displacement_m"), -0.02).unwrap();
+        assert!(i.get_real(force).unwrap() < at_rest);
+        assert!(i.set_input_derivative(force, 1, 0.0).is_err());
+        assert!(i
+            .set_input_derivative(vr(&i, "velocity_m_s"), 3, 0.0)
+            .is_err());
     }
 }

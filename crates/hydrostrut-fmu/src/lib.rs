@@ -5,10 +5,12 @@
 //! drops, flows, equilibrium error); parameters: the numeric parameters of the configuration,
 //! with units. The configuration and any data files travel in the FMU's `resources/`.
 //!
-//! Semantics: after `fmi2ExitInitializationMode` the strut starts in equilibrium at the inputs
-//! set then; `fmi2DoStep(t, h)` advances it by `h` to the inputs set before the call (their
-//! displacement and velocity are those at `t + h`, the currents are held over the step) and the
-//! outputs are those at `t + h`: the same as `hydrostrut simulate` row by row.
+//! Semantics (a standard master's call order: inputs at `t_k`, then `fmi2DoStep(t_k, h)`): the
+//! inputs set are the values at `t_k`; after `fmi2ExitInitializationMode` the strut starts in
+//! equilibrium at the inputs set then (and in initialisation mode the outputs are that
+//! equilibrium); `fmi2DoStep(t, h)` advances it to `t + h` along the inputs carried over the step
+//! by their derivatives (sent by the master, or extrapolated: see [`instance`]) with the currents
+//! held, and the outputs are those at `t + h`.
 //!
 //! Read in this order:
 //! - [`variables`]: the variables, from the library's input, output and parameter tables;

@@ -57,13 +57,13 @@ pub fn model_description(cfg: &StrutConfig, config_toml: &str) -> String {
     let mut x = String::new();
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     x.push_str(&format!(
-        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"hydrostrut\" guid=\"{}\" description=\"4S4CVD hydropneumatic semi-active strut ({} layout): SI units, compression and the force resisting it negative\" generationTool=\"hydrostrut {}\" variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">\n",
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"hydrostrut\" guid=\"{}\" description=\"4S4CVD hydropneumatic semi-active strut ({} layout): SI units, compression and the force resisting it negative. Inputs set at t are the values at t; fmi2DoStep(t, h) steps to t + h along the inputs carried by their derivatives (fmi2SetRealInputDerivatives, orders 1 and 2) or else extrapolated (displacement by the velocity input, velocity through its last samples); valve currents held over the step. x = 0 is the charge position; the static force there is the gas force on the piston.\" generationTool=\"hydrostrut {}\" variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">\n",
         guid(config_toml),
         if cfg.accumulator_2.is_some() { "full" } else { "single" },
         env!("CARGO_PKG_VERSION")
     ));
     x.push_str(&format!(
-        "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" canHandleVariableCommunicationStepSize=\"true\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"false\" providesDirectionalDerivative=\"false\"/>\n"
+        "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" canHandleVariableCommunicationStepSize=\"true\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canInterpolateInputs=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"false\" providesDirectionalDerivative=\"false\"/>\n"
     ));
     x.push_str("  <UnitDefinitions>\n");
     for u in &units {

@@ -41,15 +41,15 @@ def inputs(n=1501, dt=1e-3):
     return t, x, v, np.full_like(t, 0.6), np.full_like(t, 0.9)
 
 
-def cli_run(tmp, t, x, v, i1, i2):
+def cli_run(tmp, t, x, v, i1, i2, layout="full"):
     inp = tmp / "in.csv"
     with open(inp, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["time_s", "displacement_m", "velocity_m_s", "current_1_a", "current_2_a"])
         for row in zip(t, x, v, i1, i2):
             w.writerow([repr(float(c)) for c in row])
-    cfg = tmp / "full.toml"
-    cfg.write_text(subprocess.run([cli(), "config", "--layout", "full"], check=True, capture_output=True, text=True).stdout)
+    cfg = tmp / f"{layout}.toml"
+    cfg.write_text(subprocess.run([cli(), "config", "--layout", layout], check=True, capture_output=True, text=True).stdout)
     out = tmp / "out.csv"
     subprocess.run([cli(), "simulate", "--config", str(cfg), "--input", str(inp), "--output", str(out)], check=True)
     with open(out) as f:
@@ -57,7 +57,8 @@ def cli_run(tmp, t, x, v, i1, i2):
 
 
 class Driver:
-    """Steps an FMU instance the way `hydrostrut simulate` steps the strut."""
+    """Steps an FMU instance in a standard master's call order: the inputs at t_k, then
+    doStep(t_k, h)."""
 
     def __init__(self, fmu_path, unzipdir, name):
         md = read_model_description(str(fmu_path))
@@ -81,10 +82,29 @@ class Driver:
         s.exitInitializationMode()
         rows = [self.get()]
         for k in range(1, len(t)):
-            self.set_inputs(x[k], v[k], i1[k], i2[k])
+            self.set_inputs(x[k - 1], v[k - 1], i1[k - 1], i2[k - 1])
             s.doStep(currentCommunicationPoint=float(t[k - 1]), communicationStepSize=float(t[k] - t[k - 1]))
             rows.append(self.get())
         return rows
+
+
+@pytest.fixture(scope="module")
+def fmus(tmp_path_factory, fmu):
+    """The FMU of each layout."""
+    d = tmp_path_factory.mktemp("single")
+    cfg = d / "single.toml"
+    cfg.write_text(subprocess.run([cli(), "config", "--layout", "single"], check=True, capture_output=True, text=True).stdout)
+    single = d / "single.fmu"
+    subprocess.run([cli(), "fmu", "--config", str(cfg), "--output", str(single)], check=True)
+    return {"single": single, "full": fmu}
+
+
+def force_deviation(got, expected):
+    """Largest |force - expected| relative to the expected force range."""
+    want = np.array([float(r["force_n"]) for r in expected])
+    got = np.asarray(got, dtype=float)
+    assert len(got) == len(want)
+    return float(np.max(np.abs(got - want)) / np.ptp(want))
 
 
 def test_the_fmu_validates(fmu):
@@ -108,24 +128,37 @@ def test_fmpy_simulates_it(fmu):
     assert r["equilibrium_error_pa"].max() <= 0.1
 
 
-def test_outputs_equal_hydrostrut_simulate(fmu, tmp_path):
+@pytest.mark.parametrize("layout", ["single", "full"])
+def test_a_standard_master_gets_the_force_of_hydrostrut_simulate(fmus, tmp_path, layout):
+    # FMU2Slave driven in the standard order: inputs at t_k, then doStep(t_k, h)
     t, x, v, i1, i2 = inputs()
-    expected = cli_run(tmp_path, t, x, v, i1, i2)
-    unzipdir = extract(str(fmu))
+    if layout == "single":
+        i2 = np.zeros_like(t)
+    expected = cli_run(tmp_path, t, x, v, i1, i2, layout)
+    unzipdir = extract(str(fmus[layout]))
     try:
-        d = Driver(fmu, unzipdir, "a")
+        d = Driver(fmus[layout], unzipdir, "a")
         rows = d.run(t, x, v, i1, i2)
         d.slave.terminate()
         d.slave.freeInstance()
     finally:
         shutil.rmtree(unzipdir, ignore_errors=True)
-    assert len(rows) == len(expected)
-    worst = 0.0
-    for got, want in zip(rows, expected):
-        for name, value in got.items():
-            w = float(want[name])
-            worst = max(worst, abs(value - w) / max(abs(w), 1e-300))
-    assert worst <= 1e-9, worst
+    deviation = force_deviation([r["force_n"] for r in rows], expected)
+    assert deviation <= 1e-3, deviation
+
+
+@pytest.mark.parametrize("layout", ["single", "full"])
+def test_simulate_fmu_gets_the_force_of_hydrostrut_simulate(fmus, tmp_path, layout):
+    # exactly as the README shows: FMPy's simulate_fmu with its default input handling
+    t, x, v, i1, i2 = inputs()
+    if layout == "single":
+        i2 = np.zeros_like(t)
+    expected = cli_run(tmp_path, t, x, v, i1, i2, layout)
+    signals = np.array(list(zip(t, x, v, i1, i2)), dtype=[("time", float), ("displacement_m", float), ("velocity_m_s", float), ("current_1_a", float), ("current_2_a", float)])
+    r = simulate_fmu(str(fmus[layout]), start_time=0.0, stop_time=float(t[-1]), step_size=1e-3, output_interval=1e-3, input=signals, output=["force_n"])
+    assert np.allclose(r["time"], t, atol=1e-9), (len(r["time"]), len(t))
+    deviation = force_deviation(r["force_n"], expected)
+    assert deviation <= 1e-3, deviation
 
 
 def test_instances_are_independent(fmu, tmp_path):
@@ -144,7 +177,7 @@ def test_instances_are_independent(fmu, tmp_path):
         fa, fb = [], []
         for k in range(1, len(t)):
             h = float(t[k] - t[k - 1])
-            a.set_inputs(x[k], v[k], i1[k], i2[k])
+            a.set_inputs(x[k - 1], v[k - 1], i1[k - 1], i2[k - 1])
             a.slave.doStep(float(t[k - 1]), h)
             fa.append(a.get()["force_n"])
             b.slave.doStep(float(t[k - 1]), h)

@@ -203,13 +203,32 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: *mut c_void,
-    _vr: *const c_uint,
-    _n: usize,
-    _order: *const c_int,
-    _v: *const f64,
+    vr: *const c_uint,
+    nvr: usize,
+    order: *const c_int,
+    value: *const f64,
 ) -> fmi2Status {
     with(c, |i| {
-        i.fail("input derivatives are not supported (canInterpolateInputs = false)")
+        if nvr == 0 {
+            return FMI2_OK;
+        }
+        if vr.is_null() || order.is_null() || value.is_null() {
+            return i.fail("fmi2SetRealInputDerivatives: null vr, order or value array");
+        }
+        // SAFETY: the importer passes arrays of nvr elements.
+        let (vr, order, value) = unsafe {
+            (
+                std::slice::from_raw_parts(vr, nvr),
+                std::slice::from_raw_parts(order, nvr),
+                std::slice::from_raw_parts(value, nvr),
+            )
+        };
+        for ((r, o), v) in vr.iter().zip(order).zip(value) {
+            if let Err(e) = i.instance.set_input_derivative(*r, *o, *v) {
+                return i.fail(&format!("fmi2SetRealInputDerivatives: {e}"));
+            }
+        }
+        FMI2_OK
     })
 }
 
