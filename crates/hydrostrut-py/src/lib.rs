@@ -8,7 +8,7 @@ use hydrostrut::gas::{Nitrogen, Volume};
 use hydrostrut::input::InputSeries;
 use hydrostrut::simulate::simulate_collect;
 use hydrostrut::strut::{output_columns, StepOutput, StrutInput, StrutModel, StrutState};
-use numpy::{IntoPyArray, PyReadonlyArray1};
+use numpy::{AllowTypeChange, IntoPyArray, PyArrayLike1};
 use pyo3::create_exception;
 use pyo3::exceptions::PyException;
 use pyo3::prelude::*;
@@ -102,6 +102,66 @@ fn output_table(accumulators: usize) -> Vec<(String, String, String)> {
         .collect()
 }
 
+/// The values of the array-like argument `name` as float64, converted once: a NumPy array of any
+/// dtype, shape (n,) and any strides, a list or a tuple; with `broadcast = Some(n)` also a
+/// scalar, repeated n times. Anything else is a `HydrostrutError` naming the argument.
+fn array_arg(name: &str, obj: &Bound<'_, PyAny>, broadcast: Option<usize>) -> PyResult<Vec<f64>> {
+    if let Some(n) = broadcast {
+        // a number: a Python or NumPy scalar, or a 0-d array
+        let scalar = match obj.getattr("ndim") {
+            Ok(nd) => nd.extract::<usize>().map(|d| d == 0).unwrap_or(false),
+            Err(_) => obj.len().is_err(),
+        };
+        if scalar && !obj.is_instance_of::<pyo3::types::PyBool>() {
+            if let Ok(x) = obj
+                .extract::<f64>()
+                .or_else(|_| obj.call_method0("__float__")?.extract::<f64>())
+            {
+                return Ok(vec![x; n]);
+            }
+        }
+    }
+    if obj.is_instance_of::<pyo3::types::PyBool>() {
+        return Err(err(format!("{name}: a boolean is not a number")));
+    }
+    let a: PyArrayLike1<'_, f64, AllowTypeChange> = obj.extract().map_err(|e| {
+        err(format!(
+            "{name}: expected a one-dimensional array of numbers{} ({e})",
+            if broadcast.is_some() {
+                " or a number"
+            } else {
+                ""
+            }
+        ))
+    })?;
+    Ok(match a.as_slice() {
+        Ok(contiguous) => contiguous.to_vec(),
+        Err(_) => a.as_array().iter().copied().collect(),
+    })
+}
+
+/// Refuses booleans anywhere in a configuration dict: no parameter is one, and Python would
+/// take `True` for 1.
+fn refuse_booleans(obj: &Bound<'_, PyAny>, path: &str) -> PyResult<()> {
+    if obj.is_instance_of::<pyo3::types::PyBool>() {
+        return Err(err(format!(
+            "configuration: `{path}` is a boolean, not a number or a name"
+        )));
+    }
+    if let Ok(d) = obj.cast::<PyDict>() {
+        for (k, v) in d.iter() {
+            let key: String = k.str()?.to_string();
+            let inner = if path.is_empty() {
+                key
+            } else {
+                format!("{path}.{key}")
+            };
+            refuse_booleans(&v, &inner)?;
+        }
+    }
+    Ok(())
+}
+
 /// A strut built from a configuration.
 #[pyclass(module = "hydrostrut._hydrostrut")]
 struct Strut {
@@ -135,11 +195,14 @@ impl Strut {
                 StrutConfig::default_for(self::layout(layout)?),
                 PathBuf::from("."),
             ),
-            Some(obj) if obj.is_instance_of::<PyDict>() => (
-                pythonize::depythonize::<StrutConfig>(obj)
-                    .map_err(|e| err(format!("configuration: {e}")))?,
-                PathBuf::from("."),
-            ),
+            Some(obj) if obj.is_instance_of::<PyDict>() => {
+                refuse_booleans(obj, "")?;
+                (
+                    pythonize::depythonize::<StrutConfig>(obj)
+                        .map_err(|e| err(format!("configuration: {e}")))?,
+                    PathBuf::from("."),
+                )
+            }
             Some(obj) => {
                 let path: PathBuf = obj
                     .extract()
@@ -228,21 +291,24 @@ impl Strut {
     fn simulate<'py>(
         &self,
         py: Python<'py>,
-        time_s: PyReadonlyArray1<'py, f64>,
-        displacement_m: PyReadonlyArray1<'py, f64>,
-        current_1_a: PyReadonlyArray1<'py, f64>,
-        velocity_m_s: Option<PyReadonlyArray1<'py, f64>>,
-        current_2_a: Option<PyReadonlyArray1<'py, f64>>,
+        time_s: &Bound<'py, PyAny>,
+        displacement_m: &Bound<'py, PyAny>,
+        current_1_a: &Bound<'py, PyAny>,
+        velocity_m_s: Option<&Bound<'py, PyAny>>,
+        current_2_a: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let vec = |a: &PyReadonlyArray1<'py, f64>| -> PyResult<Vec<f64>> {
-            Ok(a.as_slice().map_err(err)?.to_vec())
-        };
+        let t = array_arg("time_s", time_s, None)?;
+        let n = t.len();
         let series = InputSeries::new(
-            vec(&time_s)?,
-            vec(&displacement_m)?,
-            vec(&current_1_a)?,
-            velocity_m_s.as_ref().map(vec).transpose()?,
-            current_2_a.as_ref().map(vec).transpose()?,
+            t,
+            array_arg("displacement_m", displacement_m, None)?,
+            array_arg("current_1_a", current_1_a, Some(n))?,
+            velocity_m_s
+                .map(|a| array_arg("velocity_m_s", a, None))
+                .transpose()?,
+            current_2_a
+                .map(|a| array_arg("current_2_a", a, Some(n)))
+                .transpose()?,
         )
         .map_err(err)?;
         let strut = &self.strut;

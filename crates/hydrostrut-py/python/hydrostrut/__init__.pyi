@@ -66,8 +66,13 @@ class Strut:
         self,
         time_s: npt.ArrayLike,
         displacement_m: npt.ArrayLike,
-        current_1_a: npt.ArrayLike,
+        current_1_a: Union[float, npt.ArrayLike],
         velocity_m_s: Optional[npt.ArrayLike] = None,
-        current_2_a: Optional[npt.ArrayLike] = None,
+        current_2_a: Union[None, float, npt.ArrayLike] = None,
     ) -> Dict[str, "np.ndarray"]:
-        """A whole run (GIL released): one array per output column."""
+        """A whole run (GIL released): one float64 array per output column.
+
+        Arrays may be NumPy arrays of any numeric dtype and strides, lists or tuples; the
+        currents may also be numbers, held over the whole run. Lengths must match, values be
+        finite, time_s increase strictly; anything else raises HydrostrutError naming the
+        argument."""
