@@ -1,7 +1,7 @@
 //! `hydrostrut fit`: the valve map and the friction table from test-bench recordings.
 
 use crate::config_file;
-use crate::output::AtomicFile;
+use crate::output::OutputFile;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
 use hydrostrut::config::StrutConfig;
@@ -98,7 +98,7 @@ fn spring(a: SpringArgs) -> Result<()> {
         );
     }
     if let Some(out) = &a.output {
-        let mut file = AtomicFile::create(out)?;
+        let mut file = OutputFile::create(out)?;
         file.writer()
             .write_all(config_file::render(&fit.config)?.as_bytes())?;
         file.commit()?;
@@ -225,7 +225,7 @@ pub fn run(c: FitCommand) -> Result<()> {
         println!("wrote {} points to {name}", pts.len());
         text
     };
-    let mut file = AtomicFile::create(&a.output)?;
+    let mut file = OutputFile::create(&a.output)?;
     file.writer().write_all(text.as_bytes())?;
     file.commit()?;
     Ok(())

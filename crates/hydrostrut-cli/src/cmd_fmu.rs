@@ -3,7 +3,7 @@
 //! `crates/hydrostrut-fmu`, and the configuration with its data files as resources.
 
 use crate::config_file;
-use crate::output::AtomicFile;
+use crate::output::OutputFile;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use hydrostrut::config::EMBEDDED;
@@ -98,7 +98,7 @@ pub fn run(a: FmuArgs) -> Result<()> {
     let config_text = hydrostrut::io::render_config(&cfg)?;
     let description = model_description(&cfg, &config_text);
 
-    let mut file = AtomicFile::create(&a.output)?;
+    let mut file = OutputFile::create(&a.output)?;
     {
         let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
         let opts = zip::write::SimpleFileOptions::default()

@@ -1,7 +1,7 @@
 //! `hydrostrut config` and `hydrostrut simulate`.
 
 use crate::config_file;
-use crate::output::{num, AtomicFile};
+use crate::output::{num, OutputFile};
 use crate::plot::{line_plot, Series};
 use crate::progress;
 use anyhow::{Context, Result};
@@ -97,7 +97,7 @@ pub fn simulate_config_to_csv(
         );
     }
     let columns = output_columns(strut.accumulators());
-    let mut file = AtomicFile::create(output)?;
+    let mut file = OutputFile::create(output)?;
     let header: Vec<&str> = columns.iter().map(|c| c.0).collect();
     writeln!(file.writer(), "{}", header.join(","))?;
     let pb = progress::bar(series.len() as u64, what);
@@ -169,6 +169,7 @@ pub fn run(a: SimulateArgs) -> Result<()> {
         if !matches!(ext.to_ascii_lowercase().as_str(), "png" | "svg") {
             anyhow::bail!("--plot {}: must end in .png or .svg", p.display());
         }
+        crate::output::destination(p).context("--plot")?;
     }
     let rows = simulate_to_csv(
         a.config.as_deref(),

@@ -1,62 +1,94 @@
-//! Output files that are either complete or absent: written to a temporary file beside the
-//! target and renamed into place only when complete.
+//! Output files that never clobber what they write into.
+//!
+//! - A regular file (or one that does not exist yet) is written to a temporary file beside it
+//!   and renamed into place only when complete: it is either the old or the whole new file.
+//! - A symbolic link is followed: its target is written (the temporary file beside the target),
+//!   so the link stays a link.
+//! - A device or FIFO is written directly (a rename would replace the device node).
+//! - `-` is standard output.
+//!
+//! Temporary files are removed when writing fails, when the rename fails, and on SIGINT,
+//! SIGTERM and SIGHUP ([`install_signal_cleanup`]).
 
 use anyhow::{Context, Result};
-use std::fs::File;
+use std::fs::{File, OpenOptions};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
-/// A file being written; [`AtomicFile::commit`] moves it into place, dropping it removes it.
-pub struct AtomicFile {
-    target: PathBuf,
-    temp: PathBuf,
-    writer: Option<BufWriter<File>>,
-}
+/// Temporary files being written, removed by the signal handler.
+static TEMPORARIES: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
 
-impl AtomicFile {
-    /// Starts writing `target` (through a temporary file in the same directory).
-    pub fn create(target: &Path) -> Result<Self> {
-        let temp = temp_path(target)?;
-        let file =
-            File::create(&temp).with_context(|| format!("{}: cannot create", temp.display()))?;
-        Ok(Self {
-            target: target.to_path_buf(),
-            temp,
-            writer: Some(BufWriter::new(file)),
-        })
-    }
-
-    /// The writer.
-    pub fn writer(&mut self) -> &mut BufWriter<File> {
-        self.writer.as_mut().expect("not yet committed")
-    }
-
-    /// Flushes and renames the file into place.
-    pub fn commit(mut self) -> Result<()> {
-        let mut w = self.writer.take().expect("not yet committed");
-        w.flush()
-            .with_context(|| format!("{}: cannot write", self.temp.display()))?;
-        w.get_ref().sync_all().ok();
-        drop(w);
-        std::fs::rename(&self.temp, &self.target)
-            .with_context(|| format!("{}: cannot move into place", self.target.display()))?;
-        Ok(())
+fn register(temp: &Path) {
+    if let Ok(mut t) = TEMPORARIES.lock() {
+        t.push(temp.to_path_buf());
     }
 }
 
-impl Drop for AtomicFile {
-    fn drop(&mut self) {
-        if self.writer.is_some() {
-            self.writer = None;
-            let _ = std::fs::remove_file(&self.temp);
+fn unregister(temp: &Path) {
+    if let Ok(mut t) = TEMPORARIES.lock() {
+        t.retain(|p| p != temp);
+    }
+}
+
+/// Removes every temporary file being written and exits with 130 on SIGINT, SIGTERM or SIGHUP.
+pub fn install_signal_cleanup() {
+    let _ = ctrlc::set_handler(|| {
+        if let Ok(t) = TEMPORARIES.lock() {
+            for p in t.iter() {
+                let _ = std::fs::remove_file(p);
+            }
+        }
+        eprintln!("interrupted: no output was left half-written");
+        std::process::exit(130);
+    });
+}
+
+/// Where an output goes.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Destination {
+    /// Standard output (`-`).
+    Stdout,
+    /// A device or FIFO, written directly.
+    Direct(PathBuf),
+    /// A regular file (existing or not), replaced by a rename; the path has its links resolved.
+    Replace(PathBuf),
+}
+
+/// Follows `path` through symbolic links to the file they name (which may not exist yet).
+fn resolve_links(path: &Path) -> Result<PathBuf> {
+    let mut p = path.to_path_buf();
+    for _ in 0..40 {
+        match std::fs::symlink_metadata(&p) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let target = std::fs::read_link(&p)
+                    .with_context(|| format!("{}: cannot read the link", p.display()))?;
+                p = match p.parent() {
+                    Some(dir) if target.is_relative() => dir.join(target),
+                    _ => target,
+                };
+            }
+            _ => return Ok(p),
         }
     }
+    anyhow::bail!("{}: too many levels of symbolic links", path.display())
 }
 
-/// A temporary file name beside `target` that keeps its extension (plot backends choose the
-/// format by it); the directory must exist.
-pub fn temp_path(target: &Path) -> Result<PathBuf> {
-    let dir = target
+/// Where `target` goes; its folder must exist.
+pub fn destination(target: &Path) -> Result<Destination> {
+    if target.as_os_str() == "-" {
+        return Ok(Destination::Stdout);
+    }
+    let real = resolve_links(target)?;
+    if let Ok(m) = std::fs::metadata(&real) {
+        if m.is_dir() {
+            anyhow::bail!("{}: is a directory", target.display());
+        }
+        if !m.is_file() {
+            return Ok(Destination::Direct(real));
+        }
+    }
+    let dir = real
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
@@ -67,9 +99,16 @@ pub fn temp_path(target: &Path) -> Result<PathBuf> {
             dir.display()
         );
     }
-    let name = target
+    Ok(Destination::Replace(real))
+}
+
+/// A temporary file name beside `real` that keeps its extension (plot backends choose the
+/// format by it).
+fn temp_beside(real: &Path) -> Result<PathBuf> {
+    let name = real
         .file_name()
-        .with_context(|| format!("{}: not a file name", target.display()))?;
+        .with_context(|| format!("{}: not a file name", real.display()))?;
+    let dir = real.parent().unwrap_or(Path::new("."));
     Ok(dir.join(format!(
         ".tmp-{}-{}",
         std::process::id(),
@@ -77,14 +116,194 @@ pub fn temp_path(target: &Path) -> Result<PathBuf> {
     )))
 }
 
+enum Sink {
+    Stdout(BufWriter<std::io::Stdout>),
+    File(BufWriter<File>),
+}
+
+/// A sink whose errors name the output.
+struct Named {
+    name: String,
+    sink: Sink,
+}
+
+impl Named {
+    fn name_error(&self, e: std::io::Error) -> std::io::Error {
+        std::io::Error::new(e.kind(), format!("{}: {e}", self.name))
+    }
+}
+
+impl Write for Named {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        match &mut self.sink {
+            Sink::Stdout(w) => w.write(buf),
+            Sink::File(w) => w.write(buf),
+        }
+        .map_err(|e| self.name_error(e))
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        match &mut self.sink {
+            Sink::Stdout(w) => w.flush(),
+            Sink::File(w) => w.flush(),
+        }
+        .map_err(|e| self.name_error(e))
+    }
+}
+
+/// An output being written; [`OutputFile::commit`] completes it, dropping it uncommitted
+/// removes any temporary file.
+pub struct OutputFile {
+    target: PathBuf,
+    destination: Destination,
+    temp: Option<PathBuf>,
+    writer: Option<Named>,
+}
+
+impl OutputFile {
+    /// Starts writing `target` (see the module docs).
+    pub fn create(target: &Path) -> Result<Self> {
+        let destination = destination(target)?;
+        let (temp, sink) = match &destination {
+            Destination::Stdout => (None, Sink::Stdout(BufWriter::new(std::io::stdout()))),
+            Destination::Direct(p) => {
+                let f = OpenOptions::new()
+                    .write(true)
+                    .open(p)
+                    .with_context(|| format!("{}: cannot open", target.display()))?;
+                (None, Sink::File(BufWriter::new(f)))
+            }
+            Destination::Replace(real) => {
+                let temp = temp_beside(real)?;
+                register(&temp);
+                let f = File::create(&temp).with_context(|| {
+                    unregister(&temp);
+                    format!("{}: cannot create", temp.display())
+                })?;
+                (Some(temp), Sink::File(BufWriter::new(f)))
+            }
+        };
+        Ok(Self {
+            target: target.to_path_buf(),
+            destination,
+            temp,
+            writer: Some(Named {
+                name: target.display().to_string(),
+                sink,
+            }),
+        })
+    }
+
+    /// The writer.
+    pub fn writer(&mut self) -> &mut impl Write {
+        self.writer.as_mut().expect("not yet committed")
+    }
+
+    /// Flushes, and renames a replaced file into place.
+    pub fn commit(mut self) -> Result<()> {
+        let mut w = self.writer.take().expect("not yet committed");
+        w.flush()
+            .with_context(|| format!("{}: cannot write", self.target.display()))?;
+        if let Sink::File(f) = &w.sink {
+            if self.temp.is_some() {
+                f.get_ref().sync_all().ok();
+            }
+        }
+        drop(w);
+        if let (Destination::Replace(real), Some(temp)) = (&self.destination, &self.temp) {
+            let moved = std::fs::rename(temp, real);
+            let _ = std::fs::remove_file(temp); // gone already after a successful rename
+            unregister(temp);
+            moved.with_context(|| format!("{}: cannot move into place", self.target.display()))?;
+        }
+        self.temp = None;
+        Ok(())
+    }
+}
+
+impl Drop for OutputFile {
+    fn drop(&mut self) {
+        self.writer = None;
+        if let Some(temp) = self.temp.take() {
+            let _ = std::fs::remove_file(&temp);
+            unregister(&temp);
+        }
+    }
+}
+
+/// A file that a library writes by path (a plot): written to a temporary path beside the real
+/// target (or the target itself for standard output, a device or a FIFO, through a temporary
+/// copy), then moved or copied into place by [`PathOutput::commit`].
+pub struct PathOutput {
+    target: PathBuf,
+    destination: Destination,
+    temp: PathBuf,
+    done: bool,
+}
+
+impl PathOutput {
+    /// Prepares writing `target`.
+    pub fn create(target: &Path) -> Result<Self> {
+        let destination = destination(target)?;
+        let temp = match &destination {
+            Destination::Replace(real) => temp_beside(real)?,
+            _ => std::env::temp_dir().join(format!(
+                ".tmp-{}-{}",
+                std::process::id(),
+                target
+                    .file_name()
+                    .map(|n| n.to_string_lossy().to_string())
+                    .unwrap_or_else(|| "out".into())
+            )),
+        };
+        register(&temp);
+        Ok(Self {
+            target: target.to_path_buf(),
+            destination,
+            temp,
+            done: false,
+        })
+    }
+
+    /// The path to write to.
+    pub fn path(&self) -> &Path {
+        &self.temp
+    }
+
+    /// Moves (or copies) the written file into place.
+    pub fn commit(mut self) -> Result<()> {
+        let result = match &self.destination {
+            Destination::Replace(real) => std::fs::rename(&self.temp, real).map_err(Into::into),
+            Destination::Direct(_) | Destination::Stdout => {
+                let bytes = std::fs::read(&self.temp)?;
+                let mut out = OutputFile::create(&self.target)?;
+                out.writer().write_all(&bytes)?;
+                out.commit()
+            }
+        };
+        self.done = true;
+        let _ = std::fs::remove_file(&self.temp);
+        unregister(&self.temp);
+        result.with_context(|| format!("{}: cannot move into place", self.target.display()))
+    }
+}
+
+impl Drop for PathOutput {
+    fn drop(&mut self) {
+        if !self.done {
+            let _ = std::fs::remove_file(&self.temp);
+            unregister(&self.temp);
+        }
+    }
+}
+
 /// Formats a number for CSV: the shortest representation that reads back to the same value.
 pub fn num(v: f64) -> String {
     format!("{v}")
 }
 
-/// Writes a CSV with `header` and `rows` atomically.
+/// Writes a CSV with `header` and `rows` (see [`OutputFile`]).
 pub fn write_csv(path: &Path, header: &[&str], rows: impl Iterator<Item = Vec<f64>>) -> Result<()> {
-    let mut f = AtomicFile::create(path)?;
+    let mut f = OutputFile::create(path)?;
     {
         let w = f.writer();
         writeln!(w, "{}", header.join(","))?;

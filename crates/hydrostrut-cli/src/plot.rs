@@ -1,7 +1,7 @@
 //! Line plots of simulation results, as PNG or SVG by the file extension. Text uses the DejaVu
 //! Sans font compiled into the binary, so plots need no system fonts.
 
-use crate::output::temp_path;
+use crate::output::PathOutput;
 use anyhow::{bail, Context, Result};
 use plotters::prelude::*;
 use std::path::Path;
@@ -127,7 +127,8 @@ pub fn line_plot(
         .extension()
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase);
-    let temp = temp_path(path)?;
+    let out = PathOutput::create(path)?;
+    let temp = out.path().to_path_buf();
     let size = (1000u32, 650u32);
     let result = match ext.as_deref() {
         Some("svg") => draw(
@@ -146,10 +147,6 @@ pub fn line_plot(
         ),
         _ => bail!("{}: plot files must end in .png or .svg", path.display()),
     };
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&temp);
-        return Err(e.context(format!("{}: cannot draw the plot", path.display())));
-    }
-    std::fs::rename(&temp, path)
-        .with_context(|| format!("{}: cannot move into place", path.display()))
+    result.with_context(|| format!("{}: cannot draw the plot", path.display()))?;
+    out.commit()
 }
