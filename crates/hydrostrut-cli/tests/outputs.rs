@@ -139,7 +139,7 @@ fn an_interrupted_run_leaves_no_temporary_file() {
         "long.csv",
     ]);
     for signal in ["INT", "TERM", "HUP"] {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
+        let child = Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
             .args(["simulate", "--input", "long.csv", "--output", "out.csv"])
             .current_dir(d.path())
             .stderr(Stdio::piped())
