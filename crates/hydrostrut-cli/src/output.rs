@@ -296,9 +296,35 @@ impl Drop for PathOutput {
     }
 }
 
-/// Formats a number for CSV: the shortest representation that reads back to the same value.
+/// Formats a number for CSV: the shortest representation that reads back to the same value
+/// (ryu), with an exponent for small and large magnitudes (`3.67e-17`, not 33 digits), and no
+/// negative zero.
 pub fn num(v: f64) -> String {
-    format!("{v}")
+    if v == 0.0 {
+        "0".into()
+    } else if v.is_finite() {
+        let mut b = ryu::Buffer::new();
+        let s = b.format_finite(v);
+        s.strip_suffix(".0").unwrap_or(s).to_string()
+    } else {
+        format!("{v}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::num;
+
+    #[test]
+    fn numbers_are_short_exact_and_signless_at_zero() {
+        assert_eq!(num(0.4), "0.4");
+        assert_eq!(num(-0.0), "0");
+        assert_eq!(num(5.0), "5");
+        assert_eq!(num(3.6739403974420595e-17), "3.6739403974420595e-17");
+        for v in [0.1 + 0.2, -1.234e-300, 6.02e23, 101325.0, 1.0 / 3.0] {
+            assert_eq!(num(v).parse::<f64>().unwrap(), v, "{v}");
+        }
+    }
 }
 
 /// Writes a CSV with `header` and `rows` (see [`OutputFile`]).

@@ -5,6 +5,32 @@
 
 use thiserror::Error;
 
+/// A simulated time for messages: rounded to the nanosecond, so that the sum of many steps reads
+/// as the grid time it stands for (`1.6`, not `1.5999999999999999`).
+pub fn seconds(t: f64) -> f64 {
+    if t.is_finite() && t.abs() < 1e9 {
+        let r = (t * 1e9).round() / 1e9;
+        if r == 0.0 {
+            0.0
+        } else {
+            r
+        }
+    } else {
+        t
+    }
+}
+
+/// A value for messages with at most 12 significant digits.
+pub fn significant(v: f64) -> f64 {
+    if v.is_finite() && v != 0.0 {
+        let scale = 10f64.powi(11 - v.abs().log10().floor() as i32);
+        if scale.is_finite() && scale > 0.0 {
+            return (v * scale).round() / scale;
+        }
+    }
+    v
+}
+
 /// A parameter or data set that cannot make a valid model, found when the model is built.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ConfigError {
@@ -117,7 +143,7 @@ pub enum DataError {
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum StepError {
     /// The gas volume is exhausted: the strut bottoms out.
-    #[error("t = {time_s} s: accumulator {accumulator} bottoms out: gas volume {gas_volume_m3:.4e} m3 ({reason})")]
+    #[error("t = {} s: accumulator {accumulator} bottoms out: gas volume {gas_volume_m3:.4e} m3 ({reason})", seconds(*time_s))]
     Bottoming {
         /// Simulated time, s.
         time_s: f64,
@@ -129,7 +155,7 @@ pub enum StepError {
         reason: String,
     },
     /// The strut pressure fell to or below zero absolute: the oil cavitates.
-    #[error("t = {time_s} s: strut pressure {p_strut_pa:.4e} Pa absolute is not positive: the oil would cavitate (gas {p_gas_pa:.4e} Pa, valve pressure drop {dp_valve_pa:.4e} Pa at velocity {velocity_m_s} m/s); the model does not cover cavitation")]
+    #[error("t = {} s: strut pressure {p_strut_pa:.4e} Pa absolute is not positive: the oil would cavitate (gas {p_gas_pa:.4e} Pa, valve pressure drop {dp_valve_pa:.4e} Pa at velocity {} m/s); the model does not cover cavitation", seconds(*time_s), significant(*velocity_m_s))]
     Cavitation {
         /// Simulated time, s.
         time_s: f64,
@@ -143,7 +169,7 @@ pub enum StepError {
         velocity_m_s: f64,
     },
     /// A command current is outside the valve's range.
-    #[error("t = {time_s} s: valve {valve} current {current_a} A is outside 0..={max_a} A")]
+    #[error("t = {} s: valve {valve} current {current_a} A is outside 0..={max_a} A", seconds(*time_s))]
     CurrentOutOfRange {
         /// Simulated time, s.
         time_s: f64,
@@ -155,7 +181,7 @@ pub enum StepError {
         max_a: f64,
     },
     /// An input is not finite or a step is not positive.
-    #[error("t = {time_s} s: input `{name}` = {value} is invalid: {reason}")]
+    #[error("t = {} s: input `{name}` = {value} is invalid: {reason}", seconds(*time_s))]
     BadInput {
         /// Simulated time, s.
         time_s: f64,
@@ -167,7 +193,7 @@ pub enum StepError {
         reason: &'static str,
     },
     /// An internal iteration failed to converge.
-    #[error("t = {time_s} s: {what} did not converge in {iterations} iterations (residual {residual:.3e})")]
+    #[error("t = {} s: {what} did not converge in {iterations} iterations (residual {residual:.3e})", seconds(*time_s))]
     NoConvergence {
         /// Simulated time, s.
         time_s: f64,

@@ -1,5 +1,6 @@
 //! The loop that owns time: steps a strut through an input series and hands each step's outputs
-//! to a sink (a CSV writer, a collector, a progress bar).
+//! to a sink (a CSV writer, a collector, a progress bar). The outputs carry the series' own
+//! sample times (exact grid values), not the sum of the steps.
 
 use crate::error::StepError;
 use crate::input::InputSeries;
@@ -21,7 +22,8 @@ where
     sink(&out)?;
     for k in 1..series.len() {
         let dt = series.time_s[k] - series.time_s[k - 1];
-        let out = strut.step(&mut state, dt, &series.input(k))?;
+        let mut out = strut.step(&mut state, dt, &series.input(k))?;
+        out.time_s = series.time_s[k];
         sink(&out)?;
     }
     Ok(series.len())

@@ -7,6 +7,17 @@ use crate::error::DataError;
 use crate::table::Table;
 use std::io::Read;
 
+/// A cell's text for messages: at most 40 characters, the rest marked as cut.
+fn shortened(text: &str) -> String {
+    const MAX: usize = 40;
+    if text.chars().count() <= MAX {
+        text.to_string()
+    } else {
+        let head: String = text.chars().take(MAX).collect();
+        format!("{head}... ({} characters)", text.chars().count())
+    }
+}
+
 impl Table {
     /// Reads the `required` columns (an error if one is missing) and those of `optional` that
     /// are present. Every cell must be a finite number.
@@ -90,7 +101,7 @@ impl Table {
                     source_name: source.to_string(),
                     row: line,
                     column: names[c].clone(),
-                    text: text.to_string(),
+                    text: shortened(text),
                     problem,
                 };
                 let v: f64 = text.parse().map_err(|_| bad("not a number"))?;
