@@ -311,6 +311,20 @@ pub fn num(v: f64) -> String {
     }
 }
 
+/// Writes a CSV with `header` and `rows` (see [`OutputFile`]).
+pub fn write_csv(path: &Path, header: &[&str], rows: impl Iterator<Item = Vec<f64>>) -> Result<()> {
+    let mut f = OutputFile::create(path)?;
+    {
+        let w = f.writer();
+        writeln!(w, "{}", header.join(","))?;
+        for row in rows {
+            let line: Vec<String> = row.iter().map(|v| num(*v)).collect();
+            writeln!(w, "{}", line.join(","))?;
+        }
+    }
+    f.commit()
+}
+
 #[cfg(test)]
 mod tests {
     use super::num;
@@ -325,18 +339,4 @@ mod tests {
             assert_eq!(num(v).parse::<f64>().unwrap(), v, "{v}");
         }
     }
-}
-
-/// Writes a CSV with `header` and `rows` (see [`OutputFile`]).
-pub fn write_csv(path: &Path, header: &[&str], rows: impl Iterator<Item = Vec<f64>>) -> Result<()> {
-    let mut f = OutputFile::create(path)?;
-    {
-        let w = f.writer();
-        writeln!(w, "{}", header.join(","))?;
-        for row in rows {
-            let line: Vec<String> = row.iter().map(|v| num(*v)).collect();
-            writeln!(w, "{}", line.join(","))?;
-        }
-    }
-    f.commit()
 }
