@@ -8,9 +8,9 @@ use anyhow::{Context, Result};
 use clap::Args;
 use hydrostrut::config::{Layout, StrutConfig};
 use hydrostrut::input::InputSeries;
-use hydrostrut::simulate::simulate;
-use hydrostrut::strut::{output_columns, StepOutput};
-use hydrostrut::table::Table;
+use hydrostrut::io::InputStream;
+use hydrostrut::simulate::simulate_samples;
+use hydrostrut::strut::{output_columns, StepOutput, Strut, StrutInput};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -49,22 +49,7 @@ pub struct SimulateArgs {
     plot: Option<PathBuf>,
 }
 
-/// Reads an input CSV.
-pub fn read_input(path: &Path) -> Result<InputSeries> {
-    let file =
-        std::fs::File::open(path).with_context(|| format!("{}: cannot open", path.display()))?;
-    let name = path.display().to_string();
-    let t = Table::read(
-        std::io::BufReader::new(file),
-        &name,
-        &InputSeries::REQUIRED,
-        &InputSeries::OPTIONAL,
-    )?;
-    Ok(InputSeries::from_table(&t)?)
-}
-
-/// Simulates `series` with the configuration and writes the outputs CSV atomically; returns the
-/// outputs.
+/// Simulates `series` with the configuration and writes the outputs CSV; returns the outputs.
 pub fn simulate_to_csv(
     cfg_path: Option<&Path>,
     series: &InputSeries,
@@ -84,26 +69,38 @@ pub fn simulate_config_to_csv(
     output: &Path,
     what: &str,
 ) -> Result<Vec<StepOutput>> {
-    let strut = cfg.build(dir).with_context(|| match cfg_path {
-        Some(p) => format!("{}: invalid configuration", p.display()),
-        None => "default configuration".into(),
+    let strut = config_file::build(cfg, dir, cfg_path)?;
+    let pb = progress::bar(series.len() as u64, what);
+    let mut rows = Vec::with_capacity(series.len());
+    let samples = (0..series.len()).map(|k| Ok((series.time_s[k], series.input(k))));
+    write_run(&strut, samples, output, what, |o| {
+        rows.push(*o);
+        if rows.len() % 4096 == 0 {
+            pb.set_position(rows.len() as u64);
+        }
     })?;
-    if strut.accumulators() == 1
-        && series.current_2_given
-        && series.current_2_a.iter().any(|&i| i != 0.0)
-    {
-        eprintln!(
-            "note: the single-accumulator layout has no valve 2; column current_2_a is ignored"
-        );
-    }
+    pb.finish_and_clear();
+    Ok(rows)
+}
+
+/// Steps `strut` through `samples` and writes every output column of every step to `output`
+/// as the samples come (constant memory); `each` sees every row. Returns the rows written.
+pub fn write_run<I>(
+    strut: &Strut,
+    samples: I,
+    output: &Path,
+    what: &str,
+    mut each: impl FnMut(&StepOutput),
+) -> Result<usize>
+where
+    I: Iterator<Item = Result<(f64, StrutInput)>>,
+{
     let columns = output_columns(strut.accumulators());
     let mut file = OutputFile::create(output)?;
     let header: Vec<&str> = columns.iter().map(|c| c.0).collect();
     writeln!(file.writer(), "{}", header.join(","))?;
-    let pb = progress::bar(series.len() as u64, what);
-    let mut rows = Vec::with_capacity(series.len());
-    let mut line = String::with_capacity(256);
-    simulate(&strut, series, |o: &StepOutput| -> Result<()> {
+    let mut line = String::with_capacity(512);
+    let n = simulate_samples(strut, samples, |o: &StepOutput| -> Result<()> {
         line.clear();
         for (k, v) in o.values().iter().take(columns.len()).enumerate() {
             if k > 0 {
@@ -111,17 +108,46 @@ pub fn simulate_config_to_csv(
             }
             line.push_str(&num(*v));
         }
-        writeln!(file.writer(), "{line}")?;
-        rows.push(*o);
-        if rows.len() % 4096 == 0 {
-            pb.set_position(rows.len() as u64);
-        }
+        line.push('\n');
+        file.writer().write_all(line.as_bytes())?;
+        each(o);
         Ok(())
     })
     .with_context(|| format!("simulating {what}"))?;
-    pb.finish_and_clear();
     file.commit()?;
-    Ok(rows)
+    Ok(n)
+}
+
+/// At most about `2 * max` rows of a run of any length, evenly spaced: the plot of a long run.
+struct Decimated {
+    max: usize,
+    stride: usize,
+    seen: usize,
+    rows: Vec<StepOutput>,
+}
+
+impl Decimated {
+    fn new(max: usize) -> Self {
+        Self {
+            max,
+            stride: 1,
+            seen: 0,
+            rows: Vec::new(),
+        }
+    }
+
+    fn push(&mut self, o: &StepOutput) {
+        if self.seen % self.stride == 0 {
+            self.rows.push(*o);
+            if self.rows.len() >= 2 * self.max {
+                // keep every other row and double the stride
+                let kept: Vec<StepOutput> = self.rows.iter().step_by(2).copied().collect();
+                self.rows = kept;
+                self.stride *= 2;
+            }
+        }
+        self.seen += 1;
+    }
 }
 
 /// Plots force against time and against displacement: `plot` and `<plot>_vs_displacement`.
@@ -162,7 +188,6 @@ pub fn plot_force(plot: &Path, title: &str, rows: &[StepOutput]) -> Result<()> {
 }
 
 pub fn run(a: SimulateArgs) -> Result<()> {
-    let series = read_input(&a.input)?;
     if let Some(p) = &a.plot {
         // fail before the run, not after it
         let ext = p.extension().and_then(|e| e.to_str()).unwrap_or("");
@@ -171,19 +196,45 @@ pub fn run(a: SimulateArgs) -> Result<()> {
         }
         crate::output::destination(p).context("--plot")?;
     }
-    let rows = simulate_to_csv(
-        a.config.as_deref(),
-        &series,
-        &a.output,
-        &a.input.display().to_string(),
-    )?;
-    if let Some(p) = &a.plot {
-        plot_force(p, "simulation", &rows)?;
+    let (_, _, strut) = config_file::load_strut(a.config.as_deref())?;
+    let name = a.input.display().to_string();
+    let file = std::fs::File::open(&a.input).with_context(|| format!("{name}: cannot open"))?;
+    let size = file.metadata().map(|m| m.len()).unwrap_or(0);
+    let mut stream = InputStream::new(std::io::BufReader::new(file), &name)?;
+    let (velocity_given, current_2_given) = (stream.velocity_given(), stream.current_2_given());
+    let pb = progress::bytes(size, &name);
+    let mut current_2_used = false;
+    let mut count = 0u64;
+    let samples = std::iter::from_fn(|| {
+        let next = stream.next()?;
+        count += 1;
+        if count % 4096 == 0 {
+            pb.set_position(stream.bytes_read());
+        }
+        Some(next.map(|s| {
+            current_2_used |= s.input.current_2_a != 0.0;
+            (s.time_s, s.input)
+        }))
+    })
+    .map(|r| r.map_err(anyhow::Error::from));
+    let mut plot = a.plot.as_ref().map(|_| Decimated::new(20_000));
+    let rows = write_run(&strut, samples, &a.output, &name, |o| {
+        if let Some(p) = plot.as_mut() {
+            p.push(o);
+        }
+    })?;
+    pb.finish_and_clear();
+    if strut.accumulators() == 1 && current_2_given && current_2_used {
+        eprintln!(
+            "note: the single-accumulator layout has no valve 2; column current_2_a was ignored"
+        );
+    }
+    if let (Some(p), Some(d)) = (&a.plot, &plot) {
+        plot_force(p, "simulation", &d.rows)?;
     }
     eprintln!(
-        "simulated {} steps{}; wrote {}",
-        rows.len(),
-        if series.velocity_given {
+        "simulated {rows} steps{}; wrote {}",
+        if velocity_given {
             ""
         } else {
             " (velocity from the displacement by central differences)"

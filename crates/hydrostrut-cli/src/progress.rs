@@ -19,3 +19,24 @@ pub fn bar(total: u64, what: &str) -> ProgressBar {
     pb.set_message(what.to_string());
     pb
 }
+
+/// Files smaller than this show no progress bar.
+const MIN_BYTES: u64 = 10_000_000;
+
+/// A progress bar over the `total` bytes of the input file `what`, or a hidden one for small
+/// files.
+pub fn bytes(total: u64, what: &str) -> ProgressBar {
+    if total < MIN_BYTES {
+        return ProgressBar::hidden();
+    }
+    let pb = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
+    pb.set_style(
+        ProgressStyle::with_template(
+            "{msg} [{bar:40}] {bytes}/{total_bytes} read ({binary_bytes_per_sec}, {eta} left)",
+        )
+        .expect("valid template")
+        .progress_chars("=> "),
+    );
+    pb.set_message(what.to_string());
+    pb
+}

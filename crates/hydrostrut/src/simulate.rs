@@ -4,29 +4,48 @@
 
 use crate::error::StepError;
 use crate::input::InputSeries;
+use crate::input::StrutInput;
 use crate::strut::{StepOutput, StrutModel};
 
 /// Runs `strut` over `series`: the first sample starts the strut in equilibrium, each further
 /// sample is one step of `t_k - t_{k-1}`. Stops at the first error, from the strut or the sink.
 /// Returns the number of samples done.
-pub fn simulate<S, E, F>(strut: &S, series: &InputSeries, mut sink: F) -> Result<usize, E>
+pub fn simulate<S, E, F>(strut: &S, series: &InputSeries, sink: F) -> Result<usize, E>
 where
     S: StrutModel,
     E: From<StepError>,
     F: FnMut(&StepOutput) -> Result<(), E>,
 {
-    if series.is_empty() {
+    let samples = (0..series.len()).map(|k| Ok::<_, E>((series.time_s[k], series.input(k))));
+    simulate_samples(strut, samples, sink)
+}
+
+/// Runs `strut` over samples `(t_k, input_k)` as they come (a stream read from a file in
+/// constant memory): as [`simulate`], stopping at the first error of the samples, the strut or
+/// the sink.
+pub fn simulate_samples<S, E, I, F>(strut: &S, mut samples: I, mut sink: F) -> Result<usize, E>
+where
+    S: StrutModel,
+    E: From<StepError>,
+    I: Iterator<Item = Result<(f64, StrutInput), E>>,
+    F: FnMut(&StepOutput) -> Result<(), E>,
+{
+    let Some(first) = samples.next() else {
         return Ok(0);
-    }
-    let (mut state, out) = strut.start(series.time_s[0], &series.input(0))?;
+    };
+    let (mut t, input) = first?;
+    let (mut state, out) = strut.start(t, &input)?;
     sink(&out)?;
-    for k in 1..series.len() {
-        let dt = series.time_s[k] - series.time_s[k - 1];
-        let mut out = strut.step(&mut state, dt, &series.input(k))?;
-        out.time_s = series.time_s[k];
+    let mut n = 1;
+    for sample in samples {
+        let (time_s, input) = sample?;
+        let mut out = strut.step(&mut state, time_s - t, &input)?;
+        out.time_s = time_s;
         sink(&out)?;
+        t = time_s;
+        n += 1;
     }
-    Ok(series.len())
+    Ok(n)
 }
 
 /// Runs `strut` over `series` and collects every step's outputs.

@@ -18,3 +18,5 @@ pub use data::{
     embedded_friction, embedded_valve_map, friction_from_csv, friction_from_table,
     valve_map_from_csv, valve_map_from_table,
 };
+pub use series::{InputStream, Sample};
+pub use table::Rows;

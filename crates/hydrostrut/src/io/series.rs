@@ -1,7 +1,7 @@
 //! Input series from tables: the columns an input CSV (or a recording) carries.
 
 use crate::error::DataError;
-use crate::input::{velocity_from_displacement, InputSeries};
+use crate::input::{velocity_from_displacement, InputSeries, StrutInput};
 use crate::table::Table;
 
 impl InputSeries {
@@ -38,5 +38,145 @@ impl InputSeries {
     pub fn from_csv(text: &str, source: &str) -> Result<Self, DataError> {
         let t = Table::read(text.as_bytes(), source, &Self::REQUIRED, &Self::OPTIONAL)?;
         Self::from_table(&t)
+    }
+}
+
+/// One sample of an input stream: its time, the step input there, and its line in the file.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Sample time, s.
+    pub time_s: f64,
+    /// The input at that time.
+    pub input: StrutInput,
+    /// Line of the sample in the file.
+    pub line: usize,
+}
+
+/// An input CSV read sample by sample in constant memory (the columns of
+/// [`InputSeries::from_table`]); the velocity, when not given, by the same differences as
+/// [`velocity_from_displacement`], from one sample of look-ahead.
+pub struct InputStream<R: std::io::Read> {
+    rows: super::table::Rows<R>,
+    velocity_given: bool,
+    current_2_given: bool,
+    /// The sample before the one to emit, the one to emit, and the one after it.
+    window: [Option<Sample>; 3],
+    started: bool,
+}
+
+impl<R: std::io::Read> InputStream<R> {
+    /// Opens the stream; `source` names it in messages.
+    pub fn new(reader: R, source: &str) -> Result<Self, DataError> {
+        let rows = super::table::Rows::new(
+            reader,
+            source,
+            &InputSeries::REQUIRED,
+            &InputSeries::OPTIONAL,
+        )?;
+        let has = |n: &str| rows.names().iter().any(|c| c == n);
+        Ok(Self {
+            velocity_given: has("velocity_m_s"),
+            current_2_given: has("current_2_a"),
+            rows,
+            window: [None; 3],
+            started: false,
+        })
+    }
+
+    /// Whether the file gives the velocity (else it is derived from the displacement).
+    pub fn velocity_given(&self) -> bool {
+        self.velocity_given
+    }
+
+    /// Whether the file gives valve 2's current.
+    pub fn current_2_given(&self) -> bool {
+        self.current_2_given
+    }
+
+    /// Bytes of the file read so far (for progress).
+    pub fn bytes_read(&self) -> u64 {
+        self.rows.bytes_read()
+    }
+
+    /// The next raw row as a sample (velocity as given, or 0 until derived).
+    fn read(&mut self) -> Result<Option<Sample>, DataError> {
+        let mut v = [0.0; 5];
+        let Some(line) = self.rows.next_row(&mut v)? else {
+            return Ok(None);
+        };
+        let names = self.rows.names();
+        let get = |n: &str| names.iter().position(|c| c == n).map(|k| v[k]);
+        let time_s = v[0];
+        if let Some(prev) = self.window[2].or(self.window[1]) {
+            if time_s <= prev.time_s {
+                return Err(DataError::NotIncreasing {
+                    source_name: self.rows.source().to_string(),
+                    row: line,
+                    column: "time_s".into(),
+                    value: time_s,
+                    previous: prev.time_s,
+                });
+            }
+        }
+        Ok(Some(Sample {
+            time_s,
+            input: StrutInput {
+                displacement_m: v[1],
+                velocity_m_s: get("velocity_m_s").unwrap_or(0.0),
+                current_1_a: v[2],
+                current_2_a: get("current_2_a").unwrap_or(0.0),
+            },
+            line,
+        }))
+    }
+}
+
+impl<R: std::io::Read> Iterator for InputStream<R> {
+    type Item = Result<Sample, DataError>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        let step = (|| -> Result<Option<Sample>, DataError> {
+            if !self.started {
+                self.started = true;
+                self.window[1] = self.read()?;
+                self.window[2] = self.read()?;
+                if self.window[2].is_none() {
+                    return Err(DataError::TooFewRows {
+                        source_name: self.rows.source().to_string(),
+                        rows: usize::from(self.window[1].is_some()),
+                        needed: 2,
+                    });
+                }
+            } else {
+                self.window = [self.window[1], self.window[2], self.read()?];
+            }
+            let Some(mut s) = self.window[1] else {
+                return Ok(None);
+            };
+            if !self.velocity_given {
+                let (x, t) = (s.input.displacement_m, s.time_s);
+                s.input.velocity_m_s = match (self.window[0], self.window[2]) {
+                    (Some(a), Some(b)) => {
+                        let hl = t - a.time_s;
+                        let hr = b.time_s - t;
+                        let (x0, x2) = (a.input.displacement_m, b.input.displacement_m);
+                        (hl * hl * x2 + (hr * hr - hl * hl) * x - hr * hr * x0)
+                            / (hl * hr * (hl + hr))
+                    }
+                    (None, Some(b)) => (b.input.displacement_m - x) / (b.time_s - t),
+                    (Some(a), None) => (x - a.input.displacement_m) / (t - a.time_s),
+                    (None, None) => 0.0,
+                };
+            }
+            Ok(Some(s))
+        })();
+        match step {
+            Ok(Some(s)) => Some(Ok(s)),
+            Ok(None) => None,
+            Err(e) => {
+                self.window = [None; 3];
+                Some(Err(e))
+            }
+        }
     }
 }

@@ -18,20 +18,19 @@ fn shortened(text: &str) -> String {
     }
 }
 
-impl Table {
-    /// Reads the `required` columns (an error if one is missing) and those of `optional` that
-    /// are present. Every cell must be a finite number.
-    ///
-    /// ```
-    /// use hydrostrut::table::Table;
-    /// let csv = "# a comment\ntime_s,force_n,note\n0,1.5,x\n0.001,2.5,y\n";
-    /// let t = Table::read(csv.as_bytes(), "example.csv", &["time_s", "force_n"], &["p_pa"]).unwrap();
-    /// assert_eq!(t.column("force_n").unwrap(), &[1.5, 2.5]);
-    /// assert!(t.column("p_pa").is_none());
-    /// let err = Table::read(csv.as_bytes(), "example.csv", &["velocity_m_s"], &[]).unwrap_err();
-    /// assert!(err.to_string().contains("missing column `velocity_m_s`"));
-    /// ```
-    pub fn read<R: Read>(
+/// A CSV table read row by row in constant memory: the chosen columns of each row as numbers.
+pub struct Rows<R: Read> {
+    rdr: csv::Reader<R>,
+    record: csv::StringRecord,
+    source: String,
+    names: Vec<String>,
+    index: Vec<usize>,
+}
+
+impl<R: Read> Rows<R> {
+    /// Opens a table on `reader`: the `required` columns (an error if one is missing) and those
+    /// of `optional` that are present, in that order (see [`Rows::names`]).
+    pub fn new(
         reader: R,
         source: &str,
         required: &[&str],
@@ -42,23 +41,9 @@ impl Table {
             .trim(csv::Trim::All)
             .flexible(false)
             .from_reader(reader);
-        let malformed = |e: csv::Error| {
-            let row = e.position().map(|p| p.line() as usize).unwrap_or(0);
-            match e.kind() {
-                csv::ErrorKind::Io(io) => DataError::Io {
-                    source_name: source.to_string(),
-                    message: io.to_string(),
-                },
-                _ => DataError::Malformed {
-                    source_name: source.to_string(),
-                    row,
-                    message: e.to_string(),
-                },
-            }
-        };
         let header: Vec<String> = rdr
             .headers()
-            .map_err(malformed)?
+            .map_err(|e| malformed(source, e))?
             .iter()
             .map(|s| s.to_string())
             .collect();
@@ -85,36 +70,109 @@ impl Table {
                 index.push(i);
             }
         }
-        let mut columns = vec![Vec::new(); names.len()];
-        let mut lines = Vec::new();
-        let mut record = csv::StringRecord::new();
-        loop {
-            match rdr.read_record(&mut record) {
-                Ok(false) => break,
-                Ok(true) => {}
-                Err(e) => return Err(malformed(e)),
+        Ok(Self {
+            rdr,
+            record: csv::StringRecord::new(),
+            source: source.to_string(),
+            names,
+            index,
+        })
+    }
+
+    /// The names of the columns read, in the order of each row's values.
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// Where the data comes from.
+    pub fn source(&self) -> &str {
+        &self.source
+    }
+
+    /// Bytes read so far (for progress).
+    pub fn bytes_read(&self) -> u64 {
+        self.rdr.position().byte()
+    }
+
+    /// Reads the next row into `values` (one per name); returns its line in the file, or
+    /// `None` at the end. Every cell must be a finite number.
+    pub fn next_row(&mut self, values: &mut [f64]) -> Result<Option<usize>, DataError> {
+        match self.rdr.read_record(&mut self.record) {
+            Ok(false) => return Ok(None),
+            Ok(true) => {}
+            Err(e) => return Err(malformed(&self.source, e)),
+        }
+        let line = self
+            .record
+            .position()
+            .map(|p| p.line() as usize)
+            .unwrap_or(0);
+        for (c, &i) in self.index.iter().enumerate() {
+            let text = self.record.get(i).unwrap_or("");
+            let bad = |problem| DataError::BadValue {
+                source_name: self.source.clone(),
+                row: line,
+                column: self.names[c].clone(),
+                text: shortened(text),
+                problem,
+            };
+            let v: f64 = text.parse().map_err(|_| bad("not a number"))?;
+            if !v.is_finite() {
+                return Err(bad("not a finite number"));
             }
-            let line = record.position().map(|p| p.line() as usize).unwrap_or(0);
-            for (c, &i) in index.iter().enumerate() {
-                let text = record.get(i).unwrap_or("");
-                let bad = |problem| DataError::BadValue {
-                    source_name: source.to_string(),
-                    row: line,
-                    column: names[c].clone(),
-                    text: shortened(text),
-                    problem,
-                };
-                let v: f64 = text.parse().map_err(|_| bad("not a number"))?;
-                if !v.is_finite() {
-                    return Err(bad("not a finite number"));
-                }
-                columns[c].push(v);
+            values[c] = v;
+        }
+        Ok(Some(line))
+    }
+}
+
+fn malformed(source: &str, e: csv::Error) -> DataError {
+    let row = e.position().map(|p| p.line() as usize).unwrap_or(0);
+    match e.kind() {
+        csv::ErrorKind::Io(io) => DataError::Io {
+            source_name: source.to_string(),
+            message: io.to_string(),
+        },
+        _ => DataError::Malformed {
+            source_name: source.to_string(),
+            row,
+            message: e.to_string(),
+        },
+    }
+}
+
+impl Table {
+    /// Reads the `required` columns (an error if one is missing) and those of `optional` that
+    /// are present. Every cell must be a finite number.
+    ///
+    /// ```
+    /// use hydrostrut::table::Table;
+    /// let csv = "# a comment\ntime_s,force_n,note\n0,1.5,x\n0.001,2.5,y\n";
+    /// let t = Table::read(csv.as_bytes(), "example.csv", &["time_s", "force_n"], &["p_pa"]).unwrap();
+    /// assert_eq!(t.column("force_n").unwrap(), &[1.5, 2.5]);
+    /// assert!(t.column("p_pa").is_none());
+    /// let err = Table::read(csv.as_bytes(), "example.csv", &["velocity_m_s"], &[]).unwrap_err();
+    /// assert!(err.to_string().contains("missing column `velocity_m_s`"));
+    /// ```
+    pub fn read<R: Read>(
+        reader: R,
+        source: &str,
+        required: &[&str],
+        optional: &[&str],
+    ) -> Result<Self, DataError> {
+        let mut rows = Rows::new(reader, source, required, optional)?;
+        let mut columns = vec![Vec::new(); rows.names().len()];
+        let mut lines = Vec::new();
+        let mut values = vec![0.0; columns.len()];
+        while let Some(line) = rows.next_row(&mut values)? {
+            for (c, v) in columns.iter_mut().zip(&values) {
+                c.push(*v);
             }
             lines.push(line);
         }
         Ok(Self {
             source: source.to_string(),
-            names,
+            names: rows.names().to_vec(),
             columns,
             lines,
         })
