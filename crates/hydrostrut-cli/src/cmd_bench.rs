@@ -40,7 +40,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
         run_bench(&s, &inp[..inp.len().min(20_001)])?;
         let r = run_bench(&s, &inp)?;
         if !a.json {
-            eprintln!("{model:<6} {method:<5} {:>9.1} ns/step {:>12.0} steps/s  max equilibrium error {:.2e} Pa", r.ns_per_step, 1e9 / r.ns_per_step, r.max_equilibrium_error_pa);
+            println!("{model:<6} {method:<5} {:>9.1} ns/step {:>12.0} steps/s  max equilibrium error {:.2e} Pa", r.ns_per_step, 1e9 / r.ns_per_step, r.max_equilibrium_error_pa);
         }
         results.push(serde_json::json!({
             "model": model,

@@ -72,9 +72,13 @@ pub struct SpringArgs {
     /// Amplitude of the triangle, m.
     #[arg(long, default_value_t = 0.04)]
     amplitude: f64,
-    /// Speed, m/s (slow: the paper's spring test ran at 1 mm/s).
-    #[arg(long, default_value_t = 0.001)]
-    speed: f64,
+    /// Strut velocity of the triangle, m/s (slow: the paper's spring test ran at 1 mm/s).
+    #[arg(long, visible_alias = "speed", default_value_t = 0.001)]
+    velocity: f64,
+    /// Layout when no --config is given: the full layout's four spring characteristics (the
+    /// rates the README quotes), or the test layout's.
+    #[arg(long, default_value = "full", value_parser = ["single", "full"])]
+    layout: String,
     #[command(flatten)]
     common: Common,
 }
@@ -136,12 +140,22 @@ pub fn write_spring(dir: &Path, curves: &[SpringCurve], accumulators: usize) -> 
         "force (N)",
         &series,
     )?;
-    println!("{:<24} {:>22}", "characteristic", "rate at -10..-20 mm");
+    println!("{:<24} {:>34}", "characteristic", "rate");
     for (k, c) in curves.iter().enumerate() {
-        let rate = characterise::spring_rate(c, -0.01, -0.02)
-            .map(|r| format!("{:.1} N/mm", r / 1000.0))
-            .unwrap_or_else(|| "-".into());
-        println!("{k}: {:<21} {rate:>22}", c.paths.label(accumulators));
+        let rate = match characterise::spring_rate(c, -0.01, -0.02) {
+            Some(r) => format!("{:.1} N/mm at -10..-20 mm", r / 1000.0),
+            None => {
+                // a locked strut compresses a fraction of a millimetre: its rate over the
+                // middle half of its own stroke
+                let lowest = c.displacement_m.iter().copied().fold(0.0, f64::min);
+                let (a, b) = (0.25 * lowest, 0.75 * lowest);
+                match characterise::spring_rate(c, a, b) {
+                    Some(r) => format!("{:.2} N/um at {:.3}..{:.3} mm", r / 1e6, a * 1e3, b * 1e3),
+                    None => "no compression".into(),
+                }
+            }
+        };
+        println!("{k}: {:<21} {rate:>34}", c.paths.label(accumulators));
     }
     Ok(())
 }
@@ -345,9 +359,19 @@ pub fn run(c: CharacteriseCommand) -> Result<()> {
     match c {
         CharacteriseCommand::Response(a) => response(a)?,
         CharacteriseCommand::Spring(a) => {
-            let strut = load(&a.common)?;
+            let strut = if a.common.config.is_some() {
+                load(&a.common)?
+            } else {
+                std::fs::create_dir_all(&a.common.out).map_err(|e| {
+                    anyhow::anyhow!("{}: cannot create: {e}", a.common.out.display())
+                })?;
+                let cfg = hydrostrut::config::StrutConfig::default_for(
+                    hydrostrut::config::Layout::parse(&a.layout)?,
+                );
+                config_file::build(&cfg, Path::new("."), None)?
+            };
             let n = strut.accumulators();
-            let curves = characterise::spring(&strut, a.amplitude, a.speed, a.common.dt)?;
+            let curves = characterise::spring(&strut, a.amplitude, a.velocity, a.common.dt)?;
             write_spring(&a.common.out, &curves, n)?;
         }
         CharacteriseCommand::Damping(a) => {

@@ -73,8 +73,20 @@ fn run(cli: Cli) -> anyhow::Result<()> {
     }
 }
 
+/// Every command and subcommand takes negative numbers as values (`--dt -0.001` is then a
+/// value to validate, not an unknown flag).
+fn allow_negative_numbers(cmd: clap::Command) -> clap::Command {
+    cmd.allow_negative_numbers(true)
+        .mut_subcommands(allow_negative_numbers)
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    use clap::{CommandFactory, FromArgMatches};
+    let matches = allow_negative_numbers(Cli::command()).get_matches();
+    let cli = match Cli::from_arg_matches(&matches) {
+        Ok(cli) => cli,
+        Err(e) => e.exit(),
+    };
     output::install_signal_cleanup();
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,

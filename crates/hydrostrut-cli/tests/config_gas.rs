@@ -109,3 +109,68 @@ fn configuration_errors_name_the_field() {
         stderr(&o)
     );
 }
+
+#[test]
+fn gas_states_outside_the_equation_of_state_are_refused() {
+    let d = Dir::new();
+    for (t, rho) in [("20", "100"), ("1500", "10"), ("293.15", "-1")] {
+        let o = d.run(&["gas", "--temperature", t, "--density", rho]);
+        assert!(!o.status.success(), "T {t} rho {rho}");
+        assert!(stderr(&o).contains("outside the domain"), "{}", stderr(&o));
+    }
+}
+
+#[test]
+fn a_charge_pressure_below_atmospheric_is_refused() {
+    let d = Dir::new();
+    let text = common::stdout(&d.ok(&["config"]));
+    d.write(
+        "c.toml",
+        text.replace(
+            "charge_pressure_pa = 7000000.0",
+            "charge_pressure_pa = 90000.0",
+        ),
+    );
+    d.ok(&[
+        "input",
+        "sine",
+        "--amplitude",
+        "0.01",
+        "--frequency",
+        "1",
+        "--output",
+        "in.csv",
+    ]);
+    let o = d.run(&[
+        "simulate", "--config", "c.toml", "--input", "in.csv", "--output", "o.csv",
+    ]);
+    assert!(!o.status.success());
+    let e = stderr(&o);
+    assert!(
+        e.contains("accumulator_1.charge_pressure_pa") && e.contains("atmospheric"),
+        "{e}"
+    );
+}
+
+#[test]
+fn negative_values_reach_validation_instead_of_being_taken_for_flags() {
+    let d = Dir::new();
+    let o = d.run(&[
+        "input",
+        "sine",
+        "--amplitude",
+        "0.01",
+        "--frequency",
+        "1",
+        "--dt",
+        "-0.001",
+        "--output",
+        "x.csv",
+    ]);
+    assert!(!o.status.success());
+    let e = stderr(&o);
+    assert!(
+        e.contains("dt") && e.contains("positive") && !e.contains("unexpected argument"),
+        "{e}"
+    );
+}

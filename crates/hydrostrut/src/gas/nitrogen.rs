@@ -178,8 +178,16 @@ impl Nitrogen {
         Ok(())
     }
 
+    /// Lowest temperature of a gas query ([`Nitrogen::at`]), K. Nitrogen's critical point is at
+    /// 126.2 K; well below it dense states are liquid, which the equation does not describe.
+    pub const QUERY_MIN_TEMPERATURE_K: f64 = 100.0;
+    /// Highest temperature of a gas query, K.
+    pub const QUERY_MAX_TEMPERATURE_K: f64 = 1000.0;
+
     /// The properties at temperature `t` (K) and the given density or specific volume, with the
-    /// state checked against the domain: the one gas query behind the CLI and Python.
+    /// state checked against the domain (temperature within
+    /// [`Nitrogen::QUERY_MIN_TEMPERATURE_K`]..[`Nitrogen::QUERY_MAX_TEMPERATURE_K`], a positive
+    /// pressure): the one gas query behind the CLI and Python.
     ///
     /// ```
     /// use hydrostrut::gas::{Nitrogen, Volume};
@@ -188,6 +196,15 @@ impl Nitrogen {
     /// assert!(Nitrogen::default().at(293.15, Volume::Density(-1.0)).is_err());
     /// ```
     pub fn at(&self, t: f64, volume: Volume) -> Result<GasPoint, GasError> {
+        if !(Self::QUERY_MIN_TEMPERATURE_K..=Self::QUERY_MAX_TEMPERATURE_K).contains(&t) {
+            return Err(GasError::OutOfDomain {
+                quantity: "temperature",
+                value: t,
+                unit: "K",
+                reason:
+                    "must be between 100 and 1000 K, the gas phase the equation of state describes",
+            });
+        }
         let v = match volume {
             Volume::SpecificVolume(v) => v,
             Volume::Density(rho) => {
@@ -203,7 +220,16 @@ impl Nitrogen {
             }
         };
         self.check(t, v)?;
-        Ok(self.point(t, v))
+        let g = self.point(t, v);
+        if !(g.pressure_pa > 0.0) {
+            return Err(GasError::OutOfDomain {
+                quantity: "state",
+                value: g.pressure_pa,
+                unit: "Pa",
+                reason: "gives no positive pressure: outside the gas phase the equation of state describes",
+            });
+        }
+        Ok(g)
     }
 
     /// Specific volume `v`, m3/kg, at pressure `p` (Pa) and temperature `t` (K), by Brent's

@@ -118,6 +118,24 @@ impl Strut {
                 p.branches.len()
             )));
         }
+        for (k, b) in p.branches.iter().enumerate() {
+            let p0 = b.accumulator.charge_pressure_pa;
+            if p0 <= cylinder.p_atm {
+                let (section, _) = crate::params::branch_sections(k + 1);
+                return Err(ConfigError::Invalid {
+                    name: crate::params::qualified(
+                        section,
+                        crate::accumulator::AccumulatorParams::KEYS.charge_pressure_pa,
+                    ),
+                    value: p0,
+                    unit: "Pa",
+                    reason: format!(
+                        "must be above the atmospheric pressure {} Pa (charge pressures are absolute)",
+                        cylinder.p_atm
+                    ),
+                });
+            }
+        }
         let total_v0: f64 = p
             .branches
             .iter()
