@@ -7,7 +7,7 @@ use crate::output::OutputFile;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use hydrostrut::config::EMBEDDED;
-use hydrostrut_fmu::model_description::{model_description, MODEL_IDENTIFIER};
+use hydrostrut_fmu::model_description::{iso8601, model_description_at, MODEL_IDENTIFIER};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -45,6 +45,27 @@ fn library(explicit: Option<&Path>) -> Result<PathBuf> {
     bail!("the FMU library lib{MODEL_IDENTIFIER}.so is not beside {}: build it with `cargo build --release -p hydrostrut-fmu`, or give --library", exe.display())
 }
 
+/// The library without its debug information (`strip --strip-debug` on a copy; the build keeps
+/// debug information for profiling): about 1 MB instead of 15. Where `strip` is missing, the
+/// library as built.
+fn stripped(lib: &Path) -> Result<Vec<u8>> {
+    let copy =
+        std::env::temp_dir().join(format!(".tmp-{}-{MODEL_IDENTIFIER}.so", std::process::id()));
+    std::fs::copy(lib, &copy).with_context(|| format!("{}: cannot read", lib.display()))?;
+    let ok = std::process::Command::new("strip")
+        .arg("--strip-debug")
+        .arg(&copy)
+        .status()
+        .map(|s| s.success())
+        .unwrap_or(false);
+    if !ok {
+        eprintln!("note: `strip` is not available: the FMU carries the library with its debug information");
+    }
+    let bytes = std::fs::read(&copy);
+    let _ = std::fs::remove_file(&copy);
+    bytes.with_context(|| format!("{}: cannot read", copy.display()))
+}
+
 pub fn run(a: FmuArgs) -> Result<()> {
     if a.output.extension().and_then(|e| e.to_str()) != Some("fmu") {
         bail!(
@@ -63,8 +84,7 @@ pub fn run(a: FmuArgs) -> Result<()> {
     cfg.build(&dir)
         .with_context(|| "the configuration does not make a strut")?;
     let lib = library(a.library.as_deref())?;
-    let lib_bytes =
-        std::fs::read(&lib).with_context(|| format!("{}: cannot read", lib.display()))?;
+    let lib_bytes = stripped(&lib)?;
     // the data files travel as resources (the embedded defaults too), named after their field
     let mut resources: Vec<(String, Vec<u8>)> = Vec::new();
     let mut take = |field: &mut String, name: &str, embedded: &str| -> Result<()> {
@@ -96,7 +116,11 @@ pub fn run(a: FmuArgs) -> Result<()> {
         hydrostrut::io::data::FRICTION_CSV,
     )?;
     let config_text = hydrostrut::io::render_config(&cfg)?;
-    let description = model_description(&cfg, &config_text);
+    let now = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_secs())
+        .unwrap_or(0);
+    let description = model_description_at(&cfg, &config_text, Some(&iso8601(now)));
 
     let mut file = OutputFile::create(&a.output)?;
     {

@@ -38,6 +38,10 @@ pub struct Variable {
     pub index: usize,
     /// Whether a parameter is a whole number.
     pub integer: bool,
+    /// Smallest value the FMU accepts, if bounded.
+    pub min: Option<f64>,
+    /// Largest value the FMU accepts, if bounded.
+    pub max: Option<f64>,
 }
 
 /// Output columns that echo inputs or time, left out of the outputs.
@@ -58,7 +62,21 @@ pub const PARAMETER_VR0: u32 = 1000;
 /// parameters exist).
 pub fn variables(cfg: &StrutConfig) -> Vec<Variable> {
     let mut out = Vec::new();
+    let dual = cfg.accumulator_2.is_some();
+    // the valves' current ranges bound the current inputs
+    let max_current = [
+        Some(cfg.valve_1.max_current_a),
+        cfg.valve_2.as_ref().map(|v| v.max_current_a),
+    ];
     for (k, (name, unit, desc)) in INPUT_COLUMNS.iter().enumerate() {
+        let valve = name
+            .strip_prefix("current_")
+            .and_then(|r| r.chars().next())
+            .and_then(|c| c.to_digit(10));
+        if valve == Some(2) && !dual {
+            continue; // a single-accumulator strut has no valve 2
+        }
+        let max = valve.and_then(|n| max_current[n as usize - 1]);
         out.push(Variable {
             vr: k as u32,
             name: name.to_string(),
@@ -68,6 +86,8 @@ pub fn variables(cfg: &StrutConfig) -> Vec<Variable> {
             start: Some(0.0),
             index: k,
             integer: false,
+            min: max.map(|_| 0.0),
+            max,
         });
     }
     let n = if cfg.accumulator_2.is_some() {
@@ -88,10 +108,15 @@ pub fn variables(cfg: &StrutConfig) -> Vec<Variable> {
             start: None,
             index: k,
             integer: false,
+            min: None,
+            max: None,
         });
     }
     for (k, p) in parameters().enumerate() {
         let spec = p.spec;
+        if p.section == hydrostrut::config::FLOW_SPLIT && !dual {
+            continue; // the flow split of two paths: the single layout has one
+        }
         if let Some(value) = cfg.get_f64(p.section, spec.key) {
             let name = hydrostrut::params::qualified(p.section, spec.key);
             let unit = if spec.unit == "-" {
@@ -108,6 +133,8 @@ pub fn variables(cfg: &StrutConfig) -> Vec<Variable> {
                 start: Some(value),
                 index: k,
                 integer: spec.kind == Kind::Integer,
+                min: spec.bound.min(),
+                max: spec.bound.max(),
             });
         }
     }

@@ -69,7 +69,9 @@ class Driver:
 
     def set_inputs(self, x, v, i1, i2):
         names = ["displacement_m", "velocity_m_s", "current_1_a", "current_2_a"]
-        self.slave.setReal([self.vr[n] for n in names], [float(x), float(v), float(i1), float(i2)])
+        # a single-layout FMU has no valve 2 input
+        pairs = [(self.vr[n], float(value)) for n, value in zip(names, (x, v, i1, i2)) if n in self.vr]
+        self.slave.setReal([p[0] for p in pairs], [p[1] for p in pairs])
 
     def get(self):
         return dict(zip(self.outputs, self.slave.getReal([self.vr[n] for n in self.outputs])))
@@ -117,6 +119,23 @@ def test_the_fmu_validates(fmu):
     units = {v.name: v.unit for v in md.modelVariables}
     assert units["force_n"] == "N" and units["accumulator_1.charge_pressure_pa"] == "Pa"
     assert len(md.outputs) == len([v for v in md.modelVariables if v.causality == "output"])
+    # bounds where the FMU enforces them, base units, and the metadata
+    by_name = {v.name: v for v in md.modelVariables}
+    assert by_name["current_1_a"].min == "0.0" or float(by_name["current_1_a"].min) == 0.0
+    assert float(by_name["current_2_a"].max) == 1.5
+    assert float(by_name["accumulator_1.ambient_temperature_k"].min) == 100.0
+    assert md.coSimulation.canInterpolateInputs
+    assert md.version and md.license and md.author and md.generationDateAndTime
+    pa = [u for u in md.unitDefinitions if u.name == "Pa"][0]
+    assert (pa.baseUnit.kg, pa.baseUnit.m, pa.baseUnit.s) == (1, -1, -2)
+
+
+def test_a_single_layout_fmu_has_no_valve_2(fmus):
+    md = read_model_description(str(fmus["single"]))
+    names = {v.name for v in md.modelVariables}
+    assert "current_1_a" in names and "current_2_a" not in names
+    assert not any(n.startswith("flow_split.") or n.startswith("accumulator_2.") for n in names)
+    assert validate_fmu(str(fmus["single"])) == []
 
 
 def test_fmpy_simulates_it(fmu):
@@ -154,7 +173,9 @@ def test_simulate_fmu_gets_the_force_of_hydrostrut_simulate(fmus, tmp_path, layo
     if layout == "single":
         i2 = np.zeros_like(t)
     expected = cli_run(tmp_path, t, x, v, i1, i2, layout)
-    signals = np.array(list(zip(t, x, v, i1, i2)), dtype=[("time", float), ("displacement_m", float), ("velocity_m_s", float), ("current_1_a", float), ("current_2_a", float)])
+    columns = [t, x, v, i1] + ([i2] if layout == "full" else [])
+    names = ["time", "displacement_m", "velocity_m_s", "current_1_a", "current_2_a"][: len(columns)]
+    signals = np.array(list(zip(*columns)), dtype=[(n, float) for n in names])
     r = simulate_fmu(str(fmus[layout]), start_time=0.0, stop_time=float(t[-1]), step_size=1e-3, output_interval=1e-3, input=signals, output=["force_n"])
     assert np.allclose(r["time"], t, atol=1e-9), (len(r["time"]), len(t))
     deviation = force_deviation(r["force_n"], expected)

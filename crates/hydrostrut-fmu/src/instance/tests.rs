@@ -73,20 +73,27 @@ fn standard_order_deviation(config: StrutConfig, with_derivatives: bool) -> f64 
         "current_1_a",
         "current_2_a",
     ];
-    let vrs: Vec<u32> = names.iter().map(|n| vr(&inst, n)).collect();
+    // a single-layout FMU has no valve 2 input
+    let vrs: Vec<Option<u32>> = names
+        .iter()
+        .map(|n| inst.variables.iter().find(|v| v.name == *n).map(|v| v.vr))
+        .collect();
     let force = vr(&inst, "force_n");
     let set = |inst: &mut Instance, t: f64| {
         let (x, v) = at(t);
         for (r, value) in vrs.iter().zip([x, v, i1, i2]) {
-            inst.set_real(*r, value).unwrap();
+            if let Some(r) = r {
+                inst.set_real(*r, value).unwrap();
+            }
         }
         if with_derivatives {
             let acc = a * w * w * (w * t).sin();
             let jerk = a * w * w * w * (w * t).cos();
-            inst.set_input_derivative(vrs[0], 1, v).unwrap();
-            inst.set_input_derivative(vrs[0], 2, acc).unwrap();
-            inst.set_input_derivative(vrs[1], 1, acc).unwrap();
-            inst.set_input_derivative(vrs[1], 2, jerk).unwrap();
+            let (x_vr, v_vr) = (vrs[0].unwrap(), vrs[1].unwrap());
+            inst.set_input_derivative(x_vr, 1, v).unwrap();
+            inst.set_input_derivative(x_vr, 2, acc).unwrap();
+            inst.set_input_derivative(v_vr, 1, acc).unwrap();
+            inst.set_input_derivative(v_vr, 2, jerk).unwrap();
         }
     };
     inst.setup_experiment(0.0).unwrap();

@@ -221,7 +221,7 @@ impl Nitrogen {
         };
         self.check(t, v)?;
         let g = self.point(t, v);
-        if !(g.pressure_pa > 0.0) {
+        if g.pressure_pa.is_nan() || g.pressure_pa <= 0.0 {
             return Err(GasError::OutOfDomain {
                 quantity: "state",
                 value: g.pressure_pa,
