@@ -75,4 +75,85 @@ mod tests {
             .is_null());
         }
     }
+
+    /// A component on a resources folder holding the default configuration of a layout (its
+    /// data embedded).
+    fn instantiate(layout: hydrostrut::config::Layout) -> *mut std::ffi::c_void {
+        let dir = std::env::temp_dir().join(format!(
+            "hydrostrut-fmu-test-{}-{layout:?}",
+            std::process::id()
+        ));
+        std::fs::create_dir_all(&dir).unwrap();
+        let cfg = StrutConfig::default_for(layout);
+        std::fs::write(
+            dir.join("config.toml"),
+            hydrostrut::io::render_config(&cfg).unwrap(),
+        )
+        .unwrap();
+        let uri = std::ffi::CString::new(format!("file://{}", dir.display())).unwrap();
+        let c = unsafe {
+            fmi2Instantiate(
+                c"t".as_ptr(),
+                1,
+                std::ptr::null(),
+                uri.as_ptr(),
+                std::ptr::null(),
+                0,
+                0,
+            )
+        };
+        assert!(!c.is_null());
+        c
+    }
+
+    #[test]
+    fn double_frees_stale_pointers_and_foreign_states_are_errors_not_crashes() {
+        use crate::ffi::lifecycle::{
+            fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeInstance,
+        };
+        use crate::ffi::values::{fmi2FreeFMUstate, fmi2GetFMUstate, fmi2SetFMUstate};
+        use crate::ffi::FMI2_OK;
+        use hydrostrut::config::Layout;
+        unsafe {
+            let single = instantiate(Layout::Single);
+            let full = instantiate(Layout::Full);
+            for c in [single, full] {
+                assert_eq!(fmi2EnterInitializationMode(c), FMI2_OK);
+                assert_eq!(fmi2ExitInitializationMode(c), FMI2_OK);
+            }
+            let mut state = std::ptr::null_mut();
+            assert_eq!(fmi2GetFMUstate(single, &mut state), FMI2_OK);
+            // getting it again updates the same state
+            let first = state;
+            assert_eq!(fmi2GetFMUstate(single, &mut state), FMI2_OK);
+            assert_eq!(state, first);
+            assert_eq!(fmi2SetFMUstate(single, state), FMI2_OK);
+            // a state of the single layout does not fit the full one
+            assert_eq!(fmi2SetFMUstate(full, state), FMI2_ERROR);
+            // a pointer that is no state of this FMU
+            let mut bogus = 0u64;
+            assert_eq!(
+                fmi2SetFMUstate(single, &mut bogus as *mut u64 as *mut std::ffi::c_void),
+                FMI2_ERROR
+            );
+            let mut copy = state;
+            assert_eq!(fmi2FreeFMUstate(single, &mut state), FMI2_OK);
+            assert!(state.is_null());
+            assert_eq!(
+                fmi2FreeFMUstate(single, &mut copy),
+                FMI2_ERROR,
+                "double free"
+            );
+            assert_eq!(fmi2SetFMUstate(single, copy), FMI2_ERROR, "stale state");
+            fmi2FreeInstance(single);
+            fmi2FreeInstance(single); // a second free is ignored
+            assert_eq!(
+                fmi2DoStep(single, 0.0, 1e-3, 1),
+                FMI2_ERROR,
+                "stale instance"
+            );
+            assert_eq!(fmi2DoStep(full, 0.0, 1e-3, 1), FMI2_OK);
+            fmi2FreeInstance(full);
+        }
+    }
 }

@@ -75,7 +75,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
         },
     );
     match made {
-        Ok(Ok(b)) => Box::into_raw(b) as *mut c_void,
+        Ok(Ok(b)) => {
+            let p = Box::into_raw(b) as *mut c_void;
+            super::registry::add_instance(p);
+            p
+        }
         Ok(Err((logger, env, message))) => {
             log_to(logger, env, instance_name, FMI2_ERROR, &message);
             std::ptr::null_mut()
@@ -86,7 +90,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: *mut c_void) {
-    if !c.is_null() {
+    // a second free, or a pointer this FMU never made, is ignored: there is nothing to free
+    if !c.is_null() && super::registry::remove_instance(c) {
         let _ = catch_unwind(|| {
             // SAFETY: `c` came from Box::into_raw in fmi2Instantiate.
             drop(unsafe { Box::from_raw(c as *mut Component) });

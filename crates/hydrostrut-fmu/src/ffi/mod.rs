@@ -6,6 +6,7 @@
 //! aborting the host.
 
 pub mod lifecycle;
+pub(crate) mod registry;
 pub mod values;
 
 use crate::instance::Instance;
@@ -107,9 +108,10 @@ impl Component {
     }
 }
 
-/// Runs `f` on the component behind `c`, catching panics; a null component is an error.
+/// Runs `f` on the component behind `c`, catching panics; a null, freed or foreign component
+/// is an error (there is no logger to tell: the status says it).
 pub(crate) fn with<F: FnOnce(&mut Component) -> fmi2Status>(c: *mut c_void, f: F) -> fmi2Status {
-    if c.is_null() {
+    if c.is_null() || !registry::is_instance(c) {
         return FMI2_ERROR;
     }
     // SAFETY: `c` was returned by fmi2Instantiate (a boxed Component) and not yet freed.

@@ -1,6 +1,6 @@
 //! The exported functions that read and write variables and save and restore states.
 
-use super::{fmi2Status, with, FMI2_OK};
+use super::{fmi2Status, registry, with, FMI2_OK};
 use crate::instance::Saved;
 use std::ffi::{c_char, c_int, c_uint, c_void};
 
@@ -116,12 +116,17 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: *mut c_void, state: *mut *mut c_void
             return i.fail("fmi2GetFMUstate: null pointer");
         }
         let saved = Box::new(i.instance.save());
-        // SAFETY: non-null out-pointer; an existing saved state there is replaced (freed).
+        // SAFETY: non-null out-pointer; a live saved state there is overwritten in place
+        // (FMI: the state is updated), anything else is replaced by a new one.
         unsafe {
-            if !(*state).is_null() {
-                drop(Box::from_raw(*state as *mut Saved));
+            let old = *state;
+            if !old.is_null() && registry::is_state(old) {
+                *(old as *mut Saved) = *saved;
+            } else {
+                let p = Box::into_raw(saved) as *mut c_void;
+                registry::add_state(p);
+                *state = p;
             }
-            *state = Box::into_raw(saved) as *mut c_void;
         }
         FMI2_OK
     })
@@ -133,23 +138,34 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: *mut c_void, state: *mut c_void) -> 
         if state.is_null() {
             return i.fail("fmi2SetFMUstate: null state");
         }
-        // SAFETY: made by fmi2GetFMUstate.
+        if !registry::is_state(state) {
+            return i.fail("fmi2SetFMUstate: not a state of this FMU (freed, or never made)");
+        }
+        // SAFETY: a live state made by fmi2GetFMUstate.
         let s = unsafe { &*(state as *const Saved) };
-        i.instance.restore(s);
-        FMI2_OK
+        let r = i.instance.restore(s);
+        i.status(r)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: *mut c_void, state: *mut *mut c_void) -> fmi2Status {
-    with(c, |_| {
+    with(c, |i| {
         if !state.is_null() {
-            // SAFETY: made by fmi2GetFMUstate.
+            // SAFETY: non-null pointer to the importer's state handle.
+            let p = unsafe { *state };
+            if p.is_null() {
+                return FMI2_OK;
+            }
+            if !registry::remove_state(p) {
+                return i.fail(
+                    "fmi2FreeFMUstate: not a state of this FMU (freed already, or never made)",
+                );
+            }
+            // SAFETY: a live state made by fmi2GetFMUstate, now forgotten by the registry.
             unsafe {
-                if !(*state).is_null() {
-                    drop(Box::from_raw(*state as *mut Saved));
-                    *state = std::ptr::null_mut();
-                }
+                drop(Box::from_raw(p as *mut Saved));
+                *state = std::ptr::null_mut();
             }
         }
         FMI2_OK

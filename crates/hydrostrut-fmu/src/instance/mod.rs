@@ -383,13 +383,23 @@ impl Instance {
         }
     }
 
-    /// `fmi2SetFMUstate`.
-    pub fn restore(&mut self, s: &Saved) {
+    /// `fmi2SetFMUstate`; a state of a strut of the other layout is refused.
+    pub fn restore(&mut self, s: &Saved) -> Result<(), String> {
+        let mine = self.config.accumulator_2.is_some();
+        let theirs = match s.state {
+            Some(StrutState::Dual(_)) => Some(true),
+            Some(StrutState::Single(_)) => Some(false),
+            None => None,
+        };
+        if theirs.is_some_and(|t| t != mine) {
+            return Err("the saved state belongs to an FMU of the other layout".into());
+        }
         self.inputs = s.inputs;
         self.history = s.history;
         self.state = s.state;
         self.output = s.output;
         self.phase = s.phase;
         self.time = s.time;
+        Ok(())
     }
 }

@@ -30,7 +30,7 @@ fn the_state_machine_runs_and_refuses_calls_out_of_order() {
     i.do_step(0.0, 1e-3).unwrap();
     let f1 = i.get_real(vr(&i, "force_n")).unwrap();
     assert!(i.do_step(0.0, 1e-3).is_err(), "time mismatch is refused");
-    i.restore(&saved);
+    i.restore(&saved).unwrap();
     i.do_step(0.0, 1e-3).unwrap();
     assert_eq!(i.get_real(vr(&i, "force_n")).unwrap(), f1);
     i.reset();
