@@ -5,7 +5,7 @@ use anyhow::Result;
 use clap::Args;
 use hydrostrut::config::Layout;
 use hydrostrut::strut::SplitMethod;
-use hydrostrut_lab::bench::{inputs, run as run_bench, strut};
+use hydrostrut_lab::bench::{inputs, run as run_bench, strut, DT_S};
 
 /// `hydrostrut bench`.
 #[derive(Args, Debug)]
@@ -52,12 +52,47 @@ pub fn run(a: BenchArgs) -> Result<()> {
             "max_equilibrium_error_pa": r.max_equilibrium_error_pa,
         }));
     }
+    // end to end: the single scenario as an input CSV, read, stepped and written as
+    // `hydrostrut simulate` does (to a sink: no disk), per row and against the step alone
+    let s = strut(Layout::Single, SplitMethod::Brent);
+    let inp = inputs(&s, a.steps);
+    let mut csv = String::from("time_s,displacement_m,velocity_m_s,current_1_a\n");
+    for (k, i) in inp.iter().enumerate() {
+        let mut row = String::new();
+        for (j, v) in [
+            k as f64 * DT_S,
+            i.displacement_m,
+            i.velocity_m_s,
+            i.current_1_a,
+        ]
+        .iter()
+        .enumerate()
+        {
+            if j > 0 {
+                row.push(',');
+            }
+            crate::output::push_num(&mut row, *v);
+        }
+        csv.push_str(&row);
+        csv.push('\n');
+    }
+    let start = std::time::Instant::now();
+    let rows = crate::cmd_simulate::stream_run(&s, csv.as_bytes(), "bench", std::io::sink())?;
+    let ns_per_row = start.elapsed().as_secs_f64() * 1e9 / rows as f64;
+    let single = results[0]["ns_per_step"].as_f64().unwrap_or(f64::NAN);
     if a.json {
         println!(
             "{}",
-            serde_json::to_string_pretty(&serde_json::json!({ "scenarios": results }))?
+            serde_json::to_string_pretty(&serde_json::json!({
+                "scenarios": results,
+                "end_to_end": {"rows": rows, "ns_per_row": ns_per_row, "times_the_single_step": ns_per_row / single},
+            }))?
         );
     } else {
+        println!(
+            "single end to end (CSV in, CSV out) {ns_per_row:>9.1} ns/row: {:.1} times the step",
+            ns_per_row / single
+        );
         println!("the paper's MATLAB model: about 27 ms per step (27e6 ns)");
     }
     Ok(())

@@ -1,7 +1,7 @@
 //! `hydrostrut config` and `hydrostrut simulate`.
 
 use crate::config_file;
-use crate::output::{num, OutputFile};
+use crate::output::{push_num, OutputFile};
 use crate::plot::{line_plot, Series};
 use crate::progress;
 use anyhow::{Context, Result};
@@ -101,20 +101,46 @@ where
     writeln!(file.writer(), "{}", header.join(","))?;
     let mut line = String::with_capacity(512);
     let n = simulate_samples(strut, samples, |o: &StepOutput| -> Result<()> {
-        line.clear();
-        for (k, v) in o.values().iter().take(columns.len()).enumerate() {
-            if k > 0 {
-                line.push(',');
-            }
-            line.push_str(&num(*v));
-        }
-        line.push('\n');
+        format_row(&mut line, o, columns.len());
         file.writer().write_all(line.as_bytes())?;
         each(o);
         Ok(())
     })
     .with_context(|| format!("simulating {what}"))?;
     file.commit()?;
+    Ok(n)
+}
+
+/// One CSV row of the first `n` output columns of `o`, into `line` (cleared first).
+#[inline]
+fn format_row(line: &mut String, o: &StepOutput, n: usize) {
+    line.clear();
+    for (k, v) in o.values().iter().take(n).enumerate() {
+        if k > 0 {
+            line.push(',');
+        }
+        push_num(line, *v);
+    }
+    line.push('\n');
+}
+
+/// Streams the input CSV `reader` through `strut` into `out` (no temporary file, no plot):
+/// the pipeline of `hydrostrut simulate`, for the end-to-end benchmark. Returns the rows.
+pub fn stream_run(
+    strut: &Strut,
+    reader: impl std::io::Read,
+    name: &str,
+    mut out: impl Write,
+) -> Result<usize> {
+    let stream = InputStream::new(reader, name)?;
+    let columns = output_columns(strut.accumulators());
+    let mut line = String::with_capacity(512);
+    let samples = stream.map(|r| r.map(|s| (s.time_s, s.input)).map_err(anyhow::Error::from));
+    let n = simulate_samples(strut, samples, |o: &StepOutput| -> Result<()> {
+        format_row(&mut line, o, columns.len());
+        out.write_all(line.as_bytes())?;
+        Ok(())
+    })?;
     Ok(n)
 }
 

@@ -300,14 +300,23 @@ impl Drop for PathOutput {
 /// (ryu), with an exponent for small and large magnitudes (`3.67e-17`, not 33 digits), and no
 /// negative zero.
 pub fn num(v: f64) -> String {
+    let mut s = String::new();
+    push_num(&mut s, v);
+    s
+}
+
+/// Appends [`num`]`(v)` to `line` without allocating (the hot path of a run's CSV).
+#[inline]
+pub fn push_num(line: &mut String, v: f64) {
     if v == 0.0 {
-        "0".into()
+        line.push('0');
     } else if v.is_finite() {
         let mut b = ryu::Buffer::new();
         let s = b.format_finite(v);
-        s.strip_suffix(".0").unwrap_or(s).to_string()
+        line.push_str(s.strip_suffix(".0").unwrap_or(s));
     } else {
-        format!("{v}")
+        use std::fmt::Write as _;
+        let _ = write!(line, "{v}");
     }
 }
 

@@ -59,6 +59,9 @@ pub struct InputStream<R: std::io::Read> {
     rows: super::table::Rows<R>,
     velocity_given: bool,
     current_2_given: bool,
+    /// Positions of `velocity_m_s` and `current_2_a` in a row, if given.
+    velocity_at: Option<usize>,
+    current_2_at: Option<usize>,
     /// The sample before the one to emit, the one to emit, and the one after it.
     window: [Option<Sample>; 3],
     started: bool,
@@ -73,10 +76,13 @@ impl<R: std::io::Read> InputStream<R> {
             &InputSeries::REQUIRED,
             &InputSeries::OPTIONAL,
         )?;
-        let has = |n: &str| rows.names().iter().any(|c| c == n);
+        let at = |n: &str| rows.names().iter().position(|c| c == n);
+        let (velocity_at, current_2_at) = (at("velocity_m_s"), at("current_2_a"));
         Ok(Self {
-            velocity_given: has("velocity_m_s"),
-            current_2_given: has("current_2_a"),
+            velocity_given: velocity_at.is_some(),
+            current_2_given: current_2_at.is_some(),
+            velocity_at,
+            current_2_at,
             rows,
             window: [None; 3],
             started: false,
@@ -104,8 +110,6 @@ impl<R: std::io::Read> InputStream<R> {
         let Some(line) = self.rows.next_row(&mut v)? else {
             return Ok(None);
         };
-        let names = self.rows.names();
-        let get = |n: &str| names.iter().position(|c| c == n).map(|k| v[k]);
         let time_s = v[0];
         if let Some(prev) = self.window[2].or(self.window[1]) {
             if time_s <= prev.time_s {
@@ -122,9 +126,9 @@ impl<R: std::io::Read> InputStream<R> {
             time_s,
             input: StrutInput {
                 displacement_m: v[1],
-                velocity_m_s: get("velocity_m_s").unwrap_or(0.0),
+                velocity_m_s: self.velocity_at.map_or(0.0, |k| v[k]),
                 current_1_a: v[2],
-                current_2_a: get("current_2_a").unwrap_or(0.0),
+                current_2_a: self.current_2_at.map_or(0.0, |k| v[k]),
             },
             line,
         }))

@@ -36,16 +36,16 @@ impl<R: Read> Rows<R> {
         required: &[&str],
         optional: &[&str],
     ) -> Result<Self, DataError> {
+        // cells are trimmed here, not by the csv reader (whose trimming allocates every record)
         let mut rdr = csv::ReaderBuilder::new()
             .comment(Some(b'#'))
-            .trim(csv::Trim::All)
             .flexible(false)
             .from_reader(reader);
         let header: Vec<String> = rdr
             .headers()
             .map_err(|e| malformed(source, e))?
             .iter()
-            .map(|s| s.to_string())
+            .map(|s| s.trim().to_string())
             .collect();
         let mut names = Vec::new();
         let mut index = Vec::new();
@@ -108,7 +108,7 @@ impl<R: Read> Rows<R> {
             .map(|p| p.line() as usize)
             .unwrap_or(0);
         for (c, &i) in self.index.iter().enumerate() {
-            let text = self.record.get(i).unwrap_or("");
+            let text = self.record.get(i).unwrap_or("").trim();
             let bad = |problem| DataError::BadValue {
                 source_name: self.source.clone(),
                 row: line,
