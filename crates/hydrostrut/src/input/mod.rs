@@ -13,5 +13,7 @@ mod series;
 pub mod signal;
 mod step_input;
 
-pub use series::{velocity_from_displacement, InputSeries, SeriesError};
+pub use series::{
+    central_velocity, one_sided_velocity, velocity_from_displacement, InputSeries, SeriesError,
+};
 pub use step_input::{StrutInput, INPUT_COLUMNS};

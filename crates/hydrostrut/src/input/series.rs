@@ -179,15 +179,27 @@ pub fn velocity_from_displacement(t: &[f64], x: &[f64]) -> Vec<f64> {
     if n < 2 {
         return v;
     }
-    v[0] = (x[1] - x[0]) / (t[1] - t[0]);
-    v[n - 1] = (x[n - 1] - x[n - 2]) / (t[n - 1] - t[n - 2]);
+    v[0] = one_sided_velocity((t[0], x[0]), (t[1], x[1]));
+    v[n - 1] = one_sided_velocity((t[n - 2], x[n - 2]), (t[n - 1], x[n - 1]));
     for k in 1..n - 1 {
-        let hl = t[k] - t[k - 1];
-        let hr = t[k + 1] - t[k];
-        v[k] = (hl * hl * x[k + 1] + (hr * hr - hl * hl) * x[k] - hr * hr * x[k - 1])
-            / (hl * hr * (hl + hr));
+        v[k] = central_velocity((t[k - 1], x[k - 1]), (t[k], x[k]), (t[k + 1], x[k + 1]));
     }
     v
+}
+
+/// The velocity at the middle of three samples `(t, x)`: the second-order central difference
+/// on a non-uniform grid (module docs). The one formula of the series and of streamed inputs.
+#[inline]
+pub fn central_velocity(a: (f64, f64), b: (f64, f64), c: (f64, f64)) -> f64 {
+    let hl = b.0 - a.0;
+    let hr = c.0 - b.0;
+    (hl * hl * c.1 + (hr * hr - hl * hl) * b.1 - hr * hr * a.1) / (hl * hr * (hl + hr))
+}
+
+/// The velocity between two samples `(t, x)`: the first-order difference at an end.
+#[inline]
+pub fn one_sided_velocity(a: (f64, f64), b: (f64, f64)) -> f64 {
+    (b.1 - a.1) / (b.0 - a.0)
 }
 
 #[cfg(test)]

@@ -1,7 +1,9 @@
 //! Input series from tables: the columns an input CSV (or a recording) carries.
 
 use crate::error::DataError;
-use crate::input::{velocity_from_displacement, InputSeries, StrutInput};
+use crate::input::{
+    central_velocity, one_sided_velocity, velocity_from_displacement, InputSeries, StrutInput,
+};
 use crate::table::Table;
 
 impl InputSeries {
@@ -158,17 +160,12 @@ impl<R: std::io::Read> Iterator for InputStream<R> {
                 return Ok(None);
             };
             if !self.velocity_given {
-                let (x, t) = (s.input.displacement_m, s.time_s);
+                let point = |s: &Sample| (s.time_s, s.input.displacement_m);
+                let here = point(&s);
                 s.input.velocity_m_s = match (self.window[0], self.window[2]) {
-                    (Some(a), Some(b)) => {
-                        let hl = t - a.time_s;
-                        let hr = b.time_s - t;
-                        let (x0, x2) = (a.input.displacement_m, b.input.displacement_m);
-                        (hl * hl * x2 + (hr * hr - hl * hl) * x - hr * hr * x0)
-                            / (hl * hr * (hl + hr))
-                    }
-                    (None, Some(b)) => (b.input.displacement_m - x) / (b.time_s - t),
-                    (Some(a), None) => (x - a.input.displacement_m) / (t - a.time_s),
+                    (Some(a), Some(b)) => central_velocity(point(&a), here, point(&b)),
+                    (None, Some(b)) => one_sided_velocity(here, point(&b)),
+                    (Some(a), None) => one_sided_velocity(point(&a), here),
                     (None, None) => 0.0,
                 };
             }
@@ -182,5 +179,36 @@ impl<R: std::io::Read> Iterator for InputStream<R> {
                 Some(Err(e))
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_stream_derives_the_velocity_of_the_whole_series() {
+        // a non-uniform grid, no velocity column
+        let t: Vec<f64> = (0..50)
+            .map(|k| 0.01 * k as f64 + 1e-4 * (k * k) as f64)
+            .collect();
+        let x: Vec<f64> = t.iter().map(|t| (3.0 * t).sin() * 0.02).collect();
+        let mut csv = String::from("time_s,displacement_m,current_1_a\n");
+        for (t, x) in t.iter().zip(&x) {
+            csv.push_str(&format!("{t},{x},0.3\n"));
+        }
+        let whole = velocity_from_displacement(&t, &x);
+        let streamed: Vec<f64> = InputStream::new(csv.as_bytes(), "s.csv")
+            .unwrap()
+            .map(|s| s.unwrap().input.velocity_m_s)
+            .collect();
+        assert_eq!(streamed, whole);
+        // time that does not increase is named by its line
+        let bad = "time_s,displacement_m,current_1_a\n0,0,0\n0.1,0,0\n0.1,0,0\n";
+        let e = InputStream::new(bad.as_bytes(), "b.csv")
+            .unwrap()
+            .find_map(Result::err)
+            .unwrap();
+        assert!(e.to_string().contains("b.csv: row 4"), "{e}");
     }
 }
