@@ -49,7 +49,7 @@ pub struct SpringArgs {
 }
 
 fn spring(a: SpringArgs) -> Result<()> {
-    use hydrostrut_lab::fit::{fit_spring, SpringParameter as P};
+    use hydrostrut_lab::fit::{fit_spring_with, SpringParameter as P};
     let (cfg, dir) = config_file::load(a.config.as_deref())?;
     let params = if a.parameters.is_empty() {
         P::DEFAULT.to_vec()
@@ -69,7 +69,20 @@ fn spring(a: SpringArgs) -> Result<()> {
         &["velocity_m_s"],
     )?;
     let data = hydrostrut::io::load_data(&cfg, &dir)?;
-    let fit = fit_spring(&cfg, &data, &recording, &params)?;
+    // progress on standard error: the fit runs the model a few dozen times
+    let pb =
+        indicatif::ProgressBar::with_draw_target(None, indicatif::ProgressDrawTarget::stderr());
+    pb.set_style(
+        indicatif::ProgressStyle::with_template("{spinner} fit spring: {msg} ({elapsed})")
+            .expect("valid template"),
+    );
+    pb.set_message("starting");
+    pb.enable_steady_tick(std::time::Duration::from_millis(200));
+    let fit = fit_spring_with(&cfg, &data, &recording, &params, |k, rms| {
+        pb.set_message(format!("iteration {k}, RMS force error {rms:.3} N"));
+    });
+    pb.finish_and_clear();
+    let fit = fit?;
     if a.json {
         let mut m = serde_json::Map::new();
         for f in &fit.parameters {

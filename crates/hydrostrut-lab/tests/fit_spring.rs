@@ -6,7 +6,7 @@ use hydrostrut::config::StrutConfig;
 use hydrostrut::input::road::SplitMix64;
 use hydrostrut::input::signal;
 use hydrostrut::simulate::simulate_collect;
-use hydrostrut_lab::fit::{fit_spring, read_recording, SpringParameter};
+use hydrostrut_lab::fit::{fit_spring, fit_spring_with, read_recording, SpringParameter};
 use std::path::Path;
 
 #[test]
@@ -46,7 +46,15 @@ fn spring_parameters_are_recovered() {
         &["velocity_m_s"],
     )
     .unwrap();
-    let fit = fit_spring(&start, &data, &rec, &params).unwrap();
+    let mut reports = Vec::new();
+    let fit = fit_spring_with(&start, &data, &rec, &params, |k, rms| {
+        reports.push((k, rms))
+    })
+    .unwrap();
+    // progress: one report per iteration, ending on the fit's own RMS error
+    assert_eq!(reports.len(), fit.iterations);
+    assert!((reports.last().unwrap().1 / fit.rms_n - 1.0).abs() < 1e-9);
+    assert!(reports.windows(2).all(|w| w[1].1 <= w[0].1), "{reports:?}");
     let expect = [(0.15e-3, 0.01), (0.25e-3, 0.10), (5.0, 0.15)];
     for (f, (v, tol)) in fit.parameters.iter().zip(expect) {
         assert!(

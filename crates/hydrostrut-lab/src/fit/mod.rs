@@ -5,7 +5,7 @@
 
 mod spring;
 
-pub use spring::{fit_spring, Fitted, SpringFit, SpringParameter};
+pub use spring::{fit_spring, fit_spring_with, Fitted, SpringFit, SpringParameter};
 
 use hydrostrut::error::{ConfigError, DataError, StepError};
 use hydrostrut::input::velocity_from_displacement;

@@ -6,7 +6,7 @@ use hydrostrut::accumulator::AccumulatorParams;
 use hydrostrut::config::{StrutConfig, StrutData, OIL};
 use hydrostrut::input::InputSeries;
 use hydrostrut::simulate::simulate_collect;
-use hydrostrut::solve::{levenberg_marquardt, LmOptions};
+use hydrostrut::solve::{levenberg_marquardt_with, LmOptions};
 use hydrostrut::strut::OilParams;
 use hydrostrut::table::Table;
 
@@ -131,6 +131,17 @@ pub fn fit_spring(
     recording: &Table,
     parameters: &[SpringParameter],
 ) -> Result<SpringFit, FitError> {
+    fit_spring_with(config, data, recording, parameters, |_, _| {})
+}
+
+/// As [`fit_spring`], telling `progress` each iteration and the RMS force error after it (N).
+pub fn fit_spring_with(
+    config: &StrutConfig,
+    data: &StrutData,
+    recording: &Table,
+    parameters: &[SpringParameter],
+    mut progress: impl FnMut(usize, f64),
+) -> Result<SpringFit, FitError> {
     if parameters.contains(&SpringParameter::OilVolume)
         && parameters.contains(&SpringParameter::BulkModulus)
     {
@@ -172,7 +183,10 @@ pub fn fit_spring(
             .collect())
     };
     let np = parameters.len();
-    let fit = levenberg_marquardt(model, vec![0.0; np], &LmOptions::default())?;
+    let n_samples = measured.len().max(1) as f64;
+    let fit = levenberg_marquardt_with(model, vec![0.0; np], &LmOptions::default(), |k, cost| {
+        progress(k, (cost / n_samples).sqrt())
+    })?;
     let n = fit.residuals.len();
     let dof = (n as f64 - np as f64).max(1.0);
     let s2 = fit.cost / dof;

@@ -65,9 +65,23 @@ pub struct LmResult {
 /// let fit = levenberg_marquardt(r, vec![1.0, 0.0], &LmOptions::default()).unwrap();
 /// assert!((fit.u[0] - 2.0).abs() < 1e-6 && (fit.u[1] + 0.5).abs() < 1e-6);
 /// ```
-pub fn levenberg_marquardt<E, F>(mut r: F, u0: Vec<f64>, o: &LmOptions) -> Result<LmResult, E>
+pub fn levenberg_marquardt<E, F>(r: F, u0: Vec<f64>, o: &LmOptions) -> Result<LmResult, E>
 where
     F: FnMut(&[f64]) -> Result<Vec<f64>, E>,
+{
+    levenberg_marquardt_with(r, u0, o, |_, _| {})
+}
+
+/// As [`levenberg_marquardt`], telling `progress` the iteration and the cost after each one.
+pub fn levenberg_marquardt_with<E, F, P>(
+    mut r: F,
+    u0: Vec<f64>,
+    o: &LmOptions,
+    mut progress: P,
+) -> Result<LmResult, E>
+where
+    F: FnMut(&[f64]) -> Result<Vec<f64>, E>,
+    P: FnMut(usize, f64),
 {
     let np = u0.len();
     let mut u = u0;
@@ -119,6 +133,7 @@ where
                 _ => lambda *= 10.0,
             }
         }
+        progress(iterations, c0);
         if !improved {
             break;
         }

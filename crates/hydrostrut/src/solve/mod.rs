@@ -10,4 +10,4 @@ mod levenberg_marquardt;
 
 pub use brent::{brent, BrentError, BrentOptions, Root};
 pub use fminbnd::{fminbnd, FminbndOptions, Minimum};
-pub use levenberg_marquardt::{levenberg_marquardt, LmOptions, LmResult};
+pub use levenberg_marquardt::{levenberg_marquardt, levenberg_marquardt_with, LmOptions, LmResult};
