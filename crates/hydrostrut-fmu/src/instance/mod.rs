@@ -283,14 +283,16 @@ impl Instance {
     /// The value of variable `vr`. Outputs are those of the last step; in initialisation mode
     /// the equilibrium at the inputs and parameters set; before it, an error.
     pub fn get_real(&mut self, vr: u32) -> Result<f64, String> {
+        // called for every variable at every step: nothing is allocated unless it fails
         let (k, v) = self.variable(vr)?;
-        let (causality, index, name) = (v.causality, v.index, v.name.clone());
+        let (causality, index) = (v.causality, v.index);
         Ok(match causality {
             Causality::Input => self.inputs[index],
             Causality::Output => match self.phase {
                 Phase::Instantiated => {
                     return Err(format!(
-                        "output {name} is defined from initialisation mode on (fmi2EnterInitializationMode)"
+                        "output {} is defined from initialisation mode on (fmi2EnterInitializationMode)",
+                        self.variables[k].name
                     ))
                 }
                 Phase::Initialization => {
@@ -312,27 +314,31 @@ impl Instance {
             return Err("fmi2SetReal after termination or an error".into());
         }
         let (k, v) = self.variable(vr)?;
-        let (causality, index, name) = (v.causality, v.index, v.name.clone());
+        let (causality, index) = (v.causality, v.index);
         self.initial = None;
+        let name = || &self.variables[k].name;
         match causality {
             Causality::Input => {
                 self.inputs[index] = value;
                 Ok(())
             }
-            Causality::Output => Err(format!("{name} is an output and cannot be set")),
+            Causality::Output => Err(format!("{} is an output and cannot be set", name())),
             Causality::Parameter => {
                 if matches!(self.phase, Phase::Instantiated | Phase::Initialization) {
                     self.parameters[k] = Some(value);
                     Ok(())
                 } else {
-                    Err(format!("parameter {name} is fixed after initialisation"))
+                    Err(format!(
+                        "parameter {} is fixed after initialisation",
+                        name()
+                    ))
                 }
             }
         }
     }
 
-    /// `fmi2DoStep(t, h)`: advances the strut by `h` to the inputs set before the call (their
-    /// displacement and velocity are those at `t + h`, the currents held over the step).
+    /// `fmi2DoStep(t, h)`: advances the strut from `t` to `t + h` along the inputs set at `t`,
+    /// carried over the step (module docs), with the currents held.
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
         if self.phase != Phase::Stepping {
             return Err("fmi2DoStep is allowed only after fmi2ExitInitializationMode".into());
