@@ -90,7 +90,7 @@ pub fn write_run<I>(
     samples: I,
     output: &Path,
     what: &str,
-    mut each: impl FnMut(&StepOutput),
+    each: impl FnMut(&StepOutput),
 ) -> Result<usize>
 where
     I: Iterator<Item = Result<(f64, StrutInput)>>,
@@ -99,16 +99,31 @@ where
     let mut file = OutputFile::create(output)?;
     let header: Vec<&str> = columns.iter().map(|c| c.0).collect();
     writeln!(file.writer(), "{}", header.join(","))?;
+    let n = write_rows(strut, samples, file.writer(), each)
+        .with_context(|| format!("simulating {what}"))?;
+    file.commit()?;
+    Ok(n)
+}
+
+/// The rows of a run, written to `out` as the samples come; `each` sees every row. The one
+/// row loop of `simulate` and of the end-to-end benchmark.
+fn write_rows<I>(
+    strut: &Strut,
+    samples: I,
+    out: &mut impl Write,
+    mut each: impl FnMut(&StepOutput),
+) -> Result<usize>
+where
+    I: Iterator<Item = Result<(f64, StrutInput)>>,
+{
+    let n_columns = output_columns(strut.accumulators()).len();
     let mut line = String::with_capacity(512);
-    let n = simulate_samples(strut, samples, |o: &StepOutput| -> Result<()> {
-        format_row(&mut line, o, columns.len());
-        file.writer().write_all(line.as_bytes())?;
+    simulate_samples(strut, samples, |o: &StepOutput| -> Result<()> {
+        format_row(&mut line, o, n_columns);
+        out.write_all(line.as_bytes())?;
         each(o);
         Ok(())
     })
-    .with_context(|| format!("simulating {what}"))?;
-    file.commit()?;
-    Ok(n)
 }
 
 /// One CSV row of the first `n` output columns of `o`, into `line` (cleared first).
@@ -133,15 +148,8 @@ pub fn stream_run(
     mut out: impl Write,
 ) -> Result<usize> {
     let stream = InputStream::new(reader, name)?;
-    let columns = output_columns(strut.accumulators());
-    let mut line = String::with_capacity(512);
     let samples = stream.map(|r| r.map(|s| (s.time_s, s.input)).map_err(anyhow::Error::from));
-    let n = simulate_samples(strut, samples, |o: &StepOutput| -> Result<()> {
-        format_row(&mut line, o, columns.len());
-        out.write_all(line.as_bytes())?;
-        Ok(())
-    })?;
-    Ok(n)
+    write_rows(strut, samples, &mut out, |_| {})
 }
 
 /// At most about `2 * max` rows of a run of any length, evenly spaced: the plot of a long run.
