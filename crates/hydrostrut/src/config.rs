@@ -9,7 +9,7 @@
 use crate::accumulator::AccumulatorParams;
 use crate::error::ConfigError;
 use crate::friction::FrictionCurve;
-use crate::params::{Bound, ParamError, ParamSpec, Parameters};
+use crate::params::{Bound, ParamError, ParamSpec, Parameters, Section};
 use crate::strut::{BranchParams, CylinderParams, OilParams, SplitParams, Strut, StrutParams};
 use crate::valve::{MapTransform, Normally, ValveMap, ValveParams};
 
@@ -253,65 +253,63 @@ pub struct StrutData {
 }
 
 impl StrutConfig {
-    /// The value of numeric parameter `key` of `section` (`""` for the top level), if the
-    /// configuration has that section and the parameter is numeric.
-    pub fn get_f64(&self, section: &str, key: &str) -> Option<f64> {
+    /// The sections the configuration has, by name, in file order.
+    fn present_sections(&self) -> [(&'static str, Option<&dyn Section>); 8] {
         let (a1, v1) = branch_sections(1);
         let (a2, v2) = branch_sections(2);
-        match section {
-            STRUT => self.strut.get_f64(key),
-            OIL => self.oil.get_f64(key),
-            FLOW_SPLIT => self.flow_split.get_f64(key),
-            FRICTION => self.friction.get_f64(key),
-            s if s == a1 => self.accumulator_1.get_f64(key),
-            s if s == v1 => self.valve_1.get_f64(key),
-            s if s == a2 => self.accumulator_2.as_ref()?.get_f64(key),
-            s if s == v2 => self.valve_2.as_ref()?.get_f64(key),
+        [
+            (STRUT, Some(&self.strut)),
+            (OIL, Some(&self.oil)),
+            (a1, Some(&self.accumulator_1)),
+            (v1, Some(&self.valve_1)),
+            (a2, self.accumulator_2.as_ref().map(|s| s as &dyn Section)),
+            (v2, self.valve_2.as_ref().map(|s| s as &dyn Section)),
+            (FLOW_SPLIT, Some(&self.flow_split)),
+            (FRICTION, Some(&self.friction)),
+        ]
+    }
+
+    /// The section `name`, to change it.
+    fn section_mut(&mut self, name: &str) -> Option<&mut dyn Section> {
+        let (a1, v1) = branch_sections(1);
+        let (a2, v2) = branch_sections(2);
+        match name {
+            STRUT => Some(&mut self.strut),
+            OIL => Some(&mut self.oil),
+            FLOW_SPLIT => Some(&mut self.flow_split),
+            FRICTION => Some(&mut self.friction),
+            s if s == a1 => Some(&mut self.accumulator_1),
+            s if s == v1 => Some(&mut self.valve_1),
+            s if s == a2 => self.accumulator_2.as_mut().map(|s| s as &mut dyn Section),
+            s if s == v2 => self.valve_2.as_mut().map(|s| s as &mut dyn Section),
             _ => None,
         }
     }
 
+    /// The value of numeric parameter `key` of `section` (`""` for the top level), if the
+    /// configuration has that section and the parameter is numeric.
+    pub fn get_f64(&self, section: &str, key: &str) -> Option<f64> {
+        let (_, s) = self
+            .present_sections()
+            .into_iter()
+            .find(|(n, _)| *n == section)?;
+        s?.value(key)
+    }
+
     /// Sets numeric parameter `key` of `section`; an error names what is wrong.
     pub fn set_f64(&mut self, section: &str, key: &str, value: f64) -> Result<(), ParamError> {
-        let (a1, v1) = branch_sections(1);
-        let (a2, v2) = branch_sections(2);
-        let absent = || ParamError::NoSection(section.to_string());
-        match section {
-            STRUT => self.strut.set_f64(key, value),
-            OIL => self.oil.set_f64(key, value),
-            FLOW_SPLIT => self.flow_split.set_f64(key, value),
-            FRICTION => self.friction.set_f64(key, value),
-            s if s == a1 => self.accumulator_1.set_f64(key, value),
-            s if s == v1 => self.valve_1.set_f64(key, value),
-            s if s == a2 => self
-                .accumulator_2
-                .as_mut()
-                .ok_or_else(absent)?
-                .set_f64(key, value),
-            s if s == v2 => self
-                .valve_2
-                .as_mut()
-                .ok_or_else(absent)?
-                .set_f64(key, value),
-            _ => Err(absent()),
-        }
+        self.section_mut(section)
+            .ok_or_else(|| ParamError::NoSection(section.to_string()))?
+            .set_value(key, value)
     }
 
     /// Checks every parameter against its bound in the table; messages name `section.key`.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        let (a1, v1) = branch_sections(1);
-        let (a2, v2) = branch_sections(2);
-        self.strut.validate(STRUT)?;
-        self.oil.validate(OIL)?;
-        self.accumulator_1.validate(a1)?;
-        self.valve_1.validate(v1)?;
-        if let Some(a) = &self.accumulator_2 {
-            a.validate(a2)?;
+        for (name, section) in self.present_sections() {
+            if let Some(s) = section {
+                s.check(name)?;
+            }
         }
-        if let Some(v) = &self.valve_2 {
-            v.validate(v2)?;
-        }
-        self.flow_split.validate(FLOW_SPLIT)?;
-        self.friction.validate(FRICTION)
+        Ok(())
     }
 }

@@ -196,6 +196,29 @@ pub trait Parameters: Sized {
     }
 }
 
+/// A parameter struct behind a reference whose type is not known: what a configuration needs
+/// to reach its sections by name.
+pub trait Section {
+    /// [`Parameters::get_f64`].
+    fn value(&self, key: &str) -> Option<f64>;
+    /// [`Parameters::set_f64`].
+    fn set_value(&mut self, key: &str, value: f64) -> Result<(), ParamError>;
+    /// [`Parameters::validate`].
+    fn check(&self, section: &str) -> Result<(), ConfigError>;
+}
+
+impl<T: Parameters> Section for T {
+    fn value(&self, key: &str) -> Option<f64> {
+        self.get_f64(key)
+    }
+    fn set_value(&mut self, key: &str, value: f64) -> Result<(), ParamError> {
+        self.set_f64(key, value)
+    }
+    fn check(&self, section: &str) -> Result<(), ConfigError> {
+        Parameters::validate(self, section)
+    }
+}
+
 /// A type a parameter field can have.
 pub trait ParamField: Sized {
     /// What values it takes.
