@@ -71,7 +71,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
             if j > 0 {
                 row.push(',');
             }
-            crate::output::push_num(&mut row, *v);
+            crate::number::push_num(&mut row, *v);
         }
         csv.push_str(&row);
         csv.push('\n');

@@ -1,7 +1,8 @@
 //! `hydrostrut config` and `hydrostrut simulate`.
 
 use crate::config_file;
-use crate::output::{push_num, OutputFile};
+use crate::number::Row;
+use crate::output::OutputFile;
 use crate::plot::{line_plot, Series};
 use crate::progress;
 use anyhow::{Context, Result};
@@ -117,26 +118,16 @@ where
     I: Iterator<Item = Result<(f64, StrutInput)>>,
 {
     let n_columns = output_columns(strut.accumulators()).len();
-    let mut line = String::with_capacity(512);
+    let mut row = Row::new(n_columns);
     simulate_samples(strut, samples, |o: &StepOutput| -> Result<()> {
-        format_row(&mut line, o, n_columns);
-        out.write_all(line.as_bytes())?;
+        row.clear();
+        for v in &o.values()[..n_columns] {
+            row.push(*v);
+        }
+        out.write_all(row.line())?;
         each(o);
         Ok(())
     })
-}
-
-/// One CSV row of the first `n` output columns of `o`, into `line` (cleared first).
-#[inline]
-fn format_row(line: &mut String, o: &StepOutput, n: usize) {
-    line.clear();
-    for (k, v) in o.values().iter().take(n).enumerate() {
-        if k > 0 {
-            line.push(',');
-        }
-        push_num(line, *v);
-    }
-    line.push('\n');
 }
 
 /// Streams the input CSV `reader` through `strut` into `out` (no temporary file, no plot):

@@ -13,6 +13,7 @@ mod cmd_gas;
 mod cmd_input;
 mod cmd_simulate;
 mod config_file;
+mod number;
 mod output;
 mod plot;
 mod progress;

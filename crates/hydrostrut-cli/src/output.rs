@@ -10,6 +10,7 @@
 //! Temporary files are removed when writing fails, when the rename fails, and on SIGINT,
 //! SIGTERM and SIGHUP ([`install_signal_cleanup`]).
 
+use crate::number::num;
 use anyhow::{Context, Result};
 use std::fs::{File, OpenOptions};
 use std::io::{BufWriter, Write};
@@ -296,30 +297,6 @@ impl Drop for PathOutput {
     }
 }
 
-/// Formats a number for CSV: the shortest representation that reads back to the same value
-/// (ryu), with an exponent for small and large magnitudes (`3.67e-17`, not 33 digits), and no
-/// negative zero.
-pub fn num(v: f64) -> String {
-    let mut s = String::new();
-    push_num(&mut s, v);
-    s
-}
-
-/// Appends [`num`]`(v)` to `line` without allocating (the hot path of a run's CSV).
-#[inline]
-pub fn push_num(line: &mut String, v: f64) {
-    if v == 0.0 {
-        line.push('0');
-    } else if v.is_finite() {
-        let mut b = ryu::Buffer::new();
-        let s = b.format_finite(v);
-        line.push_str(s.strip_suffix(".0").unwrap_or(s));
-    } else {
-        use std::fmt::Write as _;
-        let _ = write!(line, "{v}");
-    }
-}
-
 /// Writes a CSV with `header` and `rows` (see [`OutputFile`]).
 pub fn write_csv(path: &Path, header: &[&str], rows: impl Iterator<Item = Vec<f64>>) -> Result<()> {
     let mut f = OutputFile::create(path)?;
@@ -332,20 +309,4 @@ pub fn write_csv(path: &Path, header: &[&str], rows: impl Iterator<Item = Vec<f6
         }
     }
     f.commit()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::num;
-
-    #[test]
-    fn numbers_are_short_exact_and_signless_at_zero() {
-        assert_eq!(num(0.4), "0.4");
-        assert_eq!(num(-0.0), "0");
-        assert_eq!(num(5.0), "5");
-        assert_eq!(num(3.6739403974420595e-17), "3.6739403974420595e-17");
-        for v in [0.1 + 0.2, -1.234e-300, 6.02e23, 101325.0, 1.0 / 3.0] {
-            assert_eq!(num(v).parse::<f64>().unwrap(), v, "{v}");
-        }
-    }
 }

@@ -21,7 +21,7 @@ fn shortened(text: &str) -> String {
 /// A CSV table read row by row in constant memory: the chosen columns of each row as numbers.
 pub struct Rows<R: Read> {
     rdr: csv::Reader<R>,
-    record: csv::StringRecord,
+    record: csv::ByteRecord,
     source: String,
     names: Vec<String>,
     index: Vec<usize>,
@@ -72,7 +72,7 @@ impl<R: Read> Rows<R> {
         }
         Ok(Self {
             rdr,
-            record: csv::StringRecord::new(),
+            record: csv::ByteRecord::new(),
             source: source.to_string(),
             names,
             index,
@@ -97,7 +97,8 @@ impl<R: Read> Rows<R> {
     /// Reads the next row into `values` (one per name); returns its line in the file, or
     /// `None` at the end. Every cell must be a finite number.
     pub fn next_row(&mut self, values: &mut [f64]) -> Result<Option<usize>, DataError> {
-        match self.rdr.read_record(&mut self.record) {
+        // bytes, not a string record: only the chosen cells are checked as text
+        match self.rdr.read_byte_record(&mut self.record) {
             Ok(false) => return Ok(None),
             Ok(true) => {}
             Err(e) => return Err(malformed(&self.source, e)),
@@ -108,15 +109,19 @@ impl<R: Read> Rows<R> {
             .map(|p| p.line() as usize)
             .unwrap_or(0);
         for (c, &i) in self.index.iter().enumerate() {
-            let text = self.record.get(i).unwrap_or("").trim();
+            let bytes = self.record.get(i).unwrap_or(b"");
             let bad = |problem| DataError::BadValue {
                 source_name: self.source.clone(),
                 row: line,
                 column: self.names[c].clone(),
-                text: shortened(text),
+                text: shortened(String::from_utf8_lossy(bytes).trim()),
                 problem,
             };
-            let v: f64 = text.parse().map_err(|_| bad("not a number"))?;
+            let v: f64 = std::str::from_utf8(bytes)
+                .map_err(|_| bad("not UTF-8 text"))?
+                .trim()
+                .parse()
+                .map_err(|_| bad("not a number"))?;
             if !v.is_finite() {
                 return Err(bad("not a finite number"));
             }
@@ -199,6 +204,12 @@ mod tests {
         let t = Table::read(csv.as_bytes(), "in.csv", &["time_s"], &[]).unwrap();
         let e = t.require_increasing("time_s").unwrap_err();
         assert!(e.to_string().contains("row 4"), "{e}");
+        let bytes = b"time_s,note\n0,\xff\n1\xff,x\n";
+        let e = Table::read(&bytes[..], "in.csv", &["time_s"], &[]).unwrap_err();
+        assert!(
+            e.to_string().contains("row 3") && e.to_string().contains("not UTF-8"),
+            "{e}"
+        );
         let csv = "a,b\n1,2\n3\n";
         let e = Table::read(csv.as_bytes(), "in.csv", &["a"], &[]).unwrap_err();
         assert!(matches!(e, DataError::Malformed { .. }), "{e}");
