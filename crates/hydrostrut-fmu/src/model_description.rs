@@ -147,18 +147,34 @@ pub fn model_description_at(
         } else {
             format!(" unit=\"{}\"", xml_escape(&v.unit))
         };
+        // whole numbers as Integer (no unit), in i32's range
+        let number = |x: f64| {
+            if v.integer {
+                format!(
+                    "{}",
+                    x.clamp(f64::from(i32::MIN), f64::from(i32::MAX)) as i32
+                )
+            } else {
+                real(x)
+            }
+        };
         let start = v
             .start
-            .map(|s| format!(" start=\"{}\"", real(s)))
+            .map(|s| format!(" start=\"{}\"", number(s)))
             .unwrap_or_default();
         let bound = |name: &str, b: Option<f64>| {
             b.filter(|b| b.is_finite())
-                .map(|b| format!(" {name}=\"{}\"", real(b)))
+                .map(|b| format!(" {name}=\"{}\"", number(b)))
                 .unwrap_or_default()
+        };
+        let (kind, unit) = if v.integer {
+            ("Integer", String::new())
+        } else {
+            ("Real", unit)
         };
         let (min, max) = (bound("min", v.min), bound("max", v.max));
         x.push_str(&format!(
-            "    <ScalarVariable name=\"{}\" valueReference=\"{}\" description=\"{}\" causality=\"{causality}\" variability=\"{variability}\">\n      <Real{unit}{min}{max}{start}/>\n    </ScalarVariable>\n",
+            "    <ScalarVariable name=\"{}\" valueReference=\"{}\" description=\"{}\" causality=\"{causality}\" variability=\"{variability}\">\n      <{kind}{unit}{min}{max}{start}/>\n    </ScalarVariable>\n",
             xml_escape(&v.name),
             v.vr,
             xml_escape(&v.description)

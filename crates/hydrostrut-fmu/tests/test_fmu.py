@@ -128,6 +128,35 @@ def test_the_fmu_validates(fmu):
     assert md.version and md.license and md.author and md.generationDateAndTime
     pa = [u for u in md.unitDefinitions if u.name == "Pa"][0]
     assert (pa.baseUnit.kg, pa.baseUnit.m, pa.baseUnit.s) == (1, -1, -2)
+    # whole numbers are Integer variables, with the table's bound
+    n = by_name["flow_split.paper_max_evaluations"]
+    assert n.type == "Integer" and n.start == "500" and int(n.min) == 1, (n.type, n.start, n.min)
+    assert all(v.type == "Real" for v in md.modelVariables if v.name != n.name)
+
+
+def test_an_integer_parameter_is_set_as_one(fmu, tmp_path):
+    md = read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    unzipdir = extract(str(fmu), str(tmp_path / "x"))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="int")
+    s.instantiate()
+    n = vr["flow_split.paper_max_evaluations"]
+    assert s.getInteger([n]) == [500]
+    s.setInteger([n], [40])
+    assert s.getInteger([n]) == [40]
+    with pytest.raises(FMICallException):
+        s.getReal([n])
+    s.setInteger([n], [0])
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        s.exitInitializationMode()  # 0 evaluations is outside the bound (at least 1)
+    s.freeInstance()
+    # and simulate_fmu passes it as an Integer start value
+    t, x, v, i1, i2 = inputs(n=101)
+    signals = np.array(list(zip(t, x, v, i1, i2)), dtype=[("time", float), ("displacement_m", float), ("velocity_m_s", float), ("current_1_a", float), ("current_2_a", float)])
+    r = simulate_fmu(str(fmu), start_time=0.0, stop_time=0.1, step_size=1e-3, input=signals, start_values={"flow_split.paper_max_evaluations": 40}, output=["force_n"])
+    assert np.all(np.isfinite(r["force_n"]))
 
 
 def test_a_single_layout_fmu_has_no_valve_2(fmus):

@@ -65,6 +65,67 @@ pub unsafe extern "C" fn fmi2SetReal(
     })
 }
 
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: *mut c_void,
+    vr: *const c_uint,
+    nvr: usize,
+    value: *mut c_int,
+) -> fmi2Status {
+    with(c, |i| {
+        if nvr == 0 {
+            return FMI2_OK;
+        }
+        if vr.is_null() || value.is_null() {
+            return i.fail("fmi2GetInteger: null vr or value array");
+        }
+        // SAFETY: the importer passes arrays of nvr elements.
+        let (vr, value) = unsafe {
+            (
+                std::slice::from_raw_parts(vr, nvr),
+                std::slice::from_raw_parts_mut(value, nvr),
+            )
+        };
+        for (r, v) in vr.iter().zip(value.iter_mut()) {
+            match i.instance.get_integer(*r) {
+                Ok(x) => *v = x,
+                Err(e) => return i.fail(&format!("fmi2GetInteger: {e}")),
+            }
+        }
+        FMI2_OK
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: *mut c_void,
+    vr: *const c_uint,
+    nvr: usize,
+    value: *const c_int,
+) -> fmi2Status {
+    with(c, |i| {
+        if nvr == 0 {
+            return FMI2_OK;
+        }
+        if vr.is_null() || value.is_null() {
+            return i.fail("fmi2SetInteger: null vr or value array");
+        }
+        // SAFETY: the importer passes arrays of nvr elements.
+        let (vr, value) = unsafe {
+            (
+                std::slice::from_raw_parts(vr, nvr),
+                std::slice::from_raw_parts(value, nvr),
+            )
+        };
+        for (r, v) in vr.iter().zip(value) {
+            if let Err(e) = i.instance.set_integer(*r, *v) {
+                return i.fail(&format!("fmi2SetInteger: {e}"));
+            }
+        }
+        FMI2_OK
+    })
+}
+
 macro_rules! no_variables_of_type {
     ($get:ident, $set:ident, $t:ty) => {
         #[no_mangle]
@@ -80,7 +141,7 @@ macro_rules! no_variables_of_type {
                 } else {
                     i.fail(concat!(
                         stringify!($get),
-                        ": the FMU has only Real variables"
+                        ": the FMU has only Real and Integer variables"
                     ))
                 }
             })
@@ -98,14 +159,13 @@ macro_rules! no_variables_of_type {
                 } else {
                     i.fail(concat!(
                         stringify!($set),
-                        ": the FMU has only Real variables"
+                        ": the FMU has only Real and Integer variables"
                     ))
                 }
             })
         }
     };
 }
-no_variables_of_type!(fmi2GetInteger, fmi2SetInteger, c_int);
 no_variables_of_type!(fmi2GetBoolean, fmi2SetBoolean, c_int);
 no_variables_of_type!(fmi2GetString, fmi2SetString, *const c_char);
 

@@ -285,6 +285,12 @@ impl Instance {
     pub fn get_real(&mut self, vr: u32) -> Result<f64, String> {
         // called for every variable at every step: nothing is allocated unless it fails
         let (k, v) = self.variable(vr)?;
+        if v.integer {
+            return Err(format!(
+                "{} is an Integer variable (fmi2GetInteger)",
+                v.name
+            ));
+        }
         let (causality, index) = (v.causality, v.index);
         Ok(match causality {
             Causality::Input => self.inputs[index],
@@ -310,8 +316,40 @@ impl Instance {
     /// Sets variable `vr` (inputs at any time before termination, parameters before
     /// initialisation ends).
     pub fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        if let Ok((_, v)) = self.variable(vr) {
+            if v.integer {
+                return Err(format!(
+                    "{} is an Integer variable (fmi2SetInteger)",
+                    v.name
+                ));
+            }
+        }
+        self.set_value(vr, value)
+    }
+
+    /// The value of Integer variable `vr` (a whole-number parameter).
+    pub fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
+        let (k, v) = self.variable(vr)?;
+        if !v.integer {
+            return Err(format!("{} is a Real variable (fmi2GetReal)", v.name));
+        }
+        let x = self.parameters[k].or(v.start).unwrap_or(0.0);
+        Ok(x as i32)
+    }
+
+    /// Sets Integer variable `vr` (a whole-number parameter, before initialisation ends).
+    pub fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
+        let (_, v) = self.variable(vr)?;
+        if !v.integer {
+            return Err(format!("{} is a Real variable (fmi2SetReal)", v.name));
+        }
+        self.set_value(vr, f64::from(value))
+    }
+
+    /// Sets variable `vr` whatever its type (the checks of causality and phase).
+    fn set_value(&mut self, vr: u32, value: f64) -> Result<(), String> {
         if matches!(self.phase, Phase::Terminated | Phase::Failed) {
-            return Err("fmi2SetReal after termination or an error".into());
+            return Err("setting a variable after termination or an error".into());
         }
         let (k, v) = self.variable(vr)?;
         let (causality, index) = (v.causality, v.index);

@@ -165,3 +165,23 @@ fn outputs_are_defined_from_initialisation_on() {
         .set_input_derivative(vr(&i, "velocity_m_s"), 3, 0.0)
         .is_err());
 }
+
+#[test]
+fn whole_number_parameters_are_integer_variables() {
+    let mut i = Instance::new(StrutConfig::full_layout(), PathBuf::from("."));
+    let n = vr(&i, "flow_split.paper_max_evaluations");
+    assert_eq!(i.get_integer(n).unwrap(), 500);
+    assert!(i.get_real(n).unwrap_err().contains("fmi2GetInteger"));
+    assert!(i.set_real(n, 7.0).unwrap_err().contains("fmi2SetInteger"));
+    assert!(i
+        .get_integer(vr(&i, "force_n"))
+        .unwrap_err()
+        .contains("Real"));
+    i.set_integer(n, 7).unwrap();
+    assert_eq!(i.get_integer(n).unwrap(), 7);
+    // the table's bound applies: no evaluations at all is refused, naming the parameter
+    i.set_integer(n, 0).unwrap();
+    i.enter_initialization().unwrap();
+    let e = i.exit_initialization().unwrap_err();
+    assert!(e.contains("flow_split.paper_max_evaluations"), "{e}");
+}

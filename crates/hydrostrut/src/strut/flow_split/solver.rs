@@ -36,7 +36,7 @@ crate::parameters! {
             "paper method: residual above which the inter-accumulator stage runs",
             "paper, Section 5.2: 10 Pa";
         /// Paper method: largest number of evaluations of each minimisation. Paper: 500.
-        paper_max_evaluations: usize = 500, "-", Bound::Any,
+        paper_max_evaluations: usize = 500, "-", Bound::AtLeast(1.0),
             "paper method: evaluations of each minimisation at most",
             "paper, Section 5.1: 500";
     }
