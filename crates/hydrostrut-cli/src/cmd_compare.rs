@@ -4,6 +4,7 @@ use crate::config_file;
 use crate::plot::{line_plot, Series};
 use anyhow::{Context, Result};
 use clap::Args;
+use hydrostrut::input::VelocityFilter;
 use hydrostrut_lab::compare::compare;
 use std::path::PathBuf;
 
@@ -24,13 +25,27 @@ pub struct CompareArgs {
     /// Print the metrics as JSON.
     #[arg(long)]
     json: bool,
+    /// Derive the velocity from the displacement by a Savitzky-Golay derivative filter of this
+    /// many samples (odd; e.g. 51 at 1 kHz for a noisy displacement transducer), also when the
+    /// recording gives velocity_m_s. Without it: the recorded velocity, else central
+    /// differences.
+    #[arg(long)]
+    velocity_window: Option<usize>,
+    /// Polynomial order of the velocity filter.
+    #[arg(long, default_value_t = 3, requires = "velocity_window")]
+    velocity_order: usize,
 }
 
 pub fn run(a: CompareArgs) -> Result<()> {
     let (_, _, strut) = config_file::load_strut(a.config.as_deref())?;
     let text = std::fs::read_to_string(&a.measured)
         .with_context(|| format!("{}: cannot read", a.measured.display()))?;
-    let c = compare(&strut, &text, &a.measured.display().to_string())?;
+    let filter = a
+        .velocity_window
+        .map(|w| VelocityFilter::new(w, a.velocity_order))
+        .transpose()
+        .context("--velocity-window / --velocity-order")?;
+    let c = compare(&strut, &text, &a.measured.display().to_string(), filter)?;
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("{}: cannot create", a.out.display()))?;
     let force = &c
@@ -87,10 +102,11 @@ pub fn run(a: CompareArgs) -> Result<()> {
         println!(
             "{}",
             serde_json::to_string_pretty(
-                &serde_json::json!({ "samples": t.len(), "metrics": list })
+                &serde_json::json!({ "samples": t.len(), "velocity": c.velocity.to_string(), "metrics": list })
             )?
         );
     } else {
+        println!("velocity: {}", c.velocity);
         println!(
             "{:<16} {:>14} {:>10} {:>12} {:>14}",
             "channel", "RMS error", "NRMSE", "correlation", "largest error"

@@ -50,6 +50,39 @@ fn compare_reports_agreement_with_a_recording() {
     let gas = m.iter().find(|x| x["name"] == "p_gas_1_pa").unwrap();
     assert!(gas["nrmse"].as_f64().unwrap() < 1e-3, "{gas}");
     assert!(
+        j["velocity"]
+            .as_str()
+            .unwrap()
+            .contains("central differences"),
+        "{j}"
+    );
+    // the filter, asked for, is named in the table and the JSON; a bad window is refused
+    let o = d.ok(&[
+        "compare",
+        "--measured",
+        "rec.csv",
+        "--out",
+        "cmp",
+        "--velocity-window",
+        "21",
+    ]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("velocity: derived from the displacement by a Savitzky-Golay filter (21 samples, order 3)"), "{text}");
+    let e = d.run(&[
+        "compare",
+        "--measured",
+        "rec.csv",
+        "--out",
+        "cmp",
+        "--velocity-window",
+        "20",
+    ]);
+    assert!(
+        !e.status.success() && stderr(&e).contains("must be an odd number"),
+        "{}",
+        stderr(&e)
+    );
+    assert!(
         d.path().join("cmp/force_time.png").exists()
             && d.path().join("cmp/force_displacement.png").exists()
     );

@@ -3,7 +3,7 @@
 //! with the model's by RMS error, normalised RMS error, correlation and largest error.
 
 use hydrostrut::error::{ConfigError, DataError, StepError};
-use hydrostrut::input::InputSeries;
+use hydrostrut::input::{FilterError, InputSeries, VelocityFilter};
 use hydrostrut::simulate::simulate_collect;
 use hydrostrut::strut::{output_columns, StepOutput, Strut};
 
@@ -72,6 +72,38 @@ pub enum CompareError {
     /// The model met a state it does not cover.
     #[error("model on the recording: {0}")]
     Step(#[from] StepError),
+    /// The velocity filter cannot be applied.
+    #[error(transparent)]
+    Filter(#[from] FilterError),
+}
+
+/// Where the model's velocity input came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VelocitySource {
+    /// The recording's `velocity_m_s` column.
+    Recorded,
+    /// Central differences of the displacement (the recording has no velocity).
+    CentralDifferences,
+    /// The Savitzky-Golay derivative of the displacement (asked for; a recorded velocity is
+    /// then not used).
+    Filtered(VelocityFilter),
+}
+
+impl std::fmt::Display for VelocitySource {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Recorded => write!(f, "the recording's velocity_m_s"),
+            Self::CentralDifferences => write!(
+                f,
+                "derived from the displacement by central differences (no velocity_m_s; noisy displacement wants a filter)"
+            ),
+            Self::Filtered(v) => write!(
+                f,
+                "derived from the displacement by a Savitzky-Golay filter ({} samples, order {})",
+                v.window, v.order
+            ),
+        }
+    }
 }
 
 /// The model's run on a recording and the agreement per measured channel.
@@ -85,13 +117,22 @@ pub struct Comparison {
     pub measured: Vec<(String, Vec<f64>)>,
     /// The agreement per channel.
     pub metrics: Vec<Metric>,
+    /// Where the model's velocity came from.
+    pub velocity: VelocitySource,
 }
 
 /// Reads a recording (CSV text; `time_s, displacement_m, current_1_a, force_n` required,
 /// `velocity_m_s, current_2_a` and the pressures of [`COMPARED`] optional, other columns
 /// ignored; the model's own output, which names the currents `current_cmd_1_a`, also serves),
-/// runs the model of `config` on it and compares.
-pub fn compare(strut: &Strut, recording: &str, source: &str) -> Result<Comparison, CompareError> {
+/// runs the model of `config` on it and compares. The velocity is the recording's, else by
+/// central differences of the displacement, or, with `filter`, the Savitzky-Golay derivative of
+/// the displacement (see [`VelocitySource`]).
+pub fn compare(
+    strut: &Strut,
+    recording: &str,
+    source: &str,
+    filter: Option<VelocityFilter>,
+) -> Result<Comparison, CompareError> {
     let required = ["time_s", "displacement_m", "force_n"];
     let mut optional: Vec<&str> = InputSeries::OPTIONAL.to_vec();
     let names: Vec<&str> = output_columns(strut.accumulators())
@@ -103,7 +144,16 @@ pub fn compare(strut: &Strut, recording: &str, source: &str) -> Result<Compariso
     if table.column("current_1_a").is_none() {
         return Err(crate::fit::missing(&table, "current_1_a").into());
     }
-    let inputs = InputSeries::from_table(&table)?;
+    let mut inputs = InputSeries::from_table(&table)?;
+    let velocity = match filter {
+        Some(f) => {
+            inputs.velocity_m_s = f.velocity(&inputs.time_s, &inputs.displacement_m)?;
+            inputs.velocity_given = false;
+            VelocitySource::Filtered(f)
+        }
+        None if inputs.velocity_given => VelocitySource::Recorded,
+        None => VelocitySource::CentralDifferences,
+    };
     let model = simulate_collect(strut, &inputs)?;
     let mut measured = Vec::new();
     let mut metrics = Vec::new();
@@ -119,6 +169,7 @@ pub fn compare(strut: &Strut, recording: &str, source: &str) -> Result<Compariso
         inputs,
         measured,
         metrics,
+        velocity,
     })
 }
 

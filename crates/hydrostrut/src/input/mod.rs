@@ -7,12 +7,15 @@
 //! - [`InputSeries`]: a time series of displacement, velocity and valve currents (read from a
 //!   table by `InputSeries::from_table`, with the `io` feature).
 //! - [`velocity_from_displacement`]: the velocity when a series gives only the displacement.
+//! - [`VelocityFilter`]: the velocity of a noisy measured displacement (Savitzky-Golay).
 
 pub mod road;
+mod savitzky_golay;
 mod series;
 pub mod signal;
 mod step_input;
 
+pub use savitzky_golay::{FilterError, VelocityFilter};
 pub use series::{
     central_velocity, one_sided_velocity, velocity_from_displacement, InputSeries, SeriesError,
 };
