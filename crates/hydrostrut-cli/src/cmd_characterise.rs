@@ -105,8 +105,14 @@ fn load(common: &Common) -> Result<Strut> {
     Ok(config_file::load_strut(common.config.as_deref())?.2)
 }
 
-/// Writes spring characteristics into `dir`: `spring_characteristics.csv` and `.png`.
-pub fn write_spring(dir: &Path, curves: &[SpringCurve], accumulators: usize) -> Result<()> {
+/// Writes spring characteristics into `dir`: `spring_characteristics.csv` and `.png`; the
+/// plot's title names `condition` (the stroke).
+pub fn write_spring(
+    dir: &Path,
+    curves: &[SpringCurve],
+    accumulators: usize,
+    condition: &str,
+) -> Result<()> {
     let csv = dir.join("spring_characteristics.csv");
     let mut rows = Vec::new();
     for (k, c) in curves.iter().enumerate() {
@@ -119,23 +125,22 @@ pub fn write_spring(dir: &Path, curves: &[SpringCurve], accumulators: usize) -> 
         &["characteristic", "displacement_m", "spring_force_n"],
         rows.into_iter(),
     )?;
-    let every = |n: usize| (n / 4000).max(1);
     let series: Vec<Series> = curves
         .iter()
         .map(|c| Series {
+            wide: false,
             label: c.paths.label(accumulators),
             points: c
                 .displacement_m
                 .iter()
                 .zip(&c.force_n)
-                .step_by(every(c.force_n.len()))
                 .map(|(x, f)| (*x, *f))
                 .collect(),
         })
         .collect();
     line_plot(
         &dir.join("spring_characteristics.png"),
-        "spring characteristics (force without friction)",
+        &format!("spring characteristics, {condition} (force without friction)"),
         "displacement (m)",
         "force (N)",
         &series,
@@ -161,7 +166,12 @@ pub fn write_spring(dir: &Path, curves: &[SpringCurve], accumulators: usize) -> 
 }
 
 /// Writes damping characteristics into `dir`: `damping_characteristics.csv` and `.png`.
-pub fn write_damping(dir: &Path, curves: &[DampingCurve], accumulators: usize) -> Result<()> {
+pub fn write_damping(
+    dir: &Path,
+    curves: &[DampingCurve],
+    accumulators: usize,
+    condition: &str,
+) -> Result<()> {
     let csv = dir.join("damping_characteristics.csv");
     let mut rows = Vec::new();
     for c in curves {
@@ -195,13 +205,14 @@ pub fn write_damping(dir: &Path, curves: &[DampingCurve], accumulators: usize) -
             } else {
                 "stiff "
             };
-            format!("{spring}{} A", c.current_a)
+            format!("{spring}{} A, {} Hz", c.current_a, c.frequency_hz)
         })
         .collect();
     let series: Vec<Series> = curves
         .iter()
         .zip(&labels)
         .map(|(c, l)| Series {
+            wide: false,
             label: l,
             points: c
                 .velocity_m_s
@@ -213,7 +224,7 @@ pub fn write_damping(dir: &Path, curves: &[DampingCurve], accumulators: usize) -
         .collect();
     line_plot(
         &dir.join("damping_characteristics.png"),
-        "damping characteristics (from the valve pressure drop)",
+        &format!("damping characteristics, {condition}"),
         "velocity (m/s)",
         "damping force (N)",
         &series,
@@ -226,10 +237,7 @@ pub fn write_damping(dir: &Path, curves: &[DampingCurve], accumulators: usize) -
         } else {
             ""
         };
-        println!(
-            "{l:<14} peak {peak:>9.0} N at up to {vmax:.3} m/s, {} Hz{note}",
-            c.frequency_hz
-        );
+        println!("{l:<22} peak {peak:>9.0} N at up to {vmax:.3} m/s{note}");
     }
     Ok(())
 }
@@ -311,6 +319,7 @@ fn response(a: ResponseArgs) -> Result<()> {
             let r = t.response.expect("filtered");
             let span = r.after - r.before;
             Series {
+                wide: false,
                 label: l,
                 points: t
                     .time_s
@@ -324,7 +333,10 @@ fn response(a: ResponseArgs) -> Result<()> {
         .collect();
     line_plot(
         &a.common.out.join("response_times.png"),
-        "valve response: pressure-drop change after the current step",
+        &format!(
+            "valve response at {} m/s: pressure-drop change after the current step",
+            a.velocity
+        ),
         "time after the step (s)",
         "fraction of the change",
         &series,
@@ -372,14 +384,20 @@ pub fn run(c: CharacteriseCommand) -> Result<()> {
             };
             let n = strut.accumulators();
             let curves = characterise::spring(&strut, a.amplitude, a.velocity, a.common.dt)?;
-            write_spring(&a.common.out, &curves, n)?;
+            let condition = format!("{} mm/s, +-{} mm", 1e3 * a.velocity, 1e3 * a.amplitude);
+            write_spring(&a.common.out, &curves, n, &condition)?;
         }
         CharacteriseCommand::Damping(a) => {
             let strut = load(&a.common)?;
             let n = strut.accumulators();
             let curves =
                 characterise::damping(&strut, a.amplitude, a.frequency, &a.currents, a.common.dt)?;
-            write_damping(&a.common.out, &curves, n)?;
+            write_damping(
+                &a.common.out,
+                &curves,
+                n,
+                &format!("sine of {} mm", 1e3 * a.amplitude),
+            )?;
         }
     }
     Ok(())

@@ -54,16 +54,10 @@ pub fn run(a: CompareArgs) -> Result<()> {
         .find(|(n, _)| n == "force_n")
         .context("the recording has no force_n")?
         .1;
-    let every = (force.len() / 20_000).max(1);
     let t = &c.inputs.time_s;
     let x = &c.inputs.displacement_m;
-    let pick = |xs: &[f64], ys: &[f64]| {
-        xs.iter()
-            .zip(ys)
-            .step_by(every)
-            .map(|(a, b)| (*a, *b))
-            .collect::<Vec<_>>()
-    };
+    let pick =
+        |xs: &[f64], ys: &[f64]| xs.iter().zip(ys).map(|(a, b)| (*a, *b)).collect::<Vec<_>>();
     let model_force: Vec<f64> = c.model.iter().map(|o| o.force_n).collect();
     line_plot(
         &a.out.join("force_time.png"),
@@ -72,10 +66,12 @@ pub fn run(a: CompareArgs) -> Result<()> {
         "force (N)",
         &[
             Series {
+                wide: true,
                 label: "measured",
                 points: pick(t, force),
             },
             Series {
+                wide: false,
                 label: "model",
                 points: pick(t, &model_force),
             },
@@ -88,10 +84,12 @@ pub fn run(a: CompareArgs) -> Result<()> {
         "force (N)",
         &[
             Series {
+                wide: true,
                 label: "measured",
                 points: pick(x, force),
             },
             Series {
+                wide: false,
                 label: "model",
                 points: pick(x, &model_force),
             },

@@ -123,14 +123,17 @@ fn full_layout(a: &DemoArgs) -> Result<()> {
         "pressure (MPa)",
         &[
             Series {
+                wide: false,
                 label: "accumulator 1 (0.11 l)",
                 points: p(|o| o.p_gas_1_pa),
             },
             Series {
+                wide: false,
                 label: "accumulator 2 (0.16 l)",
                 points: p(|o| o.p_gas_2_pa),
             },
             Series {
+                wide: false,
                 label: "strut",
                 points: p(|o| o.p_strut_pa),
             },
@@ -156,12 +159,14 @@ fn full_layout(a: &DemoArgs) -> Result<()> {
         &a.out,
         &characterise::spring(&strut, 0.04, 0.001, 0.001)?,
         n,
+        "1 mm/s, +-40 mm",
     )?;
     println!("full layout damping characteristics:");
     write_damping(
         &a.out,
         &characterise::damping(&strut, 0.05, 1.5, &[0.0, 0.3, 0.6, 0.9, 1.2], 0.001)?,
         n,
+        "sine of 50 mm",
     )?;
     Ok(())
 }

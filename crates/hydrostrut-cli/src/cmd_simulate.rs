@@ -143,12 +143,18 @@ pub fn stream_run(
     write_rows(strut, samples, &mut out, |_| {})
 }
 
-/// At most about `2 * max` rows of a run of any length, evenly spaced: the plot of a long run.
+/// At most about `4 * max` rows of a run of any length, for its plot: the rows of lowest and
+/// highest force of every bucket of `stride` consecutive rows, in time order; when the buckets
+/// reach `2 * max`, neighbours merge and the stride doubles. The force envelope survives any
+/// length (every-n-th sampling would alias a road run's peaks away).
 struct Decimated {
     max: usize,
     stride: usize,
-    seen: usize,
-    rows: Vec<StepOutput>,
+    /// Rows of the current bucket seen so far.
+    filling: usize,
+    /// Finished buckets: (lowest-force row, highest-force row).
+    buckets: Vec<(StepOutput, StepOutput)>,
+    current: Option<(StepOutput, StepOutput)>,
 }
 
 impl Decimated {
@@ -156,36 +162,70 @@ impl Decimated {
         Self {
             max,
             stride: 1,
-            seen: 0,
-            rows: Vec::new(),
+            filling: 0,
+            buckets: Vec::new(),
+            current: None,
         }
     }
 
+    fn merge(a: (StepOutput, StepOutput), b: (StepOutput, StepOutput)) -> (StepOutput, StepOutput) {
+        let lo = if b.0.force_n < a.0.force_n { b.0 } else { a.0 };
+        let hi = if b.1.force_n > a.1.force_n { b.1 } else { a.1 };
+        (lo, hi)
+    }
+
     fn push(&mut self, o: &StepOutput) {
-        if self.seen % self.stride == 0 {
-            self.rows.push(*o);
-            if self.rows.len() >= 2 * self.max {
-                // keep every other row and double the stride
-                let kept: Vec<StepOutput> = self.rows.iter().step_by(2).copied().collect();
-                self.rows = kept;
+        self.current = Some(match self.current {
+            None => (*o, *o),
+            Some(c) => Self::merge(c, (*o, *o)),
+        });
+        self.filling += 1;
+        if self.filling == self.stride {
+            self.buckets.extend(self.current.take());
+            self.filling = 0;
+            if self.buckets.len() >= 2 * self.max {
+                let merged = self
+                    .buckets
+                    .chunks(2)
+                    .map(|p| {
+                        if p.len() == 2 {
+                            Self::merge(p[0], p[1])
+                        } else {
+                            p[0]
+                        }
+                    })
+                    .collect();
+                self.buckets = merged;
                 self.stride *= 2;
             }
         }
-        self.seen += 1;
+    }
+
+    /// The kept rows in time order.
+    fn rows(&self) -> Vec<StepOutput> {
+        let mut out = Vec::with_capacity(2 * self.buckets.len() + 2);
+        for (a, b) in self.buckets.iter().chain(self.current.iter()) {
+            let (first, second) = if a.time_s <= b.time_s { (a, b) } else { (b, a) };
+            out.push(*first);
+            if second.time_s != first.time_s {
+                out.push(*second);
+            }
+        }
+        out
     }
 }
 
 /// Plots force against time and against displacement: `plot` and `<plot>_vs_displacement`.
 pub fn plot_force(plot: &Path, title: &str, rows: &[StepOutput]) -> Result<()> {
-    let every = (rows.len() / 20_000).max(1);
-    let pts =
-        |f: fn(&StepOutput) -> (f64, f64)| rows.iter().step_by(every).map(f).collect::<Vec<_>>();
+    // every row: the plot keeps the envelope of dense curves (plot::runs)
+    let pts = |f: fn(&StepOutput) -> (f64, f64)| rows.iter().map(f).collect::<Vec<_>>();
     line_plot(
         plot,
         &format!("{title}: force against time"),
         "time (s)",
         "force (N)",
         &[Series {
+            wide: false,
             label: "",
             points: pts(|o| (o.time_s, o.force_n)),
         }],
@@ -205,6 +245,7 @@ pub fn plot_force(plot: &Path, title: &str, rows: &[StepOutput]) -> Result<()> {
         "displacement (m)",
         "force (N)",
         &[Series {
+            wide: false,
             label: "",
             points: pts(|o| (o.displacement_m, o.force_n)),
         }],
@@ -242,7 +283,7 @@ pub fn run(a: SimulateArgs) -> Result<()> {
         }))
     })
     .map(|r| r.map_err(anyhow::Error::from));
-    let mut plot = a.plot.as_ref().map(|_| Decimated::new(20_000));
+    let mut plot = a.plot.as_ref().map(|_| Decimated::new(5_000));
     let rows = write_run(&strut, samples, &a.output, &name, |o| {
         if let Some(p) = plot.as_mut() {
             p.push(o);
@@ -255,7 +296,7 @@ pub fn run(a: SimulateArgs) -> Result<()> {
         );
     }
     if let (Some(p), Some(d)) = (&a.plot, &plot) {
-        plot_force(p, "simulation", &d.rows)?;
+        plot_force(p, "simulation", &d.rows())?;
     }
     eprintln!(
         "simulated {rows} steps{}; wrote {}",
@@ -267,4 +308,39 @@ pub fn run(a: SimulateArgs) -> Result<()> {
         a.output.display()
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Decimated;
+    use hydrostrut::strut::StepOutput;
+
+    #[test]
+    fn the_plot_of_a_long_run_keeps_every_force_peak_in_bounded_memory() {
+        let mut d = Decimated::new(500);
+        let n = 1_000_003;
+        for k in 0..n {
+            let o = StepOutput {
+                time_s: k as f64 * 1e-3,
+                // a slow wave with single-sample spikes that every-n-th sampling would miss
+                force_n: (k as f64 * 1e-4).sin()
+                    + match k {
+                        123_457 => 50.0,
+                        876_543 => -70.0,
+                        _ => 0.0,
+                    },
+                ..Default::default()
+            };
+            d.push(&o);
+        }
+        let rows = d.rows();
+        assert!(rows.len() <= 4 * 500 + 2, "{}", rows.len());
+        assert!(rows.windows(2).all(|w| w[1].time_s > w[0].time_s));
+        let max = rows.iter().map(|o| o.force_n).fold(f64::MIN, f64::max);
+        let min = rows.iter().map(|o| o.force_n).fold(f64::MAX, f64::min);
+        let spike = |k: usize, s: f64| s + (k as f64 * 1e-4).sin();
+        assert_eq!(max, spike(123_457, 50.0));
+        assert_eq!(min, spike(876_543, -70.0));
+        assert_eq!(rows.last().unwrap().time_s, (n - 1) as f64 * 1e-3);
+    }
 }
