@@ -4,7 +4,6 @@ use crate::config_file;
 use crate::output::OutputFile;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
-use hydrostrut::config::StrutConfig;
 use hydrostrut_lab::fit::{
     friction_points, friction_table_points, read_recording, valve_map_points, valve_points,
     SegmentOptions,
@@ -202,8 +201,7 @@ pub fn run(c: FitCommand) -> Result<()> {
         let map = hydrostrut::io::valve_map_from_csv(
             &text,
             &name,
-            StrutConfig::map_transform(&cfg.valve_1),
-            cfg.valve_1.max_current_a,
+            hydrostrut::valve::MapOptions::of(&cfg.valve_1),
         )
         .with_context(|| format!("{name}: the fitted points do not make a valve map"))?;
         let mono = if map.monotonicity_violation().is_some() {

@@ -18,11 +18,16 @@ pub fn render(cfg: &StrutConfig) -> Result<String> {
 }
 
 /// Builds the strut of `cfg` (data files relative to `dir`); `path` names the file in messages.
+/// What is doubtful about its data ([`Strut::warnings`]) goes to standard error.
 pub fn build(cfg: &StrutConfig, dir: &Path, path: Option<&Path>) -> Result<Strut> {
-    cfg.build(dir).with_context(|| match path {
+    let strut = cfg.build(dir).with_context(|| match path {
         Some(p) => format!("{}: invalid configuration", p.display()),
         None => "default configuration".into(),
-    })
+    })?;
+    for w in strut.warnings() {
+        eprintln!("warning: {w}");
+    }
+    Ok(strut)
 }
 
 /// Loads and builds in one: the strut of the configuration in `path` (or the default).

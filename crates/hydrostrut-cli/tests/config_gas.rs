@@ -174,3 +174,74 @@ fn negative_values_reach_validation_instead_of_being_taken_for_flags() {
         "{e}"
     );
 }
+
+#[test]
+fn the_papers_spline_is_usable_where_it_can_be_and_says_what_is_doubtful() {
+    let d = Dir::new();
+    d.run(&[
+        "input",
+        "sine",
+        "--amplitude",
+        "0.02",
+        "--frequency",
+        "1",
+        "--current",
+        "0.45",
+        "--output",
+        "in.csv",
+    ]);
+    let single = String::from_utf8(d.run(&["config"]).stdout).unwrap();
+    // the thin-plate spline: the single layout runs, warning of the worst place where the
+    // damping falls with current
+    d.write(
+        "tps.toml",
+        single.replace("map_method = \"pchip\"", "map_method = \"thin_plate\""),
+    );
+    let o = d.ok(&[
+        "simulate", "--config", "tps.toml", "--input", "in.csv", "--output", "o.csv",
+    ]);
+    let e = stderr(&o);
+    assert!(
+        e.contains("warning:")
+            && e.contains("less damping at more current")
+            && e.contains("valve_1.map_method"),
+        "{e}"
+    );
+    // the default (pchip) says nothing
+    let o = d.ok(&["simulate", "--input", "in.csv", "--output", "o.csv"]);
+    assert!(!stderr(&o).contains("warning"), "{}", stderr(&o));
+    // the spline of the raw drop rises with velocity: the single layout uses it (warned), the
+    // full layout's flow split cannot, and says why and what to do
+    let raw = |text: &str| {
+        text.replace("map_method = \"pchip\"", "map_method = \"thin_plate\"")
+            .replace("map_transform = \"asinh\"", "map_transform = \"none\"")
+    };
+    d.write("raw_single.toml", raw(&single));
+    let o = d.ok(&[
+        "simulate",
+        "--config",
+        "raw_single.toml",
+        "--input",
+        "in.csv",
+        "--output",
+        "o.csv",
+    ]);
+    assert!(stderr(&o).contains("rises with velocity"), "{}", stderr(&o));
+    let full = String::from_utf8(d.run(&["config", "--layout", "full"]).stdout).unwrap();
+    d.write("raw_full.toml", raw(&full));
+    let o = d.run(&[
+        "simulate",
+        "--config",
+        "raw_full.toml",
+        "--input",
+        "in.csv",
+        "--output",
+        "o.csv",
+    ]);
+    let e = stderr(&o);
+    assert!(!o.status.success(), "{e}");
+    assert!(
+        e.contains("full layout's flow split") && e.contains("pchip"),
+        "{e}"
+    );
+}

@@ -133,7 +133,7 @@ pub fn model_description_at(
         }
     }
     x.push_str("  </UnitDefinitions>\n");
-    x.push_str("  <LogCategories>\n    <Category name=\"logStatusError\" description=\"errors: bad calls, bad values, states the model does not cover\"/>\n    <Category name=\"logAll\" description=\"every message\"/>\n  </LogCategories>\n");
+    x.push_str("  <LogCategories>\n    <Category name=\"logStatusError\" description=\"errors: bad calls, bad values, states the model does not cover\"/>\n    <Category name=\"logStatusWarning\" description=\"warnings: doubtful but usable data (a valve map with less damping at more current)\"/>\n    <Category name=\"logAll\" description=\"every message\"/>\n  </LogCategories>\n");
     x.push_str("  <DefaultExperiment startTime=\"0\" stopTime=\"1\" stepSize=\"0.001\"/>\n");
     x.push_str("  <ModelVariables>\n");
     for v in &vars {

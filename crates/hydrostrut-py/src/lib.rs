@@ -186,6 +186,7 @@ impl Strut {
     #[new]
     #[pyo3(signature = (config = None, *, layout = "single", base_dir = None))]
     fn new(
+        py: Python<'_>,
         config: Option<&Bound<'_, PyAny>>,
         layout: &str,
         base_dir: Option<PathBuf>,
@@ -212,6 +213,15 @@ impl Strut {
         };
         let dir = base_dir.unwrap_or(dir);
         let strut = cfg.build(&dir).map_err(err)?;
+        // what is doubtful but usable about the data: Python warnings (UserWarning)
+        for w in strut.warnings() {
+            PyErr::warn(
+                py,
+                &py.get_type::<pyo3::exceptions::PyUserWarning>(),
+                &std::ffi::CString::new(w).unwrap_or_default(),
+                1,
+            )?;
+        }
         Ok(Self { strut, state: None })
     }
 

@@ -58,6 +58,17 @@ def test_configuration_as_dict_and_errors_as_exceptions():
         s.step(1e-3, 0.0, 0.0, current_1_a=2.0)
 
 
+def test_doubtful_data_give_a_warning_and_the_default_none():
+    import warnings
+    cfg = hydrostrut.default_config()
+    cfg["valve_1"]["map_method"] = "thin_plate"
+    with pytest.warns(UserWarning, match="less damping at more current"):
+        hydrostrut.Strut(cfg)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        hydrostrut.Strut()  # the default map (pchip) is monotone in current
+
+
 def test_every_configuration_field_is_in_the_parameter_table():
     table = {(p["section"], p["key"]): p for p in hydrostrut.parameter_table()}
     cfg = hydrostrut.default_config("full")

@@ -11,7 +11,7 @@ use crate::error::ConfigError;
 use crate::friction::FrictionCurve;
 use crate::params::{Bound, ParamError, ParamSpec, Parameters, Section};
 use crate::strut::{BranchParams, CylinderParams, OilParams, SplitParams, Strut, StrutParams};
-use crate::valve::{MapTransform, Normally, ValveMap, ValveParams};
+use crate::valve::{Normally, ValveMap, ValveParams};
 
 pub use crate::table::EMBEDDED;
 
@@ -180,11 +180,6 @@ impl StrutConfig {
             Layout::Single => Self::test_layout(),
             Layout::Full => Self::full_layout(),
         }
-    }
-
-    /// The valve map's transform as the library uses it.
-    pub fn map_transform(v: &ValveParams) -> MapTransform {
-        MapTransform::new(v.map_transform, v.map_transform_scale_pa)
     }
 
     /// The strut parameters, with the data tables in `data`.

@@ -3,7 +3,25 @@
 use hydrostrut::io::data::VALVE_MAP_CSV;
 use hydrostrut::io::valve_map_from_table;
 use hydrostrut::table::Table;
-use hydrostrut::valve::MapTransform;
+use hydrostrut::valve::{MapMethod, MapOptions, MapTransform};
+
+fn options(method: MapMethod, transform: MapTransform) -> MapOptions {
+    MapOptions {
+        method,
+        transform,
+        max_current_a: 1.5,
+    }
+}
+
+fn default_table() -> Table {
+    Table::read(
+        VALVE_MAP_CSV.as_bytes(),
+        "m",
+        &hydrostrut::io::data::VALVE_MAP_COLUMNS,
+        &[],
+    )
+    .unwrap()
+}
 
 fn area() -> f64 {
     std::f64::consts::PI * 0.016f64.powi(2)
@@ -44,16 +62,72 @@ fn default_map_is_monotonic_in_velocity_and_passes_zero() {
 }
 
 #[test]
-fn map_is_exact_at_the_data_points() {
-    let t = Table::read(
-        VALVE_MAP_CSV.as_bytes(),
-        "m",
-        &hydrostrut::io::data::VALVE_MAP_COLUMNS,
-        &[],
+fn the_default_data_and_map_have_more_damping_at_more_current_everywhere() {
+    // the data: at every measured velocity the drop's magnitude rises strictly with current
+    let t = default_table();
+    let (v, i, dp) = (
+        t.column("velocity_m_s").unwrap(),
+        t.column("current_a").unwrap(),
+        t.column("pressure_drop_pa").unwrap(),
+    );
+    for a in 0..t.len() {
+        for b in 0..t.len() {
+            if v[a] == v[b] && v[a] != 0.0 && i[b] > i[a] {
+                assert!(
+                    dp[b].abs() > dp[a].abs(),
+                    "v {} : {} A {} vs {} A {}",
+                    v[a],
+                    i[a],
+                    dp[a],
+                    i[b],
+                    dp[b]
+                );
+            }
+        }
+    }
+    // the default map (tensor PCHIP) keeps it between the lines on a dense grid, and falls
+    // with velocity
+    let m = hydrostrut::io::embedded_valve_map();
+    assert_eq!(m.method(), MapMethod::Pchip);
+    assert_eq!(m.current_monotonicity_violation(), None);
+    assert_eq!(m.monotonicity_violation(), None);
+    for k in 1..120 {
+        let v = -0.6 + 0.01 * k as f64;
+        let mut last = 0.0;
+        for c in 0..=120 {
+            let p = m.pressure_drop(v, 0.01 * c as f64).abs();
+            assert!(
+                p >= last * (1.0 - 1e-7),
+                "v {v}, {} A: {p} < {last}",
+                0.01 * c as f64
+            );
+            last = p;
+        }
+    }
+    // the paper's spline does not: less damping at 0.45 A than at 0.3 A at -0.1 m/s, found as
+    // the worst place of the grid
+    let tps = valve_map_from_table(
+        &t,
+        options(MapMethod::ThinPlate, MapTransform::Asinh { scale_pa: 1e5 }),
     )
     .unwrap();
-    for tr in [MapTransform::None, MapTransform::Asinh { scale_pa: 1e5 }] {
-        let m = valve_map_from_table(&t, tr, 1.5).unwrap();
+    let (_, _, _, fall) = tps
+        .current_monotonicity_violation()
+        .expect("the spline dips");
+    assert!(fall > 1e4, "{fall}");
+}
+
+#[test]
+fn map_is_exact_at_the_data_points() {
+    let t = default_table();
+    for o in [
+        options(MapMethod::ThinPlate, MapTransform::None),
+        options(MapMethod::ThinPlate, MapTransform::Asinh { scale_pa: 1e5 }),
+        options(MapMethod::Pchip, MapTransform::None),
+        options(MapMethod::Pchip, MapTransform::Asinh { scale_pa: 1e5 }),
+    ] {
+        let tr = o;
+        let m = valve_map_from_table(&t, o).unwrap();
         let (v, i, dp) = (
             t.column("velocity_m_s").unwrap(),
             t.column("current_a").unwrap(),
@@ -96,16 +170,30 @@ fn table_is_within_a_tenth_of_a_percent_of_the_spline() {
 
 #[test]
 fn the_papers_direct_spline_undulates_on_lock_up_data() {
-    // Documents why `asinh` is the default: the raw spline is not monotonic on these data.
-    let t = Table::read(
-        VALVE_MAP_CSV.as_bytes(),
-        "m",
-        &hydrostrut::io::data::VALVE_MAP_COLUMNS,
-        &[],
-    )
-    .unwrap();
-    let m = valve_map_from_table(&t, MapTransform::None, 1.5).unwrap();
+    // Documents why the spline is not the default: of the raw drop it is not monotonic in
+    // velocity on these data; PCHIP of the raw drop is
+    let t = default_table();
+    let m = valve_map_from_table(&t, options(MapMethod::ThinPlate, MapTransform::None)).unwrap();
     assert!(m.monotonicity_violation().is_some());
+    let m = valve_map_from_table(&t, options(MapMethod::Pchip, MapTransform::None)).unwrap();
+    assert_eq!(m.monotonicity_violation(), None);
+    assert_eq!(m.current_monotonicity_violation(), None);
+}
+
+#[test]
+fn a_map_needs_two_currents() {
+    for method in [MapMethod::Pchip, MapMethod::ThinPlate] {
+        let e = hydrostrut::io::valve_map_from_csv(
+            "velocity_m_s,current_a,pressure_drop_pa\n-0.1,0.6,100\n0,0.6,0\n0.1,0.6,-100\n",
+            "one.csv",
+            options(method, MapTransform::None),
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("one.csv") && e.to_string().contains("two currents"),
+            "{e}"
+        );
+    }
 }
 
 #[test]
@@ -113,16 +201,14 @@ fn rejects_bad_maps() {
     let e = hydrostrut::io::valve_map_from_csv(
         "velocity_m_s,current_a,pressure_drop_pa\n-0.1,0,100\n0.1,0,100\n0,0.5,0\n",
         "m.csv",
-        MapTransform::None,
-        1.5,
+        options(MapMethod::ThinPlate, MapTransform::None),
     )
     .unwrap_err();
     assert!(e.to_string().contains("m.csv: row 3"), "{e}");
     let e = hydrostrut::io::valve_map_from_csv(
         "velocity_m_s,current_a,pressure_drop_pa\n-0.1,0,100\n0.1,2.0,-100\n0,0.5,0\n",
         "m.csv",
-        MapTransform::None,
-        1.5,
+        options(MapMethod::ThinPlate, MapTransform::None),
     )
     .unwrap_err();
     assert!(
@@ -132,8 +218,7 @@ fn rejects_bad_maps() {
     let e = hydrostrut::io::valve_map_from_csv(
         "velocity_m_s,current_a,pressure_drop_pa\n-0.1,0,100\n-0.1,0,100\n0,0.5,0\n0.1,1,-5\n",
         "m.csv",
-        MapTransform::None,
-        1.5,
+        options(MapMethod::ThinPlate, MapTransform::None),
     )
     .unwrap_err();
     assert!(e.to_string().contains("rows 2 and 3"), "{e}");

@@ -126,6 +126,12 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: *mut c_void) -> fmi2Stat
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: *mut c_void) -> fmi2Status {
     with(c, |i| {
         let r = i.instance.exit_initialization();
+        if r.is_ok() {
+            // what is doubtful about the data, once, as warnings (the step goes on)
+            for w in i.instance.warnings() {
+                i.log(super::FMI2_WARNING, &w);
+            }
+        }
         i.status(r)
     })
 }

@@ -67,6 +67,8 @@ pub(crate) fn log_to(
         let msg = CString::new(message.replace('\0', " ")).unwrap_or_default();
         let category = if status >= FMI2_ERROR {
             c"logStatusError"
+        } else if status == FMI2_WARNING {
+            c"logStatusWarning"
         } else {
             c"logAll"
         };

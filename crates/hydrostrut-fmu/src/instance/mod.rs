@@ -261,6 +261,15 @@ impl Instance {
         }
     }
 
+    /// What is doubtful but usable about the strut's data once initialised
+    /// ([`hydrostrut::strut::Strut::warnings`]).
+    pub fn warnings(&self) -> Vec<String> {
+        self.strut
+            .as_ref()
+            .map(|s| s.warnings())
+            .unwrap_or_default()
+    }
+
     /// `fmi2Terminate`.
     pub fn terminate(&mut self) {
         self.phase = Phase::Terminated;

@@ -187,8 +187,7 @@ mod response_tests {
         let map = hydrostrut::io::valve_map_from_csv(
             &csv,
             "lin.csv",
-            hydrostrut::valve::MapTransform::None,
-            1.5,
+            hydrostrut::valve::MapOptions::of(&c.valve_1),
         )
         .unwrap();
         let data = hydrostrut::config::StrutData {

@@ -42,8 +42,10 @@ class Valve1Section(TypedDict):
 
     map_file: str
     """valve map CSV (velocity_m_s,current_a,pressure_drop_pa; current as damping current), or 'embedded' (synthetic) [-]; default: scripts/generate_default_data.py"""
+    map_method: Literal["pchip", "thin_plate"]
+    """'pchip': tensor PCHIP, keeps the drop falling with velocity and rising with current between the data; 'thin_plate': the paper's thin-plate spline [-]; default: pchip: shape-preserving (Fritsch-Carlson); the paper, Section 3.3: thin-plate spline"""
     map_transform: Literal["none", "asinh"]
-    """interpolate 'asinh'(dp / scale) or 'none' (the paper's direct spline) [-]; default: asinh: monotonic on lock-up data"""
+    """interpolate 'asinh'(dp / scale) or 'none' (the drop itself, as the paper does) [-]; default: asinh: follows the exponential lock-up rise"""
     map_transform_scale_pa: float
     """scale of the asinh transform: linear below, logarithmic above [Pa]; default: 0.1 MPa"""
     normally: Literal["open", "closed"]
@@ -76,8 +78,10 @@ class Valve2Section(TypedDict):
 
     map_file: str
     """valve map CSV (velocity_m_s,current_a,pressure_drop_pa; current as damping current), or 'embedded' (synthetic) [-]; default: scripts/generate_default_data.py"""
+    map_method: Literal["pchip", "thin_plate"]
+    """'pchip': tensor PCHIP, keeps the drop falling with velocity and rising with current between the data; 'thin_plate': the paper's thin-plate spline [-]; default: pchip: shape-preserving (Fritsch-Carlson); the paper, Section 3.3: thin-plate spline"""
     map_transform: Literal["none", "asinh"]
-    """interpolate 'asinh'(dp / scale) or 'none' (the paper's direct spline) [-]; default: asinh: monotonic on lock-up data"""
+    """interpolate 'asinh'(dp / scale) or 'none' (the drop itself, as the paper does) [-]; default: asinh: follows the exponential lock-up rise"""
     map_transform_scale_pa: float
     """scale of the asinh transform: linear below, logarithmic above [Pa]; default: 0.1 MPa"""
     normally: Literal["open", "closed"]

@@ -33,7 +33,7 @@ fn read_data(
 
 fn valve_map(v: &ValveParams, base_dir: &Path) -> Result<crate::valve::ValveMap, ConfigError> {
     let (text, name) = read_data(&v.map_file, base_dir, VALVE_MAP_CSV, VALVE_MAP_NAME)?;
-    valve_map_from_csv(&text, &name, StrutConfig::map_transform(v), v.max_current_a)
+    valve_map_from_csv(&text, &name, crate::valve::MapOptions::of(v))
 }
 
 /// Reads the data files of `cfg` (relative paths from `base_dir`): a valve that uses the same
@@ -44,9 +44,7 @@ pub fn load_data(cfg: &StrutConfig, base_dir: &Path) -> Result<StrutData, Config
         let first = &cfg.valve_1;
         let same = !valve_maps.is_empty()
             && v.map_file == first.map_file
-            && v.map_transform == first.map_transform
-            && v.map_transform_scale_pa == first.map_transform_scale_pa
-            && v.max_current_a == first.max_current_a;
+            && crate::valve::MapOptions::of(v) == crate::valve::MapOptions::of(first);
         let map = if same {
             valve_maps[0].clone()
         } else {

@@ -6,7 +6,7 @@
 use crate::error::ConfigError;
 use crate::friction::FrictionCurve;
 use crate::table::Table;
-use crate::valve::{MapTransform, ValveMap};
+use crate::valve::{MapOptions, ValveMap};
 
 /// Column names of a valve map table.
 pub const VALVE_MAP_COLUMNS: [&str; 3] = ["velocity_m_s", "current_a", "pressure_drop_pa"];
@@ -27,19 +27,14 @@ pub const FRICTION_CSV: &str = include_str!("../../data/friction_synthetic.csv")
 pub const FRICTION_NAME: &str = "<embedded friction_synthetic.csv>";
 
 /// Builds a valve map from a table with columns [`VALVE_MAP_COLUMNS`] (damping current).
-pub fn valve_map_from_table(
-    table: &Table,
-    transform: MapTransform,
-    max_current_a: f64,
-) -> Result<ValveMap, ConfigError> {
+pub fn valve_map_from_table(table: &Table, options: MapOptions) -> Result<ValveMap, ConfigError> {
     let col = |name: &str| table.column(name).unwrap_or(&[]);
     ValveMap::new(
         table.origin(),
         col(VALVE_MAP_COLUMNS[0]),
         col(VALVE_MAP_COLUMNS[1]),
         col(VALVE_MAP_COLUMNS[2]),
-        transform,
-        max_current_a,
+        options,
     )
 }
 
@@ -47,15 +42,14 @@ pub fn valve_map_from_table(
 pub fn valve_map_from_csv(
     text: &str,
     source: &str,
-    transform: MapTransform,
-    max_current_a: f64,
+    options: MapOptions,
 ) -> Result<ValveMap, ConfigError> {
     let t = Table::read(text.as_bytes(), source, &VALVE_MAP_COLUMNS, &[])?;
-    valve_map_from_table(&t, transform, max_current_a)
+    valve_map_from_table(&t, options)
 }
 
-/// The embedded synthetic valve map ([`VALVE_MAP_CSV`]) with the `asinh` transform at
-/// 0.1 MPa, for a 1.5 A valve.
+/// The embedded synthetic valve map ([`VALVE_MAP_CSV`]) with the default options (tensor
+/// PCHIP of `asinh(dp / 0.1 MPa)`, 1.5 A valve).
 ///
 /// ```
 /// let m = hydrostrut::io::embedded_valve_map();
@@ -64,13 +58,8 @@ pub fn valve_map_from_csv(
 /// assert!(f > 2000.0 && f < 3000.0);
 /// ```
 pub fn embedded_valve_map() -> ValveMap {
-    valve_map_from_csv(
-        VALVE_MAP_CSV,
-        VALVE_MAP_NAME,
-        MapTransform::Asinh { scale_pa: 1e5 },
-        1.5,
-    )
-    .expect("embedded valve map is valid")
+    valve_map_from_csv(VALVE_MAP_CSV, VALVE_MAP_NAME, MapOptions::default())
+        .expect("embedded valve map is valid")
 }
 
 /// Builds a friction curve from a table with columns [`FRICTION_COLUMNS`].

@@ -154,12 +154,28 @@ impl Strut {
                 cylinder,
             })
         } else {
+            let branches = [branch(0)?, branch(1)?];
+            for (k, b) in branches.iter().enumerate() {
+                b.valve
+                    .require_monotonic_in_velocity(crate::params::branch_sections(k + 1).1)?;
+            }
             Strut::Dual(DualStrut {
-                branches: [branch(0)?, branch(1)?],
+                branches,
                 cylinder,
                 split: p.split,
             })
         })
+    }
+
+    /// What is doubtful but usable about the strut's data, one message each (see
+    /// [`Valve::warnings`]): for the caller to show (the library prints nothing).
+    pub fn warnings(&self) -> Vec<String> {
+        (0..self.accumulators())
+            .flat_map(|k| {
+                self.valve(k)
+                    .warnings(crate::params::branch_sections(k + 1).1)
+            })
+            .collect()
     }
 
     fn cylinder(&self) -> &Cylinder {

@@ -1,17 +1,19 @@
 //! Pressure drop across the valve and valve block as a function of strut velocity and current.
 //!
 //! ```text
-//! dp(v, i) = p_strut - p_accumulator = T^-1( tps(v, i) ),   tps through (v_k, i_k, T(dp_k))
+//! dp(v, i) = p_strut - p_accumulator = T^-1( y(v, i) ),   y through (v_k, i_k, T(dp_k))
 //! ```
 //!
-//! `tps` is the thin-plate spline through the characterisation data (the paper's choice, Section
-//! 3.3) and `T` a transform of the pressure drop: the identity (`none`, the paper's direct
-//! interpolation) or `T(dp) = asinh(dp / p_s)` (`asinh`, the default). The data of a
-//! pressure-compensated flow-control valve span four decades (tens of kPa at low speed, tens of
-//! MPa at lock-up); a spline of the raw values undulates between the current lines (the paper saw
-//! this near -200 mm/s) and on such data even turns negative in compression. The transform is
-//! linear below `p_s` and logarithmic above, so the spline interpolates the exponential rise
-//! smoothly; both are exact at the data points.
+//! `y` is the interpolating surface through the characterisation data (`surface`): by default a
+//! tensor PCHIP, monotone in velocity and current wherever the data are, or the paper's
+//! thin-plate spline (`map_method = "thin_plate"`, Section 3.3), which does not keep the drop
+//! rising with current between the current lines. `T` is a transform of the pressure drop: the
+//! identity (`none`, the paper's direct interpolation) or `T(dp) = asinh(dp / p_s)` (`asinh`, the
+//! default). The data of a pressure-compensated flow-control valve span four decades (tens of
+//! kPa at low speed, tens of MPa at lock-up); a spline of the raw values undulates between the
+//! current lines (the paper saw this near -200 mm/s) and on such data even turns negative in
+//! compression. The transform is linear below `p_s` and logarithmic above, so the surface
+//! follows the exponential rise smoothly; both are exact at the data points.
 //!
 //! Domain: the current is clamped to the characterised range. At each current the spline is used
 //! between the lowest and highest velocity measured (interpolated linearly between the current
@@ -25,11 +27,41 @@
 //!
 //! Sign: `dp > 0` in compression (`v < 0`: oil flows into the accumulator), `dp < 0` in rebound.
 
+use super::surface::{MapMethod, Surface};
 use super::transform::MapTransform;
 use super::{HermiteTable, TableRow};
 use crate::error::{ConfigError, DataError};
-use crate::interp::ThinPlateSpline;
 use crate::table::Origin;
+
+/// How a map is made from its data: the interpolation, the transform and the valve's current
+/// range (from a valve's parameters: [`MapOptions::of`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MapOptions {
+    /// Interpolating surface.
+    pub method: MapMethod,
+    /// Transform of the pressure drop.
+    pub transform: MapTransform,
+    /// Largest current of the valve, A: the data's currents must lie in `0..=max_current_a`.
+    pub max_current_a: f64,
+}
+
+impl Default for MapOptions {
+    /// Tensor PCHIP of `asinh(dp / 0.1 MPa)`, 1.5 A valve: the defaults of the parameter table.
+    fn default() -> Self {
+        Self::of(&super::ValveParams::default())
+    }
+}
+
+impl MapOptions {
+    /// The options a valve's parameters set.
+    pub fn of(v: &super::ValveParams) -> Self {
+        Self {
+            method: v.map_method,
+            transform: MapTransform::new(v.map_transform, v.map_transform_scale_pa),
+            max_current_a: v.max_current_a,
+        }
+    }
+}
 
 /// The current-dependent data of a [`MapSlice`], from [`ValveMap::slice_key`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -89,7 +121,8 @@ struct CurrentLine {
 /// The valve pressure-drop map `dp(v, i)`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ValveMap {
-    tps: ThinPlateSpline,
+    surface: Surface,
+    method: MapMethod,
     table: HermiteTable,
     table_deviation: f64,
     transform: MapTransform,
@@ -104,15 +137,20 @@ impl ValveMap {
     /// (A) and pressure drop `dp` (Pa), one point per row of `origin`.
     ///
     /// Each data point must have `dp * v <= 0` (the valve resists the flow: positive drop in
-    /// compression); currents must be in `0..=max_current_a`.
+    /// compression); currents must be in `0..=max_current_a`; the data must hold two currents
+    /// at least.
     pub fn new(
         origin: Origin<'_>,
         v: &[f64],
         i: &[f64],
         dp: &[f64],
-        transform: MapTransform,
-        max_current_a: f64,
+        options: MapOptions,
     ) -> Result<Self, ConfigError> {
+        let MapOptions {
+            method,
+            transform,
+            max_current_a,
+        } = options;
         if v.len() != i.len() || v.len() != dp.len() {
             return Err(ConfigError::Other(format!(
                 "{}: valve map: {} velocities, {} currents and {} pressure drops",
@@ -149,24 +187,14 @@ impl ValveMap {
                 });
             }
         }
-        let points: Vec<[f64; 2]> = v.iter().zip(i).map(|(&a, &b)| [a, b]).collect();
-        let values: Vec<f64> = dp.iter().map(|&d| transform.forward(d)).collect();
-        let tps = ThinPlateSpline::fit(&points, &values).map_err(|e| {
-            let msg = match e {
-                crate::interp::tps::TpsError::Duplicate(a, b) => format!(
-                    "rows {} and {} hold the same (velocity, current) point",
-                    origin.line(a),
-                    origin.line(b)
-                ),
-                other => other.to_string(),
-            };
-            ConfigError::Other(format!("{}: valve map: {msg}", origin.source))
-        })?;
+        let surface = Surface::fit(method, v, i, dp, transform, |k| origin.line(k))
+            .map_err(|msg| ConfigError::Other(format!("{}: valve map: {msg}", origin.source)))?;
         let lines = current_lines(v, i);
         let current_min_a = i.iter().copied().fold(f64::INFINITY, f64::min);
         let current_max_a = i.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let mut map = Self {
-            tps,
+            surface,
+            method,
             table: HermiteTable::build(|_, _| [0.0; 4], (-1.0, 1.0), 2, (0.0, 1.0), 2),
             table_deviation: f64::INFINITY,
             transform,
@@ -179,8 +207,8 @@ impl ValveMap {
         Ok(map)
     }
 
-    /// Tabulates the spline (see [`HermiteTable`]), refining the grid until the table is within
-    /// 0.1 % of the spline's pressure drop (or 1 Pa where the drop is below 1 kPa).
+    /// Tabulates the surface (see [`HermiteTable`]), refining the grid until the table is within
+    /// 0.1 % of the surface's pressure drop (floor 1 kPa).
     fn build_table(&mut self) {
         let (v_lo, v_hi) = self.velocity_span();
         let span = (v_hi - v_lo).max(1e-9);
@@ -199,14 +227,8 @@ impl ValveMap {
             let a_lo = (v_lo / hv).floor();
             let a_hi = (v_hi / hv).ceil();
             let nv = (a_hi - a_lo) as usize + 1;
-            let tps = &self.tps;
-            let hc = 1e-4 * (i_hi - i_lo).max(1e-3);
-            let node = |v: f64, i: f64| {
-                let g = tps.gradient(v, i);
-                let g0 = tps.gradient(0.0, i);
-                let cross = (tps.gradient(v, i + hc)[0] - tps.gradient(v, i - hc)[0]) / (2.0 * hc);
-                [tps.eval(v, i) - tps.eval(0.0, i), g[0], g[1] - g0[1], cross]
-            };
+            let surface = &self.surface;
+            let node = |v: f64, i: f64| surface.node(v, i, span, (i_lo, i_hi));
             self.table = HermiteTable::build(node, (a_lo * hv, a_hi * hv), nv, (i_lo, i_hi), ni);
             self.table_deviation = self.measure_table_deviation();
             if self.table_deviation <= 1e-3 {
@@ -244,8 +266,14 @@ impl ValveMap {
         self.table.shape()
     }
 
-    /// Velocity range `(v_min, v_max)` measured at current `i` (clamped to the data range).
+    /// Velocity range `(v_min, v_max)` over which the map uses its surface at current `i`
+    /// (beyond it, the tangent): for the spline, the range measured at `i` (interpolated
+    /// between the current lines, clamped to the data range); for PCHIP, which continues each
+    /// line itself, the data's whole velocity span.
     pub fn velocity_range(&self, i: f64) -> (f64, f64) {
+        if self.surface.continues_lines() {
+            return self.velocity_span();
+        }
         let l = &self.lines;
         if l.len() == 1 {
             return (l[0].v_min, l[0].v_max);
@@ -301,8 +329,8 @@ impl ValveMap {
         }
     }
 
-    /// As [`ValveMap::pressure_drop`], from the spline itself (slower: one kernel evaluation
-    /// per data point).
+    /// As [`ValveMap::pressure_drop`], from the interpolating surface itself (slower: the
+    /// spline's kernel at every data point, or a PCHIP across the current lines).
     pub fn pressure_drop_spline(&self, v: f64, i: f64) -> f64 {
         let i = i.clamp(self.current_min_a, self.current_max_a);
         let (lo, hi) = self.velocity_range(i);
@@ -311,16 +339,15 @@ impl ValveMap {
             let (p, slope) = self.spline_with_slope(edge, i);
             p + slope * (v - edge)
         } else {
-            self.transform
-                .inverse(self.tps.eval(v, i) - self.tps.eval(0.0, i))
-                .0
+            self.transform.inverse(self.surface.eval(v, i)).0
         }
     }
 
     fn spline_with_slope(&self, v: f64, i: f64) -> (f64, f64) {
-        let y = self.tps.eval(v, i) - self.tps.eval(0.0, i);
-        let (p, dpdy) = self.transform.inverse(y);
-        (p, dpdy * self.tps.gradient(v, i)[0])
+        let (lo, hi) = self.current_range();
+        let n = self.surface.node(v, i, 1.0, (lo, hi));
+        let (p, dpdy) = self.transform.inverse(n[0]);
+        (p, dpdy * n[1])
     }
 
     /// Current range `(min, max)` of the data, A.
@@ -348,6 +375,11 @@ impl ValveMap {
         self.transform
     }
 
+    /// The interpolation in use.
+    pub fn method(&self) -> MapMethod {
+        self.method
+    }
+
     /// Where the data came from.
     pub fn source(&self) -> &str {
         &self.source
@@ -373,6 +405,36 @@ impl ValveMap {
             }
         }
         None
+    }
+}
+
+impl ValveMap {
+    /// The worst place of a 241 x 97 grid over the data's velocity span and current range at
+    /// which the drop's magnitude falls as the current rises (less damping at more current),
+    /// or `None` if it never does. Returns `(velocity_m_s, current_a, next_current_a,
+    /// decrease_pa)`: from `current_a` to `next_current_a` the drop falls by `decrease_pa`.
+    pub fn current_monotonicity_violation(&self) -> Option<(f64, f64, f64, f64)> {
+        let (i0, i1) = self.current_range();
+        let (v0, v1) = self.velocity_span();
+        let mut worst: Option<(f64, f64, f64, f64)> = None;
+        for b in 0..241 {
+            let v = v0 + (v1 - v0) * b as f64 / 240.0;
+            let mut last = self.pressure_drop(v, i0).abs();
+            for a in 1..97 {
+                let (ia, ib) = (
+                    i0 + (i1 - i0) * (a - 1) as f64 / 96.0,
+                    i0 + (i1 - i0) * a as f64 / 96.0,
+                );
+                let p = self.pressure_drop(v, ib).abs();
+                // round-off allowance of the table: 1e-7 of the local magnitude
+                let fall = last - p;
+                if fall > 1e-7 * last.max(1.0) && worst.map_or(true, |w| fall > w.3) {
+                    worst = Some((v, ia, ib, fall));
+                }
+                last = p;
+            }
+        }
+        worst
     }
 }
 

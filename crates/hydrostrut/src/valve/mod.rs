@@ -2,9 +2,9 @@
 //!
 //! - [`ValveParams`] (`params`): the valve's parameters in the one parameter table;
 //! - [`ValveMap`] (`map`): `dp = p_strut - p_accumulator` as a function of strut velocity and
-//!   effective current, by thin-plate spline interpolation of characterisation data (Section
-//!   3.3, Fig. 7), in the [`MapTransform`] of `transform`, tabulated as a [`HermiteTable`]
-//!   (`table`) for speed;
+//!   effective current, interpolated in the characterisation data (Section 3.3, Fig. 7) by a
+//!   shape-preserving tensor PCHIP or the paper's thin-plate spline ([`MapMethod`], `surface`),
+//!   in the [`MapTransform`] of `transform`, tabulated as a [`HermiteTable`] (`table`) for speed;
 //! - [`CurrentResponse`] (`response`): the first-order delay of the current seen by the map
 //!   (Section 3.3, Fig. 11: 40 ms by default, separate closing and opening time constants);
 //! - [`Valve`] (`valve`): a map and a response with the normally-open / normally-closed
@@ -13,14 +13,16 @@
 mod map;
 mod params;
 mod response;
+mod surface;
 mod table;
 mod transform;
 #[allow(clippy::module_inception)]
 mod valve;
 
-pub use map::{MapSlice, SliceKey, ValveMap};
+pub use map::{MapOptions, MapSlice, SliceKey, ValveMap};
 pub use params::{ValveKeys, ValveParams};
 pub use response::CurrentResponse;
+pub use surface::MapMethod;
 pub use table::{HermiteTable, TableRow};
 pub use transform::{MapTransform, TransformKind};
 pub use valve::{Normally, Valve, ValveSlice};

@@ -1,7 +1,7 @@
 //! Parameters of a valve: the data its map is made from, its normally-open or normally-closed
 //! convention, its response time constants, its current range and blocking threshold.
 
-use super::{Normally, TransformKind};
+use super::{MapMethod, Normally, TransformKind};
 use crate::params::Bound;
 use crate::table::EMBEDDED;
 
@@ -15,10 +15,14 @@ crate::parameters! {
         map_file: String = EMBEDDED.to_string(), "-", Bound::Any,
             "valve map CSV (velocity_m_s,current_a,pressure_drop_pa; current as damping current), or \"embedded\" (synthetic)",
             "scripts/generate_default_data.py";
+        /// Interpolation between the data points.
+        map_method: MapMethod = MapMethod::Pchip, "-", Bound::Any,
+            "\"pchip\": tensor PCHIP, keeps the drop falling with velocity and rising with current between the data; \"thin_plate\": the paper's thin-plate spline",
+            "pchip: shape-preserving (Fritsch-Carlson); the paper, Section 3.3: thin-plate spline";
         /// Transform of the pressure drop before interpolation.
         map_transform: TransformKind = TransformKind::Asinh, "-", Bound::Any,
-            "interpolate \"asinh\"(dp / scale) or \"none\" (the paper's direct spline)",
-            "asinh: monotonic on lock-up data";
+            "interpolate \"asinh\"(dp / scale) or \"none\" (the drop itself, as the paper does)",
+            "asinh: follows the exponential lock-up rise";
         /// Scale of the `asinh` transform.
         map_transform_scale_pa: f64 = 1e5, "Pa", Bound::Positive,
             "scale of the asinh transform: linear below, logarithmic above",

@@ -101,12 +101,6 @@ impl Valve {
                 ),
             });
         }
-        if let Some((v, i, rise)) = map.monotonicity_violation() {
-            return Err(ConfigError::Other(format!(
-                "{}: the valve map rises with velocity near v = {v:.4} m/s, i = {i:.3} A (by {rise:.3e} Pa): the flow split needs a pressure drop that falls as the velocity rises; add data or use map_transform = \"asinh\"",
-                map.source()
-            )));
-        }
         Ok(Self {
             map,
             response: CurrentResponse {
@@ -116,6 +110,48 @@ impl Valve {
             params,
             area_m2,
         })
+    }
+
+    /// What is doubtful but usable about the map, one message each, for a valve in section
+    /// `section` of a strut that uses the drop at the piston velocity directly (no flow split):
+    /// a drop that rises with velocity somewhere (negative damping there), or one that falls
+    /// as the current rises (the worst place of a dense grid).
+    pub fn warnings(&self, section: &str) -> Vec<String> {
+        let mut out = Vec::new();
+        let keys = ValveParams::KEYS;
+        let name = |key: &str| crate::params::qualified(section, key);
+        if let Some((v, i, rise)) = self.map.monotonicity_violation() {
+            out.push(format!(
+                "{}: the valve map rises with velocity near v = {v:.4} m/s, i = {i:.3} A (by {rise:.3e} Pa): negative damping there; {} = \"pchip\" or {} = \"asinh\" keeps it falling",
+                self.map.source(),
+                name(keys.map_method),
+                name(keys.map_transform)
+            ));
+        }
+        if let Some((v, ia, ib, fall)) = self.map.current_monotonicity_violation() {
+            out.push(format!(
+                "{}: the valve map has less damping at more current: at v = {v:.4} m/s the drop falls by {fall:.4e} Pa from {ia:.4} A to {ib:.4} A (the worst place); {} = \"pchip\" keeps it rising with current between the data",
+                self.map.source(),
+                name(keys.map_method)
+            ));
+        }
+        out
+    }
+
+    /// For a strut that splits the flow between valves: an error if the map rises with velocity
+    /// anywhere (the flow split needs a drop that falls as the flow into the accumulator rises).
+    pub fn require_monotonic_in_velocity(&self, section: &str) -> Result<(), ConfigError> {
+        let keys = ValveParams::KEYS;
+        let name = |key: &str| crate::params::qualified(section, key);
+        match self.map.monotonicity_violation() {
+            Some((v, i, rise)) => Err(ConfigError::Other(format!(
+                "{}: the valve map rises with velocity near v = {v:.4} m/s, i = {i:.3} A (by {rise:.3e} Pa): the full layout's flow split solves for the flow through each valve and needs a pressure drop that falls as the velocity rises; use {} = \"pchip\" (the default) or {} = \"asinh\", or add data there",
+                self.map.source(),
+                name(keys.map_method),
+                name(keys.map_transform)
+            ))),
+            None => Ok(()),
+        }
     }
 
     /// The parameters.

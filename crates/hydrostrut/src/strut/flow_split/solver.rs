@@ -240,7 +240,9 @@ fn solve_paper<F: FnMut(f64) -> Option<f64>>(
             q1 = m.x * q3;
             res = eval(q1, &mut evaluations, &mut failed);
         }
-        on_bound = m.x <= 1e-9 || m.x >= 1.0 - 1e-9;
+        // fminbnd resolves x only to sqrt(eps) |x| + xatol / 3 (1.5e-8 near 1): a minimum
+        // within a few of those of a bound is on it
+        on_bound = m.x <= 1e-6 || m.x >= 1.0 - 1e-6;
     }
     // Stage 2 (Eq. 14): inter-accumulator flow when equilibrium is not met: the residual is above
     // the threshold, or the minimum lies on a bound of the fraction (the equilibrium needs flow
