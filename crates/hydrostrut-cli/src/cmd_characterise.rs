@@ -270,22 +270,34 @@ fn response(a: ResponseArgs) -> Result<()> {
             )
         })?;
         println!(
-            "{}: {} from {:.4e} to {:.4e}: response time (63 %) {:.1} ms",
+            "{}: {} from {:.4e} to {:.4e}: response time (63 %) {:.1} ms{}",
             path.display(),
             a.column,
             r.before,
             r.after,
-            1e3 * r.response_time_s
+            1e3 * r.response_time_s,
+            if r.settled {
+                ""
+            } else {
+                " (not settled: the record ends before the signal does, so the time is too short)"
+            }
         );
         return Ok(());
     }
     let strut = load(&a.common)?;
     let tests = characterise::response(&strut, a.velocity, a.stroke, &a.currents, a.common.dt)?;
     let rows = tests.iter().map(|t| {
-        let (before, after, rt) = t
+        let (before, after, rt, settled) = t
             .response
-            .map(|r| (r.before, r.after, r.response_time_s))
-            .unwrap_or((f64::NAN, f64::NAN, f64::NAN));
+            .map(|r| {
+                (
+                    r.before,
+                    r.after,
+                    r.response_time_s,
+                    f64::from(u8::from(r.settled)),
+                )
+            })
+            .unwrap_or((f64::NAN, f64::NAN, f64::NAN, f64::NAN));
         vec![
             t.from_a,
             t.to_a,
@@ -293,6 +305,7 @@ fn response(a: ResponseArgs) -> Result<()> {
             before,
             after,
             rt,
+            settled,
         ]
     });
     write_csv(
@@ -304,6 +317,7 @@ fn response(a: ResponseArgs) -> Result<()> {
             "dp_before_pa",
             "dp_after_pa",
             "response_time_s",
+            "settled",
         ],
         rows,
     )?;
@@ -345,6 +359,7 @@ fn response(a: ResponseArgs) -> Result<()> {
         "{:<14} {:>8} {:>14} {:>14} {:>12}",
         "step", "kind", "dp before (Pa)", "dp after (Pa)", "63 % (ms)"
     );
+    let mut unsettled = 0;
     for (t, l) in tests.iter().zip(&labels) {
         let kind = if t.to_a > t.from_a {
             "closing"
@@ -352,17 +367,28 @@ fn response(a: ResponseArgs) -> Result<()> {
             "opening"
         };
         match t.response {
-            Some(r) => println!(
-                "{l:<14} {kind:>8} {:>14.0} {:>14.0} {:>12.1}",
-                r.before,
-                r.after,
-                1e3 * r.response_time_s
-            ),
+            Some(r) => {
+                unsettled += usize::from(!r.settled);
+                println!(
+                    "{l:<14} {kind:>8} {:>14.0} {:>14.0} {:>12.1}{}",
+                    r.before,
+                    r.after,
+                    1e3 * r.response_time_s,
+                    if r.settled { "" } else { "  not settled" }
+                )
+            }
             None => println!(
                 "{l:<14} {kind:>8} {:>14} {:>14} {:>12}",
                 "-", "-", "no change"
             ),
         }
+    }
+    if unsettled > 0 {
+        eprintln!(
+            "note: {unsettled} record(s) end before the pressure drop settles ({} s after the step at {} m/s): their times are too short; lengthen --stroke or lower --velocity",
+            0.5 * a.stroke / a.velocity,
+            a.velocity
+        );
     }
     Ok(())
 }

@@ -22,6 +22,93 @@ pub enum FitCommand {
     /// The uncertain physical parameters (charge volume, oil volume or bulk modulus, thermal
     /// time constant) from a slow spring test, by least squares on the force.
     Spring(SpringArgs),
+    /// Valve 1's closing and opening time constants from recordings of one current step each:
+    /// the model's 63 % response times matched to the recorded ones in least squares.
+    Response(ResponseArgs),
+}
+
+/// `fit response`.
+#[derive(Args, Debug)]
+pub struct ResponseArgs {
+    /// Folder of recordings (every `*.csv`): time_s, displacement_m (velocity_m_s),
+    /// current_1_a with one step, and the pressure-drop column.
+    #[arg(long)]
+    recordings: PathBuf,
+    /// Starting configuration (default: the embedded test layout).
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// Column holding the pressure drop (a model output name).
+    #[arg(long, default_value = "dp_valve_1_pa")]
+    column: String,
+    /// Averaging window before the step and at the end of each record, s.
+    #[arg(long, default_value_t = 0.03)]
+    window: f64,
+    /// Print the fit as JSON.
+    #[arg(long)]
+    json: bool,
+    /// Write the configuration with the fitted constants (TOML) to this file.
+    #[arg(long)]
+    output: Option<PathBuf>,
+}
+
+fn response(a: ResponseArgs) -> Result<()> {
+    let (mut cfg, dir) = config_file::load(a.config.as_deref())?;
+    let data = hydrostrut::io::load_data(&cfg, &dir)?;
+    let recs = read_dir(&a.recordings)?;
+    let fit = hydrostrut_lab::fit::fit_response(&cfg, &data, &recs, &a.column, a.window)?;
+    if let Some(t) = fit.closing_time_constant_s {
+        cfg.valve_1.closing_time_constant_s = t;
+    }
+    if let Some(t) = fit.opening_time_constant_s {
+        cfg.valve_1.opening_time_constant_s = t;
+    }
+    if a.json {
+        let steps: Vec<_> = fit
+            .steps
+            .iter()
+            .map(|s| serde_json::json!({"recording": s.source, "from_a": s.from_a, "to_a": s.to_a, "step_time_s": s.step_time_s, "measured_s": s.measured_s, "model_s": s.model_s}))
+            .collect();
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&serde_json::json!({
+                "closing_time_constant_s": fit.closing_time_constant_s,
+                "opening_time_constant_s": fit.opening_time_constant_s,
+                "steps": steps,
+            }))?
+        );
+    } else {
+        let show =
+            |t: Option<f64>| t.map_or("(no steps)".to_string(), |t| format!("{:.2} ms", 1e3 * t));
+        println!(
+            "closing_time_constant_s  {}",
+            show(fit.closing_time_constant_s)
+        );
+        println!(
+            "opening_time_constant_s  {}",
+            show(fit.opening_time_constant_s)
+        );
+        println!(
+            "{:<40} {:>14} {:>12} {:>12}",
+            "recording", "step", "63 % (ms)", "model (ms)"
+        );
+        for s in &fit.steps {
+            println!(
+                "{:<40} {:>14} {:>12.1} {:>12.1}",
+                s.source,
+                format!("{} -> {} A", s.from_a, s.to_a),
+                1e3 * s.measured_s,
+                1e3 * s.model_s
+            );
+        }
+    }
+    if let Some(out) = &a.output {
+        let mut file = OutputFile::create(out)?;
+        file.writer()
+            .write_all(config_file::render(&cfg)?.as_bytes())?;
+        file.commit()?;
+        eprintln!("wrote the fitted configuration to {}", out.display());
+    }
+    Ok(())
 }
 
 /// `fit spring`.
@@ -167,6 +254,7 @@ pub fn run(c: FitCommand) -> Result<()> {
         FitCommand::Valve(a) => (a, true),
         FitCommand::Friction(a) => (a, false),
         FitCommand::Spring(a) => return spring(a),
+        FitCommand::Response(a) => return response(a),
     };
     let (cfg, _) = config_file::load(a.config.as_deref())?;
     let recs = read_dir(&a.recordings)?;

@@ -135,3 +135,43 @@ fn fit_spring_reports_field_names_and_writes_a_configuration() {
     ]);
     assert!(!o.status.success() && stderr(&o).contains("ratio"));
 }
+
+#[test]
+fn fit_response_recovers_the_time_constants_the_recordings_were_made_with() {
+    let d = Dir::new();
+    std::fs::create_dir(d.path().join("steps")).unwrap();
+    for (k, (a, b)) in [("0", "0.9"), ("0.9", "0"), ("1.2", "0.6")]
+        .iter()
+        .enumerate()
+    {
+        d.ok(&[
+            "input", "steps", "--from", a, "--to", b, "--output", "in.csv",
+        ]);
+        d.ok(&[
+            "simulate",
+            "--input",
+            "in.csv",
+            "--output",
+            &format!("steps/s{k}.csv"),
+        ]);
+    }
+    let o = d.ok(&[
+        "fit",
+        "response",
+        "--recordings",
+        "steps",
+        "--json",
+        "--output",
+        "fitted.toml",
+    ]);
+    let j: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    // the model's own runs at the default 40 ms constants
+    for key in ["closing_time_constant_s", "opening_time_constant_s"] {
+        let t = j[key].as_f64().unwrap();
+        assert!((t / 0.04 - 1.0).abs() < 0.01, "{key} {t}");
+    }
+    assert_eq!(j["steps"].as_array().unwrap().len(), 3);
+    assert!(d
+        .read("fitted.toml")
+        .contains("closing_time_constant_s = 0.0"));
+}

@@ -7,7 +7,8 @@ fn main() {
     let map = hydrostrut::io::embedded_valve_map();
     let (nv, ni) = map.table_shape();
     println!(
-        "table of {nv} x {ni} nodes; largest deviation from the thin-plate spline over the measured range: {:.3e} of the local pressure drop",
+        "{:?} map, table of {nv} x {ni} nodes; largest deviation from the interpolating surface over the measured range: {:.3e} of the local pressure drop",
+        map.method(),
         map.table_deviation()
     );
     let area = std::f64::consts::PI * 0.016f64.powi(2);
@@ -21,7 +22,8 @@ fn main() {
         let v = 0.05 * k as f64;
         print!("{v:>10.2}");
         for i in currents {
-            print!("{:>11.0}", -area * map.pressure_drop(v, i));
+            // + 0.0: no `-0` at zero velocity
+            print!("{:>11.0}", -area * map.pressure_drop(v, i) + 0.0);
         }
         println!();
     }

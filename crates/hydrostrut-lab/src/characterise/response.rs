@@ -16,6 +16,10 @@ pub struct ResponseTime {
     pub after: f64,
     /// Time from the step to 63 % of the change, s.
     pub response_time_s: f64,
+    /// Whether the signal has settled by the end of the record: the two halves of the last
+    /// window differ by at most 2 % of the change (else `after` is not the final value and the
+    /// response time is too short).
+    pub settled: bool,
 }
 
 /// Fraction of the change that defines the response time (`1 - 1/e` rounded as the paper does).
@@ -53,6 +57,9 @@ pub fn response_time(
     if (after - before).abs() <= 0.01 * before.abs().max(after.abs()) {
         return None;
     }
+    let late = mean(&|t| t > t_end - 0.5 * window)?;
+    let early = mean(&|t| t > t_end - window && t <= t_end - 0.5 * window).unwrap_or(late);
+    let settled = (late - early).abs() <= 0.02 * (after - before).abs();
     let target = before + RESPONSE_FRACTION * (after - before);
     let rising = after > before;
     let k0 = time.iter().position(|&t| t >= t_step)?;
@@ -70,6 +77,7 @@ pub fn response_time(
                 before,
                 after,
                 response_time_s: tc - t_step,
+                settled,
             });
         }
         prev = (t, y);
@@ -215,5 +223,51 @@ mod response_tests {
                 r.response_time_s
             );
         }
+    }
+
+    #[test]
+    fn on_the_default_data_every_current_step_gives_a_monotonic_response() {
+        // damping that rises with current everywhere: the drop moves from its old value to its
+        // new one without overshoot, for each of the 12 ordered steps
+        let strut = hydrostrut::config::StrutConfig::test_layout()
+            .build(std::path::Path::new("."))
+            .unwrap();
+        let tests = response(&strut, 0.1, 0.06, &[0.0, 0.6, 0.9, 1.2], 1e-3).unwrap();
+        assert_eq!(tests.len(), 12);
+        for t in &tests {
+            let r = t.response.unwrap();
+            assert!(r.settled, "{} -> {} A", t.from_a, t.to_a);
+            let span = r.after - r.before;
+            let (mut lo, mut hi) = (0.0f64, 0.0f64);
+            for (time, dp) in t.time_s.iter().zip(&t.dp_valve_pa) {
+                if *time >= t.step_time_s {
+                    let f = (dp - r.before) / span;
+                    lo = lo.min(f);
+                    hi = hi.max(f);
+                }
+            }
+            assert!(
+                hi <= 1.02 && lo >= -0.02,
+                "{} -> {} A: {lo} .. {hi}",
+                t.from_a,
+                t.to_a
+            );
+            // and the opening or closing time follows the 40 ms constant's order
+            assert!(
+                r.response_time_s > 1e-3 && r.response_time_s < 0.12,
+                "{r:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_record_that_ends_before_the_drop_settles_says_so() {
+        let strut = hydrostrut::config::StrutConfig::test_layout()
+            .build(std::path::Path::new("."))
+            .unwrap();
+        // 0.3 m/s over 60 mm: 0.1 s after the step, short of a 0 -> 1.2 A closing
+        let tests = response(&strut, 0.3, 0.06, &[0.0, 1.2], 1e-3).unwrap();
+        let closing = tests.iter().find(|t| t.to_a > t.from_a).unwrap();
+        assert!(!closing.response.unwrap().settled);
     }
 }

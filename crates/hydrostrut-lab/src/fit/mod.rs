@@ -1,10 +1,13 @@
 //! Parameterisation from test-bench recordings (the paper's Sections 3.3-3.4): the valve map
-//! from constant-velocity triangular tests at several currents, and the friction table from slow
-//! tests. Both find the constant-velocity segments of each recording and average over each
+//! from constant-velocity triangular tests at several currents, the friction table from slow
+//! tests, the valve's time constants from current steps (`response`) and the spring's
+//! parameters (`spring`). Both find the constant-velocity segments of each recording and average over each
 //! one's settled middle, one data point per segment.
 
+mod response;
 mod spring;
 
+pub use response::{fit_response, ResponseFit, ResponseStep};
 pub use spring::{fit_spring, fit_spring_with, Fitted, SpringFit, SpringParameter};
 
 use hydrostrut::error::{ConfigError, DataError, StepError};
