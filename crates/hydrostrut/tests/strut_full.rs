@@ -166,3 +166,65 @@ fn a_blocked_valve_passes_no_flow() {
     }
     check_conservation(&out);
 }
+
+/// The state at the end of a triangle (two cycles of 30 mm at 0.25 m/s, 0.6 A on valve 1 and a
+/// damping current of 0.3 A on valve 2; reversals between samples for the coarse steps) at step
+/// `dt`: gas pressure and temperature of accumulator 1, the force.
+fn triangle_end(dt: f64) -> [f64; 3] {
+    let strut = full(SplitMethod::Brent);
+    // a grid offset so that the reversals (every 0.12 s) fall inside steps
+    let s = signal::triangle(0.03, 0.25, 2.0, dt, 0.6, Some(nc(0.3))).unwrap();
+    let t_end = 0.96; // on every grid below; the reversals (shifted by 0.37 ms) are not
+    let mut series = s;
+    // resample onto t = t0 + k dt with t0 = -0.37 ms offset by interpolating the exact triangle
+    let shift = 0.37e-3;
+    let tri = |t: f64| {
+        let p = 4.0 * 0.03 / 0.25; // period 0.48 s
+        let u = ((t + shift) / p).rem_euclid(1.0);
+        let (x, v) = if u < 0.25 {
+            (-0.03 * 4.0 * u, -0.25)
+        } else if u < 0.75 {
+            (-0.03 + 0.03 * 4.0 * (u - 0.25), 0.25)
+        } else {
+            (0.03 - 0.03 * 4.0 * (u - 0.75), -0.25)
+        };
+        (x - (-0.03 * 4.0 * (shift / p)), v)
+    };
+    let n = (t_end / dt).round() as usize;
+    series.time_s = (0..=n).map(|k| k as f64 * dt).collect();
+    let (x, v): (Vec<f64>, Vec<f64>) = series.time_s.iter().map(|t| tri(*t)).unzip();
+    series.displacement_m = x;
+    series.velocity_m_s = v;
+    series.current_1_a = vec![0.6; n + 1];
+    series.current_2_a = vec![nc(0.3); n + 1];
+    let out = simulate_collect(&strut, &series).unwrap();
+    let o = out.last().unwrap();
+    [o.p_gas_1_pa, o.t_gas_1_k, o.force_n]
+}
+
+#[test]
+fn the_full_layout_is_second_order_in_the_step_across_velocity_corners() {
+    let reference = triangle_end(1e-3 / 64.0);
+    let err = |dt: f64| {
+        let s = triangle_end(dt);
+        [
+            (s[0] - reference[0]).abs(),
+            (s[1] - reference[1]).abs(),
+            (s[2] - reference[2]).abs(),
+        ]
+    };
+    let (e1, e2) = (err(1e-3), err(0.5e-3));
+    eprintln!("dt 1 ms: {e1:?}; 0.5 ms: {e2:?}");
+    for q in 0..3 {
+        let order = (e1[q] / e2[q]).log2();
+        assert!(
+            order > 1.6,
+            "quantity {q}: observed order {order} ({} -> {})",
+            e1[q],
+            e2[q]
+        );
+    }
+    // and small at 1 ms (measured: 0.07 Pa, 1.5e-6 K, 7e-6 N; the plain trapezoid w = 1/2 gave
+    // 5.1 Pa at 1 ms and 4.5 Pa at 0.5 ms, order 0.2)
+    assert!(e1[0] < 1.0 && e1[1] < 1e-4 && e1[2] < 1e-3, "{e1:?}");
+}

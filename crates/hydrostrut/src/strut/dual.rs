@@ -259,6 +259,12 @@ impl StrutModel for DualStrut {
                     received_prev: [prev[0].oil_received_m3, prev[1].oil_received_m3],
                     q3,
                     dv3,
+                    w: super::flow_split::end_flow_weight(
+                        prev[0].flow_m3_s + prev[1].flow_m3_s,
+                        q3,
+                        -c.area_m2 * (x - s.displacement_m),
+                        dt,
+                    ),
                     dt,
                     p_atm: c.p_atm,
                     area_m2: c.area_m2,

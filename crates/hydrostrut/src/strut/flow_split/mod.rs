@@ -26,5 +26,5 @@
 mod problem;
 mod solver;
 
-pub(crate) use problem::{split_error, FlowSplit};
+pub(crate) use problem::{end_flow_weight, split_error, FlowSplit};
 pub use solver::{solve, Split, SplitError, SplitKeys, SplitMethod, SplitParams};

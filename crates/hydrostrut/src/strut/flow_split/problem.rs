@@ -1,10 +1,18 @@
 //! The flow-split problem of one step: the residual `R(Q1)` with both valves open, and the
 //! solver called on it.
 //!
-//! Each trial end flow `Q1` gives accumulator 1 the trapezoidal integral of its valve flow over
-//! the step, `(Q1_prev + Q1) dt / 2`, and accumulator 2 the rest of the displaced oil, so that
-//! oil is conserved exactly; both accumulators are then finished to their end states and
-//! `R(Q1) = [P1 + dp_V1(Q1)] - [P2 + dp_V2(Q3 - Q1)]`.
+//! Each trial end flow `Q1` gives accumulator 1 the integral of its valve flow over the step,
+//! `dV1 = dt [Q1_prev + w (Q1 - Q1_prev)]`, and accumulator 2 the rest of the displaced oil
+//! `dV3 = A (x_k - x_{k+1})`, so that oil is conserved exactly; both accumulators are then
+//! finished to their end states and `R(Q1) = [P1 + dp_V1(Q1)] - [P2 + dp_V2(Q3 - Q1)]`.
+//!
+//! The weight `w` is the one with which the piston flow's own end values integrate to the
+//! volume the step displaces: `dV3 = dt [Q3_prev + w (Q3 - Q3_prev)]`. On smooth inputs
+//! `w = 1/2 + O(dt)` and `dV1` is the trapezoidal rule (second order); across a velocity corner
+//! (a triangle's reversal between two samples) `w` is the fraction of the step after the
+//! reversal, so each accumulator receives the oil its valve passed on either side of it and the
+//! full layout stays second order where the plain trapezoid (`w = 1/2`) sends about one step's
+//! valve flow to the wrong accumulator at every corner.
 
 use super::{solve, SplitError, SplitMethod, SplitParams};
 use crate::accumulator::{AdvanceError, Finished, Prepared};
@@ -28,6 +36,8 @@ pub(crate) struct FlowSplit<'a> {
     pub q3: f64,
     /// Oil volume the step sends to the accumulators, m3.
     pub dv3: f64,
+    /// Weight of the end flow in a step's volume, `dV = dt [Q_prev + w (Q - Q_prev)]`.
+    pub w: f64,
     /// Step, s.
     pub dt: f64,
     /// Atmospheric pressure (oil filling), Pa.
@@ -65,7 +75,7 @@ impl FlowSplit<'_> {
     /// Residual of the flow split for a trial end flow `q1` into accumulator 1.
     #[inline]
     fn residual(&self, q1: f64) -> Result<(f64, Trial), (usize, AdvanceError)> {
-        let d1 = 0.5 * (self.flow_prev[0] + q1) * self.dt;
+        let d1 = (self.flow_prev[0] + self.w * (q1 - self.flow_prev[0])) * self.dt;
         let received = [
             self.received_prev[0] + d1,
             self.received_prev[1] + self.dv3 - d1,
@@ -131,7 +141,7 @@ impl FlowSplit<'_> {
                     t_a.stiffness[0],
                     t_a.stiffness[1],
                 );
-                let half = 0.5 * self.dt;
+                let half = self.w * self.dt;
                 let vs = &self.slices;
                 let lin = |q: f64| {
                     let d = (q - q_a) * half;
@@ -204,4 +214,16 @@ pub(crate) fn split_error(time_s: f64, e: SplitError) -> StepError {
             residual: f64::NAN,
         },
     }
+}
+
+/// The weight `w` of the end flow with which the piston flow integrates to the displaced volume
+/// (module docs): `dV3 = dt [Q3_prev + w (Q3 - Q3_prev)]`, clamped to `[0, 1]`; `1/2` (the
+/// trapezoid) when the piston flow hardly changes over the step.
+#[inline]
+pub(crate) fn end_flow_weight(q3_prev: f64, q3: f64, displaced_m3: f64, dt: f64) -> f64 {
+    let dq = q3 - q3_prev;
+    if dq.abs() <= 1e-9 * (q3.abs() + q3_prev.abs()) || dq == 0.0 {
+        return 0.5;
+    }
+    ((displaced_m3 / dt - q3_prev) / dq).clamp(0.0, 1.0)
 }
