@@ -44,8 +44,10 @@ pub struct RoadArgs {
     /// Waviness w of G_d(n) = G_d(n0) (n/n0)^-w.
     #[arg(long, default_value_t = 2.0)]
     waviness: f64,
-    /// Highest spatial frequency, cycles/m (at most the sampling's Nyquist frequency).
-    #[arg(long, default_value_t = 10.0)]
+    /// Highest spatial frequency, cycles/m: by default the top of the ISO 8608 classification
+    /// range (2.83 cycles/m, wavelengths down to 0.35 m; shorter ones a tyre envelopes); at most
+    /// the sampling's Nyquist frequency 1 / (2 speed dt).
+    #[arg(long, default_value_t = 2.83)]
     n_max: f64,
     /// Valve 1 current, A.
     #[arg(long, default_value_t = 0.0)]
@@ -172,8 +174,11 @@ pub fn run(c: InputCommand) -> Result<()> {
                 _ => anyhow::bail!("give --class or --gd-n0"),
             };
             signal::check_current("current", a.current)?;
-            if !(a.speed_kmh.is_finite() && a.speed_kmh > 0.0) {
-                anyhow::bail!("--speed-kmh {}: must be positive", a.speed_kmh);
+            if !(a.speed_kmh.is_finite() && a.speed_kmh > 0.0 && a.speed_kmh <= 1000.0) {
+                anyhow::bail!(
+                    "--speed-kmh {}: must be positive and at most 1000 km/h",
+                    a.speed_kmh
+                );
             }
             let speed = a.speed_kmh / 3.6;
             let r = road::Road::generate(
@@ -188,10 +193,13 @@ pub fn run(c: InputCommand) -> Result<()> {
             (
                 match a.current_2 {
                     Some(c) => signal::with_current_2(
-                        r.to_series(speed, a.common.dt, a.scale, a.current, None),
+                        r.to_series(speed, a.common.dt, a.scale, a.current, None)
+                            .map_err(anyhow::Error::msg)?,
                         c,
                     )?,
-                    None => r.to_series(speed, a.common.dt, a.scale, a.current, None),
+                    None => r
+                        .to_series(speed, a.common.dt, a.scale, a.current, None)
+                        .map_err(anyhow::Error::msg)?,
                 },
                 a.common.output,
             )

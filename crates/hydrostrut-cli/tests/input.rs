@@ -55,3 +55,45 @@ fn road_input_is_reproducible_and_scaled() {
     ]);
     assert!(!o.status.success() && stderr(&o).contains("A to H"));
 }
+
+#[test]
+fn road_parameters_out_of_range_are_clear_errors_not_panics_or_nan() {
+    let d = Dir::new();
+    let base = ["input", "road", "--class", "D", "--output", "r.csv"];
+    for (extra, what) in [
+        (vec!["--length", "1e20", "--speed-kmh", "20"], "length"),
+        (vec!["--length", "1e300", "--speed-kmh", "20"], "length"),
+        (
+            vec!["--length", "100", "--speed-kmh", "20", "--dt", "1e-300"],
+            "length",
+        ),
+        (
+            vec!["--length", "100", "--speed-kmh", "20", "--scale", "nan"],
+            "scale",
+        ),
+        (
+            vec!["--length", "100", "--speed-kmh", "20", "--scale", "inf"],
+            "scale",
+        ),
+        (vec!["--length", "100", "--speed-kmh", "1e300"], "speed"),
+        (
+            vec!["--length", "100", "--speed-kmh", "20", "--n-max", "1e-300"],
+            "n_max",
+        ),
+        (
+            vec!["--length", "100", "--speed-kmh", "20", "--n-max", "1e6"],
+            "Nyquist",
+        ),
+    ] {
+        let mut args: Vec<&str> = base.to_vec();
+        args.extend(extra.iter());
+        let o = d.run(&args);
+        let e = stderr(&o);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {e}");
+        assert!(e.contains(what) && !e.contains("panicked"), "{args:?}: {e}");
+        assert!(!d.path().join("r.csv").exists(), "{args:?} wrote a file");
+    }
+    // the default stops at the ISO 8608 classification range, 2.83 cycles/m
+    let o = d.run(&["input", "road", "--help"]);
+    assert!(String::from_utf8_lossy(&o.stdout).contains("2.83"));
+}

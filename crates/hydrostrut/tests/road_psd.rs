@@ -54,7 +54,7 @@ fn the_time_series_keeps_the_profile() {
     let speed = 20.0 / 3.6;
     let dt = 1e-3;
     let road = Road::generate(gd, 2.0, 100.0, speed * dt, 10.0, 11).unwrap();
-    let s = road.to_series(speed, dt, 0.44, 0.9, None);
+    let s = road.to_series(speed, dt, 0.44, 0.9, None).unwrap();
     assert_eq!(s.displacement_m[0], 0.0);
     for k in [10, 500, 9000] {
         assert!((s.displacement_m[k] + 0.44 * (road.height_m[k] - road.height_m[0])).abs() < 1e-15);

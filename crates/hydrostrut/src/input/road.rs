@@ -108,16 +108,39 @@ impl Road {
                 reason: "must be between 0 and 5".into(),
             });
         }
-        let samples = (length_m / dx_m).ceil() as usize + 1;
-        if samples > 50_000_000 {
+        // the sample count as a float first: a huge length or a tiny spacing must not overflow
+        let intervals = (length_m / dx_m).ceil();
+        if !(intervals.is_finite() && intervals < 5e7) {
             return Err(RoadError::Invalid {
                 name: "length",
                 value: length_m,
-                reason: format!("at {dx_m} m spacing gives too many samples (at most 5e7)"),
+                reason: format!(
+                    "at {dx_m} m spacing (speed x time step) gives {intervals:e} samples, at most 5e7: shorten the road or lengthen the step"
+                ),
             });
         }
+        let samples = intervals as usize + 1;
         let n = samples.next_power_of_two().max(16);
         let dn = 1.0 / (n as f64 * dx_m);
+        if n_max < dn {
+            return Err(RoadError::Invalid {
+                name: "n_max",
+                value: n_max,
+                reason: format!(
+                    "cycles/m is below the lowest harmonic of the generated road ({dn:.4e} cycles/m): the road would be flat"
+                ),
+            });
+        }
+        let nyquist = 0.5 / dx_m;
+        if n_max > nyquist * (1.0 + 1e-12) {
+            return Err(RoadError::Invalid {
+                name: "n_max",
+                value: n_max,
+                reason: format!(
+                    "cycles/m is above the sampling's Nyquist frequency {nyquist:.4} cycles/m (1 / (2 speed dt)): lower it or shorten the step"
+                ),
+            });
+        }
         let k_max = ((n_max / dn).floor() as usize).min(n / 2 - 1);
         let mut rng = SplitMix64::new(seed);
         let mut spec = vec![Complex::new(0.0, 0.0); n];
@@ -143,7 +166,9 @@ impl Road {
     }
 
     /// The profile driven at `speed_m_s`, sampled every `dt` (the road grid is `speed dt`), as
-    /// strut inputs: `displacement = -scale (z - z(0))`, velocity its exact derivative.
+    /// strut inputs: `displacement = -scale (z - z(0))`, velocity its exact derivative. The
+    /// speed must be positive and at most 1000 km/h, `scale` finite and positive, and every
+    /// input finite.
     pub fn to_series(
         &self,
         speed_m_s: f64,
@@ -151,10 +176,30 @@ impl Road {
         scale: f64,
         current_1: f64,
         current_2: Option<f64>,
-    ) -> InputSeries {
+    ) -> Result<InputSeries, RoadError> {
+        let bad = |name, value: f64, reason: &str| {
+            Err(RoadError::Invalid {
+                name,
+                value,
+                reason: reason.into(),
+            })
+        };
+        if !(speed_m_s.is_finite() && speed_m_s > 0.0 && speed_m_s <= 1000.0 / 3.6) {
+            return bad(
+                "speed",
+                speed_m_s,
+                "m/s must be positive and at most 1000 km/h",
+            );
+        }
+        if !(dt.is_finite() && dt > 0.0) {
+            return bad("dt", dt, "s must be finite and positive");
+        }
+        if !(scale.is_finite() && scale > 0.0) {
+            return bad("scale", scale, "must be finite and positive");
+        }
         let n = self.height_m.len();
         let z0 = self.height_m[0];
-        InputSeries {
+        let series = InputSeries {
             time_s: (0..n).map(|k| k as f64 * dt).collect(),
             displacement_m: self
                 .height_m
@@ -166,7 +211,20 @@ impl Road {
             current_2_a: vec![current_2.unwrap_or(0.0); n],
             velocity_given: true,
             current_2_given: current_2.is_some(),
+        };
+        if let Some(k) = series
+            .displacement_m
+            .iter()
+            .zip(&series.velocity_m_s)
+            .position(|(x, v)| !(x.is_finite() && v.is_finite()))
+        {
+            return bad(
+                "speed",
+                speed_m_s,
+                &format!("m/s gives a non-finite displacement or velocity at sample {k}"),
+            );
         }
+        Ok(series)
     }
 }
 
