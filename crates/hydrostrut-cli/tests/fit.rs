@@ -175,3 +175,54 @@ fn fit_response_recovers_the_time_constants_the_recordings_were_made_with() {
         .read("fitted.toml")
         .contains("closing_time_constant_s = 0.0"));
 }
+
+#[test]
+fn fit_valve_names_what_is_missing_and_needs_two_currents() {
+    let d = Dir::new();
+    std::fs::create_dir(d.path().join("rec")).unwrap();
+    d.ok(&[
+        "input",
+        "triangle",
+        "--amplitude",
+        "0.03",
+        "--velocity",
+        "0.2",
+        "--current",
+        "0.6",
+        "--output",
+        "in.csv",
+    ]);
+    d.ok(&["simulate", "--input", "in.csv", "--output", "rec/a.csv"]);
+    // one current only: the fit says a map needs two
+    let o = d.run(&["fit", "valve", "--recordings", "rec", "--output", "map.csv"]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("two currents"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!d.path().join("map.csv").exists());
+    // force only: the missing drop is named, and every column of the file is listed
+    let sim = d.read("rec/a.csv");
+    let mut lines = sim.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |n: &str| header.iter().position(|h| *h == n).unwrap();
+    let mut text = String::from("time_s,displacement_m,current_1_a,force_n\n");
+    for l in lines {
+        let v: Vec<&str> = l.split(',').collect();
+        text.push_str(&format!(
+            "{},{},{},{}\n",
+            v[col("time_s")],
+            v[col("displacement_m")],
+            v[col("current_cmd_1_a")],
+            v[col("force_n")]
+        ));
+    }
+    std::fs::remove_file(d.path().join("rec/a.csv")).unwrap();
+    d.write("rec/force.csv", text);
+    let o = d.run(&["fit", "valve", "--recordings", "rec", "--output", "map.csv"]);
+    let e = stderr(&o);
+    assert!(
+        !o.status.success() && e.contains("dp_valve_1_pa") && e.contains("force_n"),
+        "{e}"
+    );
+}

@@ -84,3 +84,60 @@ fn spring_parameters_are_recovered() {
     )
     .is_err());
 }
+
+#[test]
+fn a_fit_that_diverges_is_an_error_with_the_reason() {
+    // a recording no parameter set can explain: the force scaled by 50
+    let truth = StrutConfig::test_layout();
+    let strut = truth.build(Path::new(".")).unwrap();
+    let s = signal::triangle(0.04, 0.005, 1.0, 2e-3, 0.0, None).unwrap();
+    let rows = simulate_collect(&strut, &s).unwrap();
+    let mut rec = String::from("time_s,displacement_m,velocity_m_s,current_1_a,force_n\n");
+    for o in &rows {
+        rec.push_str(&format!(
+            "{},{},{},{},{}\n",
+            o.time_s,
+            o.displacement_m,
+            o.velocity_m_s,
+            o.current_cmd_1_a,
+            50.0 * o.force_n
+        ));
+    }
+    let rec = read_recording(
+        &rec,
+        "x50.csv",
+        &["time_s", "displacement_m", "force_n"],
+        &["velocity_m_s"],
+    )
+    .unwrap();
+    let data = hydrostrut::io::load_data(&truth, Path::new(".")).unwrap();
+    // the trial parameters run the gas out of volume: an error, not a fitted configuration
+    let e = fit_spring(&truth, &data, &rec, &SpringParameter::DEFAULT).unwrap_err();
+    eprintln!("x50: {e}");
+    // a recording without motion cannot tell the thermal time constant
+    let still: String =
+        std::iter::once("time_s,displacement_m,velocity_m_s,current_1_a,force_n".to_string())
+            .chain((0..500).map(|k| format!("{},0,0,0,{}", k as f64 * 0.01, rows[0].force_n)))
+            .collect::<Vec<_>>()
+            .join("\n");
+    let still = read_recording(
+        &still,
+        "still.csv",
+        &["time_s", "displacement_m", "force_n"],
+        &[],
+    )
+    .unwrap();
+    let e = fit_spring(
+        &truth,
+        &data,
+        &still,
+        &[SpringParameter::ThermalTimeConstant],
+    )
+    .unwrap_err();
+    let msg = e.to_string();
+    eprintln!("still: {msg}");
+    assert!(
+        msg.contains("diverged") && msg.contains("thermal_time_constant_s"),
+        "{msg}"
+    );
+}

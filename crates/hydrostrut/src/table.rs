@@ -20,6 +20,8 @@ pub struct Table {
     pub columns: Vec<Vec<f64>>,
     /// Line number in the file of each data row (1-based), for messages.
     pub lines: Vec<usize>,
+    /// Every column the file has, read or not (for messages about a missing one).
+    pub file_columns: Vec<String>,
 }
 
 impl Table {

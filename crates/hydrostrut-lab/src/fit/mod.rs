@@ -36,7 +36,7 @@ pub(crate) fn missing(t: &Table, column: &str) -> DataError {
     DataError::MissingColumn {
         source_name: t.source.clone(),
         column: column.into(),
-        present: t.names.join(", "),
+        present: t.file_columns.join(", "),
     }
 }
 
@@ -216,7 +216,7 @@ pub fn valve_points(
                 return Err(DataError::MissingColumn {
                     source_name: name.clone(),
                     column: "dp_valve_1_pa (or p_strut_pa and p_gas_1_pa)".into(),
-                    present: t.names.join(", "),
+                    present: t.file_columns.join(", "),
                 })
             }
         };

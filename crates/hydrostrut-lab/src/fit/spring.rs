@@ -191,7 +191,27 @@ pub fn fit_spring_with(
     let dof = (n as f64 - np as f64).max(1.0);
     let s2 = fit.cost / dof;
     let jac = &fit.jacobian;
-    let cov = (jac.transpose() * jac)
+    let jtj = jac.transpose() * jac;
+    let diverged = |why: String| Err(FitError::Refused(format!("fit spring diverged: {why}")));
+    // an ill-conditioned J'J: the data do not tell the parameters apart (or one is inert)
+    let eig = jtj.clone().symmetric_eigenvalues();
+    let (lo, hi) = eig.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), e| {
+        (lo.min(*e), hi.max(*e))
+    });
+    if !(lo > 0.0 && hi / lo < 1e12) {
+        return diverged(format!(
+            "J'J is singular or ill-conditioned (eigenvalues {lo:.3e} .. {hi:.3e}): the recording does not determine {} separately",
+            parameters.iter().map(|p| p.field()).collect::<Vec<_>>().join(", ")
+        ));
+    }
+    if !(fit.cost.is_finite() && fit.cost < fit.initial_cost) && fit.initial_cost > 0.0 {
+        return diverged(format!(
+            "the force error did not decrease (RMS {:.4e} N from {:.4e} N)",
+            (fit.cost / n as f64).sqrt(),
+            (fit.initial_cost / n as f64).sqrt()
+        ));
+    }
+    let cov = jtj
         .try_inverse()
         .unwrap_or_else(|| nalgebra::DMatrix::from_element(np, np, f64::INFINITY));
     let mut fitted = config.clone();
@@ -201,11 +221,33 @@ pub fn fit_spring_with(
         p.set(&mut fitted, value);
         // d value / d u = value
         let sigma = value * (cov[(j, j)] * s2).sqrt();
+        if !(value.is_finite() && sigma.is_finite() && value > 0.0) {
+            return diverged(format!("{} = {value:e} +- {sigma:e}", p.field()));
+        }
+        // a factor of 1000 from the start: a parameter run away to a physical bound
+        if fit.u[j].abs() > 1e3f64.ln() {
+            return diverged(format!(
+                "{} ran from {:e} to {value:e}, a factor of {:.0}: it is not determined by the recording (or the model does not describe it)",
+                p.field(),
+                x0[j],
+                fit.u[j].abs().exp()
+            ));
+        }
+        if sigma > value {
+            return diverged(format!(
+                "{} = {value:e} +- {sigma:e}: the uncertainty exceeds the value",
+                p.field()
+            ));
+        }
         out.push(Fitted {
             parameter: *p,
             value,
             sigma,
         });
+    }
+    // the fitted configuration must be one the model accepts
+    if let Err(e) = fitted.build_with(data) {
+        return diverged(format!("the fitted configuration is invalid: {e}"));
     }
     Ok(SpringFit {
         parameters: out,

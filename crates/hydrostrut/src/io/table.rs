@@ -25,6 +25,7 @@ pub struct Rows<R: Read> {
     source: String,
     names: Vec<String>,
     index: Vec<usize>,
+    header: Vec<String>,
 }
 
 impl<R: Read> Rows<R> {
@@ -41,12 +42,24 @@ impl<R: Read> Rows<R> {
             .comment(Some(b'#'))
             .flexible(false)
             .from_reader(reader);
-        let header: Vec<String> = rdr
-            .headers()
-            .map_err(|e| malformed(source, e))?
-            .iter()
-            .map(|s| s.trim().to_string())
-            .collect();
+        let header_record = rdr.headers().map_err(|e| malformed(source, e))?;
+        let header: Vec<String> = header_record.iter().map(|s| s.trim().to_string()).collect();
+        // the reader stands on the line after the header (comment lines counted)
+        let header_line = (rdr.position().line() as usize).saturating_sub(1).max(1);
+        // a column named twice is ambiguous: which one holds the data?
+        for (k, h) in header.iter().enumerate() {
+            if let Some(j) = header[..k].iter().position(|g| g == h) {
+                return Err(DataError::Malformed {
+                    source_name: source.to_string(),
+                    row: header_line,
+                    message: format!(
+                        "column `{h}` appears twice in the header (columns {} and {})",
+                        j + 1,
+                        k + 1
+                    ),
+                });
+            }
+        }
         let mut names = Vec::new();
         let mut index = Vec::new();
         for &name in required {
@@ -76,7 +89,13 @@ impl<R: Read> Rows<R> {
             source: source.to_string(),
             names,
             index,
+            header,
         })
+    }
+
+    /// Every column of the file's header.
+    pub fn file_columns(&self) -> &[String] {
+        &self.header
     }
 
     /// The names of the columns read, in the order of each row's values.
@@ -180,6 +199,7 @@ impl Table {
             names: rows.names().to_vec(),
             columns,
             lines,
+            file_columns: rows.file_columns().to_vec(),
         })
     }
 }
@@ -208,6 +228,11 @@ mod tests {
         let e = Table::read(&bytes[..], "in.csv", &["time_s"], &[]).unwrap_err();
         assert!(
             e.to_string().contains("row 3") && e.to_string().contains("not UTF-8"),
+            "{e}"
+        );
+        let e = Table::read("# c\nt,x,t\n0,1,2\n".as_bytes(), "dup.csv", &["t"], &[]).unwrap_err();
+        assert!(
+            e.to_string().contains("dup.csv: row 2") && e.to_string().contains("`t` appears twice"),
             "{e}"
         );
         let csv = "a,b\n1,2\n3\n";
