@@ -245,3 +245,55 @@ fn the_papers_spline_is_usable_where_it_can_be_and_says_what_is_doubtful() {
         "{e}"
     );
 }
+
+#[test]
+fn values_the_model_cannot_use_are_refused_naming_the_key() {
+    let d = Dir::new();
+    d.run(&[
+        "input",
+        "sine",
+        "--amplitude",
+        "0.02",
+        "--frequency",
+        "1",
+        "--output",
+        "in.csv",
+    ]);
+    let full = String::from_utf8(d.run(&["config", "--layout", "full"]).stdout).unwrap();
+    let set = |key: &str, value: &str| {
+        full.lines()
+            .map(|l| {
+                if l.starts_with(&format!("{key} = ")) {
+                    format!("{key} = {value}")
+                } else {
+                    l.to_string()
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    for (key, value, named) in [
+        (
+            "ambient_temperature_k",
+            "110.0",
+            "accumulator_1.ambient_temperature_k",
+        ),
+        ("tolerance_pa", "1e300", "flow_split.tolerance_pa"),
+        (
+            "paper_max_evaluations",
+            "0",
+            "flow_split.paper_max_evaluations",
+        ),
+    ] {
+        d.write("c.toml", set(key, value));
+        let o = d.run(&[
+            "simulate", "--config", "c.toml", "--input", "in.csv", "--output", "o.csv",
+        ]);
+        let e = stderr(&o);
+        assert_eq!(o.status.code(), Some(1), "{key}: {e}");
+        assert!(
+            e.contains(named) && !e.contains("bottoms out"),
+            "{key}: {e}"
+        );
+    }
+}

@@ -178,3 +178,17 @@ fn full_layout_simulation_writes_both_accumulators() {
         .fold(0.0, f64::max);
     assert!(worst <= 0.1, "equilibrium error {worst}");
 }
+
+#[test]
+fn an_input_that_overflows_the_model_is_a_step_error_not_an_infinite_force() {
+    let d = Dir::new();
+    d.write(
+        "in.csv",
+        "time_s,displacement_m,velocity_m_s,current_1_a\n0,0,0,0\n0.001,0,-1e308,0\n0.002,0,0,0\n",
+    );
+    let o = d.run(&["simulate", "--input", "in.csv", "--output", "o.csv"]);
+    let e = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(e.contains("t = 0.001 s") && e.contains("not finite"), "{e}");
+    assert!(!d.path().join("o.csv").exists());
+}

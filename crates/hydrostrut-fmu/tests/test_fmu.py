@@ -123,7 +123,7 @@ def test_the_fmu_validates(fmu):
     by_name = {v.name: v for v in md.modelVariables}
     assert by_name["current_1_a"].min == "0.0" or float(by_name["current_1_a"].min) == 0.0
     assert float(by_name["current_2_a"].max) == 1.5
-    assert float(by_name["accumulator_1.ambient_temperature_k"].min) == 100.0
+    assert float(by_name["accumulator_1.ambient_temperature_k"].min) == 200.0
     assert md.coSimulation.canInterpolateInputs
     assert md.version and md.license and md.author and md.generationDateAndTime
     pa = [u for u in md.unitDefinitions if u.name == "Pa"][0]

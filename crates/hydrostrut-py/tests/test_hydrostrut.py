@@ -58,6 +58,13 @@ def test_configuration_as_dict_and_errors_as_exceptions():
         s.step(1e-3, 0.0, 0.0, current_1_a=2.0)
 
 
+def test_finite_inputs_that_overflow_the_model_raise_instead_of_returning_inf():
+    t = np.arange(5) * 1e-3
+    v = np.array([0.0, -1e308, 0.0, 0.0, 0.0])
+    with pytest.raises(hydrostrut.HydrostrutError, match=r"t = 0.001 s: .* is not finite"):
+        hydrostrut.Strut().simulate(t, np.zeros(5), 0.0, velocity_m_s=v)
+
+
 def test_doubtful_data_give_a_warning_and_the_default_none():
     import warnings
     cfg = hydrostrut.default_config()

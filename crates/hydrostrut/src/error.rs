@@ -192,6 +192,17 @@ pub enum StepError {
         /// What is required.
         reason: &'static str,
     },
+    /// A quantity of the step came out non-finite (an input far outside what the model covers,
+    /// such as a velocity of 1e308 m/s, or a state that is not finite).
+    #[error("t = {} s: {quantity} = {value} is not finite: the step left what the model covers (check the inputs at this time)", seconds(*time_s))]
+    NonFinite {
+        /// Simulated time, s.
+        time_s: f64,
+        /// The quantity (an output column or a state).
+        quantity: String,
+        /// Its value.
+        value: f64,
+    },
     /// An internal iteration failed to converge.
     #[error("t = {} s: {what} did not converge in {iterations} iterations (residual {residual:.3e})", seconds(*time_s))]
     NoConvergence {

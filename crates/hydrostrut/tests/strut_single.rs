@@ -167,3 +167,53 @@ proptest! {
         prop_assert!(m.pressure_drop(v + dv, i) <= m.pressure_drop(v, i) + 1e-6);
     }
 }
+
+#[test]
+fn finite_inputs_never_give_non_finite_outputs_they_give_a_step_error() {
+    use hydrostrut::error::StepError;
+    use hydrostrut::strut::{StrutInput, StrutModel};
+    for cfg in [
+        hydrostrut::config::StrutConfig::test_layout(),
+        hydrostrut::config::StrutConfig::full_layout(),
+    ] {
+        let strut = cfg.build(std::path::Path::new(".")).unwrap();
+        let (mut state, _) = strut.start(0.0, &StrutInput::default()).unwrap();
+        let before = state;
+        let input = StrutInput {
+            displacement_m: 0.0,
+            velocity_m_s: -1e308,
+            current_1_a: 0.0,
+            current_2_a: 0.0,
+        };
+        match strut.step(&mut state, 1e-3, &input) {
+            Err(StepError::NonFinite {
+                time_s,
+                quantity,
+                value,
+            }) => {
+                assert_eq!(time_s, 1e-3);
+                assert!(!value.is_finite(), "{quantity} {value}");
+                let msg = strut
+                    .step(&mut state, 1e-3, &input)
+                    .unwrap_err()
+                    .to_string();
+                assert!(
+                    msg.contains("t = 0.001 s") && msg.contains("not finite"),
+                    "{msg}"
+                );
+            }
+            other => panic!("{other:?}"),
+        }
+        // the state is as it was (up to its step caches): the next step is the same from both
+        let mut fresh = before;
+        let ok = StrutInput {
+            velocity_m_s: -0.1,
+            displacement_m: -1e-4,
+            ..input
+        };
+        assert_eq!(
+            strut.step(&mut state, 1e-3, &ok).unwrap(),
+            strut.step(&mut fresh, 1e-3, &ok).unwrap()
+        );
+    }
+}

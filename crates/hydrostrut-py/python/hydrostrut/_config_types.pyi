@@ -33,7 +33,7 @@ class Accumulator1Section(TypedDict):
     thermal_time_constant_s: float
     """thermal time constant of Eq. (3): inf adiabatic, 0 isothermal [s]; default: assumed: 3 s, within the 1-10 s that Pourmovahed & Otis report for accumulators"""
     ambient_temperature_k: float
-    """ambient (wall) temperature T_s, also the charge temperature [K]; default: assumed: 293.15 K"""
+    """ambient (wall) temperature T_s, also the charge temperature; 200-450 K: nitrogen well above its critical 126 K, where the BWR constants hold (c_v within 3 %) [K]; default: assumed: 293.15 K"""
     gas_mass_model: Literal["real_gas", "ideal_gas"]
     """gas mass from the charge state: 'real_gas' (BWR) or 'ideal_gas' (the paper's Eq. 6) [-]; default: real gas, consistent with the BWR spring"""
 
@@ -69,7 +69,7 @@ class Accumulator2Section(TypedDict):
     thermal_time_constant_s: float
     """thermal time constant of Eq. (3): inf adiabatic, 0 isothermal [s]; default: assumed: 3 s, within the 1-10 s that Pourmovahed & Otis report for accumulators"""
     ambient_temperature_k: float
-    """ambient (wall) temperature T_s, also the charge temperature [K]; default: assumed: 293.15 K"""
+    """ambient (wall) temperature T_s, also the charge temperature; 200-450 K: nitrogen well above its critical 126 K, where the BWR constants hold (c_v within 3 %) [K]; default: assumed: 293.15 K"""
     gas_mass_model: Literal["real_gas", "ideal_gas"]
     """gas mass from the charge state: 'real_gas' (BWR) or 'ideal_gas' (the paper's Eq. 6) [-]; default: real gas, consistent with the BWR spring"""
 
@@ -101,7 +101,7 @@ class FlowSplitSection(TypedDict):
     method: Literal["brent", "paper"]
     """'brent': root of the signed equilibrium residual; 'paper': fminbnd on |residual| over the flow fraction, then inter-accumulator flow (Eq. 14) [-]; default: brent"""
     tolerance_pa: float
-    """equilibrium residual at which the solver stops [Pa]; default: 0.01 Pa"""
+    """equilibrium residual at which the solver stops (below 1 kPa: a looser split is no equilibrium) [Pa]; default: 0.01 Pa"""
     paper_threshold_pa: float
     """paper method: residual above which the inter-accumulator stage runs [Pa]; default: paper, Section 5.2: 10 Pa"""
     paper_max_evaluations: int

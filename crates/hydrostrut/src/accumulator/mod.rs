@@ -89,6 +89,13 @@ pub enum AdvanceError {
         /// Iterations spent.
         iterations: usize,
     },
+    /// A volume or state that is not a number (NaN or infinite): not a bottoming.
+    NotFinite {
+        /// Which quantity.
+        quantity: &'static str,
+        /// Its value.
+        value: f64,
+    },
 }
 
 /// Whether a specific volume (m3/kg) is inside the equation of state's domain (NaN is not).
@@ -191,7 +198,13 @@ impl Accumulator {
         p_fill_pa: f64,
     ) -> Result<GasState, AdvanceError> {
         let t = self.params.ambient_temperature_k;
-        if v_geom_m3.is_nan() || v_geom_m3 <= 0.0 {
+        if !v_geom_m3.is_finite() {
+            return Err(AdvanceError::NotFinite {
+                quantity: "gas volume, m3",
+                value: v_geom_m3,
+            });
+        }
+        if v_geom_m3 <= 0.0 {
             return Err(AdvanceError::Bottoming {
                 gas_volume_m3: v_geom_m3,
             });

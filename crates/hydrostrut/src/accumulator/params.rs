@@ -35,8 +35,8 @@ crate::parameters! {
             "thermal time constant of Eq. (3): inf adiabatic, 0 isothermal",
             "assumed: 3 s, within the 1-10 s that Pourmovahed & Otis report for accumulators";
         /// Ambient (wall) temperature `T_s`, also the charge temperature.
-        ambient_temperature_k: f64 = 293.15, "K", Bound::Between(100.0, 600.0),
-            "ambient (wall) temperature T_s, also the charge temperature",
+        ambient_temperature_k: f64 = 293.15, "K", Bound::Between(200.0, 450.0),
+            "ambient (wall) temperature T_s, also the charge temperature; 200-450 K: nitrogen well above its critical 126 K, where the BWR constants hold (c_v within 3 %)",
             "assumed: 293.15 K";
         /// How the gas mass follows from the charge state.
         gas_mass_model: GasMassModel = GasMassModel::RealGas, "-", Bound::Any,

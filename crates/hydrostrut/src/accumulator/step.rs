@@ -78,7 +78,13 @@ impl Accumulator {
         kappa_m3_pa: f64,
         p_fill_pa: f64,
     ) -> Result<Finished, AdvanceError> {
-        if v_geom_m3.is_nan() || v_geom_m3 <= 0.0 {
+        if !v_geom_m3.is_finite() {
+            return Err(AdvanceError::NotFinite {
+                quantity: "gas volume, m3",
+                value: v_geom_m3,
+            });
+        }
+        if v_geom_m3 <= 0.0 {
             return Err(AdvanceError::Bottoming {
                 gas_volume_m3: v_geom_m3,
             });
@@ -105,6 +111,16 @@ impl Accumulator {
         }
         let mut residual = f64::INFINITY;
         for _ in 0..30 {
+            if !(v.is_finite() && t_b.is_finite()) {
+                return Err(AdvanceError::NotFinite {
+                    quantity: if v.is_finite() {
+                        "gas temperature, K"
+                    } else {
+                        "gas specific volume, m3/kg"
+                    },
+                    value: if v.is_finite() { t_b } else { v },
+                });
+            }
             if !in_domain(v) {
                 return Err(AdvanceError::Bottoming {
                     gas_volume_m3: m * v,

@@ -181,6 +181,11 @@ impl Branch {
                     self.v0_m3
                 ),
             },
+            AdvanceError::NotFinite { quantity, value } => StepError::NonFinite {
+                time_s,
+                quantity: format!("accumulator {} {quantity}", self.number),
+                value,
+            },
             AdvanceError::NoConvergence {
                 residual_m3,
                 iterations,

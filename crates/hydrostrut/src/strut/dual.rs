@@ -75,6 +75,17 @@ impl DualStrut {
         self.branches[0].output(&s.branches[0], dp[0], input.current_1_a, &mut o);
         self.branches[1].output(&s.branches[1], dp[1], input.current_2_a, &mut o);
         o.equilibrium_error_pa = error_pa;
+        // every output follows from the force, the pressures and the gas states: checked every
+        // step, every column named when one is not finite
+        if !(o.force_n.is_finite()
+            && o.p_strut_pa.is_finite()
+            && o.t_gas_1_k.is_finite()
+            && o.t_gas_2_k.is_finite()
+            && o.v_gas_1_m3.is_finite()
+            && o.v_gas_2_m3.is_finite())
+        {
+            o.check_finite(s.cylinder.time_s)?;
+        }
         Ok(o)
     }
 

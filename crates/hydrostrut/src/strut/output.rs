@@ -66,3 +66,18 @@ pub fn output_columns(
         OUTPUT_COLUMNS
     }
 }
+
+impl StepOutput {
+    /// The first output column whose value is not finite, as a step error at `time_s`.
+    pub fn check_finite(&self, time_s: f64) -> Result<(), crate::error::StepError> {
+        let values = self.values();
+        match values.iter().position(|v| !v.is_finite()) {
+            None => Ok(()),
+            Some(k) => Err(crate::error::StepError::NonFinite {
+                time_s,
+                quantity: OUTPUT_COLUMNS[k].0.to_string(),
+                value: values[k],
+            }),
+        }
+    }
+}

@@ -56,7 +56,9 @@ impl SingleStrut {
             dp,
             input.velocity_m_s,
         )?;
-        Ok(self.outputs(s, input, dp))
+        let out = self.outputs(s, input, dp);
+        out.check_finite(s.cylinder.time_s)?;
+        Ok(out)
     }
 
     /// The outputs of a state whose pressure has been checked.
@@ -157,18 +159,34 @@ impl StrutModel for SingleStrut {
             (gas, received, 0.0, s.oil_stored_m3 + moved, p_strut, 0.0)
         };
         Cylinder::check_cavitation(time_s, p_strut, gas.pressure_pa, dp, input.velocity_m_s)?;
-        state.cylinder = CylinderState {
+        // every output follows from these and the (finite) inputs: a non-finite one is a step
+        // error, named by its output column, and the state stays as it was
+        if !(gas.pressure_pa.is_finite()
+            && gas.temperature_k.is_finite()
+            && gas.specific_volume_m3_kg.is_finite()
+            && p_strut.is_finite()
+            && dp.is_finite())
+        {
+            let mut probe = *state;
+            probe.cylinder.time_s = time_s;
+            probe.cylinder.p_strut_pa = p_strut;
+            probe.branch.gas = gas;
+            probe.branch.flow_m3_s = flow;
+            self.outputs(&probe, input, dp).check_finite(time_s)?;
+        }
+        let next = state;
+        next.cylinder = CylinderState {
             time_s,
             displacement_m: x,
             oil_displaced_m3: s.oil_displaced_m3 - c.area_m2 * (x - s.displacement_m),
             oil_stored_m3: stored,
             p_strut_pa: p_strut,
         };
-        let n = &mut state.branch;
+        let n = &mut next.branch;
         n.gas = gas;
         n.damping_current_a = id;
         n.flow_m3_s = flow;
         n.oil_received_m3 = received;
-        Ok(self.outputs(state, input, dp))
+        Ok(self.outputs(next, input, dp))
     }
 }

@@ -28,11 +28,11 @@ crate::parameters! {
             "\"brent\": root of the signed equilibrium residual; \"paper\": fminbnd on |residual| over the flow fraction, then inter-accumulator flow (Eq. 14)",
             "brent";
         /// Equilibrium residual at which the solver stops.
-        tolerance_pa: f64 = 0.01, "Pa", Bound::Positive,
-            "equilibrium residual at which the solver stops",
+        tolerance_pa: f64 = 0.01, "Pa", Bound::Between(0.0, 1000.0),
+            "equilibrium residual at which the solver stops (below 1 kPa: a looser split is no equilibrium)",
             "0.01 Pa";
         /// Paper method: residual above which the inter-accumulator stage runs. Paper: 10 Pa.
-        paper_threshold_pa: f64 = 10.0, "Pa", Bound::Positive,
+        paper_threshold_pa: f64 = 10.0, "Pa", Bound::Between(0.0, 1e6),
             "paper method: residual above which the inter-accumulator stage runs",
             "paper, Section 5.2: 10 Pa";
         /// Paper method: largest number of evaluations of each minimisation. Paper: 500.
