@@ -228,3 +228,62 @@ fn the_full_layout_is_second_order_in_the_step_across_velocity_corners() {
     // 5.1 Pa at 1 ms and 4.5 Pa at 0.5 ms, order 0.2)
     assert!(e1[0] < 1.0 && e1[1] < 1e-4 && e1[2] < 1e-3, "{e1:?}");
 }
+
+#[test]
+fn the_damping_force_does_the_valves_dissipation_and_every_dissipation_is_positive() {
+    // both layouts, a 1.5 Hz, 40 mm sine; full layout at 0.6 A on valve 1, damping 0.3 A on 2
+    for (strut, i2) in [
+        (full(SplitMethod::Brent), nc(0.3)),
+        (
+            StrutConfig::test_layout().build(Path::new(".")).unwrap(),
+            0.0,
+        ),
+    ] {
+        let two = strut.accumulators() == 2;
+        let s = signal::sine(0.04, 1.5, 2.0, 1e-3, 0.6, two.then_some(i2)).unwrap();
+        let out = simulate_collect(&strut, &s).unwrap();
+        // the second cycle (periodic state), work by the rectangle rule on the periodic grid
+        let dt = 1e-3;
+        let cycle = &out[out.len() / 2..out.len() - 1];
+        let damping_work: f64 = cycle
+            .iter()
+            .map(|o| o.damping_force_n * o.velocity_m_s * dt)
+            .sum();
+        let dissipated: f64 = cycle
+            .iter()
+            .map(|o| (o.valve_power_1_w + o.valve_power_2_w) * dt)
+            .sum();
+        let friction_work: f64 = cycle
+            .iter()
+            .map(|o| o.friction_n * o.velocity_m_s * dt)
+            .sum();
+        let friction_dissipated: f64 = cycle.iter().map(|o| o.friction_power_w * dt).sum();
+        eprintln!("{} accumulators: damping work {damping_work:.4} J, valve dissipation {dissipated:.4} J", strut.accumulators());
+        assert!(dissipated > 1.0, "{dissipated}");
+        assert!(
+            (damping_work / dissipated - 1.0).abs() < 1e-3,
+            "{damping_work} vs {dissipated}"
+        );
+        assert!((friction_work - friction_dissipated).abs() < 1e-9 * friction_work.abs());
+        for o in &out {
+            assert!(
+                o.valve_power_1_w >= 0.0 && o.valve_power_2_w >= 0.0 && o.friction_power_w >= 0.0,
+                "{o:?}"
+            );
+            // the parts add up to the force
+            let sum = o.spring_force_n + o.damping_force_n + o.friction_n;
+            assert!((sum - o.force_n).abs() < 1e-9 * o.force_n.abs(), "{o:?}");
+        }
+        if !two {
+            // the single layout's damping force is the paper's, -A dp_valve_1 (away from rest)
+            let a = strut.area_m2();
+            for o in out.iter().filter(|o| o.velocity_m_s.abs() > 1e-3) {
+                let paper = -a * o.dp_valve_1_pa;
+                assert!(
+                    (o.damping_force_n - paper).abs() < 1e-3 * paper.abs() + 1e-9,
+                    "{o:?}"
+                );
+            }
+        }
+    }
+}

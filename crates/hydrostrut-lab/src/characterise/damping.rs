@@ -18,8 +18,8 @@ pub struct DampingCurve {
     pub frequency_hz: f64,
     /// Velocity, m/s.
     pub velocity_m_s: Vec<f64>,
-    /// Damping force, N: the step output `damping_force_n` (force less the gas spring of the
-    /// first open path and friction, `-A (p_strut - P_gas)`).
+    /// Damping force, N: the step output `damping_force_n`, whose power is the valves'
+    /// dissipation (`-A dp_valve_1` in the single layout).
     pub force_n: Vec<f64>,
 }
 

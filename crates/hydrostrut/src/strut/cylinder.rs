@@ -7,8 +7,9 @@
 //! `A` is the piston area (rod force and displaced volume, as in the paper), `p_atm` the
 //! atmospheric pressure outside the rod and at oil filling (0 recovers the paper's Eq. 1). With
 //! every valve blocked only the oil between the piston and the valves is compressed:
-//! `dp_strut = (beta / V_strut_side) dV_displaced`. The force is split into a gas-spring part,
-//! `-A (P_gas - p_atm)` of the first open path, friction, and the rest (damping).
+//! `dp_strut = (beta / V_strut_side) dV_displaced`. The force is split into friction, a damping
+//! part whose power is the valves' dissipation and a conservative (spring) part
+//! (`StepOutput::split_force`).
 
 use super::{StepOutput, StrutInput, StrutParams};
 use crate::error::{ConfigError, StepError};
@@ -114,14 +115,13 @@ impl Cylinder {
         }
     }
 
-    /// The cylinder's part of a step's outputs: force, its spring, friction and damping parts,
-    /// and the oil bookkeeping; `p_spring_pa` is the gas pressure of the first open path.
+    /// The cylinder's part of a step's outputs: force, friction and the oil bookkeeping (the
+    /// spring and damping parts follow once the valves' outputs are in).
     #[inline]
-    pub fn output(&self, s: &CylinderState, input: &StrutInput, p_spring_pa: f64) -> StepOutput {
+    pub fn output(&self, s: &CylinderState, input: &StrutInput) -> StepOutput {
         let v = input.velocity_m_s;
         let friction = self.friction.force(v);
         let force = -self.area_m2 * (s.p_strut_pa - self.p_atm) + friction;
-        let spring = -self.area_m2 * (p_spring_pa - self.p_atm);
         StepOutput {
             time_s: s.time_s,
             displacement_m: input.displacement_m,
@@ -129,8 +129,6 @@ impl Cylinder {
             force_n: force,
             p_strut_pa: s.p_strut_pa,
             friction_n: friction,
-            spring_force_n: spring,
-            damping_force_n: force - spring - friction,
             oil_displaced_m3: s.oil_displaced_m3,
             oil_stored_m3: s.oil_stored_m3,
             current_cmd_1_a: input.current_1_a,

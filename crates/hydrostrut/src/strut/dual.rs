@@ -65,16 +65,11 @@ impl DualStrut {
             dp[k],
             input.velocity_m_s,
         )?;
-        // the spring part is the gas pressure of the first open path
-        let k = (0..2)
-            .find(|&k| !self.branches[k].is_blocked(s.branches[k].damping_current_a))
-            .unwrap_or(0);
-        let mut o = self
-            .cylinder
-            .output(&s.cylinder, input, s.branches[k].gas.pressure_pa);
+        let mut o = self.cylinder.output(&s.cylinder, input);
         self.branches[0].output(&s.branches[0], dp[0], input.current_1_a, &mut o);
         self.branches[1].output(&s.branches[1], dp[1], input.current_2_a, &mut o);
         o.equilibrium_error_pa = error_pa;
+        o.split_force();
         // every output follows from the force, the pressures and the gas states: checked every
         // step, every column named when one is not finite
         if !(o.force_n.is_finite()

@@ -36,9 +36,11 @@ outputs! {
     current_cmd_1_a, "A", "current command of valve 1";
     current_eff_1_a, "A", "effective current of valve 1 after its response delay";
     friction_n, "N", "friction force";
-    spring_force_n, "N", "gas-spring part of the force, -A (p_gas - p_atm), of the first open path";
-    damping_force_n, "N", "rest of the force without friction, -A (p_strut - p_gas)";
+    spring_force_n, "N", "conservative part of the force: force - friction - damping force (the gas spring, -A (p_gas - p_atm) in the single layout, the flow-weighted gas pressure in the full one)";
+    damping_force_n, "N", "the force whose power is the valves' dissipation: F_d v = sum dp_i Q_i (-A dp_valve_1 in the single layout)";
     q_1_m3_s, "m3/s", "flow through valve 1 into accumulator 1";
+    valve_power_1_w, "W", "power dissipated in valve 1, dp_valve_1 q_1 (never negative)";
+    friction_power_w, "W", "power dissipated by friction, friction v (never negative)";
     p_gas_2_pa, "Pa", "gas pressure of accumulator 2, absolute";
     t_gas_2_k, "K", "gas temperature of accumulator 2";
     v_gas_2_m3, "m3", "gas volume of accumulator 2";
@@ -46,6 +48,7 @@ outputs! {
     current_cmd_2_a, "A", "current command of valve 2";
     current_eff_2_a, "A", "effective current of valve 2 after its response delay";
     q_2_m3_s, "m3/s", "flow through valve 2 into accumulator 2";
+    valve_power_2_w, "W", "power dissipated in valve 2, dp_valve_2 q_2 (never negative)";
     equilibrium_error_pa, "Pa", "flow-split equilibrium error |(P1 + dp_V1) - (P2 + dp_V2)|";
     oil_displaced_m3, "m3", "oil displaced by the piston since the start";
     oil_received_1_m3, "m3", "oil received by accumulator 1 since the start";
@@ -54,7 +57,11 @@ outputs! {
 }
 
 /// Number of output columns of a single-accumulator strut.
-pub const SINGLE_COLUMNS: usize = 15;
+pub const SINGLE_COLUMNS: usize = 17;
+
+/// Velocity below which the damping force fades to zero, m/s: `F_d = P_v v / (v^2 + v_e^2)`
+/// stays finite at rest, where the valves may still pass flow between the accumulators.
+pub const DAMPING_FADE_M_S: f64 = 1e-5;
 
 /// The output columns of a strut with `accumulators` accumulators.
 pub fn output_columns(
@@ -68,6 +75,26 @@ pub fn output_columns(
 }
 
 impl StepOutput {
+    /// Fills the dissipation columns and splits the force without friction into its
+    /// dissipative and conservative parts, from the valve drops, flows and friction already set:
+    ///
+    /// `P_v = sum_i dp_i Q_i`, `F_d = P_v v / (v^2 + v_e^2)` (so that `F_d v = P_v` but at rest),
+    /// `F_s = F - F_f - F_d`.
+    ///
+    /// Over any motion the work of `F_d` is the valves' dissipation (to the fade below
+    /// [`DAMPING_FADE_M_S`]); in the single layout `F_d = -A dp_valve_1`, the paper's damping
+    /// force.
+    #[inline]
+    pub(crate) fn split_force(&mut self) {
+        self.valve_power_1_w = self.dp_valve_1_pa * self.q_1_m3_s;
+        self.valve_power_2_w = self.dp_valve_2_pa * self.q_2_m3_s;
+        self.friction_power_w = self.friction_n * self.velocity_m_s;
+        let v = self.velocity_m_s;
+        let power = self.valve_power_1_w + self.valve_power_2_w;
+        self.damping_force_n = power * v / (v * v + DAMPING_FADE_M_S * DAMPING_FADE_M_S);
+        self.spring_force_n = self.force_n - self.friction_n - self.damping_force_n;
+    }
+
     /// The first output column whose value is not finite, as a step error at `time_s`.
     pub fn check_finite(&self, time_s: f64) -> Result<(), crate::error::StepError> {
         let values = self.values();

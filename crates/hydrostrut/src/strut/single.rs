@@ -64,10 +64,9 @@ impl SingleStrut {
     /// The outputs of a state whose pressure has been checked.
     #[inline]
     fn outputs(&self, s: &SingleState, input: &StrutInput, dp: f64) -> StepOutput {
-        let mut o = self
-            .cylinder
-            .output(&s.cylinder, input, s.branch.gas.pressure_pa);
+        let mut o = self.cylinder.output(&s.cylinder, input);
         self.branch.output(&s.branch, dp, input.current_1_a, &mut o);
+        o.split_force();
         o
     }
 }
