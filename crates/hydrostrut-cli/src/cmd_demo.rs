@@ -45,6 +45,11 @@ pub fn run(a: DemoArgs) -> Result<()> {
         "{:<22} {:>8} {:>12} {:>12} {:>12} {:>12}",
         "scenario", "steps", "F min (N)", "F max (N)", "T max (K)", "p max (MPa)"
     );
+    let p_atm = crate::config_file::load(a.config.as_deref())?
+        .0
+        .strut
+        .atmospheric_pressure_pa;
+    let mut balances = Vec::new();
     for (name, title, series) in scenarios {
         write_series(&a.out.join(format!("{name}_input.csv")), &series)?;
         let rows = simulate_to_csv(
@@ -72,6 +77,10 @@ pub fn run(a: DemoArgs) -> Result<()> {
             rows.len(),
             pmax / 1e6
         );
+        balances.push((name, hydrostrut_lab::energy::balance(&rows, p_atm)));
+    }
+    for (name, b) in &balances {
+        print_balance(name, b);
     }
     full_layout(&a)?;
     println!("wrote CSVs and plots to {}", a.out.display());
@@ -153,6 +162,10 @@ fn full_layout(a: &DemoArgs) -> Result<()> {
         stop.p_gas_1_pa - stop.p_gas_2_pa,
         end.p_gas_1_pa - end.p_gas_2_pa
     );
+    print_balance(
+        name,
+        &hydrostrut_lab::energy::balance(&rows, cfg.strut.atmospheric_pressure_pa),
+    );
     println!("full layout spring characteristics:");
     let n = strut.accumulators();
     write_spring(
@@ -169,4 +182,16 @@ fn full_layout(a: &DemoArgs) -> Result<()> {
         "sine of 50 mm",
     )?;
     Ok(())
+}
+
+/// One line of a scenario's first-law balance.
+fn print_balance(name: &str, b: &hydrostrut_lab::energy::EnergyBalance) {
+    println!(
+        "{name}: energy: work {:.3} J = dissipated {:.3} J + heat {:.3} J + stored {:.3} J (gap {:.1e} of the work done)",
+        b.work_j,
+        b.dissipated_j,
+        b.heat_j,
+        b.stored_change_j,
+        b.gap_j().abs() / b.work_done_j.max(f64::MIN_POSITIVE)
+    );
 }

@@ -15,4 +15,5 @@
 pub mod bench;
 pub mod characterise;
 pub mod compare;
+pub mod energy;
 pub mod fit;

@@ -114,4 +114,37 @@ impl Accumulator {
             ),
         }
     }
+
+    /// The gas's internal energy `U = m u(T, v)`, J, and the heat flow from the gas to the
+    /// surroundings `m c_v (T - T_s) / tau`, W (0 for `tau = inf`; for `tau = 0`, where the
+    /// gas is held at `T_s`, the heat flow follows the work and is reported as 0). The real-gas
+    /// `c_v` comes from the state's carried evaluation when it has one.
+    pub fn energy(&self, s: &GasState) -> (f64, f64) {
+        let (t, v) = (s.temperature_k, s.specific_volume_m3_kg);
+        let cv0 = match self.gas.ideal_table {
+            Some(table) => table.eval3(t).0,
+            None => self.gas.ideal.cv0(t),
+        };
+        let cv_res = match &s.carry {
+            Some(c) if c.point.specific_volume_m3_kg == v => {
+                let g = &c.point;
+                let r = g.temperature_k / t;
+                (g.cv_j_kg_k - g.cv0_j_kg_k) * r * r * r
+            }
+            _ => self.gas.bwr.eval(t, v).cv_residual,
+        };
+        let u0 = match self.gas.ideal_table {
+            Some(table) => table.energy(t),
+            None => self.gas.ideal.energy_integral(t),
+        };
+        let m = self.mass_kg;
+        let u = m * (u0 + self.gas.bwr.u_residual_athermal(v) - 0.5 * cv_res * t);
+        let tau = self.params.thermal_time_constant_s;
+        let heat = if tau > 0.0 && tau.is_finite() {
+            m * (cv0 + cv_res) * (t - self.params.ambient_temperature_k) / tau
+        } else {
+            0.0
+        };
+        (u, heat)
+    }
 }

@@ -16,6 +16,8 @@
 //! c_v - c_v0 = 6 / T^3 (C0 / v - c / gamma) + 3 c / T^3 (2 / gamma + 1 / v^2) e
 //! s - s_ideal = -(B0 R + 2 C0 / T^3) / v - b R / (2 v^2) - 2 c / T^3 I(v)
 //! I(v) = -(1 - e) / gamma + e / (2 v^2)
+//! u - u_ideal = integral_inf^v (T (dP/dT)_v - P) dv'
+//!             = -A0 / v - a / (2 v^2) + a alpha / (5 v^5) - 3 C0 / (T^2 v) - 3 c / T^2 I(v)
 //! ```
 //!
 //! where `g = gamma / v^2` and `e = exp(-g)`. The paper's Eq. (4) prints `(2/gamma - 1/v^2)`; the
@@ -185,6 +187,26 @@ impl BwrConstants {
 }
 
 impl BwrConstants {
+    /// Real-gas part of the specific internal energy, `u - u_ideal`, J/kg, at `t` (K) and `v`
+    /// (m3/kg): zero in the dilute limit.
+    pub fn u_residual(&self, t: f64, v: f64) -> f64 {
+        let iv = 1.0 / v;
+        let iv2 = iv * iv;
+        let e = (-self.gamma * iv2).exp();
+        let i = -(1.0 - e) / self.gamma + 0.5 * e * iv2;
+        let it2 = 1.0 / (t * t);
+        self.u_residual_athermal(v) - 3.0 * self.c0 * it2 * iv - 3.0 * self.c * it2 * i
+    }
+
+    /// The part of [`BwrConstants::u_residual`] that does not depend on temperature, J/kg: the
+    /// rest is `-(c_v - c_v0) T / 2` (both scale as `1/T^2` at fixed `v`).
+    #[inline]
+    pub fn u_residual_athermal(&self, v: f64) -> f64 {
+        let iv = 1.0 / v;
+        let iv2 = iv * iv;
+        -self.a0 * iv - 0.5 * self.a * iv2 + 0.2 * self.a * self.alpha * iv2 * iv2 * iv
+    }
+
     /// `(d2P/dT2)_v`, Pa/K2: `-6 C0 / (T^4 v^2) + 6 c (1 + g) e / (v^3 T^4)`.
     #[inline]
     pub fn d2p_dt2(&self, t: f64, v: f64) -> f64 {
@@ -287,6 +309,39 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn internal_energy_residual_has_the_derivatives_of_the_pressure() {
+        // (du/dT)_v = c_v - c_v0 and (du/dv)_T = T (dP/dT)_v - P, by finite differences
+        let c = BwrConstants::nitrogen();
+        for (t, rho) in [
+            (293.15, 50.0),
+            (293.15, 200.0),
+            (400.0, 150.0),
+            (250.0, 250.0),
+        ] {
+            let v = 1.0 / rho;
+            let p = c.eval(t, v);
+            let ht = 1e-5 * t;
+            let du_dt = (c.u_residual(t + ht, v) - c.u_residual(t - ht, v)) / (2.0 * ht);
+            assert!(
+                (du_dt - p.cv_residual).abs() < 1e-6 * p.cv_residual.abs().max(1.0),
+                "{t} {rho}: {du_dt} vs {}",
+                p.cv_residual
+            );
+            let hv = 1e-5 * v;
+            let du_dv = (c.u_residual(t, v + hv) - c.u_residual(t, v - hv)) / (2.0 * hv);
+            let expect = t * p.dp_dt - p.pressure;
+            assert!(
+                (du_dv / expect - 1.0).abs() < 1e-6,
+                "{t} {rho}: {du_dv} vs {expect}"
+            );
+            // the split used by the accumulator
+            let split = c.u_residual_athermal(v) - 0.5 * p.cv_residual * t;
+            assert!((split - c.u_residual(t, v)).abs() < 1e-9 * c.u_residual(t, v).abs());
+        }
+        assert!(c.u_residual(300.0, 1e6).abs() < 1e-3);
     }
 
     #[test]

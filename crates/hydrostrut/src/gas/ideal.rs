@@ -6,7 +6,14 @@
 //! y = N9 / T,    c_v0 = c_p0 - R        (the paper's Eq. 5)
 //! ```
 //!
-//! The entropy of the ideal gas needs `integral c_v0 / T dT`, which is analytic:
+//! The internal energy needs `integral c_v0 dT`, the entropy `integral c_v0 / T dT`; both are
+//! analytic:
+//!
+//! ```text
+//! integral c_p0 / R dT = -N1/(2T^2) - N2/T + N3 ln T + N4 T + N5 T^2/2 + N6 T^3/3 + N7 T^4/4
+//!                        + N8 N9 / (e^y - 1)
+//! ```
+//!
 //!
 //! ```text
 //! integral c_p0 / (R T) dT = -N1/(3T^3) - N2/(2T^2) - N3/T + N4 ln T + N5 T + N6 T^2/2
@@ -67,6 +74,20 @@ impl IdealHeatCapacity {
         self.cp0(t) - self.r
     }
 
+    /// `integral c_v0 dT` up to `t` (K), J/kg, with an arbitrary constant: the ideal-gas part of
+    /// the specific internal energy.
+    #[inline]
+    pub fn energy_integral(&self, t: f64) -> f64 {
+        let n = &self.n;
+        let y = n[8] / t;
+        let inv = 1.0 / t;
+        let f = -n[0] * inv * inv / 2.0 - n[1] * inv
+            + n[2] * t.ln()
+            + t * ((n[3] - 1.0) + t * (n[4] / 2.0 + t * (n[5] / 3.0 + t * n[6] / 4.0)))
+            + n[7] * n[8] / y.exp_m1();
+        self.r * f
+    }
+
     /// `integral c_v0 / T dT` up to `t` (K), J/(kg K), with an arbitrary constant.
     #[inline]
     pub fn entropy_integral(&self, t: f64) -> f64 {
@@ -85,6 +106,20 @@ impl IdealHeatCapacity {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn energy_integral_derivative_is_cv0() {
+        let c = IdealHeatCapacity::nitrogen(296.8);
+        for t in [150.0, 293.15, 400.0, 800.0] {
+            let h = 1e-5 * t;
+            let d = (c.energy_integral(t + h) - c.energy_integral(t - h)) / (2.0 * h);
+            assert!(
+                (d / c.cv0(t) - 1.0).abs() < 1e-8,
+                "{t}: {d} vs {}",
+                c.cv0(t)
+            );
+        }
+    }
 
     #[test]
     fn entropy_integral_derivative_is_cv0_over_t() {
@@ -119,8 +154,8 @@ mod tests {
 pub struct IdealTable {
     t0: f64,
     h: f64,
-    /// `[c_v0, dc_v0/dT, integral, c_v0 / T]` per node.
-    nodes: Vec<[f64; 4]>,
+    /// `[c_v0, dc_v0/dT, integral c_v0/T, c_v0 / T, integral c_v0]` per node.
+    nodes: Vec<[f64; 5]>,
     source: IdealHeatCapacity,
 }
 
@@ -140,7 +175,7 @@ impl IdealTable {
                 let d = 1e-3;
                 let dcv = (c.cv0(t + d) - c.cv0(t - d)) / (2.0 * d);
                 let cv = c.cv0(t);
-                [cv, dcv, c.entropy_integral(t), cv / t]
+                [cv, dcv, c.entropy_integral(t), cv / t, c.energy_integral(t)]
             })
             .collect();
         Self {
@@ -200,6 +235,21 @@ impl IdealTable {
         )
     }
 
+    /// `integral c_v0 dT` at `t` (K), J/kg (the ideal-gas internal energy, arbitrary constant):
+    /// Hermite with the exact slope `c_v0` inside the table, the correlation outside.
+    #[inline]
+    pub fn energy(&self, t: f64) -> f64 {
+        let s = (t - self.t0) / self.h;
+        if !(s >= 0.0 && s < (self.nodes.len() - 1) as f64) {
+            return self.source.energy_integral(t);
+        }
+        let k = s as usize;
+        let x = s - k as f64;
+        let (a, b) = (&self.nodes[k], &self.nodes[k + 1]);
+        let w = crate::interp::hermite::basis(x);
+        w.h[0] * a[4] + w.d[0] * self.h * a[0] + w.h[1] * b[4] + w.d[1] * self.h * b[0]
+    }
+
     /// `(c_v0, integral c_v0/T dT)` at `t` (K): from the table inside its range, from the
     /// correlation outside.
     #[inline]
@@ -212,6 +262,20 @@ impl IdealTable {
 #[cfg(test)]
 mod table_tests {
     use super::*;
+
+    #[test]
+    fn tabulated_energy_matches_the_correlation() {
+        let c = IdealHeatCapacity::nitrogen(296.8);
+        let t = IdealTable::new(c);
+        for k in 0..1000 {
+            let temp = 101.0 + 0.8917 * k as f64;
+            let (a, b) = (t.energy(temp), c.energy_integral(temp));
+            assert!(
+                (a - b).abs() < 1e-9 * b.abs().max(1e3),
+                "{temp}: {a} vs {b}"
+            );
+        }
+    }
 
     #[test]
     fn table_matches_the_correlation() {

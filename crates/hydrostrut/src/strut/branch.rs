@@ -209,11 +209,15 @@ impl Branch {
         s: &BranchState,
         dp_pa: f64,
         current_cmd_a: f64,
+        p_atm: f64,
         o: &mut super::StepOutput,
     ) {
         let gas = &s.gas;
         let v_gas = self.acc.gas_volume_m3(gas);
         let i_eff = self.valve.physical_current(s.damping_current_a);
+        let (internal, heat) = self.acc.energy(gas);
+        let dp_oil = gas.pressure_pa - p_atm;
+        o.oil_energy_j += 0.5 * self.kappa_m3_pa * dp_oil * dp_oil;
         if self.number == 1 {
             o.p_gas_1_pa = gas.pressure_pa;
             o.t_gas_1_k = gas.temperature_k;
@@ -223,6 +227,8 @@ impl Branch {
             o.current_eff_1_a = i_eff;
             o.q_1_m3_s = s.flow_m3_s;
             o.oil_received_1_m3 = s.oil_received_m3;
+            o.gas_internal_energy_1_j = internal;
+            o.heat_loss_1_w = heat;
         } else {
             o.p_gas_2_pa = gas.pressure_pa;
             o.t_gas_2_k = gas.temperature_k;
@@ -232,6 +238,8 @@ impl Branch {
             o.current_eff_2_a = i_eff;
             o.q_2_m3_s = s.flow_m3_s;
             o.oil_received_2_m3 = s.oil_received_m3;
+            o.gas_internal_energy_2_j = internal;
+            o.heat_loss_2_w = heat;
         }
     }
 }

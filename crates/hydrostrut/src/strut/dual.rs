@@ -66,8 +66,9 @@ impl DualStrut {
             input.velocity_m_s,
         )?;
         let mut o = self.cylinder.output(&s.cylinder, input);
-        self.branches[0].output(&s.branches[0], dp[0], input.current_1_a, &mut o);
-        self.branches[1].output(&s.branches[1], dp[1], input.current_2_a, &mut o);
+        let p_atm = self.cylinder.p_atm;
+        self.branches[0].output(&s.branches[0], dp[0], input.current_1_a, p_atm, &mut o);
+        self.branches[1].output(&s.branches[1], dp[1], input.current_2_a, p_atm, &mut o);
         o.equilibrium_error_pa = error_pa;
         o.split_force();
         // every output follows from the force, the pressures and the gas states: checked every

@@ -41,6 +41,9 @@ outputs! {
     q_1_m3_s, "m3/s", "flow through valve 1 into accumulator 1";
     valve_power_1_w, "W", "power dissipated in valve 1, dp_valve_1 q_1 (never negative)";
     friction_power_w, "W", "power dissipated by friction, friction v (never negative)";
+    heat_loss_1_w, "W", "heat flow from the gas of accumulator 1 to the surroundings, m c_v (T - T_s) / tau";
+    gas_internal_energy_1_j, "J", "internal energy of the gas of accumulator 1, m u(T, v) (real gas; arbitrary zero)";
+    oil_energy_j, "J", "elastic energy of the compressed accumulator oil, sum kappa_i (P_i - p_atm)^2 / 2";
     p_gas_2_pa, "Pa", "gas pressure of accumulator 2, absolute";
     t_gas_2_k, "K", "gas temperature of accumulator 2";
     v_gas_2_m3, "m3", "gas volume of accumulator 2";
@@ -49,6 +52,8 @@ outputs! {
     current_eff_2_a, "A", "effective current of valve 2 after its response delay";
     q_2_m3_s, "m3/s", "flow through valve 2 into accumulator 2";
     valve_power_2_w, "W", "power dissipated in valve 2, dp_valve_2 q_2 (never negative)";
+    heat_loss_2_w, "W", "heat flow from the gas of accumulator 2 to the surroundings";
+    gas_internal_energy_2_j, "J", "internal energy of the gas of accumulator 2, m u(T, v)";
     equilibrium_error_pa, "Pa", "flow-split equilibrium error |(P1 + dp_V1) - (P2 + dp_V2)|";
     oil_displaced_m3, "m3", "oil displaced by the piston since the start";
     oil_received_1_m3, "m3", "oil received by accumulator 1 since the start";
@@ -57,7 +62,7 @@ outputs! {
 }
 
 /// Number of output columns of a single-accumulator strut.
-pub const SINGLE_COLUMNS: usize = 17;
+pub const SINGLE_COLUMNS: usize = 20;
 
 /// Velocity below which the damping force fades to zero, m/s: `F_d = P_v v / (v^2 + v_e^2)`
 /// stays finite at rest, where the valves may still pass flow between the accumulators.

@@ -65,7 +65,13 @@ impl SingleStrut {
     #[inline]
     fn outputs(&self, s: &SingleState, input: &StrutInput, dp: f64) -> StepOutput {
         let mut o = self.cylinder.output(&s.cylinder, input);
-        self.branch.output(&s.branch, dp, input.current_1_a, &mut o);
+        self.branch.output(
+            &s.branch,
+            dp,
+            input.current_1_a,
+            self.cylinder.p_atm,
+            &mut o,
+        );
         o.split_force();
         o
     }
