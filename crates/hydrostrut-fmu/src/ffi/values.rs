@@ -4,19 +4,24 @@ use super::{fmi2Status, registry, with, FMI2_OK};
 use crate::instance::Saved;
 use std::ffi::{c_char, c_int, c_uint, c_void};
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(
+/// `fmi2Get<Type>`: every value of `vr` through `get`, or the first failure logged.
+///
+/// # Safety
+/// `vr` and `value` must point to `nvr` elements (the importer's arrays).
+unsafe fn get_values<T>(
     c: *mut c_void,
     vr: *const c_uint,
     nvr: usize,
-    value: *mut f64,
+    value: *mut T,
+    name: &str,
+    get: impl Fn(&mut crate::instance::Instance, u32) -> Result<T, String>,
 ) -> fmi2Status {
     with(c, |i| {
         if nvr == 0 {
             return FMI2_OK;
         }
         if vr.is_null() || value.is_null() {
-            return i.fail("fmi2GetReal: null vr or value array");
+            return i.fail(&format!("{name}: null vr or value array"));
         }
         // SAFETY: the importer passes arrays of nvr elements.
         let (vr, value) = unsafe {
@@ -26,13 +31,59 @@ pub unsafe extern "C" fn fmi2GetReal(
             )
         };
         for (r, v) in vr.iter().zip(value.iter_mut()) {
-            match i.instance.get_real(*r) {
+            match get(&mut i.instance, *r) {
                 Ok(x) => *v = x,
-                Err(e) => return i.fail(&format!("fmi2GetReal: {e}")),
+                Err(e) => return i.fail(&format!("{name}: {e}")),
             }
         }
         FMI2_OK
     })
+}
+
+/// `fmi2Set<Type>`: every value of `vr` through `set`, or the first failure logged.
+///
+/// # Safety
+/// `vr` and `value` must point to `nvr` elements (the importer's arrays).
+unsafe fn set_values<T: Copy>(
+    c: *mut c_void,
+    vr: *const c_uint,
+    nvr: usize,
+    value: *const T,
+    name: &str,
+    set: impl Fn(&mut crate::instance::Instance, u32, T) -> Result<(), String>,
+) -> fmi2Status {
+    with(c, |i| {
+        if nvr == 0 {
+            return FMI2_OK;
+        }
+        if vr.is_null() || value.is_null() {
+            return i.fail(&format!("{name}: null vr or value array"));
+        }
+        // SAFETY: the importer passes arrays of nvr elements.
+        let (vr, value) = unsafe {
+            (
+                std::slice::from_raw_parts(vr, nvr),
+                std::slice::from_raw_parts(value, nvr),
+            )
+        };
+        for (r, v) in vr.iter().zip(value) {
+            if let Err(e) = set(&mut i.instance, *r, *v) {
+                return i.fail(&format!("{name}: {e}"));
+            }
+        }
+        FMI2_OK
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: *mut c_void,
+    vr: *const c_uint,
+    nvr: usize,
+    value: *mut f64,
+) -> fmi2Status {
+    // SAFETY: the importer's arrays of nvr elements.
+    unsafe { get_values(c, vr, nvr, value, "fmi2GetReal", |i, r| i.get_real(r)) }
 }
 
 #[no_mangle]
@@ -42,27 +93,8 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const f64,
 ) -> fmi2Status {
-    with(c, |i| {
-        if nvr == 0 {
-            return FMI2_OK;
-        }
-        if vr.is_null() || value.is_null() {
-            return i.fail("fmi2SetReal: null vr or value array");
-        }
-        // SAFETY: the importer passes arrays of nvr elements.
-        let (vr, value) = unsafe {
-            (
-                std::slice::from_raw_parts(vr, nvr),
-                std::slice::from_raw_parts(value, nvr),
-            )
-        };
-        for (r, v) in vr.iter().zip(value) {
-            if let Err(e) = i.instance.set_real(*r, *v) {
-                return i.fail(&format!("fmi2SetReal: {e}"));
-            }
-        }
-        FMI2_OK
-    })
+    // SAFETY: the importer's arrays of nvr elements.
+    unsafe { set_values(c, vr, nvr, value, "fmi2SetReal", |i, r, v| i.set_real(r, v)) }
 }
 
 #[no_mangle]
@@ -72,28 +104,8 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut c_int,
 ) -> fmi2Status {
-    with(c, |i| {
-        if nvr == 0 {
-            return FMI2_OK;
-        }
-        if vr.is_null() || value.is_null() {
-            return i.fail("fmi2GetInteger: null vr or value array");
-        }
-        // SAFETY: the importer passes arrays of nvr elements.
-        let (vr, value) = unsafe {
-            (
-                std::slice::from_raw_parts(vr, nvr),
-                std::slice::from_raw_parts_mut(value, nvr),
-            )
-        };
-        for (r, v) in vr.iter().zip(value.iter_mut()) {
-            match i.instance.get_integer(*r) {
-                Ok(x) => *v = x,
-                Err(e) => return i.fail(&format!("fmi2GetInteger: {e}")),
-            }
-        }
-        FMI2_OK
-    })
+    // SAFETY: the importer's arrays of nvr elements.
+    unsafe { get_values(c, vr, nvr, value, "fmi2GetInteger", |i, r| i.get_integer(r)) }
 }
 
 #[no_mangle]
@@ -103,27 +115,12 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const c_int,
 ) -> fmi2Status {
-    with(c, |i| {
-        if nvr == 0 {
-            return FMI2_OK;
-        }
-        if vr.is_null() || value.is_null() {
-            return i.fail("fmi2SetInteger: null vr or value array");
-        }
-        // SAFETY: the importer passes arrays of nvr elements.
-        let (vr, value) = unsafe {
-            (
-                std::slice::from_raw_parts(vr, nvr),
-                std::slice::from_raw_parts(value, nvr),
-            )
-        };
-        for (r, v) in vr.iter().zip(value) {
-            if let Err(e) = i.instance.set_integer(*r, *v) {
-                return i.fail(&format!("fmi2SetInteger: {e}"));
-            }
-        }
-        FMI2_OK
-    })
+    // SAFETY: the importer's arrays of nvr elements.
+    unsafe {
+        set_values(c, vr, nvr, value, "fmi2SetInteger", |i, r, v| {
+            i.set_integer(r, v)
+        })
+    }
 }
 
 macro_rules! no_variables_of_type {
