@@ -121,9 +121,9 @@ impl Accumulator {
     /// `c_v` comes from the state's carried evaluation when it has one.
     pub fn energy(&self, s: &GasState) -> (f64, f64) {
         let (t, v) = (s.temperature_k, s.specific_volume_m3_kg);
-        let cv0 = match self.gas.ideal_table {
-            Some(table) => table.eval3(t).0,
-            None => self.gas.ideal.cv0(t),
+        let (cv0, u0) = match self.gas.ideal_table {
+            Some(table) => table.cv0_and_energy(t),
+            None => (self.gas.ideal.cv0(t), self.gas.ideal.energy_integral(t)),
         };
         let cv_res = match &s.carry {
             Some(c) if c.point.specific_volume_m3_kg == v => {
@@ -132,10 +132,6 @@ impl Accumulator {
                 (g.cv_j_kg_k - g.cv0_j_kg_k) * r * r * r
             }
             _ => self.gas.bwr.eval(t, v).cv_residual,
-        };
-        let u0 = match self.gas.ideal_table {
-            Some(table) => table.energy(t),
-            None => self.gas.ideal.energy_integral(t),
         };
         let m = self.mass_kg;
         let u = m * (u0 + self.gas.bwr.u_residual_athermal(v) - 0.5 * cv_res * t);

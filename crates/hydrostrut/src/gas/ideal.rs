@@ -239,15 +239,25 @@ impl IdealTable {
     /// Hermite with the exact slope `c_v0` inside the table, the correlation outside.
     #[inline]
     pub fn energy(&self, t: f64) -> f64 {
+        self.cv0_and_energy(t).1
+    }
+
+    /// `(c_v0, integral c_v0 dT)` at `t` (K) in one look-up (the energy audit of a step).
+    #[inline]
+    pub fn cv0_and_energy(&self, t: f64) -> (f64, f64) {
         let s = (t - self.t0) / self.h;
         if !(s >= 0.0 && s < (self.nodes.len() - 1) as f64) {
-            return self.source.energy_integral(t);
+            return (self.source.cv0(t), self.source.energy_integral(t));
         }
         let k = s as usize;
         let x = s - k as f64;
         let (a, b) = (&self.nodes[k], &self.nodes[k + 1]);
         let w = crate::interp::hermite::basis(x);
-        w.h[0] * a[4] + w.d[0] * self.h * a[0] + w.h[1] * b[4] + w.d[1] * self.h * b[0]
+        let (h10, h11) = (w.d[0] * self.h, w.d[1] * self.h);
+        (
+            w.h[0] * a[0] + h10 * a[1] + w.h[1] * b[0] + h11 * b[1],
+            w.h[0] * a[4] + h10 * a[0] + w.h[1] * b[4] + h11 * b[0],
+        )
     }
 
     /// `(c_v0, integral c_v0/T dT)` at `t` (K): from the table inside its range, from the
