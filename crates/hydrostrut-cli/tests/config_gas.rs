@@ -22,16 +22,7 @@ fn config_prints_commented_toml_with_units() {
     assert!(text.contains("[Pa]") && text.contains("[m3]"));
     // and it runs as a configuration
     d.write("c.toml", &text);
-    d.run(&[
-        "input",
-        "sine",
-        "--amplitude",
-        "0.02",
-        "--frequency",
-        "1",
-        "--output",
-        "in.csv",
-    ]);
+    d.sine_input();
     d.ok(&[
         "simulate", "--config", "c.toml", "--input", "in.csv", "--output", "out.csv",
     ]);
@@ -76,16 +67,7 @@ fn configuration_errors_name_the_field() {
         text.replace("charge_volume_m3 = 0.00016", "charge_volume_m3 = -1.0"),
     )
     .unwrap();
-    d.run(&[
-        "input",
-        "sine",
-        "--amplitude",
-        "0.02",
-        "--frequency",
-        "1",
-        "--output",
-        "in.csv",
-    ]);
+    d.sine_input();
     let o = d.run(&[
         "simulate", "--config", "c.toml", "--input", "in.csv", "--output", "o.csv",
     ]);
@@ -249,16 +231,7 @@ fn the_papers_spline_is_usable_where_it_can_be_and_says_what_is_doubtful() {
 #[test]
 fn values_the_model_cannot_use_are_refused_naming_the_key() {
     let d = Dir::new();
-    d.run(&[
-        "input",
-        "sine",
-        "--amplitude",
-        "0.02",
-        "--frequency",
-        "1",
-        "--output",
-        "in.csv",
-    ]);
+    d.sine_input();
     let full = String::from_utf8(d.run(&["config", "--layout", "full"]).stdout).unwrap();
     let set = |key: &str, value: &str| {
         full.lines()

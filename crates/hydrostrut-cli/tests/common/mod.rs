@@ -39,6 +39,21 @@ impl Dir {
         o
     }
 
+    /// Writes the plain input of many tests into `in.csv`: a 20 mm, 1 Hz sine at 0 A.
+    #[allow(dead_code)] // not every test file uses it
+    pub fn sine_input(&self) {
+        self.ok(&[
+            "input",
+            "sine",
+            "--amplitude",
+            "0.02",
+            "--frequency",
+            "1",
+            "--output",
+            "in.csv",
+        ]);
+    }
+
     /// Writes `text` into the file `name` of the folder.
     pub fn write(&self, name: &str, text: impl AsRef<[u8]>) {
         std::fs::write(self.path().join(name), text).unwrap()
