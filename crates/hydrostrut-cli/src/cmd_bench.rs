@@ -56,28 +56,22 @@ pub fn run(a: BenchArgs) -> Result<()> {
     // `hydrostrut simulate` does (to a sink: no disk), per row and against the step alone
     let s = strut(Layout::Single, SplitMethod::Brent);
     let inp = inputs(&s, a.steps);
-    let mut csv = String::from("time_s,displacement_m,velocity_m_s,current_1_a\n");
+    let mut csv = b"time_s,displacement_m,velocity_m_s,current_1_a\n".to_vec();
+    let mut row = crate::number::Row::new(4);
     for (k, i) in inp.iter().enumerate() {
-        let mut row = String::new();
-        for (j, v) in [
+        row.clear();
+        for v in [
             k as f64 * DT_S,
             i.displacement_m,
             i.velocity_m_s,
             i.current_1_a,
-        ]
-        .iter()
-        .enumerate()
-        {
-            if j > 0 {
-                row.push(',');
-            }
-            crate::number::push_num(&mut row, *v);
+        ] {
+            row.push(v);
         }
-        csv.push_str(&row);
-        csv.push('\n');
+        csv.extend_from_slice(row.line());
     }
     let start = std::time::Instant::now();
-    let rows = crate::cmd_simulate::stream_run(&s, csv.as_bytes(), "bench", std::io::sink())?;
+    let rows = crate::cmd_simulate::stream_run(&s, &csv[..], "bench", std::io::sink())?;
     let ns_per_row = start.elapsed().as_secs_f64() * 1e9 / rows as f64;
     let single = results[0]["ns_per_step"].as_f64().unwrap_or(f64::NAN);
     if a.json {

@@ -69,27 +69,8 @@ fn copy_short(dst: &mut [u8], s: &[u8]) {
     }
 }
 
-/// `v` as the CSV files write it (see the module doc).
-///
-/// ```text
-/// num(0.4) == "0.4"; num(-0.0) == "0"; num(5.0) == "5"; num(1.5e21) == "1.5e21"
-/// ```
-pub fn num(v: f64) -> String {
-    let mut s = String::new();
-    push_num(&mut s, v);
-    s
-}
-
-/// Appends [`num`]`(v)` to `line`.
-pub fn push_num(line: &mut String, v: f64) {
-    let mut buf = [0u8; ROOM];
-    let n = format(v, &mut buf);
-    // the bytes are ASCII digits, signs, `.`, `e` and the letters of NaN/inf
-    line.push_str(std::str::from_utf8(&buf[..n]).unwrap_or("NaN"));
-}
-
 /// One CSV row of numbers, built in place: [`Row::push`] each value, then write
-/// [`Row::as_bytes`] (ends in a newline) and [`Row::clear`].
+/// [`Row::line`] (ends in a newline) and [`Row::clear`].
 pub struct Row {
     buf: Vec<u8>,
     len: usize,
@@ -134,7 +115,17 @@ impl Row {
 
 #[cfg(test)]
 mod tests {
-    use super::{num, Row};
+    use super::Row;
+
+    /// One number as a row writes it.
+    fn num(v: f64) -> String {
+        let mut r = Row::new(1);
+        r.push(v);
+        std::str::from_utf8(r.line())
+            .unwrap()
+            .trim_end()
+            .to_string()
+    }
 
     #[test]
     fn numbers_are_short_exact_and_signless_at_zero() {
@@ -180,8 +171,10 @@ mod tests {
                 r.push(v);
             }
             let text = std::str::from_utf8(r.line()).unwrap().to_string();
-            let expected: Vec<String> = values.iter().map(|v| num(*v)).collect();
-            assert_eq!(text, expected.join(",") + "\n");
+            assert_eq!(
+                text,
+                "0,-0.001,0.3333333333333333,123456,-2.5e-310,7,1e300,0\n"
+            );
         }
         // every length of number text, each read back exactly
         let mut x = 1.0f64;
@@ -195,7 +188,6 @@ mod tests {
                     .trim_end()
                     .to_string();
                 assert_eq!(s.parse::<f64>().unwrap(), v, "{s}");
-                assert_eq!(s, num(v));
             }
         }
     }

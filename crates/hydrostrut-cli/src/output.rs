@@ -10,7 +10,7 @@
 //! Temporary files are removed when writing fails, when the rename fails, and on SIGINT,
 //! SIGTERM and SIGHUP ([`install_signal_cleanup`]).
 
-use crate::number::num;
+use crate::number::Row;
 use anyhow::{Context, Result};
 use std::fs::{File, OpenOptions};
 use std::io::{BufWriter, Write};
@@ -303,9 +303,13 @@ pub fn write_csv(path: &Path, header: &[&str], rows: impl Iterator<Item = Vec<f6
     {
         let w = f.writer();
         writeln!(w, "{}", header.join(","))?;
+        let mut line = Row::new(header.len());
         for row in rows {
-            let line: Vec<String> = row.iter().map(|v| num(*v)).collect();
-            writeln!(w, "{}", line.join(","))?;
+            line.clear();
+            for v in row {
+                line.push(v);
+            }
+            w.write_all(line.line())?;
         }
     }
     f.commit()
