@@ -1,4 +1,5 @@
-//! The first law over a run, for both layouts: the work done on the strut equals what the
+//! The first law over a run (`hydrostrut_lab::energy::balance`, which `hydrostrut demo`
+//! prints), for both layouts: the work done on the strut equals what the
 //! valves and friction dissipate, the heat the gas gives off and the change of the stored
 //! energy (gas internal energy, elastic oil energy and the atmosphere's share `p_atm V_gas`,
 //! since pressures are absolute and the rod force uses the gauge pressure):
@@ -8,37 +9,21 @@
 use hydrostrut::config::StrutConfig;
 use hydrostrut::input::{road::Road, signal, InputSeries};
 use hydrostrut::simulate::simulate_collect;
-use hydrostrut::strut::StepOutput;
+use hydrostrut_lab::energy::balance;
 use std::path::Path;
-
-/// Work in, dissipation, heat, stored-energy change, and the work done (sum |F v| dt), J;
-/// integrals by the trapezoidal rule over the steps.
-fn balance(out: &[StepOutput], p_atm: f64) -> (f64, f64, f64, f64, f64) {
-    let stored = |o: &StepOutput| {
-        o.gas_internal_energy_1_j
-            + o.gas_internal_energy_2_j
-            + p_atm * (o.v_gas_1_m3 + o.v_gas_2_m3)
-            + o.oil_energy_j
-    };
-    let (mut w, mut d, mut q, mut abs) = (0.0, 0.0, 0.0, 0.0);
-    for p in out.windows(2) {
-        let (a, b) = (&p[0], &p[1]);
-        let dt = b.time_s - a.time_s;
-        let trap = |f: fn(&StepOutput) -> f64| 0.5 * (f(a) + f(b)) * dt;
-        w += trap(|o| o.force_n * o.velocity_m_s);
-        abs += trap(|o| (o.force_n * o.velocity_m_s).abs());
-        d += trap(|o| o.valve_power_1_w + o.valve_power_2_w + o.friction_power_w);
-        q += trap(|o| o.heat_loss_1_w + o.heat_loss_2_w);
-    }
-    let ds = stored(out.last().unwrap()) - stored(&out[0]);
-    (w, d, q, ds, abs)
-}
 
 fn check(name: &str, cfg: &StrutConfig, s: &InputSeries) {
     let strut = cfg.build(Path::new(".")).unwrap();
     let out = simulate_collect(&strut, s).unwrap();
-    let (w, d, q, ds, abs) = balance(&out, strut.atmospheric_pressure_pa());
-    let gap = w - d - q - ds;
+    let b = balance(&out, strut.atmospheric_pressure_pa());
+    let (w, d, q, ds, abs) = (
+        b.work_j,
+        b.dissipated_j,
+        b.heat_j,
+        b.stored_change_j,
+        b.work_done_j,
+    );
+    let gap = b.gap_j();
     eprintln!(
         "{name}: work {w:.4} J = dissipated {d:.4} + heat {q:.4} + stored {ds:.4} (gap {gap:.3e} J, {:.2e} of the work done {abs:.3} J)",
         gap.abs() / abs
