@@ -91,11 +91,21 @@ fn main() -> ExitCode {
     output::install_signal_cleanup();
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
+        // the reader of a pipe stopped (`... --output - | head`): not an error of ours
+        Err(e) if closed_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::FAILURE
         }
     }
+}
+
+/// Whether `e` comes from writing into a pipe whose reader has gone.
+fn closed_pipe(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+    })
 }
 
 /// An output path option shared by several commands.

@@ -165,3 +165,41 @@ fn an_interrupted_run_leaves_no_temporary_file() {
         assert!(!d.path().join("out.csv").exists());
     }
 }
+
+#[test]
+fn a_reader_that_stops_early_ends_the_run_quietly() {
+    use std::io::BufRead;
+    let d = Dir::new();
+    d.ok(&[
+        "input",
+        "sine",
+        "--amplitude",
+        "0.02",
+        "--frequency",
+        "1",
+        "--cycles",
+        "20",
+        "--output",
+        "in.csv",
+    ]);
+    // `hydrostrut simulate --output - | head -1`: the reader goes after one line
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
+        .args(["simulate", "--input", "in.csv", "--output", "-"])
+        .current_dir(d.path())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = String::new();
+    std::io::BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut first)
+        .unwrap();
+    assert!(first.starts_with("time_s,"), "{first}");
+    let out = child.wait_with_output().unwrap();
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        out.status.success() && !e.contains("error"),
+        "{:?}: {e}",
+        out.status
+    );
+}
