@@ -1,0 +1,151 @@
+//! The controller's parameters: which law, its gains, its sample rate and delay, the spring
+//! state and the damping currents it may use.
+//!
+//! Currents here are damping currents `i_d` (the valve map's current axis: 0 the softest,
+//! rising with damping), the same for a normally-open and a normally-closed valve; the quarter
+//! car turns them into each valve's physical command.
+
+use hydrostrut::params::Bound;
+use serde::{Deserialize, Serialize};
+
+/// Which control law commands the valves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ControllerKind {
+    /// Fixed damping currents.
+    Passive,
+    /// Every physical current zero (power lost): the paper's fail-safe.
+    FailSafe,
+    /// Continuous skyhook: demanded force `-c_sky z_s'` on the body, tracked through the map.
+    Skyhook,
+    /// On-off skyhook: high current when `z_s' (z_s' - z_u') > 0`, low otherwise.
+    SkyhookOnOff,
+    /// Groundhook: demanded force `-c_gnd z_u'` on the wheel, tracked through the map.
+    Groundhook,
+    /// Hybrid: `alpha` skyhook plus `1 - alpha` groundhook, tracked through the map.
+    Hybrid,
+    /// Acceleration-driven damper (Savaresi et al. 2005): high when `z_s'' (z_s' - z_u') > 0`.
+    Add,
+    /// The 4S4 ride/handling switch on the handling signal, with hysteresis.
+    Switch,
+}
+
+hydrostrut::choice_parameter!(
+    ControllerKind,
+    [
+        "passive",
+        "fail_safe",
+        "skyhook",
+        "skyhook_on_off",
+        "groundhook",
+        "hybrid",
+        "add",
+        "switch"
+    ]
+);
+
+/// Which accumulators the strut uses: its four spring characteristics.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SpringState {
+    /// Both accumulators (the softest spring).
+    Both,
+    /// Accumulator 1 alone: valve 2 blocked.
+    Accumulator1,
+    /// Accumulator 2 alone: valve 1 blocked.
+    Accumulator2,
+    /// Every valve blocked: only the oil's compliance (the stiffest).
+    Locked,
+}
+
+hydrostrut::choice_parameter!(
+    SpringState,
+    ["both", "accumulator1", "accumulator2", "locked"]
+);
+
+impl SpringState {
+    /// Every state, softest first for the default full layout.
+    pub const ALL: [SpringState; 4] = [
+        SpringState::Both,
+        SpringState::Accumulator2,
+        SpringState::Accumulator1,
+        SpringState::Locked,
+    ];
+
+    /// Whether valve `k` (0-based) is blocked in this state.
+    pub fn blocks(&self, k: usize) -> bool {
+        match self {
+            SpringState::Both => false,
+            SpringState::Accumulator1 => k == 1,
+            SpringState::Accumulator2 => k == 0,
+            SpringState::Locked => true,
+        }
+    }
+
+    /// The state's name, as in configuration files.
+    pub fn name(&self) -> &'static str {
+        match self {
+            SpringState::Both => "both",
+            SpringState::Accumulator1 => "accumulator1",
+            SpringState::Accumulator2 => "accumulator2",
+            SpringState::Locked => "locked",
+        }
+    }
+}
+
+hydrostrut::parameters! {
+    /// The controller.
+    #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+    #[serde(deny_unknown_fields)]
+    pub struct ControlParams, keys ControlKeys {
+        /// The law.
+        kind: ControllerKind = ControllerKind::Passive, "-", Bound::Any,
+            "control law: passive, fail_safe, skyhook, skyhook_on_off, groundhook, hybrid, add (acceleration-driven damper), switch (4S4 ride/handling)",
+            "passive: fixed currents";
+        /// Sample rate of the controller.
+        rate_hz: f64 = 500.0, "Hz", Bound::Positive,
+            "sample rate of the controller (rounded to a whole number of time steps)",
+            "assumption: 500 Hz, a typical semi-active ECU";
+        /// Delay from a sample to its command reaching the valves.
+        delay_s: f64 = 0.002, "s", Bound::NonNegative,
+            "delay from a sample to its command reaching the valve drivers (rounded to time steps)",
+            "assumption: one sample of computation and communication";
+        /// Spring state (every law but `switch` and `fail_safe`).
+        spring_state: SpringState = SpringState::Both, "-", Bound::Any,
+            "spring state: both, accumulator1, accumulator2, locked",
+            "both accumulators: the 4S4's soft ride spring";
+        /// Damping current of the passive law, and the low current of the others.
+        low_current_a: f64 = 0.0, "A", Bound::NonNegative,
+            "damping current of the passive law, the low state of the on-off laws and the ride mode of the switch; the least the tracking laws command",
+            "0 A: the lowest damping";
+        /// High damping current of the on-off laws, the switch's handling mode, and the most the
+        /// tracking laws command.
+        high_current_a: f64 = 1.2, "A", Bound::NonNegative,
+            "high damping current of the on-off laws and the switch's handling mode; the most the tracking laws command (at most the map's highest current)",
+            "1.2 A: the highest characterised current of the default map";
+        /// Skyhook reference damping `c_sky`.
+        sky_n_s_m: f64 = 4000.0, "N s/m", Bound::NonNegative,
+            "skyhook damping on the body's absolute velocity (at the wheel)",
+            "assumption: about critical damping of 570 kg on its 1.2 Hz spring is 8.6 kN s/m; half of it";
+        /// Groundhook reference damping `c_gnd`.
+        ground_n_s_m: f64 = 2000.0, "N s/m", Bound::NonNegative,
+            "groundhook damping on the wheel's absolute velocity (at the wheel)",
+            "assumption";
+        /// Hybrid weight `alpha` of skyhook against groundhook.
+        hybrid_alpha: f64 = 0.5, "-", Bound::Between(-1e-12, 1.0 + 1e-12),
+            "weight of skyhook in the hybrid law (1: skyhook, 0: groundhook)",
+            "Ahmadian's hybrid control, an even mix";
+        /// Handling indicator above which the switch goes to handling mode.
+        handling_on: f64 = 3.0, "-", Bound::Any,
+            "switch: handling mode when |signal| rises above this (lateral acceleration in m/s2, for example)",
+            "assumption: 0.3 g lateral acceleration";
+        /// Handling indicator below which the switch returns to ride mode.
+        handling_off: f64 = 2.0, "-", Bound::Any,
+            "switch: ride mode again when |signal| falls below this (hysteresis; at most handling_on)",
+            "assumption: 0.2 g";
+        /// Spring state of the switch's handling mode.
+        handling_spring_state: SpringState = SpringState::Accumulator1, "-", Bound::Any,
+            "switch: spring state in handling mode (ride mode uses spring_state)",
+            "the 4S4: the small accumulator alone is the stiff handling spring";
+    }
+}

@@ -1,0 +1,96 @@
+//! The first law over a vehicle run: the work the road does on the tyre against what the
+//! tyre, stops, valves and friction dissipate, the heat the gas gives off and the change of the
+//! stored energy (motion and height of the masses, tyre and stops, the strut's gas and oil):
+//!
+//! ```text
+//! W_road = sum F_t dz_r = D_tyre + D_stop + D_strut + Q + dE
+//! ```
+//!
+//! Work by the trapezoidal rule on the road's displacement, dissipation and heat by the
+//! trapezoidal rule on their rates in time. The masses' discrete kinetic energy
+//! ([`crate::quarter_car`]) balances the trapezoidal work exactly, so the gap left is the
+//! quadrature of the tyre, stops and strut: second order in the step.
+
+use crate::quarter_car::CarOutput;
+use serde::Serialize;
+
+/// The balance's terms so far, J.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct EnergyBalance {
+    /// Work done by the road on the tyre.
+    pub road_work_j: f64,
+    /// Dissipated by the tyre's damping.
+    pub tyre_dissipated_j: f64,
+    /// Dissipated by the end stops.
+    pub stop_dissipated_j: f64,
+    /// Dissipated by the valves and friction of the strut (or a linear damper).
+    pub strut_dissipated_j: f64,
+    /// Heat given off by the gas.
+    pub heat_j: f64,
+    /// Change of the stored energy.
+    pub stored_change_j: f64,
+    /// `sum |F_t dz_r|`: the scale of the balance.
+    pub road_work_done_j: f64,
+}
+
+impl EnergyBalance {
+    /// What the terms leave unexplained, J.
+    pub fn gap_j(&self) -> f64 {
+        self.road_work_j
+            - self.tyre_dissipated_j
+            - self.stop_dissipated_j
+            - self.strut_dissipated_j
+            - self.heat_j
+            - self.stored_change_j
+    }
+
+    /// The gap relative to the work done by the road.
+    pub fn relative_gap(&self) -> f64 {
+        self.gap_j() / self.road_work_done_j
+    }
+}
+
+/// Accumulates the balance step by step, in constant memory.
+#[derive(Debug, Clone)]
+pub struct EnergyAccount {
+    balance: EnergyBalance,
+    first_stored_j: f64,
+    last: CarOutput,
+}
+
+fn stored(o: &CarOutput) -> f64 {
+    o.mechanical_j + o.tyre.energy_j + o.stop.energy_j + o.element.stored_j
+}
+
+impl EnergyAccount {
+    /// The account from the run's first output.
+    pub fn new(first: &CarOutput) -> Self {
+        Self {
+            balance: EnergyBalance::default(),
+            first_stored_j: stored(first),
+            last: *first,
+        }
+    }
+
+    /// Adds the step that ends with `o`.
+    pub fn push(&mut self, o: &CarOutput) {
+        let (a, b) = (&self.last, o);
+        let dt = b.time_s - a.time_s;
+        let trap = |x: f64, y: f64| 0.5 * (x + y) * dt;
+        let w = 0.5 * (a.tyre.force_n + b.tyre.force_n) * (b.road.0 - a.road.0);
+        let e = &mut self.balance;
+        e.road_work_j += w;
+        e.road_work_done_j += w.abs();
+        e.tyre_dissipated_j += trap(a.tyre.dissipation_w, b.tyre.dissipation_w);
+        e.stop_dissipated_j += trap(a.stop.dissipation_w, b.stop.dissipation_w);
+        e.strut_dissipated_j += trap(a.element.dissipation_w, b.element.dissipation_w);
+        e.heat_j += trap(a.element.heat_loss_w, b.element.heat_loss_w);
+        e.stored_change_j = stored(b) - self.first_stored_j;
+        self.last = *o;
+    }
+
+    /// The balance so far.
+    pub fn balance(&self) -> EnergyBalance {
+        self.balance
+    }
+}

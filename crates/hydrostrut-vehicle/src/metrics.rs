@@ -1,0 +1,286 @@
+//! Ride comfort and road holding of a run, accumulated step by step in constant memory:
+//!
+//! - comfort (ISO 2631-1): the `W_k`-weighted body acceleration `a_w` ([`crate::weighting`]),
+//!   its RMS, the vibration dose value `VDV = (integral a_w^4 dt)^(1/4)`, the crest factor
+//!   `max |a_w| / RMS`, the maximum transient vibration value (the largest 1 s running RMS,
+//!   rectangular window);
+//! - road holding: the dynamic tyre load `RMS(F_t - F_static) / F_static`, the least tyre load,
+//!   the time off the ground;
+//! - stroke: travel RMS and extremes, time on each stop;
+//! - energy: what the valves and friction, tyre and stops dissipate, the heat given off;
+//! - the strut: peak gas temperature, statistics of the commanded and effective currents.
+
+use crate::quarter_car::CarOutput;
+use crate::weighting::WkFilter;
+use serde::Serialize;
+
+/// Mean, RMS and extremes of a signal.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Stats {
+    /// Mean.
+    pub mean: f64,
+    /// Root mean square.
+    pub rms: f64,
+    /// Least value.
+    pub min: f64,
+    /// Largest value.
+    pub max: f64,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Moments {
+    n: usize,
+    sum: f64,
+    sum2: f64,
+    min: f64,
+    max: f64,
+}
+
+impl Default for Moments {
+    fn default() -> Self {
+        Self {
+            n: 0,
+            sum: 0.0,
+            sum2: 0.0,
+            min: f64::INFINITY,
+            max: f64::NEG_INFINITY,
+        }
+    }
+}
+
+impl Moments {
+    fn push(&mut self, x: f64) {
+        self.n += 1;
+        self.sum += x;
+        self.sum2 += x * x;
+        self.min = self.min.min(x);
+        self.max = self.max.max(x);
+    }
+    fn stats(&self) -> Stats {
+        let n = self.n.max(1) as f64;
+        Stats {
+            mean: self.sum / n,
+            rms: (self.sum2 / n).sqrt(),
+            min: self.min,
+            max: self.max,
+        }
+    }
+}
+
+/// The metrics of a run; every name carries its unit.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Metrics {
+    /// Duration the metrics cover, s.
+    pub duration_s: f64,
+    /// RMS of the unweighted body acceleration, m/s2.
+    pub body_acceleration_rms_m_s2: f64,
+    /// RMS of the `W_k`-weighted body acceleration, m/s2.
+    pub weighted_rms_m_s2: f64,
+    /// Vibration dose value of the weighted acceleration, m/s1.75.
+    pub vdv_m_s1_75: f64,
+    /// Crest factor of the weighted acceleration, -.
+    pub crest_factor: f64,
+    /// Largest 1 s running RMS of the weighted acceleration (MTVV), m/s2.
+    pub running_rms_max_m_s2: f64,
+    /// Static tyre load, N.
+    pub static_tyre_load_n: f64,
+    /// RMS of the dynamic tyre load over the static load, -.
+    pub dynamic_tyre_load_ratio: f64,
+    /// Least tyre load, N.
+    pub min_tyre_load_n: f64,
+    /// Time the tyre is off the ground, s.
+    pub time_off_ground_s: f64,
+    /// Strut travel from ride height (negative in compression), m.
+    pub travel_m: Stats,
+    /// Time on the bump stop, s.
+    pub time_on_bump_stop_s: f64,
+    /// Time on the rebound stop, s.
+    pub time_on_rebound_stop_s: f64,
+    /// Energy dissipated by the strut's valves and friction (or a linear damper), J.
+    pub strut_dissipated_j: f64,
+    /// Energy dissipated by the tyre, J.
+    pub tyre_dissipated_j: f64,
+    /// Energy dissipated by the stops, J.
+    pub stop_dissipated_j: f64,
+    /// Heat given off by the gas, J.
+    pub heat_j: f64,
+    /// Highest gas temperature of any accumulator, K (`NaN` without a strut).
+    pub peak_gas_temperature_k: f64,
+    /// Commanded physical current of valve 1, A.
+    pub current_cmd_1_a: Stats,
+    /// Commanded physical current of valve 2, A.
+    pub current_cmd_2_a: Stats,
+    /// Effective current of valve 1, A.
+    pub current_eff_1_a: Stats,
+    /// Effective current of valve 2, A.
+    pub current_eff_2_a: Stats,
+}
+
+/// Accumulates [`Metrics`] from the outputs of a run.
+#[derive(Debug, Clone)]
+pub struct MetricsAccount {
+    dt: f64,
+    from_s: f64,
+    static_load: f64,
+    filter: WkFilter,
+    weighted: f64,
+    body: Moments,
+    aw: Moments,
+    aw4: f64,
+    aw_peak: f64,
+    window: Vec<f64>,
+    window_sum: f64,
+    window_at: usize,
+    window_full: bool,
+    running_max: f64,
+    tyre: Moments,
+    min_tyre: f64,
+    off_ground: usize,
+    travel: Moments,
+    bump: usize,
+    rebound: usize,
+    dissipated: [f64; 4],
+    last: Option<CarOutput>,
+    peak_t: f64,
+    currents: [Moments; 4],
+}
+
+impl MetricsAccount {
+    /// An account for a run of step `dt` with static tyre load `static_load_n`, counting from
+    /// `from_s` on.
+    pub fn new(dt: f64, static_load_n: f64, from_s: f64) -> Self {
+        let n = ((1.0 / dt).round() as usize).max(1);
+        Self {
+            dt,
+            from_s,
+            static_load: static_load_n,
+            filter: WkFilter::new(dt),
+            weighted: 0.0,
+            body: Moments::default(),
+            aw: Moments::default(),
+            aw4: 0.0,
+            aw_peak: 0.0,
+            window: vec![0.0; n],
+            window_sum: 0.0,
+            window_at: 0,
+            window_full: false,
+            running_max: 0.0,
+            tyre: Moments::default(),
+            min_tyre: f64::INFINITY,
+            off_ground: 0,
+            travel: Moments::default(),
+            bump: 0,
+            rebound: 0,
+            dissipated: [0.0; 4],
+            last: None,
+            peak_t: f64::NAN,
+            currents: [Moments::default(); 4],
+        }
+    }
+
+    /// The weighted acceleration of the last output pushed, m/s2.
+    pub fn weighted_m_s2(&self) -> f64 {
+        self.weighted
+    }
+
+    /// Adds one output (the filter runs on every output; the statistics from `from_s` on).
+    pub fn push(&mut self, o: &CarOutput) {
+        let a = o.body[2];
+        self.weighted = self.filter.step(a);
+        let last = self.last.replace(*o);
+        if o.time_s < self.from_s - 1e-12 {
+            return;
+        }
+        let aw = self.weighted;
+        self.body.push(a);
+        self.aw.push(aw);
+        self.aw4 += aw.powi(4) * self.dt;
+        self.aw_peak = self.aw_peak.max(aw.abs());
+        // running RMS over the last second
+        let old = self.window[self.window_at];
+        self.window[self.window_at] = aw * aw;
+        self.window_sum += aw * aw - old;
+        self.window_at += 1;
+        if self.window_at == self.window.len() {
+            self.window_at = 0;
+            self.window_full = true;
+            // renew the sum once a window against rounding drift
+            self.window_sum = self.window.iter().sum();
+        }
+        if self.window_full {
+            let ms = (self.window_sum / self.window.len() as f64).max(0.0);
+            self.running_max = self.running_max.max(ms.sqrt());
+        }
+        let ft = o.tyre.force_n;
+        self.tyre.push(ft - self.static_load);
+        self.min_tyre = self.min_tyre.min(ft);
+        self.off_ground += usize::from(ft <= 0.0);
+        self.travel.push(o.travel_m);
+        self.bump += usize::from(o.stop.contact < 0);
+        self.rebound += usize::from(o.stop.contact > 0);
+        if let Some(p) = last {
+            let trap = |x: f64, y: f64| 0.5 * (x + y) * self.dt;
+            self.dissipated[0] += trap(p.element.dissipation_w, o.element.dissipation_w);
+            self.dissipated[1] += trap(p.tyre.dissipation_w, o.tyre.dissipation_w);
+            self.dissipated[2] += trap(p.stop.dissipation_w, o.stop.dissipation_w);
+            self.dissipated[3] += trap(p.element.heat_loss_w, o.element.heat_loss_w);
+        }
+        if let Some(s) = &o.element.strut {
+            let t = if s.v_gas_2_m3 > 0.0 {
+                s.t_gas_1_k.max(s.t_gas_2_k)
+            } else {
+                s.t_gas_1_k
+            };
+            self.peak_t = if self.peak_t.is_nan() {
+                t
+            } else {
+                self.peak_t.max(t)
+            };
+            for (m, v) in self.currents.iter_mut().zip([
+                s.current_cmd_1_a,
+                s.current_cmd_2_a,
+                s.current_eff_1_a,
+                s.current_eff_2_a,
+            ]) {
+                m.push(v);
+            }
+        } else {
+            for (m, v) in
+                self.currents
+                    .iter_mut()
+                    .zip([o.current_cmd_a[0], o.current_cmd_a[1], 0.0, 0.0])
+            {
+                m.push(v);
+            }
+        }
+    }
+
+    /// The metrics so far.
+    pub fn metrics(&self) -> Metrics {
+        let aw = self.aw.stats();
+        Metrics {
+            duration_s: self.aw.n as f64 * self.dt,
+            body_acceleration_rms_m_s2: self.body.stats().rms,
+            weighted_rms_m_s2: aw.rms,
+            vdv_m_s1_75: self.aw4.powf(0.25),
+            crest_factor: self.aw_peak / aw.rms,
+            running_rms_max_m_s2: self.running_max,
+            static_tyre_load_n: self.static_load,
+            dynamic_tyre_load_ratio: self.tyre.stats().rms / self.static_load,
+            min_tyre_load_n: self.min_tyre,
+            time_off_ground_s: self.off_ground as f64 * self.dt,
+            travel_m: self.travel.stats(),
+            time_on_bump_stop_s: self.bump as f64 * self.dt,
+            time_on_rebound_stop_s: self.rebound as f64 * self.dt,
+            strut_dissipated_j: self.dissipated[0],
+            tyre_dissipated_j: self.dissipated[1],
+            stop_dissipated_j: self.dissipated[2],
+            heat_j: self.dissipated[3],
+            peak_gas_temperature_k: self.peak_t,
+            current_cmd_1_a: self.currents[0].stats(),
+            current_cmd_2_a: self.currents[1].stats(),
+            current_eff_1_a: self.currents[2].stats(),
+            current_eff_2_a: self.currents[3].stats(),
+        }
+    }
+}

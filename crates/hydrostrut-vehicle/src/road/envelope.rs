@@ -1,0 +1,112 @@
+//! Tyre enveloping by the moving average of the profile over the contact length `L`
+//! (the "flat plank" of Captain et al. 1979, the simplest of the enveloping models):
+//!
+//! ```text
+//! z_e(s) = (1/L) integral_{s - L/2}^{s + L/2} z(x) dx,   dz_e/ds = (z(s + L/2) - z(s - L/2)) / L
+//! ```
+//!
+//! The average by 16-point Gauss-Legendre quadrature on each half of the contact; the slope is
+//! exact. A step becomes a ramp over the contact length, so the road's rate stays finite.
+
+use super::{Profile, RoadError};
+
+/// Gauss-Legendre nodes and weights on [-1, 1], 8 points.
+const NODES: [f64; 8] = [
+    -0.960_289_856_497_536_3,
+    -0.796_666_477_413_626_7,
+    -0.525_532_409_916_329,
+    -0.183_434_642_495_649_8,
+    0.183_434_642_495_649_8,
+    0.525_532_409_916_329,
+    0.796_666_477_413_626_7,
+    0.960_289_856_497_536_3,
+];
+const WEIGHTS: [f64; 8] = [
+    0.101_228_536_290_376_26,
+    0.222_381_034_453_374_47,
+    0.313_706_645_877_887_3,
+    0.362_683_783_378_362,
+    0.362_683_783_378_362,
+    0.313_706_645_877_887_3,
+    0.222_381_034_453_374_47,
+    0.101_228_536_290_376_26,
+];
+
+/// A profile seen by a tyre of contact length `L`.
+pub struct Enveloped {
+    inner: Box<dyn Profile>,
+    length_m: f64,
+}
+
+impl Enveloped {
+    /// `inner` averaged over `contact_length_m` (positive).
+    pub fn new(inner: Box<dyn Profile>, contact_length_m: f64) -> Result<Self, RoadError> {
+        super::positive("tyre contact_length_m", contact_length_m)?;
+        Ok(Self {
+            inner,
+            length_m: contact_length_m,
+        })
+    }
+}
+
+impl Profile for Enveloped {
+    fn at(&self, s_m: f64) -> (f64, f64) {
+        let half = 0.5 * self.length_m;
+        let mut z = 0.0;
+        // two halves of 8 points each: 16-point composite Gauss-Legendre
+        for centre in [s_m - 0.5 * half, s_m + 0.5 * half] {
+            for (x, w) in NODES.iter().zip(WEIGHTS) {
+                z += w * self.inner.at(centre + 0.5 * half * x).0;
+            }
+        }
+        // each half has Jacobian half/2; the weights sum to 2 per half: mean = sum w z / 4
+        let z = z / 4.0;
+        let slope = (self.inner.at(s_m + half).0 - self.inner.at(s_m - half).0) / self.length_m;
+        (z, slope)
+    }
+
+    fn length_m(&self) -> f64 {
+        self.inner.length_m() - 0.5 * self.length_m
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::road::{Event, EventKind, Events};
+
+    #[test]
+    fn a_step_becomes_a_ramp_over_the_contact_length() {
+        let step = Events::new(vec![Event {
+            kind: EventKind::Step,
+            start_m: 1.0,
+            height_m: 0.1,
+            length_m: 1e-3,
+        }])
+        .unwrap();
+        let e = Enveloped::new(Box::new(step), 0.2).unwrap();
+        // the average of a (nearly) sharp step is a ramp from 0.9 to 1.1 m
+        assert!(e.at(0.85).0.abs() < 1e-12);
+        assert!((e.at(1.0005).0 - 0.05).abs() < 2e-3, "{}", e.at(1.0).0);
+        assert!((e.at(1.2).0 - 0.1).abs() < 1e-12);
+        assert!((e.at(1.05).1 - 0.5).abs() < 1e-9);
+        // a smooth profile is averaged exactly by the quadrature: a sine of wavelength 1 m
+        struct Sine;
+        impl Profile for Sine {
+            fn at(&self, s: f64) -> (f64, f64) {
+                let w = std::f64::consts::TAU;
+                ((w * s).sin(), w * (w * s).cos())
+            }
+            fn length_m(&self) -> f64 {
+                f64::INFINITY
+            }
+        }
+        let l = 0.3;
+        let e = Enveloped::new(Box::new(Sine), l).unwrap();
+        let w = std::f64::consts::TAU;
+        let gain = (w * l / 2.0).sin() / (w * l / 2.0);
+        for s in [0.1, 0.37, 0.9] {
+            assert!((e.at(s).0 - gain * (w * s).sin()).abs() < 1e-12);
+        }
+    }
+}

@@ -1,0 +1,76 @@
+//! An ISO 8608 random road: the core's harmonic superposition on a uniform grid, with its
+//! exact heights and slopes interpolated between the grid points by cubic Hermite polynomials
+//! (`hydrostrut::interp::hermite`), so that height and slope are continuous at any distance.
+
+use super::{Profile, RoadError};
+use hydrostrut::input::road::{class_gd_n0, Road};
+use hydrostrut::interp::hermite::basis;
+
+/// A random road profile.
+#[derive(Debug, Clone)]
+pub struct RandomRoad {
+    road: Road,
+}
+
+impl RandomRoad {
+    /// An ISO 8608 road of class `class` (A-H, the class's geometric mean `G_d(n0)`) with
+    /// waviness `w`, at least `length_m` long on a grid of `dx_m`, with harmonics up to
+    /// `n_max` cycles/m, phases from `seed`.
+    pub fn iso(
+        class: char,
+        waviness: f64,
+        length_m: f64,
+        dx_m: f64,
+        n_max: f64,
+        seed: u64,
+    ) -> Result<Self, RoadError> {
+        let gd = class_gd_n0(class).ok_or_else(|| RoadError::Invalid {
+            name: format!("class {class}"),
+            value: f64::NAN,
+            reason: "is not an ISO 8608 class (A to H)".into(),
+        })?;
+        Self::from_spectrum(gd, waviness, length_m, dx_m, n_max, seed)
+    }
+
+    /// A road with `G_d(n0) = gd_n0` (m3), as [`RandomRoad::iso`].
+    pub fn from_spectrum(
+        gd_n0: f64,
+        waviness: f64,
+        length_m: f64,
+        dx_m: f64,
+        n_max: f64,
+        seed: u64,
+    ) -> Result<Self, RoadError> {
+        Ok(Self {
+            road: Road::generate(gd_n0, waviness, length_m, dx_m, n_max, seed)?,
+        })
+    }
+
+    /// The generated grid profile.
+    pub fn road(&self) -> &Road {
+        &self.road
+    }
+}
+
+impl Profile for RandomRoad {
+    #[inline]
+    fn at(&self, s_m: f64) -> (f64, f64) {
+        let r = &self.road;
+        let n = r.height_m.len();
+        let u = (s_m / r.dx_m).clamp(0.0, (n - 1) as f64);
+        let k = (u.floor() as usize).min(n - 2);
+        let b = basis(u - k as f64);
+        let h = r.dx_m;
+        let z = b.h[0] * r.height_m[k]
+            + b.h[1] * r.height_m[k + 1]
+            + h * (b.d[0] * r.slope[k] + b.d[1] * r.slope[k + 1]);
+        let dz = (b.hp[0] * r.height_m[k] + b.hp[1] * r.height_m[k + 1]) / h
+            + b.dp[0] * r.slope[k]
+            + b.dp[1] * r.slope[k + 1];
+        (z, dz)
+    }
+
+    fn length_m(&self) -> f64 {
+        (self.road.height_m.len() - 1) as f64 * self.road.dx_m
+    }
+}

@@ -1,0 +1,223 @@
+//! What the quarter car needs of the element between body and wheel: the strut through the
+//! core's step API (the way any vehicle model uses it), or a linear spring and damper that
+//! verifies the vehicle model against analytic responses.
+//!
+//! The element's force `F(x, v)` follows the strut's sign convention (negative when it resists
+//! compression); `x` is its displacement, `v` its velocity. The part of the force that changes
+//! steeply with velocity (the strut's friction, a linear damper) is also given alone, as a
+//! function of velocity, so that the coupling can treat it implicitly (see
+//! [`crate::quarter_car`]).
+
+use hydrostrut::strut::{StepOutput, Strut, StrutInput, StrutModel, StrutState};
+use hydrostrut::StepError;
+
+/// What an element reports after a step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ElementOutput {
+    /// Force, N (negative when it resists compression).
+    pub force_n: f64,
+    /// The part of the force given by [`Suspension::implicit_force`] at the step's velocity, N.
+    pub implicit_n: f64,
+    /// Energy stored in the element, J (arbitrary zero).
+    pub stored_j: f64,
+    /// Power dissipated inside (valves, friction, a damper), W.
+    pub dissipation_w: f64,
+    /// Heat flow given off to the surroundings, W.
+    pub heat_loss_w: f64,
+    /// The strut's outputs (`None` for a linear element).
+    pub strut: Option<StepOutput>,
+}
+
+/// An element between body and wheel, stepped in time with its state owned by the caller.
+pub trait Suspension {
+    /// State carried from step to step.
+    type State: Copy + std::fmt::Debug;
+
+    /// Number of valves the commands address (0 for a linear element).
+    fn valves(&self) -> usize;
+
+    /// The state at time `time_s`, at rest at displacement `x_m` with the physical currents
+    /// `current_a` settled.
+    fn start(
+        &self,
+        time_s: f64,
+        x_m: f64,
+        current_a: [f64; 2],
+    ) -> Result<(Self::State, ElementOutput), StepError>;
+
+    /// The physical command of valve `k` (0-based) for the damping current `i_d` (A).
+    fn command(&self, _k: usize, _damping_current_a: f64) -> f64 {
+        0.0
+    }
+
+    /// The damping current at which valve `k` blocks, A.
+    fn blocking_current(&self, _k: usize) -> f64 {
+        0.0
+    }
+
+    /// The highest characterised damping current of valve `k`, A.
+    fn max_damping_current(&self, _k: usize) -> f64 {
+        0.0
+    }
+
+    /// The damping current of each open valve (`open[k]`) that makes the damping force
+    /// `force_n` at velocity `v_m_s`, within `[low, high]` (A); see [`crate::control::tracking`].
+    fn track(
+        &self,
+        _force_n: f64,
+        _v_m_s: f64,
+        _open: [bool; 2],
+        low: f64,
+        _high: f64,
+    ) -> [f64; 2] {
+        [low; 2]
+    }
+
+    /// Advances by `dt` to displacement `x_m` and velocity `v_m_s`, the currents held.
+    fn step(
+        &self,
+        state: &mut Self::State,
+        dt: f64,
+        x_m: f64,
+        v_m_s: f64,
+        current_a: [f64; 2],
+    ) -> Result<ElementOutput, StepError>;
+
+    /// The steep velocity-dependent part of the force at `v_m_s`, N, and its slope `dF/dv`,
+    /// N s/m: a function of velocity alone, the same inside [`Suspension::step`].
+    fn implicit_force(&self, v_m_s: f64) -> (f64, f64);
+}
+
+/// The strut's stored energy as the first-law balance counts it (`hydrostrut_lab::energy`):
+/// gas internal energy, the atmosphere's share `p_atm V_gas`, the accumulator oil.
+fn strut_output(o: StepOutput, p_atm: f64) -> ElementOutput {
+    ElementOutput {
+        force_n: o.force_n,
+        implicit_n: o.friction_n,
+        stored_j: o.gas_internal_energy_1_j
+            + o.gas_internal_energy_2_j
+            + p_atm * (o.v_gas_1_m3 + o.v_gas_2_m3)
+            + o.oil_energy_j,
+        dissipation_w: o.valve_power_1_w + o.valve_power_2_w + o.friction_power_w,
+        heat_loss_w: o.heat_loss_1_w + o.heat_loss_2_w,
+        strut: Some(o),
+    }
+}
+
+impl Suspension for Strut {
+    type State = StrutState;
+
+    fn valves(&self) -> usize {
+        self.accumulators()
+    }
+
+    fn start(
+        &self,
+        time_s: f64,
+        x_m: f64,
+        current_a: [f64; 2],
+    ) -> Result<(StrutState, ElementOutput), StepError> {
+        let input = StrutInput {
+            displacement_m: x_m,
+            velocity_m_s: 0.0,
+            current_1_a: current_a[0],
+            current_2_a: current_a[1],
+        };
+        let (s, o) = StrutModel::start(self, time_s, &input)?;
+        Ok((s, strut_output(o, self.atmospheric_pressure_pa())))
+    }
+
+    fn command(&self, k: usize, damping_current_a: f64) -> f64 {
+        self.valve(k).physical_current(damping_current_a)
+    }
+
+    fn blocking_current(&self, k: usize) -> f64 {
+        self.valve(k).params().max_current_a
+    }
+
+    fn max_damping_current(&self, k: usize) -> f64 {
+        self.valve(k).map().current_range().1
+    }
+
+    fn track(&self, force_n: f64, v_m_s: f64, open: [bool; 2], low: f64, high: f64) -> [f64; 2] {
+        crate::control::tracking::track(self, force_n, v_m_s, open, low, high)
+    }
+
+    #[inline]
+    fn step(
+        &self,
+        state: &mut StrutState,
+        dt: f64,
+        x_m: f64,
+        v_m_s: f64,
+        current_a: [f64; 2],
+    ) -> Result<ElementOutput, StepError> {
+        let input = StrutInput {
+            displacement_m: x_m,
+            velocity_m_s: v_m_s,
+            current_1_a: current_a[0],
+            current_2_a: current_a[1],
+        };
+        let o = StrutModel::step(self, state, dt, &input)?;
+        Ok(strut_output(o, self.atmospheric_pressure_pa()))
+    }
+
+    #[inline]
+    fn implicit_force(&self, v_m_s: f64) -> (f64, f64) {
+        self.friction().pchip().eval_with_derivative(v_m_s)
+    }
+}
+
+/// A linear spring and viscous damper: `F = F_0 + k (x - x_0) + c v`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearSuspension {
+    /// Rate `k`, N/m.
+    pub stiffness_n_m: f64,
+    /// Damping `c`, N s/m.
+    pub damping_n_s_m: f64,
+    /// Displacement `x_0` where the force is `F_0`, m.
+    pub reference_m: f64,
+    /// Force `F_0` at `x_0`, N (negative: it carries a load in compression).
+    pub reference_force_n: f64,
+}
+
+impl LinearSuspension {
+    fn output(&self, x: f64, v: f64) -> ElementOutput {
+        let d = x - self.reference_m;
+        ElementOutput {
+            force_n: self.reference_force_n + self.stiffness_n_m * d + self.damping_n_s_m * v,
+            implicit_n: self.damping_n_s_m * v,
+            stored_j: self.reference_force_n * d + 0.5 * self.stiffness_n_m * d * d,
+            dissipation_w: self.damping_n_s_m * v * v,
+            heat_loss_w: 0.0,
+            strut: None,
+        }
+    }
+}
+
+impl Suspension for LinearSuspension {
+    type State = ();
+
+    fn valves(&self) -> usize {
+        0
+    }
+
+    fn start(&self, _: f64, x_m: f64, _: [f64; 2]) -> Result<((), ElementOutput), StepError> {
+        Ok(((), self.output(x_m, 0.0)))
+    }
+
+    fn step(
+        &self,
+        _: &mut (),
+        _: f64,
+        x_m: f64,
+        v_m_s: f64,
+        _: [f64; 2],
+    ) -> Result<ElementOutput, StepError> {
+        Ok(self.output(x_m, v_m_s))
+    }
+
+    fn implicit_force(&self, v_m_s: f64) -> (f64, f64) {
+        (self.damping_n_s_m * v_m_s, self.damping_n_s_m)
+    }
+}
