@@ -9,6 +9,9 @@
 //! - stroke: travel RMS and extremes, time on each stop;
 //! - energy: what the valves and friction, tyre and stops dissipate, the heat given off;
 //! - the strut: peak gas temperature, statistics of the commanded and effective currents.
+//!
+//! Times in a state (off the ground, on a stop) interpolate the crossings linearly between
+//! steps.
 
 use crate::quarter_car::CarOutput;
 use crate::weighting::WkFilter;
@@ -116,6 +119,16 @@ pub struct Metrics {
     pub current_eff_2_a: Stats,
 }
 
+/// The fraction of a step in which a quantity going linearly from `a` to `b` is positive.
+fn fraction(a: f64, b: f64) -> f64 {
+    match (a > 0.0, b > 0.0) {
+        (true, true) => 1.0,
+        (false, false) => 0.0,
+        (true, false) => a / (a - b),
+        (false, true) => b / (b - a),
+    }
+}
+
 /// Accumulates [`Metrics`] from the outputs of a run.
 #[derive(Debug, Clone)]
 pub struct MetricsAccount {
@@ -135,10 +148,12 @@ pub struct MetricsAccount {
     running_max: f64,
     tyre: Moments,
     min_tyre: f64,
-    off_ground: usize,
+    off_ground: f64,
     travel: Moments,
-    bump: usize,
-    rebound: usize,
+    bump: f64,
+    rebound: f64,
+    first_s: f64,
+    last_s: f64,
     dissipated: [f64; 4],
     last: Option<CarOutput>,
     peak_t: f64,
@@ -167,10 +182,12 @@ impl MetricsAccount {
             running_max: 0.0,
             tyre: Moments::default(),
             min_tyre: f64::INFINITY,
-            off_ground: 0,
+            off_ground: 0.0,
             travel: Moments::default(),
-            bump: 0,
-            rebound: 0,
+            bump: 0.0,
+            rebound: 0.0,
+            first_s: f64::NAN,
+            last_s: f64::NAN,
             dissipated: [0.0; 4],
             last: None,
             peak_t: f64::NAN,
@@ -214,12 +231,17 @@ impl MetricsAccount {
         let ft = o.tyre.force_n;
         self.tyre.push(ft - self.static_load);
         self.min_tyre = self.min_tyre.min(ft);
-        self.off_ground += usize::from(ft <= 0.0);
         self.travel.push(o.travel_m);
-        self.bump += usize::from(o.stop.contact < 0);
-        self.rebound += usize::from(o.stop.contact > 0);
-        if let Some(p) = last {
-            let trap = |x: f64, y: f64| 0.5 * (x + y) * self.dt;
+        if self.first_s.is_nan() {
+            self.first_s = o.time_s;
+        }
+        self.last_s = o.time_s;
+        if let Some(p) = last.filter(|p| p.time_s >= self.from_s - 1e-12) {
+            let dt = o.time_s - p.time_s;
+            self.off_ground += dt * fraction(-p.tyre.push_n, -o.tyre.push_n);
+            self.bump += dt * fraction(p.stop.bump_m, o.stop.bump_m);
+            self.rebound += dt * fraction(p.stop.rebound_m, o.stop.rebound_m);
+            let trap = |x: f64, y: f64| 0.5 * (x + y) * dt;
             self.dissipated[0] += trap(p.element.dissipation_w, o.element.dissipation_w);
             self.dissipated[1] += trap(p.tyre.dissipation_w, o.tyre.dissipation_w);
             self.dissipated[2] += trap(p.stop.dissipation_w, o.stop.dissipation_w);
@@ -259,7 +281,11 @@ impl MetricsAccount {
     pub fn metrics(&self) -> Metrics {
         let aw = self.aw.stats();
         Metrics {
-            duration_s: self.aw.n as f64 * self.dt,
+            duration_s: if self.first_s.is_nan() {
+                0.0
+            } else {
+                self.last_s - self.first_s
+            },
             body_acceleration_rms_m_s2: self.body.stats().rms,
             weighted_rms_m_s2: aw.rms,
             vdv_m_s1_75: self.aw4.powf(0.25),
@@ -268,10 +294,10 @@ impl MetricsAccount {
             static_tyre_load_n: self.static_load,
             dynamic_tyre_load_ratio: self.tyre.stats().rms / self.static_load,
             min_tyre_load_n: self.min_tyre,
-            time_off_ground_s: self.off_ground as f64 * self.dt,
+            time_off_ground_s: self.off_ground,
             travel_m: self.travel.stats(),
-            time_on_bump_stop_s: self.bump as f64 * self.dt,
-            time_on_rebound_stop_s: self.rebound as f64 * self.dt,
+            time_on_bump_stop_s: self.bump,
+            time_on_rebound_stop_s: self.rebound,
             strut_dissipated_j: self.dissipated[0],
             tyre_dissipated_j: self.dissipated[1],
             stop_dissipated_j: self.dissipated[2],

@@ -23,17 +23,26 @@ pub struct StopState {
     pub contact: i8,
     /// Slope `dF/dv` of the force at this velocity, N s/m.
     pub slope_n_s_m: f64,
+    /// Deflection of the bump stop, m (negative: the clearance left to it).
+    pub bump_m: f64,
+    /// Deflection of the rebound stop, m (negative: the clearance left to it).
+    pub rebound_m: f64,
 }
 
 /// The stops at travel `u` from ride height (m, negative in compression) and velocity `v`.
 #[inline]
 pub fn stops(p: &StrokeParams, u: f64, v: f64) -> StopState {
-    let (d, dd, sign) = if u < -p.bump_travel_m {
-        (-p.bump_travel_m - u, -v, -1.0)
-    } else if u > p.rebound_travel_m {
-        (u - p.rebound_travel_m, v, 1.0)
+    let (bump_m, rebound_m) = (-p.bump_travel_m - u, u - p.rebound_travel_m);
+    let (d, dd, sign) = if bump_m > 0.0 {
+        (bump_m, -v, -1.0)
+    } else if rebound_m > 0.0 {
+        (rebound_m, v, 1.0)
     } else {
-        return StopState::default();
+        return StopState {
+            bump_m,
+            rebound_m,
+            ..StopState::default()
+        };
     };
     let elastic = p.stop_linear_n_m * d + p.stop_cubic_n_m3 * d * d * d;
     let push_raw = elastic + p.stop_damping_n_s_m * dd;
@@ -48,6 +57,8 @@ pub fn stops(p: &StrokeParams, u: f64, v: f64) -> StopState {
         } else {
             0.0
         },
+        bump_m,
+        rebound_m,
     }
 }
 

@@ -19,6 +19,9 @@ pub struct TyreState {
     pub energy_j: f64,
     /// Dissipated power, W.
     pub dissipation_w: f64,
+    /// `k_t d + c_t d'`, N: the force the tyre would give if it could pull (its sign changes
+    /// at lift-off and touch-down, which the metrics interpolate).
+    pub push_n: f64,
 }
 
 /// The tyre's force, energy and dissipation.
@@ -36,6 +39,7 @@ pub fn tyre(k: f64, c: f64, d: f64, dd: f64) -> TyreState {
         force_n,
         energy_j,
         dissipation_w,
+        push_n: push,
     }
 }
 

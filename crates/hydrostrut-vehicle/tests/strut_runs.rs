@@ -1,0 +1,180 @@
+//! The quarter car on the real strut: the first law over a run, convergence as the step
+//! halves, stability with the strut locked.
+
+mod common;
+
+use hydrostrut_vehicle::config::VehicleConfig;
+use hydrostrut_vehicle::control::{ControllerKind, SpringState};
+use hydrostrut_vehicle::metrics::Metrics;
+use hydrostrut_vehicle::road::{Drive, Event, EventKind, Events};
+use hydrostrut_vehicle::run::{run, RunOptions, Summary};
+
+fn drive(vehicle: &VehicleConfig, dt: f64, class: char, speed: f64, duration: f64) -> Summary {
+    let car = common::car(vehicle, dt);
+    let road = common::iso_road(class, speed, duration, 3);
+    let opt = RunOptions {
+        duration_s: duration,
+        settle_s: vehicle.run.settle_s,
+        metrics_from_s: 0.0,
+    };
+    run(
+        &car,
+        |t| road.at(t),
+        vehicle.controller,
+        None,
+        opt,
+        |_| true,
+    )
+    .unwrap()
+}
+
+#[test]
+fn the_road_work_equals_dissipation_plus_stored_change_within_1e_3() {
+    let mut vehicle = VehicleConfig::default();
+    vehicle.controller.low_current_a = 0.6;
+    for (class, speed) in [('C', 20.0), ('D', 8.0)] {
+        let s = drive(&vehicle, 1e-3, class, speed, 20.0);
+        let e = s.energy;
+        println!(
+            "class {class} at {speed} m/s: {e:?}, gap {:.3e} of the work done",
+            e.relative_gap()
+        );
+        assert!(
+            e.strut_dissipated_j > 0.5 * e.road_work_j,
+            "the valves dissipate most of it"
+        );
+        assert!(e.relative_gap().abs() < 1e-3, "gap {:e}", e.relative_gap());
+    }
+}
+
+/// Every metric of `a` against `b`, relative to the metric's scale.
+fn compare(a: &Metrics, b: &Metrics) -> Vec<(String, f64, f64, f64)> {
+    let (ja, jb) = (
+        serde_json::to_value(a).unwrap(),
+        serde_json::to_value(b).unwrap(),
+    );
+    let mut out = Vec::new();
+    fn walk(
+        prefix: &str,
+        x: &serde_json::Value,
+        y: &serde_json::Value,
+        out: &mut Vec<(String, f64, f64, f64)>,
+    ) {
+        match (x, y) {
+            (serde_json::Value::Object(m), serde_json::Value::Object(n)) => {
+                for (k, v) in m {
+                    walk(&format!("{prefix}{k}."), v, &n[k], out);
+                }
+            }
+            _ => {
+                let (p, q) = (
+                    x.as_f64().unwrap_or(f64::NAN),
+                    y.as_f64().unwrap_or(f64::NAN),
+                );
+                out.push((prefix.trim_end_matches('.').to_string(), p, q, 0.0));
+            }
+        }
+    }
+    walk("", &ja, &jb, &mut out);
+    out
+}
+
+#[test]
+fn halving_the_step_changes_every_metric_by_less_than_1_percent() {
+    let mut vehicle = VehicleConfig::default();
+    vehicle.controller.low_current_a = 0.3;
+    for kind in [ControllerKind::Passive, ControllerKind::Skyhook] {
+        vehicle.controller.kind = kind;
+        let a = drive(&vehicle, 1e-3, 'C', 15.0, 20.0).metrics;
+        let b = drive(&vehicle, 0.5e-3, 'C', 15.0, 20.0).metrics;
+        for (name, p, q, _) in compare(&a, &b) {
+            // the least tyre load is a single extreme sample near zero: it is judged against
+            // the static load it falls from
+            let scale = if name == "min_tyre_load_n" {
+                a.static_tyre_load_n
+            } else {
+                p.abs().max(q.abs())
+            };
+            let rel = if scale == 0.0 {
+                0.0
+            } else {
+                (p - q).abs() / scale
+            };
+            println!("{kind:?} {name}: {p:.6} / {q:.6} ({:.3} %)", 100.0 * rel);
+            assert!(rel < 0.01, "{kind:?} {name}: {p} at 1 ms, {q} at 0.5 ms");
+        }
+    }
+}
+
+#[test]
+fn the_locked_strut_is_stable_and_converges() {
+    // over a 2 cm bump: with every valve blocked the body bounces on the tyre through the oil
+    // column (8 N/um), a mode only the tyre's damping and friction damp (damping ratio about
+    // 0.01); a rough road builds it up until the tyre lifts and the oil column is pulled into
+    // cavitation (0.7 mm of extension from rest takes the static force off it), which the core
+    // reports as an error
+    let mut vehicle = VehicleConfig::default();
+    vehicle.controller.spring_state = SpringState::Locked;
+    let bump = Events::new(vec![Event {
+        kind: EventKind::Bump,
+        start_m: 2.0,
+        height_m: 0.02,
+        length_m: 0.6,
+    }])
+    .unwrap();
+    let road = Drive::new(Box::new(bump), 10.0).unwrap();
+    let ride = |dt: f64| {
+        let car = common::car(&vehicle, dt);
+        let opt = RunOptions {
+            duration_s: 3.0,
+            settle_s: 0.5,
+            metrics_from_s: 0.0,
+        };
+        let mut late: f64 = 0.0;
+        let s = run(
+            &car,
+            |t| road.at(t),
+            vehicle.controller,
+            None,
+            opt,
+            |r| {
+                if r.out.time_s > 2.5 {
+                    late = late.max(r.out.travel_m.abs());
+                }
+                true
+            },
+        )
+        .unwrap();
+        (s, late)
+    };
+    let ((a, late_a), (b, _)) = (ride(1e-3), ride(0.5e-3));
+    let (ma, mb) = (a.metrics, b.metrics);
+    println!("locked: {ma:#?}, late travel {late_a:e} m");
+    // the strut hardly moves, the body rides hard, and the bump's motion decays (slowly, as
+    // its damping says: an unstable coupling would grow it)
+    assert!(
+        ma.travel_m.max - ma.travel_m.min < 1.4e-3,
+        "{:?}",
+        ma.travel_m
+    );
+    assert!(
+        late_a < 0.8 * ma.travel_m.max.max(-ma.travel_m.min),
+        "late travel {late_a}"
+    );
+    assert!(ma.weighted_rms_m_s2 > 0.3, "{}", ma.weighted_rms_m_s2);
+    for (name, p, q) in [
+        ("weighted RMS", ma.weighted_rms_m_s2, mb.weighted_rms_m_s2),
+        (
+            "dynamic tyre load",
+            ma.dynamic_tyre_load_ratio,
+            mb.dynamic_tyre_load_ratio,
+        ),
+        ("travel max", ma.travel_m.max, mb.travel_m.max),
+        ("travel min", ma.travel_m.min, mb.travel_m.min),
+    ] {
+        assert!(
+            (p / q - 1.0).abs() < 0.01,
+            "{name}: {p} at 1 ms, {q} at 0.5 ms"
+        );
+    }
+}
