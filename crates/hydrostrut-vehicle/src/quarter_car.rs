@@ -197,7 +197,7 @@ impl<S: Suspension> QuarterCar<S> {
         }
         let (r, g) = (c.motion_ratio, c.gravity_m_s2);
         let wheel_load = c.unsprung_mass_kg * g - r * out.force_n;
-        if !(wheel_load > 0.0) {
+        if wheel_load.is_nan() || wheel_load <= 0.0 {
             return Err(VehicleError::Level(format!(
                 "the strut pulls the wheel up with {:.1} N more than the wheel weighs: no static tyre load",
                 -wheel_load

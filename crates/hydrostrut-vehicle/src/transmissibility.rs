@@ -137,7 +137,9 @@ pub fn sweep<S: Suspension>(
 /// The strut's static rates for the linearised response: the spring rate `dF/dx` over a 1 ms
 /// step of 0.1 mm at rest (the gas has no time to exchange heat: the dynamic rate), and the
 /// damping rate as the secant of the damping force and friction at `v_ref` (m/s) with the
-/// valves at the damping current `i_d` (A), in N/m and N s/m.
+/// valves at the damping current `i_d` (A), in N/m and N s/m. The strut starts at rest at
+/// `x_m` with every valve open and then holds `current_a` for 0.5 s (as a levelled corner
+/// does), so that a valve the command blocks keeps the oil it had.
 pub fn linearise(
     strut: &hydrostrut::strut::Strut,
     x_m: f64,
@@ -150,7 +152,11 @@ pub fn linearise(
         time_s: 0.0,
         source,
     };
-    let (mut s, o) = Suspension::start(strut, 0.0, x_m, current_a).map_err(e)?;
+    let open_a = crate::level::open_currents(strut);
+    let (mut s, mut o) = Suspension::start(strut, 0.0, x_m, open_a).map_err(e)?;
+    for _ in 0..500 {
+        o = Suspension::step(strut, &mut s, 1e-3, x_m, 0.0, current_a).map_err(e)?;
+    }
     let dx = 1e-4;
     let o1 = Suspension::step(strut, &mut s, 1e-3, x_m + dx, 0.0, current_a).map_err(e)?;
     let k = (o1.force_n - o.force_n) / dx;

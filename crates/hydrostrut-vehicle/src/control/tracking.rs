@@ -17,7 +17,8 @@ use hydrostrut::valve::ValveMap;
 /// `v_m_s` (the nearer end when out of reach).
 pub fn invert(map: &ValveMap, v_m_s: f64, dp_pa: f64, low: f64, high: f64) -> f64 {
     // the drop has the sign of -v; only a demand of that sign can be met
-    if !(dp_pa * -v_m_s > 0.0) {
+    let push = dp_pa * -v_m_s;
+    if push.is_nan() || push <= 0.0 {
         return low;
     }
     let target = dp_pa.abs();
