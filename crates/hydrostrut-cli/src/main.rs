@@ -12,6 +12,7 @@ mod cmd_fmu;
 mod cmd_gas;
 mod cmd_input;
 mod cmd_simulate;
+mod cmd_vehicle;
 mod config_file;
 mod number;
 mod output;
@@ -57,6 +58,9 @@ enum Command {
     Fmu(cmd_fmu::FmuArgs),
     /// Run the paper's validation scenarios on the embedded default data; write CSVs and plots.
     Demo(cmd_demo::DemoArgs),
+    /// The strut in a quarter car: configuration, road runs with metrics, transmissibility.
+    #[command(subcommand)]
+    Vehicle(cmd_vehicle::VehicleCommand),
 }
 
 fn run(cli: Cli) -> anyhow::Result<()> {
@@ -71,6 +75,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Bench(a) => cmd_bench::run(a),
         Command::Fmu(a) => cmd_fmu::run(a),
         Command::Demo(a) => cmd_demo::run(a),
+        Command::Vehicle(c) => cmd_vehicle::run(c),
     }
 }
 

@@ -162,6 +162,7 @@ fn draw<DB: DrawingBackend>(
     x_label: &str,
     y_label: &str,
     series: &[Series],
+    log_x: bool,
 ) -> Result<()>
 where
     DB::ErrorType: 'static,
@@ -193,7 +194,21 @@ where
         .configure_mesh()
         .x_desc(x_label)
         .y_desc(y_label)
-        .x_label_formatter(&|v| tick(*v, x1 - x0))
+        .x_label_formatter(&|v| {
+            if log_x {
+                // the axis holds log10 x: label the value, to three significant digits
+                let x = 10f64.powf(*v);
+                let digits = (2 - x.log10().floor() as i32).max(0) as usize;
+                let s = format!("{x:.digits$}");
+                if s.contains('.') {
+                    s.trim_end_matches('0').trim_end_matches('.').to_string()
+                } else {
+                    s
+                }
+            } else {
+                tick(*v, x1 - x0)
+            }
+        })
         .y_label_formatter(&|v| tick(*v, y1 - y0))
         .label_style(("sans-serif", 14))
         .draw()
@@ -268,6 +283,40 @@ pub fn line_plot(
     y_label: &str,
     series: &[Series],
 ) -> Result<()> {
+    plot_file(path, title, x_label, y_label, series, false)
+}
+
+/// As [`line_plot`], with a logarithmic x axis (frequencies): x must be positive.
+pub fn line_plot_log_x(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series],
+) -> Result<()> {
+    let logged: Vec<Series> = series
+        .iter()
+        .map(|s| Series {
+            label: s.label,
+            points: s
+                .points
+                .iter()
+                .map(|&(x, y)| (if x > 0.0 { x.log10() } else { f64::NAN }, y))
+                .collect(),
+            wide: s.wide,
+        })
+        .collect();
+    plot_file(path, title, x_label, y_label, &logged, true)
+}
+
+fn plot_file(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series],
+    log_x: bool,
+) -> Result<()> {
     register_font();
     let ext = path
         .extension()
@@ -283,6 +332,7 @@ pub fn line_plot(
             x_label,
             y_label,
             series,
+            log_x,
         ),
         Some("png") => draw(
             BitMapBackend::new(&temp, size).into_drawing_area(),
@@ -290,6 +340,7 @@ pub fn line_plot(
             x_label,
             y_label,
             series,
+            log_x,
         ),
         _ => bail!("{}: plot files must end in .png or .svg", path.display()),
     };

@@ -231,7 +231,8 @@ pub fn level(
         gas_volume_m3: [rest.v_gas_1_m3, rest.v_gas_2_m3][..n].to_vec(),
         strut_displacement_m: x_strut,
         ride_height_m: data.stroke.ride_height_m,
-        oil_added_m3: -strut.area_m2() * offset,
+        // (+ 0.0: no levelling by oil reads 0, not -0)
+        oil_added_m3: -strut.area_m2() * offset + 0.0,
     };
     Ok(Leveled {
         strut,
@@ -239,4 +240,19 @@ pub fn level(
         offset_m: offset,
         report,
     })
+}
+
+impl Leveled {
+    /// The quarter car on the levelled strut at step `dt_s`, and the report.
+    pub fn into_car(self, dt_s: f64) -> (crate::quarter_car::QuarterCar<Strut>, LevelReport) {
+        (
+            crate::quarter_car::QuarterCar {
+                element: self.strut,
+                data: self.data,
+                offset_m: self.offset_m,
+                dt_s,
+            },
+            self.report,
+        )
+    }
 }

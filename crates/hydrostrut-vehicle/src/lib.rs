@@ -17,10 +17,12 @@
 //! 5. [`road`]: ISO 8608 random roads, events, recorded profiles, tyre enveloping;
 //! 6. [`control`]: passive, skyhook, groundhook, hybrid, acceleration-driven damper and the
 //!    4S4 ride/handling switch, through force tracking on the valve map;
-//! 7. [`run`]: the loop; [`metrics`] (with [`weighting`], the ISO 2631-1 `W_k` filter) and
-//!    [`energy`] accumulated in constant memory;
+//! 7. [`run`]: the loop; [`metrics`] (with [`weighting`], the ISO 2631-1 `W_k` filter),
+//!    [`energy`] and [`psd`] accumulated in constant memory; [`history`]: the columns of a
+//!    time history;
 //! 8. [`linear`] and [`transmissibility`]: the analytic two-degree-of-freedom response and the
-//!    sine sweep.
+//!    sine sweep;
+//! 9. [`bench`]: the timed scenario of `hydrostrut bench`.
 //!
 //! ```
 //! use hydrostrut::config::StrutConfig;
@@ -43,14 +45,17 @@
 #![warn(missing_docs)]
 #![allow(clippy::needless_range_loop)]
 
+pub mod bench;
 pub mod config;
 pub mod control;
 pub mod energy;
 pub mod error;
+pub mod history;
 pub mod level;
 pub mod linear;
 pub mod metrics;
 pub mod params;
+pub mod psd;
 pub mod quarter_car;
 pub mod road;
 pub mod run;

@@ -10,12 +10,14 @@
 //! - [`Event`]: discrete obstacles (half-sine bump, pothole, step), each with height and length;
 //! - [`RecordedRoad`]: a measured profile (`distance_m, elevation_m`), shape-preserving;
 //! - [`Enveloped`]: the tyre's enveloping, the profile averaged over the contact length;
-//! - [`Drive`]: any of them (or their sum) at a speed, as the quarter car reads it.
+//! - [`Drive`]: any of them (or their sum) at a speed, as the quarter car reads it;
+//! - [`spec`]: a road in a few words (`iso:C`, `bump:10,0.05,0.5`), as the front ends take it.
 
 mod envelope;
 mod events;
 mod random;
 mod recorded;
+pub mod spec;
 
 pub use envelope::Enveloped;
 pub use events::{Event, EventKind, Events};
@@ -71,6 +73,15 @@ pub struct Drive {
     profile: Box<dyn Profile>,
     speed_m_s: f64,
     z0: f64,
+}
+
+impl std::fmt::Debug for Drive {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Drive")
+            .field("speed_m_s", &self.speed_m_s)
+            .field("length_m", &self.profile.length_m())
+            .finish()
+    }
 }
 
 impl Drive {

@@ -1,0 +1,137 @@
+//! `hydrostrut vehicle`: the strut in a quarter car. `config` prints the vehicle's TOML, `run`
+//! drives it over a road under a controller and writes the time history, metrics and plots,
+//! `transmissibility` sweeps sines. The physics is in `hydrostrut-vehicle`; this parses the
+//! arguments, reads the files and writes the outputs.
+
+mod run;
+mod sweep;
+
+use anyhow::{Context, Result};
+use clap::{Args, Subcommand};
+use hydrostrut::config::StrutConfig;
+use hydrostrut::strut::StrutParams;
+use hydrostrut_vehicle::config::{self as vconfig, VehicleConfig};
+use hydrostrut_vehicle::level::{level, LevelReport};
+use hydrostrut_vehicle::quarter_car::QuarterCar;
+use std::path::{Path, PathBuf};
+
+/// `hydrostrut vehicle ...`.
+#[derive(Subcommand, Debug)]
+pub enum VehicleCommand {
+    /// Print the default vehicle (a Defender 110 corner) as commented TOML.
+    Config,
+    /// Drive the quarter car over a road; write history.csv, metrics.json and plots.
+    Run(run::RunArgs),
+    /// Body and wheel transmissibility by a small-amplitude sine sweep, beside the linearised
+    /// analytic response.
+    Transmissibility(sweep::SweepArgs),
+}
+
+/// The vehicle and strut every vehicle command starts from.
+#[derive(Args, Debug)]
+pub struct Setup {
+    /// Vehicle TOML (default: the Defender 110 corner; see `hydrostrut vehicle config`).
+    #[arg(long)]
+    vehicle: Option<PathBuf>,
+    /// Strut TOML (default: the embedded full layout, the 4S4CVD; see `hydrostrut config
+    /// --layout full`).
+    #[arg(long)]
+    strut: Option<PathBuf>,
+    /// Set a parameter, `section.key=value`, of the vehicle (corner, tyre, stroke, controller,
+    /// run) or the strut (accumulator_1, valve_2, ...); repeatable.
+    #[arg(long = "set", value_name = "SECTION.KEY=VALUE")]
+    sets: Vec<String>,
+}
+
+/// A levelled quarter car and what went into it.
+pub struct Prepared {
+    pub vehicle: VehicleConfig,
+    pub car: QuarterCar<hydrostrut::strut::Strut>,
+    pub level: LevelReport,
+}
+
+fn read(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path).with_context(|| format!("{}: cannot read", path.display()))
+}
+
+impl Setup {
+    /// Reads the files, applies the settings, levels the corner.
+    pub fn prepare(&self) -> Result<Prepared> {
+        let mut vehicle = match &self.vehicle {
+            Some(p) => vconfig::parse(&read(p)?, &p.display().to_string())?,
+            None => VehicleConfig::default(),
+        };
+        let (mut strut, dir) = match &self.strut {
+            Some(p) => crate::config_file::load(Some(p))?,
+            None => (StrutConfig::full_layout(), PathBuf::from(".")),
+        };
+        for s in &self.sets {
+            let (name, value) = s
+                .split_once('=')
+                .with_context(|| format!("--set {s}: expected SECTION.KEY=VALUE"))?;
+            let (section, key) = name
+                .split_once('.')
+                .with_context(|| format!("--set {s}: expected SECTION.KEY=VALUE"))?;
+            let value: f64 = value
+                .trim()
+                .parse()
+                .with_context(|| format!("--set {s}: `{value}` is not a number"))?;
+            if vconfig::sections().iter().any(|(n, _)| *n == section) {
+                vehicle.set_f64(section, key, value)?;
+            } else {
+                strut
+                    .set_f64(section, key, value)
+                    .map_err(|e| anyhow::anyhow!("--set {s}: {e}"))?;
+            }
+        }
+        vehicle.validate().context("the vehicle configuration")?;
+        strut.validate().context("the strut configuration")?;
+        let params: StrutParams =
+            strut
+                .strut_params_from(&dir)
+                .with_context(|| match &self.strut {
+                    Some(p) => format!("{}: invalid configuration", p.display()),
+                    None => "the default full-layout strut".into(),
+                })?;
+        let l = level(&params, vehicle.corner_data(), vehicle.run.leveling)?;
+        for w in l.strut.warnings() {
+            eprintln!("warning: {w}");
+        }
+        let (car, report) = l.into_car(vehicle.run.dt_s);
+        Ok(Prepared {
+            vehicle,
+            car,
+            level: report,
+        })
+    }
+}
+
+/// One line on how the corner rests.
+pub fn describe_level(r: &LevelReport) -> String {
+    let bar = |v: &[f64]| {
+        v.iter()
+            .map(|p| format!("{:.3}", p / 1e6))
+            .collect::<Vec<_>>()
+            .join(" / ")
+    };
+    format!(
+        "static: {:.0} N carried at strut displacement {:.4} m ({}), charge {} MPa, gas {} MPa, oil added {:.2} ml",
+        -r.static_force_n,
+        r.strut_displacement_m,
+        r.leveling,
+        bar(&r.charge_pressure_pa),
+        bar(&r.gas_pressure_pa),
+        r.oil_added_m3 * 1e6
+    )
+}
+
+pub fn run(c: VehicleCommand) -> Result<()> {
+    match c {
+        VehicleCommand::Config => {
+            print!("{}", vconfig::render(&VehicleConfig::default())?);
+            Ok(())
+        }
+        VehicleCommand::Run(a) => run::run(a),
+        VehicleCommand::Transmissibility(a) => sweep::run(a),
+    }
+}

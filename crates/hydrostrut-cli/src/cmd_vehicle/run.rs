@@ -1,0 +1,310 @@
+//! `hydrostrut vehicle run`: the quarter car over a road; the time history streamed to
+//! `history.csv`, the metrics to `metrics.json`, plots of body and weighted acceleration,
+//! travel, tyre force and currents against time, and the weighted acceleration's spectral
+//! density.
+
+use super::{describe_level, Setup};
+use crate::number::Row;
+use crate::output::OutputFile;
+use crate::plot::{line_plot, line_plot_log_x, Series};
+use anyhow::{Context, Result};
+use clap::Args;
+use hydrostrut_vehicle::control::ControllerKind;
+use hydrostrut_vehicle::history::{values, HISTORY_COLUMNS};
+use hydrostrut_vehicle::psd::StreamingWelch;
+use hydrostrut_vehicle::road::spec::{build, parse_event, Base};
+use hydrostrut_vehicle::run::{run as run_car, RunOptions, Signal};
+use std::io::Write;
+use std::path::PathBuf;
+
+/// `hydrostrut vehicle run`.
+#[derive(Args, Debug)]
+pub struct RunArgs {
+    #[command(flatten)]
+    setup: Setup,
+    /// Road: `iso:CLASS[:SEED]` (ISO 8608, A-H), `flat`, or `profile:FILE.csv` (columns
+    /// distance_m, elevation_m).
+    #[arg(long, default_value = "iso:C")]
+    road: String,
+    /// An event on the road, `KIND:START,HEIGHT,LENGTH` in metres (KIND bump, pothole or step);
+    /// repeatable.
+    #[arg(long = "event")]
+    events: Vec<String>,
+    /// Speed, km/h.
+    #[arg(long, default_value_t = 72.0)]
+    speed_kmh: f64,
+    /// Simulated time, s.
+    #[arg(long, default_value_t = 20.0)]
+    duration: f64,
+    /// Controller (overrides [controller] kind): passive, fail_safe, skyhook, skyhook_on_off,
+    /// groundhook, hybrid, add, switch.
+    #[arg(long)]
+    controller: Option<String>,
+    /// The switch's handling signal: CSV with columns time_s and the signal (lateral
+    /// acceleration, say), named by --handling-column.
+    #[arg(long)]
+    handling: Option<PathBuf>,
+    /// Column of the handling CSV.
+    #[arg(long, default_value = "lateral_acceleration_m_s2")]
+    handling_column: String,
+    /// Output folder.
+    #[arg(long, default_value = "hydrostrut-vehicle")]
+    out: PathBuf,
+    /// Plot format: png, svg, or none.
+    #[arg(long, default_value = "png", value_parser = ["png", "svg", "none"])]
+    plots: String,
+}
+
+fn controller_kind(name: &str) -> Result<ControllerKind> {
+    serde_json::from_value(serde_json::Value::String(name.to_string())).map_err(|_| {
+        anyhow::anyhow!("--controller {name}: expected passive, fail_safe, skyhook, skyhook_on_off, groundhook, hybrid, add or switch")
+    })
+}
+
+fn read_table(path: &PathBuf, columns: &[&str]) -> Result<hydrostrut::table::Table> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("{}: cannot read", path.display()))?;
+    Ok(hydrostrut::table::Table::read(
+        text.as_bytes(),
+        &path.display().to_string(),
+        columns,
+        &[],
+    )?)
+}
+
+/// At most this many points per plotted curve; longer runs keep every k-th step.
+const PLOT_POINTS: usize = 60_000;
+
+pub fn run(a: RunArgs) -> Result<()> {
+    let mut p = a.setup.prepare()?;
+    if let Some(k) = &a.controller {
+        p.vehicle.controller.kind = controller_kind(k)?;
+    }
+    let speed = a.speed_kmh / 3.6;
+    let base = match a.road.strip_prefix("profile:") {
+        Some(file) => {
+            let path = PathBuf::from(file);
+            let t = read_table(&path, &["distance_m", "elevation_m"])?;
+            Base::Recorded(
+                t.column("distance_m").unwrap_or_default().to_vec(),
+                t.column("elevation_m").unwrap_or_default().to_vec(),
+                path.display().to_string(),
+            )
+        }
+        None => Base::parse(&a.road)?,
+    };
+    let events = a
+        .events
+        .iter()
+        .map(|e| parse_event(e))
+        .collect::<Result<Vec<_>, _>>()?;
+    let dt = p.vehicle.run.dt_s;
+    let road = build(
+        &base,
+        &events,
+        speed,
+        a.duration,
+        dt,
+        p.vehicle.tyre.contact_length_m,
+    )?;
+    let handling = match &a.handling {
+        Some(path) => {
+            let t = read_table(path, &["time_s", a.handling_column.as_str()])?;
+            Some(Signal::new(
+                t.column("time_s").unwrap_or_default().to_vec(),
+                t.column(&a.handling_column).unwrap_or_default().to_vec(),
+                &path.display().to_string(),
+            )?)
+        }
+        None => None,
+    };
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("{}: cannot create", a.out.display()))?;
+    eprintln!("{}", describe_level(&p.level));
+
+    let mut csv = OutputFile::create(&a.out.join("history.csv"))?;
+    let header: Vec<&str> = HISTORY_COLUMNS.iter().map(|c| c.0).collect();
+    writeln!(csv.writer(), "{}", header.join(","))?;
+    let steps = (a.duration / dt).round().max(1.0) as usize;
+    let every = steps.div_ceil(PLOT_POINTS).max(1);
+    let mut kept: Vec<[f64; HISTORY_COLUMNS.len()]> = Vec::new();
+    // 4 s segments: 0.25 Hz resolution
+    let mut welch = StreamingWelch::new(((4.0 / dt) as usize).next_power_of_two().min(1 << 16), dt);
+    let mut row = Row::new(HISTORY_COLUMNS.len());
+    let mut failure: Option<std::io::Error> = None;
+    let bar = crate::progress::bar(steps as u64, "steps");
+    let mut n = 0usize;
+    let opt = RunOptions {
+        duration_s: a.duration,
+        settle_s: p.vehicle.run.settle_s,
+        metrics_from_s: p.vehicle.run.metrics_from_s,
+    };
+    let summary = run_car(
+        &p.car,
+        |t| road.at(t),
+        p.vehicle.controller,
+        handling.as_ref(),
+        opt,
+        |r| {
+            let v = values(r);
+            row.clear();
+            for x in v {
+                row.push(x);
+            }
+            if let Err(e) = csv.writer().write_all(row.line()) {
+                failure = Some(e);
+                return false;
+            }
+            if r.out.time_s >= opt.metrics_from_s {
+                welch.push(r.weighted_m_s2);
+            }
+            if n % every == 0 {
+                kept.push(v);
+            }
+            n += 1;
+            if n % 4096 == 0 {
+                bar.set_position(n as u64);
+            }
+            true
+        },
+    )?;
+    bar.finish_and_clear();
+    if let Some(e) = failure {
+        return Err(e)
+            .with_context(|| format!("{}: cannot write", a.out.join("history.csv").display()));
+    }
+    csv.commit()?;
+
+    let m = &summary.metrics;
+    let json = serde_json::json!({
+        "metrics": m,
+        "energy": {
+            "balance": summary.energy,
+            "gap_j": summary.energy.gap_j(),
+            "relative_gap": summary.energy.relative_gap(),
+        },
+        "static": p.level,
+        "run": {
+            "road": a.road,
+            "events": a.events,
+            "speed_m_s": speed,
+            "duration_s": a.duration,
+            "dt_s": dt,
+            "steps": summary.steps,
+            "controller": p.vehicle.controller,
+        },
+    });
+    let mut f = OutputFile::create(&a.out.join("metrics.json"))?;
+    writeln!(f.writer(), "{}", serde_json::to_string_pretty(&json)?)?;
+    f.commit()?;
+
+    println!(
+        "weighted RMS {:.3} m/s2, VDV {:.3} m/s1.75, crest factor {:.2}, MTVV {:.3} m/s2",
+        m.weighted_rms_m_s2, m.vdv_m_s1_75, m.crest_factor, m.running_rms_max_m_s2
+    );
+    println!(
+        "dynamic tyre load {:.3} of {:.0} N static, least {:.0} N, {:.3} s off the ground",
+        m.dynamic_tyre_load_ratio, m.static_tyre_load_n, m.min_tyre_load_n, m.time_off_ground_s
+    );
+    println!(
+        "travel RMS {:.1} mm ({:.1} to {:.1} mm), {:.3} s on the bump stop, {:.3} s on the rebound stop",
+        m.travel_m.rms * 1e3,
+        m.travel_m.min * 1e3,
+        m.travel_m.max * 1e3,
+        m.time_on_bump_stop_s,
+        m.time_on_rebound_stop_s
+    );
+    println!(
+        "dissipated: strut {:.0} J, tyre {:.0} J, stops {:.0} J; peak gas {:.1} K; energy balance gap {:.1e} of the road's work",
+        m.strut_dissipated_j,
+        m.tyre_dissipated_j,
+        m.stop_dissipated_j,
+        m.peak_gas_temperature_k,
+        summary.energy.relative_gap()
+    );
+    if a.plots != "none" {
+        plots(&a, &kept, &welch)?;
+    }
+    println!("wrote {}", a.out.display());
+    Ok(())
+}
+
+fn column(name: &str) -> usize {
+    HISTORY_COLUMNS
+        .iter()
+        .position(|c| c.0 == name)
+        .expect("a history column")
+}
+
+fn plots(a: &RunArgs, kept: &[[f64; HISTORY_COLUMNS.len()]], welch: &StreamingWelch) -> Result<()> {
+    let ext = &a.plots;
+    let t = column("time_s");
+    let curve = |label: &'static str, name: &str| Series {
+        label,
+        points: kept.iter().map(|r| (r[t], r[column(name)])).collect(),
+        wide: false,
+    };
+    let title = format!("{} at {} km/h", a.road, a.speed_kmh);
+    let plot = |file: &str, what: &str, unit: &str, series: &[Series]| {
+        line_plot(
+            &a.out.join(format!("{file}.{ext}")),
+            &format!("{what}, {title}"),
+            "time, s",
+            unit,
+            series,
+        )
+    };
+    plot(
+        "body_acceleration",
+        "body acceleration",
+        "m/s2",
+        &[
+            curve("body", "body_acceleration_m_s2"),
+            curve("W_k weighted", "weighted_acceleration_m_s2"),
+        ],
+    )?;
+    plot(
+        "travel",
+        "strut travel from ride height",
+        "m",
+        &[curve("travel", "travel_m")],
+    )?;
+    plot(
+        "tyre_force",
+        "tyre force",
+        "N",
+        &[curve("tyre", "tyre_force_n")],
+    )?;
+    plot(
+        "currents",
+        "valve currents",
+        "A",
+        &[
+            curve("command 1", "current_cmd_1_a"),
+            curve("effective 1", "current_eff_1_a"),
+            curve("command 2", "current_cmd_2_a"),
+            curve("effective 2", "current_eff_2_a"),
+        ],
+    )?;
+    let (f, g) = welch.spectrum();
+    if !f.is_empty() {
+        let points = f
+            .iter()
+            .zip(&g)
+            .filter(|(f, _)| **f >= 0.2 && **f <= 80.0)
+            .map(|(f, g)| (*f, *g))
+            .collect();
+        line_plot_log_x(
+            &a.out.join(format!("weighted_psd.{ext}")),
+            &format!("W_k-weighted body acceleration, {title}"),
+            "frequency, Hz (logarithmic)",
+            "PSD, (m/s2)2/Hz",
+            &[Series {
+                label: "Welch, Hann",
+                points,
+                wide: false,
+            }],
+        )?;
+    }
+    Ok(())
+}

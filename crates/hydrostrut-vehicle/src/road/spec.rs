@@ -1,0 +1,180 @@
+//! A road described in a few words, as the command line and Python take it, and the road it
+//! builds for a run:
+//!
+//! - `iso:C` (ISO 8608 class A-H), optionally `iso:C:SEED`; `flat`; or a recorded profile given
+//!   as data;
+//! - events `bump:START,HEIGHT,LENGTH`, `pothole:...`, `step:...` (metres) on top;
+//! - the tyre's contact length for enveloping (0: point contact).
+
+use super::{
+    Drive, Enveloped, Event, EventKind, Events, Profile, RandomRoad, RecordedRoad, RoadError, Sum,
+};
+
+/// The base profile of a road.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Base {
+    /// No roughness.
+    Flat,
+    /// An ISO 8608 random road.
+    Iso {
+        /// Class, A to H.
+        class: char,
+        /// Seed of the phases.
+        seed: u64,
+    },
+    /// A recorded profile: distances and elevations, m, and the data's name.
+    Recorded(Vec<f64>, Vec<f64>, String),
+}
+
+impl Base {
+    /// `flat`, `iso:C` or `iso:C:SEED` (a recorded profile is data: [`Base::Recorded`]).
+    pub fn parse(text: &str) -> Result<Self, RoadError> {
+        let bad = |reason: &str| RoadError::Invalid {
+            name: format!("road `{text}`"),
+            value: f64::NAN,
+            reason: reason.into(),
+        };
+        let parts: Vec<&str> = text.split(':').collect();
+        match parts.as_slice() {
+            ["flat"] => Ok(Base::Flat),
+            ["iso", class] | ["iso", class, _] => {
+                let c = class
+                    .chars()
+                    .next()
+                    .filter(|c| class.len() == 1 && "ABCDEFGH".contains(c.to_ascii_uppercase()))
+                    .ok_or_else(|| bad("needs an ISO 8608 class A to H, as in iso:C"))?;
+                let seed = match parts.get(2) {
+                    Some(s) => s
+                        .parse()
+                        .map_err(|_| bad("the seed must be a whole number, as in iso:C:7"))?,
+                    None => 1,
+                };
+                Ok(Base::Iso {
+                    class: c.to_ascii_uppercase(),
+                    seed,
+                })
+            }
+            _ => Err(bad("is not flat, iso:CLASS or iso:CLASS:SEED")),
+        }
+    }
+}
+
+/// An event from `KIND:START,HEIGHT,LENGTH` (metres).
+pub fn parse_event(text: &str) -> Result<Event, RoadError> {
+    let bad = || {
+        RoadError::Invalid {
+        name: format!("event `{text}`"),
+        value: f64::NAN,
+        reason: "is not KIND:START,HEIGHT,LENGTH with KIND bump, pothole or step (metres), as in bump:10,0.05,0.5".into(),
+    }
+    };
+    let (kind, rest) = text.split_once(':').ok_or_else(bad)?;
+    let kind = EventKind::parse(kind)?;
+    let v: Vec<f64> = rest
+        .split(',')
+        .map(|s| s.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| bad())?;
+    match v.as_slice() {
+        [start_m, height_m, length_m] => Ok(Event {
+            kind,
+            start_m: *start_m,
+            height_m: *height_m,
+            length_m: *length_m,
+        }),
+        _ => Err(bad()),
+    }
+}
+
+/// The road for a run of `duration_s` at `speed_m_s` with steps of `dt_s`: the base, the
+/// events on it, enveloped over `contact_length_m` (when positive). ISO roads are generated on
+/// a grid of `min(speed dt, 2 cm)` with harmonics up to 2.83 cycles/m (the classification
+/// range of ISO 8608), waviness 2.
+pub fn build(
+    base: &Base,
+    events: &[Event],
+    speed_m_s: f64,
+    duration_s: f64,
+    dt_s: f64,
+    contact_length_m: f64,
+) -> Result<Drive, RoadError> {
+    let length = speed_m_s * duration_s + contact_length_m + 1.0;
+    let mut parts: Vec<Box<dyn Profile>> = Vec::new();
+    match base {
+        Base::Flat => {}
+        Base::Iso { class, seed } => {
+            let dx = (speed_m_s * dt_s).min(0.02);
+            parts.push(Box::new(RandomRoad::iso(
+                *class, 2.0, length, dx, 2.83, *seed,
+            )?));
+        }
+        Base::Recorded(s, z, source) => {
+            let r = RecordedRoad::new(s, z, source)?;
+            if r.length_m() < speed_m_s * duration_s + 0.5 * contact_length_m {
+                return Err(RoadError::Invalid {
+                    name: format!("{source}: the profile's length"),
+                    value: r.length_m(),
+                    reason: format!(
+                        "m is shorter than the {} m the run drives ({duration_s} s at {speed_m_s} m/s)",
+                        speed_m_s * duration_s
+                    ),
+                });
+            }
+            parts.push(Box::new(r));
+        }
+    }
+    parts.push(Box::new(Events::new(events.to_vec())?));
+    let mut profile: Box<dyn Profile> = Box::new(Sum(parts));
+    if contact_length_m > 0.0 {
+        profile = Box::new(Enveloped::new(profile, contact_length_m)?);
+    }
+    Drive::new(profile, speed_m_s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn specs_parse_and_bad_ones_say_what_is_expected() {
+        assert_eq!(
+            Base::parse("iso:c").unwrap(),
+            Base::Iso {
+                class: 'C',
+                seed: 1
+            }
+        );
+        assert_eq!(
+            Base::parse("iso:D:9").unwrap(),
+            Base::Iso {
+                class: 'D',
+                seed: 9
+            }
+        );
+        assert_eq!(Base::parse("flat").unwrap(), Base::Flat);
+        assert!(Base::parse("iso:Z")
+            .unwrap_err()
+            .to_string()
+            .contains("A to H"));
+        assert!(Base::parse("gravel")
+            .unwrap_err()
+            .to_string()
+            .contains("gravel"));
+        let e = parse_event("bump:10,0.05,0.5").unwrap();
+        assert_eq!(
+            (e.kind, e.start_m, e.height_m, e.length_m),
+            (EventKind::Bump, 10.0, 0.05, 0.5)
+        );
+        assert!(parse_event("bump:10,0.05")
+            .unwrap_err()
+            .to_string()
+            .contains("KIND:START"));
+        let d = build(&Base::Flat, &[e], 10.0, 2.0, 1e-3, 0.0).unwrap();
+        assert!((d.at(1.025).0 - 0.05).abs() < 1e-12);
+        let short = Base::Recorded(vec![0.0, 5.0], vec![0.0, 0.1], "p.csv".into());
+        assert!(build(&short, &[], 10.0, 2.0, 1e-3, 0.0)
+            .unwrap_err()
+            .to_string()
+            .contains("p.csv"));
+    }
+}
