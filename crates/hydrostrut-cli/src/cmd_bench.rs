@@ -1,5 +1,6 @@
 //! `hydrostrut bench`: nanoseconds per step of the fixed scenario (1 kHz, 50 mm, 1.5 Hz sine,
-//! damping current 0.6 A on every valve) for the single and the full strut.
+//! damping current 0.6 A on every valve) for the single and the full strut, the CSV round trip,
+//! and the quarter car on the full strut against the strut's own step.
 
 use anyhow::Result;
 use clap::Args;
@@ -74,18 +75,42 @@ pub fn run(a: BenchArgs) -> Result<()> {
     let rows = crate::cmd_simulate::stream_run(&s, &csv[..], "bench", std::io::sink())?;
     let ns_per_row = start.elapsed().as_secs_f64() * 1e9 / rows as f64;
     let single = results[0]["ns_per_step"].as_f64().unwrap_or(f64::NAN);
+    // the quarter car on the full strut against the strut's own step on the same inputs
+    let params = hydrostrut::config::StrutConfig::full_layout()
+        .strut_params_from(std::path::Path::new("."))?;
+    let scenario = hydrostrut_vehicle::bench::scenario(&params, a.steps)?;
+    hydrostrut_vehicle::bench::measure(&scenario, 20_000)?;
+    let v = hydrostrut_vehicle::bench::measure(&scenario, a.steps)?;
+    let vehicle = serde_json::json!({
+        "scenario": "Defender corner, full strut, passive 0.6 A, ISO 8608 class C at 72 km/h, 1 kHz",
+        "steps": v.steps,
+        "quarter_car_ns_per_step": v.car_ns,
+        "run_loop_ns_per_step": v.run_ns,
+        "strut_alone_ns_per_step": v.strut_ns,
+        "quarter_car_times_the_strut": v.car_ns / v.strut_ns,
+        "run_loop_times_the_strut": v.run_ns / v.strut_ns,
+    });
     if a.json {
         println!(
             "{}",
             serde_json::to_string_pretty(&serde_json::json!({
                 "scenarios": results,
                 "end_to_end": {"rows": rows, "ns_per_row": ns_per_row, "times_the_single_step": ns_per_row / single},
+                "vehicle": vehicle,
             }))?
         );
     } else {
         println!(
             "single end to end (CSV in, CSV out) {ns_per_row:>9.1} ns/row: {:.1} times the step",
             ns_per_row / single
+        );
+        println!(
+            "quarter car (full strut, class C at 72 km/h) {:>9.1} ns/step: {:.2} times the strut's own step on the same inputs ({:.1} ns); the run loop with metrics {:.1} ns ({:.2} times)",
+            v.car_ns,
+            v.car_ns / v.strut_ns,
+            v.strut_ns,
+            v.run_ns,
+            v.run_ns / v.strut_ns
         );
         println!("the paper's MATLAB model: about 27 ms per step (27e6 ns)");
     }

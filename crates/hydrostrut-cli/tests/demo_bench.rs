@@ -36,4 +36,13 @@ fn bench_json_reports_every_scenario() {
         assert!(x["steps"].as_u64().unwrap() >= 1_000_000);
         assert!(["single", "full"].contains(&x["model"].as_str().unwrap()));
     }
+    let v = &j["vehicle"];
+    for key in [
+        "quarter_car_ns_per_step",
+        "run_loop_ns_per_step",
+        "strut_alone_ns_per_step",
+    ] {
+        assert!(v[key].as_f64().unwrap() > 0.0, "{key}");
+    }
+    assert!(v["steps"].as_u64().unwrap() >= 1_000_000);
 }

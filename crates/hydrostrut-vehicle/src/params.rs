@@ -46,9 +46,9 @@ hydrostrut::parameters! {
             "vertical tyre damping",
             "assumption: a few hundred N s/m, typical of radial tyres";
         /// Contact length over which the road is averaged; 0 for a point contact.
-        contact_length_m: f64 = 0.0, "m", Bound::NonNegative,
+        contact_length_m: f64 = 0.2, "m", Bound::NonNegative,
             "length over which the tyre envelops the road (moving average, 'flat plank'); 0: point contact",
-            "assumption: point contact; about 0.2 m for a 235/85R16 at its load";
+            "assumption: about 0.2 m, the contact patch of a 235/85R16 at 6.5 kN (a point contact cannot follow a pothole's edge at speed)";
     }
 }
 

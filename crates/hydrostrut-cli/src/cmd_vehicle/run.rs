@@ -99,14 +99,11 @@ pub fn run(a: RunArgs) -> Result<()> {
         .map(|e| parse_event(e))
         .collect::<Result<Vec<_>, _>>()?;
     let dt = p.vehicle.run.dt_s;
-    let road = build(
-        &base,
-        &events,
-        speed,
-        a.duration,
-        dt,
-        p.vehicle.tyre.contact_length_m,
-    )?;
+    let contact = p.vehicle.tyre.contact_length_m;
+    let road = build(&base, &events, speed, a.duration, dt, contact)?;
+    for w in hydrostrut_vehicle::road::spec::warnings(&events, speed, dt, contact) {
+        eprintln!("warning: {w}");
+    }
     let handling = match &a.handling {
         Some(path) => {
             let t = read_table(path, &["time_s", a.handling_column.as_str()])?;

@@ -98,6 +98,14 @@ pub fn build(
     dt_s: f64,
     contact_length_m: f64,
 ) -> Result<Drive, RoadError> {
+    if !(speed_m_s.is_finite() && speed_m_s > 0.0 && speed_m_s <= 1000.0 / 3.6) {
+        return Err(RoadError::Invalid {
+            name: "speed".into(),
+            value: speed_m_s,
+            reason: "m/s must be positive and at most 1000 km/h".into(),
+        });
+    }
+    super::positive("duration_s", duration_s)?;
     let length = speed_m_s * duration_s + contact_length_m + 1.0;
     let mut parts: Vec<Box<dyn Profile>> = Vec::new();
     match base {
@@ -129,6 +137,30 @@ pub fn build(
         profile = Box::new(Enveloped::new(profile, contact_length_m)?);
     }
     Drive::new(profile, speed_m_s)
+}
+
+/// What is doubtful about the events at this speed and step: a shape the tyre passes in fewer
+/// than 10 steps (after enveloping) is not resolved in time, and its energy balance suffers.
+pub fn warnings(events: &[Event], speed_m_s: f64, dt_s: f64, contact_length_m: f64) -> Vec<String> {
+    events
+        .iter()
+        .enumerate()
+        .filter_map(|(k, e)| {
+            let feature = match e.kind {
+                EventKind::Pothole => (0.25 * e.length_m).min(0.05),
+                _ => e.length_m,
+            } + contact_length_m;
+            let steps = feature / (speed_m_s * dt_s);
+            (steps < 10.0).then(|| {
+                format!(
+                    "event {} ({:?}, {} m): its shortest feature passes in {steps:.1} steps at {speed_m_s} m/s; lengthen it, envelop it (tyre.contact_length_m) or shorten the step",
+                    k + 1,
+                    e.kind,
+                    e.length_m
+                )
+            })
+        })
+        .collect()
 }
 
 #[cfg(test)]

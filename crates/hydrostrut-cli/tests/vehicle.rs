@@ -1,0 +1,199 @@
+//! `hydrostrut vehicle`: the printed configuration reads back, a run writes its history,
+//! metrics and plots, the sweep its table, and bad input is named with a non-zero exit.
+
+mod common;
+
+use common::{stderr, stdout, Dir};
+
+fn metrics(d: &Dir, out: &str) -> serde_json::Value {
+    serde_json::from_str(&d.read(&format!("{out}/metrics.json"))).unwrap()
+}
+
+#[test]
+fn the_printed_vehicle_reads_back_and_runs_with_events_and_plots() {
+    let d = Dir::new();
+    let o = d.ok(&["vehicle", "config"]);
+    let text = stdout(&o);
+    assert!(
+        text.contains("sprung_mass_kg = 570.0") && text.contains("assumption"),
+        "{text}"
+    );
+    d.write("v.toml", &text);
+    d.ok(&[
+        "vehicle",
+        "run",
+        "--vehicle",
+        "v.toml",
+        "--road",
+        "iso:C:3",
+        "--event",
+        "bump:15,0.06,0.5",
+        "--event",
+        "pothole:30,0.05,0.6",
+        "--duration",
+        "3",
+        "--out",
+        "run",
+        "--plots",
+        "svg",
+    ]);
+    let history = d.read("run/history.csv");
+    let mut lines = history.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(header[0], "time_s");
+    assert!(header.contains(&"weighted_acceleration_m_s2") && header.contains(&"tyre_force_n"));
+    assert_eq!(lines.count(), 3001, "the start and 3000 steps");
+    let m = metrics(&d, "run");
+    assert!(m["metrics"]["weighted_rms_m_s2"].as_f64().unwrap() > 0.1);
+    assert!(m["energy"]["relative_gap"].as_f64().unwrap().abs() < 1e-3);
+    assert!((m["static"]["static_force_n"].as_f64().unwrap() + 570.0 * 9.80665).abs() < 1e-3);
+    for p in ["body_acceleration", "travel", "tyre_force", "currents"] {
+        assert!(d.path().join(format!("run/{p}.svg")).exists(), "{p}");
+    }
+}
+
+#[test]
+fn a_recorded_profile_and_the_switch_on_a_handling_signal() {
+    let d = Dir::new();
+    let profile: String = std::iter::once("distance_m,elevation_m\n".to_string())
+        .chain(
+            (0..=400).map(|k| format!("{},{}\n", k as f64 * 0.25, 0.02 * (k as f64 * 0.3).sin())),
+        )
+        .collect();
+    d.write("road.csv", profile);
+    d.write(
+        "lat.csv",
+        "time_s,lateral_acceleration_m_s2\n0,0\n0.5,0\n0.6,4\n1.2,4\n1.3,0\n2,0\n",
+    );
+    d.ok(&[
+        "vehicle",
+        "run",
+        "--road",
+        "profile:road.csv",
+        "--speed-kmh",
+        "36",
+        "--duration",
+        "2",
+        "--controller",
+        "switch",
+        "--handling",
+        "lat.csv",
+        "--out",
+        "sw",
+        "--plots",
+        "none",
+    ]);
+    let history = d.read("sw/history.csv");
+    let mut lines = history.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = header.iter().position(|c| *c == "spring_state").unwrap();
+    let states: Vec<f64> = lines
+        .map(|l| l.split(',').nth(col).unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(states[100], 0.0, "ride mode first");
+    assert_eq!(states[1000], 1.0, "handling mode: accumulator 1 alone");
+    assert_eq!(states[1900], 0.0, "back to ride mode below handling_off");
+    // the profile is 100 m: a longer run is refused with the file named
+    let o = d.run(&[
+        "vehicle",
+        "run",
+        "--road",
+        "profile:road.csv",
+        "--duration",
+        "20",
+        "--out",
+        "x",
+    ]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("road.csv"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn transmissibility_writes_its_table_beside_the_linearised_response() {
+    let d = Dir::new();
+    d.ok(&[
+        "vehicle",
+        "transmissibility",
+        "--f-min",
+        "1",
+        "--f-max",
+        "8",
+        "--points",
+        "3",
+        "--out",
+        "t",
+        "--plots",
+        "none",
+    ]);
+    let t = d.read("t/transmissibility.csv");
+    let rows: Vec<Vec<f64>> = t
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 3);
+    assert!(t.starts_with(
+        "frequency_hz,body_gain,body_phase_deg,wheel_gain,wheel_phase_deg,linear_body_gain"
+    ));
+    // above the body resonance the body is isolated, the strut and its linearisation agree on it
+    assert!(rows[2][1] < 0.3 && rows[2][5] < 0.3, "{:?}", rows[2]);
+}
+
+#[test]
+fn bad_input_is_named_with_a_non_zero_exit() {
+    let d = Dir::new();
+    let cases: [(&[&str], &str); 6] = [
+        (&["--road", "iso:Z"], "A to H"),
+        (
+            &["--set", "corner.sprung_mass_kg=-5"],
+            "corner.sprung_mass_kg",
+        ),
+        (&["--event", "bump:1,2"], "KIND:START"),
+        (&["--road", "profile:missing.csv"], "missing.csv"),
+        (&["--controller", "magic"], "magic"),
+        (&["--speed-kmh", "-3"], "speed"),
+    ];
+    for (args, needle) in cases {
+        let mut all = vec![
+            "vehicle",
+            "run",
+            "--duration",
+            "0.5",
+            "--out",
+            "bad",
+            "--plots",
+            "none",
+        ];
+        all.extend_from_slice(args);
+        let o = d.run(&all);
+        assert!(!o.status.success(), "{args:?} succeeded");
+        assert!(stderr(&o).contains(needle), "{args:?}: {}", stderr(&o));
+    }
+    assert!(
+        !d.path().join("bad/history.csv").exists(),
+        "nothing half-written"
+    );
+    // a load the strut cannot carry between its stops, configuration kept: the charge it needs
+    let text = stdout(&d.ok(&["vehicle", "config"]))
+        .replace("leveling = \"charge_pressure\"", "leveling = \"keep\"")
+        .replace("sprung_mass_kg = 570.0", "sprung_mass_kg = 1500.0");
+    d.write("heavy.toml", text);
+    let o = d.run(&[
+        "vehicle",
+        "run",
+        "--vehicle",
+        "heavy.toml",
+        "--duration",
+        "0.5",
+        "--out",
+        "h",
+    ]);
+    let e = stderr(&o);
+    assert!(
+        !o.status.success() && e.contains("between its stops") && e.contains("charge pressure"),
+        "{e}"
+    );
+}
