@@ -15,9 +15,11 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::PathBuf;
 
+mod vehicle;
+
 create_exception!(_hydrostrut, HydrostrutError, PyException, "An error of the hydrostrut library (bad configuration, bad input, or a state the model does not cover).");
 
-fn err(e: impl std::fmt::Display) -> PyErr {
+pub(crate) fn err(e: impl std::fmt::Display) -> PyErr {
     HydrostrutError::new_err(e.to_string())
 }
 
@@ -105,7 +107,11 @@ fn output_table(accumulators: usize) -> Vec<(String, String, String)> {
 /// The values of the array-like argument `name` as float64, converted once: a NumPy array of any
 /// dtype, shape (n,) and any strides, a list or a tuple; with `broadcast = Some(n)` also a
 /// scalar, repeated n times. Anything else is a `HydrostrutError` naming the argument.
-fn array_arg(name: &str, obj: &Bound<'_, PyAny>, broadcast: Option<usize>) -> PyResult<Vec<f64>> {
+pub(crate) fn array_arg(
+    name: &str,
+    obj: &Bound<'_, PyAny>,
+    broadcast: Option<usize>,
+) -> PyResult<Vec<f64>> {
     if let Some(n) = broadcast {
         // a number: a Python or NumPy scalar, or a 0-d array
         let scalar = match obj.getattr("ndim") {
@@ -142,7 +148,7 @@ fn array_arg(name: &str, obj: &Bound<'_, PyAny>, broadcast: Option<usize>) -> Py
 
 /// Refuses booleans anywhere in a configuration dict: no parameter is one, and Python would
 /// take `True` for 1.
-fn refuse_booleans(obj: &Bound<'_, PyAny>, path: &str) -> PyResult<()> {
+pub(crate) fn refuse_booleans(obj: &Bound<'_, PyAny>, path: &str) -> PyResult<()> {
     if obj.is_instance_of::<pyo3::types::PyBool>() {
         return Err(err(format!(
             "configuration: `{path}` is a boolean, not a number or a name"
@@ -158,6 +164,44 @@ fn refuse_booleans(obj: &Bound<'_, PyAny>, path: &str) -> PyResult<()> {
             };
             refuse_booleans(&v, &inner)?;
         }
+    }
+    Ok(())
+}
+
+/// A strut configuration from a dict, a TOML path, or None (the default of `layout`), and the
+/// folder its relative data paths are taken from.
+pub(crate) fn strut_config(
+    config: Option<&Bound<'_, PyAny>>,
+    layout: Layout,
+) -> PyResult<(StrutConfig, PathBuf)> {
+    Ok(match config {
+        None => (StrutConfig::default_for(layout), PathBuf::from(".")),
+        Some(obj) if obj.is_instance_of::<PyDict>() => {
+            refuse_booleans(obj, "")?;
+            (
+                pythonize::depythonize::<StrutConfig>(obj)
+                    .map_err(|e| err(format!("configuration: {e}")))?,
+                PathBuf::from("."),
+            )
+        }
+        Some(obj) => {
+            let path: PathBuf = obj
+                .extract()
+                .map_err(|_| err("config must be a dict, a path to a TOML file, or None"))?;
+            hydrostrut::io::load_config(Some(&path)).map_err(err)?
+        }
+    })
+}
+
+/// What is doubtful but usable about the data, as Python warnings (UserWarning).
+pub(crate) fn warn_all(py: Python<'_>, warnings: Vec<String>) -> PyResult<()> {
+    for w in warnings {
+        PyErr::warn(
+            py,
+            &py.get_type::<pyo3::exceptions::PyUserWarning>(),
+            &std::ffi::CString::new(w).unwrap_or_default(),
+            1,
+        )?;
     }
     Ok(())
 }
@@ -191,37 +235,10 @@ impl Strut {
         layout: &str,
         base_dir: Option<PathBuf>,
     ) -> PyResult<Self> {
-        let (cfg, dir) = match config {
-            None => (
-                StrutConfig::default_for(self::layout(layout)?),
-                PathBuf::from("."),
-            ),
-            Some(obj) if obj.is_instance_of::<PyDict>() => {
-                refuse_booleans(obj, "")?;
-                (
-                    pythonize::depythonize::<StrutConfig>(obj)
-                        .map_err(|e| err(format!("configuration: {e}")))?,
-                    PathBuf::from("."),
-                )
-            }
-            Some(obj) => {
-                let path: PathBuf = obj
-                    .extract()
-                    .map_err(|_| err("config must be a dict, a path to a TOML file, or None"))?;
-                hydrostrut::io::load_config(Some(&path)).map_err(err)?
-            }
-        };
+        let (cfg, dir) = strut_config(config, self::layout(layout)?)?;
         let dir = base_dir.unwrap_or(dir);
         let strut = cfg.build(&dir).map_err(err)?;
-        // what is doubtful but usable about the data: Python warnings (UserWarning)
-        for w in strut.warnings() {
-            PyErr::warn(
-                py,
-                &py.get_type::<pyo3::exceptions::PyUserWarning>(),
-                &std::ffi::CString::new(w).unwrap_or_default(),
-                1,
-            )?;
-        }
+        warn_all(py, strut.warnings())?;
         Ok(Self { strut, state: None })
     }
 
@@ -343,5 +360,6 @@ fn _hydrostrut(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(output_table, m)?)?;
     m.add_function(wrap_pyfunction!(parameter_table, m)?)?;
     m.add_class::<Strut>()?;
+    vehicle::register(m)?;
     Ok(())
 }

@@ -1,0 +1,41 @@
+"""Type stubs of hydrostrut.vehicle."""
+
+import os
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+ArrayLike = Union[npt.ArrayLike, Sequence[float]]
+Config = Union[None, Dict[str, Any], str, os.PathLike]
+
+def default_vehicle() -> Dict[str, Dict[str, Any]]:
+    """The default vehicle (corner, tyre, stroke, controller, run) as a dict."""
+
+def history_table() -> List[Tuple[str, str, str]]:
+    """Name, unit and meaning of each column of a run's history."""
+
+def run(
+    vehicle: Config = None,
+    strut: Config = None,
+    *,
+    road: str = "iso:C",
+    events: Sequence[str] = (),
+    speed_kmh: float = 72.0,
+    duration_s: float = 20.0,
+    controller: Optional[str] = None,
+    profile: Optional[Tuple[ArrayLike, ArrayLike]] = None,
+    handling: Optional[Tuple[ArrayLike, ArrayLike]] = None,
+) -> Tuple[Dict[str, npt.NDArray[np.float64]], Dict[str, Any]]:
+    """Drives the levelled corner over a road: (history arrays, {"metrics", "energy",
+    "energy_relative_gap", "static"})."""
+
+def transmissibility(
+    vehicle: Config = None,
+    strut: Config = None,
+    *,
+    frequencies_hz: ArrayLike,
+    amplitude_m: float = 0.005,
+    controller: Optional[str] = None,
+) -> Dict[str, npt.NDArray[np.float64]]:
+    """Body and wheel gain and phase against frequency by a sine sweep."""

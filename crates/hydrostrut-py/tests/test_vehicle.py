@@ -1,0 +1,77 @@
+"""hydrostrut.vehicle: runs from Python as NumPy users call them, equal to the CLI on the same
+road, and errors as HydrostrutError."""
+
+import csv
+import json
+import math
+import subprocess
+
+import numpy as np
+import pytest
+
+import hydrostrut
+import hydrostrut.vehicle as hv
+
+from test_hydrostrut import cli
+
+
+def test_a_run_returns_arrays_and_metrics_equal_to_the_cli(tmp_path):
+    history, m = hv.run(road="iso:C:4", events=["bump:8,0.05,0.5"], speed_kmh=36, duration_s=2)
+    names = [c[0] for c in hv.history_table()]
+    assert list(history) == names
+    assert all(isinstance(a, np.ndarray) and a.dtype == np.float64 and len(a) == 2001 for a in history.values())
+    assert abs(m["energy_relative_gap"]) < 1e-3
+    assert m["static"]["static_force_n"] == pytest.approx(-570 * 9.80665, rel=1e-9)
+    subprocess.run(
+        [cli(), "vehicle", "run", "--road", "iso:C:4", "--event", "bump:8,0.05,0.5", "--speed-kmh", "36",
+         "--duration", "2", "--out", str(tmp_path), "--plots", "none"],
+        check=True, capture_output=True,
+    )
+    with open(tmp_path / "history.csv") as f:
+        rows = list(csv.DictReader(f))
+    for name in ["body_acceleration_m_s2", "tyre_force_n", "strut_force_n", "p_gas_2_pa"]:
+        cli_col = np.array([float(r[name]) for r in rows])
+        assert np.array_equal(cli_col, history[name]), name
+    cli_m = json.loads((tmp_path / "metrics.json").read_text())["metrics"]
+    assert cli_m["weighted_rms_m_s2"] == m["metrics"]["weighted_rms_m_s2"]
+
+
+def test_vehicle_and_strut_as_dicts_profiles_and_signals_as_any_array():
+    v = hv.default_vehicle()
+    v["corner"]["sprung_mass_kg"] = 600.0
+    v["controller"]["kind"] = "switch"
+    strut = hydrostrut.default_config("full")
+    s = np.arange(0, 60.0, 0.1)
+    z = 0.01 * np.sin(s)
+    # a view with a stride, float32 elevations, a list of times, an int array of values
+    history, m = hv.run(v, strut, profile=(s[::1], z.astype(np.float32)), speed_kmh=36, duration_s=2,
+                        handling=([0.0, 0.5, 0.6, 2.0], np.array([0, 0, 5, 5])))
+    assert m["static"]["load_n"] == pytest.approx(600 * 9.80665)
+    assert history["spring_state"][100] == 0 and history["spring_state"][-1] == 1
+    # a flat road at rest: the corner stays where it was levelled
+    h, _ = hv.run(road="flat", duration_s=0.5)
+    assert np.max(np.abs(h["body_m"])) < 1e-6
+
+
+def test_transmissibility_takes_any_array_of_frequencies():
+    t = hv.transmissibility(frequencies_hz=[1.2, 8], amplitude_m=0.01)
+    assert t["body_gain"][0] > 1.5 and t["body_gain"][1] < 0.3
+    t2 = hv.transmissibility(frequencies_hz=np.array([1.2, 8], dtype=np.float32), amplitude_m=0.01)
+    assert np.allclose(t["body_gain"], t2["body_gain"], rtol=1e-6)
+
+
+def test_errors_name_what_is_wrong():
+    with pytest.raises(hydrostrut.HydrostrutError, match="A to H"):
+        hv.run(road="iso:Q")
+    with pytest.raises(hydrostrut.HydrostrutError, match="magic"):
+        hv.run(controller="magic")
+    v = hv.default_vehicle()
+    v["tyre"]["stiffness_n_m"] = -1.0
+    with pytest.raises(hydrostrut.HydrostrutError, match="tyre.stiffness_n_m"):
+        hv.run(v)
+    v = hv.default_vehicle()
+    v["corner"]["motion_ratio"] = True
+    with pytest.raises(hydrostrut.HydrostrutError, match="boolean"):
+        hv.run(v)
+    with pytest.raises(hydrostrut.HydrostrutError, match="frequencies_hz"):
+        hv.transmissibility(frequencies_hz="fast")
