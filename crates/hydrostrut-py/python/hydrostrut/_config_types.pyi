@@ -58,6 +58,10 @@ class Valve1Section(TypedDict):
     """largest current; commands outside 0..max are errors; the damping current that blocks [A]; default: paper, Section 1: 1.5 A"""
     blocking_threshold_a: float
     """effective damping current from which the valve passes no flow [A]; default: 1.35 A, between the highest characterised 1.2 A and 1.5 A"""
+    blow_off_pressure_pa: float
+    """cracking pressure of a blow-off (relief) valve in parallel with this one, which caps the drop; 0: none [Pa]; default: none, as in the paper; later Pretoria work adds one against lock-up shocks"""
+    blow_off_gain_m3_s_pa: float
+    """flow of the blow-off valve per pascal above its cracking pressure [m3/(s Pa)]; default: assumption: 1e-9, the 0.4 l/s of a 0.5 m/s stroke of the 32 mm piston at 0.4 MPa over cracking"""
 
 class Accumulator2Section(TypedDict):
     """[accumulator_2]"""
@@ -94,6 +98,10 @@ class Valve2Section(TypedDict):
     """largest current; commands outside 0..max are errors; the damping current that blocks [A]; default: paper, Section 1: 1.5 A"""
     blocking_threshold_a: float
     """effective damping current from which the valve passes no flow [A]; default: 1.35 A, between the highest characterised 1.2 A and 1.5 A"""
+    blow_off_pressure_pa: float
+    """cracking pressure of a blow-off (relief) valve in parallel with this one, which caps the drop; 0: none [Pa]; default: none, as in the paper; later Pretoria work adds one against lock-up shocks"""
+    blow_off_gain_m3_s_pa: float
+    """flow of the blow-off valve per pascal above its cracking pressure [m3/(s Pa)]; default: assumption: 1e-9, the 0.4 l/s of a 0.5 m/s stroke of the 32 mm piston at 0.4 MPa over cracking"""
 
 class FlowSplitSection(TypedDict):
     """[flow_split]"""

@@ -8,8 +8,9 @@
 //! - [`CurrentResponse`] (`response`): the first-order delay of the current seen by the map
 //!   (Section 3.3, Fig. 11: 40 ms by default, separate closing and opening time constants);
 //! - [`Valve`] (`valve`): a map and a response with the normally-open / normally-closed
-//!   convention.
+//!   convention, and an optional [`BlowOff`] valve in parallel (`blow_off`).
 
+mod blow_off;
 mod map;
 mod params;
 mod response;
@@ -19,6 +20,7 @@ mod transform;
 #[allow(clippy::module_inception)]
 mod valve;
 
+pub use blow_off::BlowOff;
 pub use map::{MapOptions, MapSlice, SliceKey, ValveMap};
 pub use params::{ValveKeys, ValveParams};
 pub use response::CurrentResponse;

@@ -47,5 +47,13 @@ crate::parameters! {
         blocking_threshold_a: f64 = 1.35, "A", Bound::Positive,
             "effective damping current from which the valve passes no flow",
             "1.35 A, between the highest characterised 1.2 A and 1.5 A";
+        /// Cracking pressure of a blow-off valve in parallel; 0 for none.
+        blow_off_pressure_pa: f64 = 0.0, "Pa", Bound::NonNegative,
+            "cracking pressure of a blow-off (relief) valve in parallel with this one, which caps the drop; 0: none",
+            "none, as in the paper; later Pretoria work adds one against lock-up shocks";
+        /// Flow gain of the blow-off valve above its cracking pressure.
+        blow_off_gain_m3_s_pa: f64 = 1e-9, "m3/(s Pa)", Bound::Positive,
+            "flow of the blow-off valve per pascal above its cracking pressure",
+            "assumption: 1e-9, the 0.4 l/s of a 0.5 m/s stroke of the 32 mm piston at 0.4 MPa over cracking";
     }
 }

@@ -20,7 +20,7 @@
 //! and the strut becomes a single-accumulator spring on the accumulator behind the normally-open
 //! valve. hydrostrut's full layout puts the smaller accumulator there, so it is the stiffer spring.
 
-use super::{CurrentResponse, MapSlice, ValveMap, ValveParams};
+use super::{BlowOff, CurrentResponse, MapSlice, ValveMap, ValveParams};
 use crate::params::Parameters;
 
 /// A valve at one damping current, from [`Valve::at`].
@@ -28,20 +28,31 @@ use crate::params::Parameters;
 pub struct ValveSlice<'a> {
     map: MapSlice<'a>,
     inv_area: f64,
+    blow_off: Option<BlowOff>,
 }
 
 impl ValveSlice<'_> {
-    /// Pressure drop, Pa, and its derivative with respect to the flow, Pa s/m3.
+    /// Pressure drop, Pa, and its derivative with respect to the flow, Pa s/m3 (with the
+    /// blow-off valve, when there is one).
     #[inline]
     pub fn pressure_drop_with_slope(&self, q_m3_s: f64) -> (f64, f64) {
-        let (p, s) = self.map.pressure_drop_with_slope(-q_m3_s * self.inv_area);
-        (p, -s * self.inv_area)
+        let valve = |q: f64| {
+            let (p, s) = self.map.pressure_drop_with_slope(-q * self.inv_area);
+            (p, -s * self.inv_area)
+        };
+        match &self.blow_off {
+            None => valve(q_m3_s),
+            Some(b) => b.drop_with_slope(q_m3_s, valve),
+        }
     }
 
     /// Pressure drop, Pa, for a flow `q` (m3/s, positive into the accumulator).
     #[inline]
     pub fn pressure_drop(&self, q_m3_s: f64) -> f64 {
-        self.map.pressure_drop(-q_m3_s * self.inv_area)
+        match &self.blow_off {
+            None => self.map.pressure_drop(-q_m3_s * self.inv_area),
+            Some(_) => self.pressure_drop_with_slope(q_m3_s).0,
+        }
     }
 }
 use crate::error::ConfigError;
@@ -66,6 +77,7 @@ pub struct Valve {
     params: ValveParams,
     response: CurrentResponse,
     area_m2: f64,
+    blow_off: Option<BlowOff>,
 }
 
 impl Valve {
@@ -101,6 +113,10 @@ impl Valve {
                 ),
             });
         }
+        let blow_off = (params.blow_off_pressure_pa > 0.0).then_some(BlowOff {
+            cracking_pa: params.blow_off_pressure_pa,
+            gain_m3_s_pa: params.blow_off_gain_m3_s_pa,
+        });
         Ok(Self {
             map,
             response: CurrentResponse {
@@ -109,6 +125,7 @@ impl Valve {
             },
             params,
             area_m2,
+            blow_off,
         })
     }
 
@@ -196,6 +213,7 @@ impl Valve {
         ValveSlice {
             map: self.map.at_current(i_d),
             inv_area: 1.0 / self.area_m2,
+            blow_off: self.blow_off,
         }
     }
 
@@ -214,6 +232,7 @@ impl Valve {
         ValveSlice {
             map: self.map.slice_from(key),
             inv_area: 1.0 / self.area_m2,
+            blow_off: self.blow_off,
         }
     }
 
@@ -221,6 +240,14 @@ impl Valve {
     /// accumulator) at damping current `i_d`: the map at the equivalent velocity `-q / A`.
     #[inline]
     pub fn pressure_drop(&self, q_m3_s: f64, i_d: f64) -> f64 {
-        self.map.pressure_drop(-q_m3_s / self.area_m2, i_d)
+        match &self.blow_off {
+            None => self.map.pressure_drop(-q_m3_s / self.area_m2, i_d),
+            Some(_) => self.at(i_d).pressure_drop(q_m3_s),
+        }
+    }
+
+    /// The blow-off valve in parallel, if any.
+    pub fn blow_off(&self) -> Option<&BlowOff> {
+        self.blow_off.as_ref()
     }
 }
