@@ -151,12 +151,8 @@ pub fn measure(s: &Scenario, steps: usize) -> Result<VehicleBench, VehicleError>
     let t = Instant::now();
     let mut sum = 0.0;
     for i in &inputs {
-        let o = Suspension::step(&s.car.element, &mut e, dt, i.x_m, i.v_m_s, i.current_a).map_err(
-            |source| VehicleError::Step {
-                time_s: 0.0,
-                source,
-            },
-        )?;
+        let o = Suspension::step(&s.car.element, &mut e, dt, i.x_m, i.v_m_s, i.current_a)
+            .map_err(|error| VehicleError::Step { time_s: 0.0, error })?;
         sum += o.force_n;
     }
     std::hint::black_box(sum);

@@ -11,13 +11,13 @@ pub enum VehicleError {
     /// The road cannot be driven.
     #[error(transparent)]
     Road(#[from] crate::road::RoadError),
-    /// The strut refused a step.
-    #[error("at t = {time_s} s: {source}")]
+    /// The strut refused a step (its message names the simulated time).
+    #[error("{error}")]
     Step {
         /// Simulated time of the vehicle, s.
         time_s: f64,
         /// What the strut said.
-        source: StepError,
+        error: StepError,
     },
     /// The corner cannot be brought to its static equilibrium.
     #[error("static equilibrium: {0}")]

@@ -38,8 +38,8 @@ columns! {
     tyre_force_n, "N", "vertical tyre force on the wheel (0 off the ground)", |r| r.out.tyre.force_n;
     current_cmd_1_a, "A", "physical current commanded to valve 1", |r| r.out.current_cmd_a[0];
     current_cmd_2_a, "A", "physical current commanded to valve 2", |r| r.out.current_cmd_a[1];
-    current_eff_1_a, "A", "effective damping current of valve 1 after its lag", |r| strut(r, |s| s.current_eff_1_a);
-    current_eff_2_a, "A", "effective damping current of valve 2 after its lag", |r| strut(r, |s| s.current_eff_2_a);
+    current_eff_1_a, "A", "effective current of valve 1 after its lag (physical, as commanded)", |r| strut(r, |s| s.current_eff_1_a);
+    current_eff_2_a, "A", "effective current of valve 2 after its lag (physical, as commanded)", |r| strut(r, |s| s.current_eff_2_a);
     p_gas_1_pa, "Pa", "gas pressure of accumulator 1, absolute", |r| strut(r, |s| s.p_gas_1_pa);
     p_gas_2_pa, "Pa", "gas pressure of accumulator 2, absolute", |r| strut(r, |s| s.p_gas_2_pa);
     t_gas_1_k, "K", "gas temperature of accumulator 1", |r| strut(r, |s| s.t_gas_1_k);

@@ -215,10 +215,8 @@ pub fn level(
             (strut, x, x - ride, "oil_volume")
         }
     };
-    let rest = at_rest(&strut, x_strut).map_err(|source| VehicleError::Step {
-        time_s: 0.0,
-        source,
-    })?;
+    let rest =
+        at_rest(&strut, x_strut).map_err(|error| VehicleError::Step { time_s: 0.0, error })?;
     let n = strut.accumulators();
     let report = LevelReport {
         leveling: name.into(),

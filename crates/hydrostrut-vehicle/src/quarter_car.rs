@@ -187,7 +187,7 @@ impl<S: Suspension> QuarterCar<S> {
         let x = self.offset_m + self.ride_height_m();
         let steps = (settle_s / self.dt_s).round() as usize;
         let t0 = -(steps as f64) * self.dt_s;
-        let err = |time_s: f64| move |source| VehicleError::Step { time_s, source };
+        let err = |time_s: f64| move |error| VehicleError::Step { time_s, error };
         let (mut st, mut out) = self.element.start(t0, x, open_a).map_err(err(t0))?;
         for k in 0..steps {
             out = self
@@ -312,7 +312,7 @@ impl<S: Suspension> QuarterCar<S> {
         let e = self
             .element
             .step(&mut s.element, dt, x, v, current_a)
-            .map_err(|source| VehicleError::Step { time_s, source })?;
+            .map_err(|error| VehicleError::Step { time_s, error })?;
         let stop = stops(stroke, travel, v);
         let f = e.force_n + stop.force_n;
         let a_s = -g - r * f / mm;

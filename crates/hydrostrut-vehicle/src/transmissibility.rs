@@ -148,10 +148,7 @@ pub fn linearise(
     v_ref: f64,
     i_d: f64,
 ) -> Result<(f64, f64), VehicleError> {
-    let e = |source| VehicleError::Step {
-        time_s: 0.0,
-        source,
-    };
+    let e = |error| VehicleError::Step { time_s: 0.0, error };
     let open_a = crate::level::open_currents(strut);
     let (mut s, mut o) = Suspension::start(strut, 0.0, x_m, open_a).map_err(e)?;
     for _ in 0..500 {

@@ -220,7 +220,7 @@ pub fn run(a: RunArgs) -> Result<()> {
         summary.energy.relative_gap()
     );
     if a.plots != "none" {
-        plots(&a, &kept, &welch)?;
+        plots(&a, &p.car.element, &kept, &welch)?;
     }
     println!("wrote {}", a.out.display());
     Ok(())
@@ -233,7 +233,12 @@ fn column(name: &str) -> usize {
         .expect("a history column")
 }
 
-fn plots(a: &RunArgs, kept: &[[f64; HISTORY_COLUMNS.len()]], welch: &StreamingWelch) -> Result<()> {
+fn plots(
+    a: &RunArgs,
+    strut: &hydrostrut::strut::Strut,
+    kept: &[[f64; HISTORY_COLUMNS.len()]],
+    welch: &StreamingWelch,
+) -> Result<()> {
     let ext = &a.plots;
     let t = column("time_s");
     let curve = |label: &'static str, name: &str| Series {
@@ -272,16 +277,40 @@ fn plots(a: &RunArgs, kept: &[[f64; HISTORY_COLUMNS.len()]], welch: &StreamingWe
         "N",
         &[curve("tyre", "tyre_force_n")],
     )?;
-    plot(
-        "currents",
-        "valve currents",
-        "A",
-        &[
-            curve("command 1", "current_cmd_1_a"),
-            curve("effective 1", "current_eff_1_a"),
-            curve("command 2", "current_cmd_2_a"),
-            curve("effective 2", "current_eff_2_a"),
-        ],
+    // damping currents (the map's axis, the same sense for both valves) over the first 5 s,
+    // where a controller's switching can be seen
+    let window = kept.first().map_or(0.0, |r| r[t]) + 5.0;
+    let mut currents = Vec::new();
+    let labels = [
+        ["valve 1 commanded", "valve 1 effective"],
+        ["valve 2 commanded", "valve 2 effective"],
+    ];
+    for k in 0..strut.accumulators() {
+        for (j, name) in [
+            format!("current_cmd_{}_a", k + 1),
+            format!("current_eff_{}_a", k + 1),
+        ]
+        .iter()
+        .enumerate()
+        {
+            let c = column(name);
+            currents.push(Series {
+                label: labels[k][j],
+                points: kept
+                    .iter()
+                    .filter(|r| r[t] <= window)
+                    .map(|r| (r[t], strut.valve(k).damping_current(r[c])))
+                    .collect(),
+                wide: j == 1,
+            });
+        }
+    }
+    line_plot(
+        &a.out.join(format!("currents.{ext}")),
+        &format!("valve damping currents, first 5 s, {title}"),
+        "time, s",
+        "damping current, A",
+        &currents,
     )?;
     let (f, g) = welch.spectrum();
     if !f.is_empty() {
