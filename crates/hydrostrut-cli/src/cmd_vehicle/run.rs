@@ -285,7 +285,7 @@ fn plots(
         ["valve 1 commanded", "valve 1 effective"],
         ["valve 2 commanded", "valve 2 effective"],
     ];
-    for k in 0..strut.accumulators() {
+    for (k, labels) in labels.iter().enumerate().take(strut.accumulators()) {
         for (j, name) in [
             format!("current_cmd_{}_a", k + 1),
             format!("current_eff_{}_a", k + 1),
@@ -295,7 +295,7 @@ fn plots(
         {
             let c = column(name);
             currents.push(Series {
-                label: labels[k][j],
+                label: labels[j],
                 points: kept
                     .iter()
                     .filter(|r| r[t] <= window)
