@@ -145,3 +145,48 @@ fn force_tracking_inverts_the_forward_map() {
     let i = car.element.track(f, -0.2, [true, false], lo, hi);
     assert!((i[0] - 0.7).abs() < 1e-4, "{i:?}");
 }
+
+#[test]
+fn fail_safe_commands_no_current_and_leaves_accumulator_1_alone_at_its_softest() {
+    use hydrostrut_vehicle::road::{Drive, Event, EventKind, Events};
+    use hydrostrut_vehicle::run::{run, RunOptions};
+    let mut vehicle = VehicleConfig::default();
+    vehicle.controller.kind = ControllerKind::FailSafe;
+    let car = common::car(&vehicle, 1e-3);
+    let bump = Events::new(vec![Event {
+        kind: EventKind::Bump,
+        start_m: 3.0,
+        height_m: 0.03,
+        length_m: 1.0,
+    }])
+    .unwrap();
+    let road = Drive::new(Box::new(bump), 10.0).unwrap();
+    let opt = RunOptions {
+        duration_s: 1.5,
+        settle_s: 0.5,
+        metrics_from_s: 0.0,
+    };
+    let mut moved: [f64; 2] = [0.0; 2];
+    run(
+        &car,
+        |t| road.at(t),
+        vehicle.controller,
+        None,
+        opt,
+        |r| {
+            let s = r.out.element.strut.unwrap();
+            assert_eq!(r.out.current_cmd_a, [0.0, 0.0]);
+            // valve 1 (normally open) at its softest, valve 2 (normally closed) blocked
+            assert_eq!(car.element.valve(0).damping_current(s.current_eff_1_a), 0.0);
+            assert!(car
+                .element
+                .valve(1)
+                .is_blocked(car.element.valve(1).damping_current(s.current_eff_2_a)));
+            moved[0] = moved[0].max(s.q_1_m3_s.abs());
+            moved[1] = moved[1].max(s.q_2_m3_s.abs());
+            true
+        },
+    )
+    .unwrap();
+    assert!(moved[0] > 1e-5 && moved[1] == 0.0, "flows {moved:?}");
+}
