@@ -12,6 +12,7 @@ mod cmd_fmu;
 mod cmd_gas;
 mod cmd_input;
 mod cmd_simulate;
+mod cmd_sweep;
 mod cmd_vehicle;
 mod config_file;
 mod number;
@@ -61,6 +62,8 @@ enum Command {
     /// The strut in a quarter car: configuration, road runs with metrics, transmissibility.
     #[command(subcommand)]
     Vehicle(cmd_vehicle::VehicleCommand),
+    /// A design study: many quarter-car runs over a design of parameters, on every core.
+    Sweep(cmd_sweep::SweepArgs),
 }
 
 fn run(cli: Cli) -> anyhow::Result<()> {
@@ -76,6 +79,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Fmu(a) => cmd_fmu::run(a),
         Command::Demo(a) => cmd_demo::run(a),
         Command::Vehicle(c) => cmd_vehicle::run(c),
+        Command::Sweep(a) => cmd_sweep::run(a),
     }
 }
 

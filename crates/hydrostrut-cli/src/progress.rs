@@ -20,6 +20,17 @@ pub fn bar(total: u64, what: &str) -> ProgressBar {
     pb
 }
 
+/// A progress bar over the `total` runs of a sweep, with the rate and the time left.
+pub fn runs(total: u64) -> ProgressBar {
+    let pb = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
+    pb.set_style(
+        ProgressStyle::with_template("sweep [{bar:40}] {pos}/{len} runs, {per_sec}, {eta} left")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    pb
+}
+
 /// Files smaller than this show no progress bar.
 const MIN_BYTES: u64 = 10_000_000;
 

@@ -61,6 +61,7 @@ pub mod road;
 pub mod run;
 pub mod stops;
 pub mod suspension;
+pub mod sweep;
 pub mod transmissibility;
 pub mod tyre;
 pub mod weighting;

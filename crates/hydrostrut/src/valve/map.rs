@@ -130,6 +130,7 @@ pub struct ValveMap {
     current_min_a: f64,
     current_max_a: f64,
     source: String,
+    velocity_violation: Option<(f64, f64, f64)>,
 }
 
 impl ValveMap {
@@ -202,8 +203,11 @@ impl ValveMap {
             current_min_a,
             current_max_a,
             source: origin.source.to_string(),
+            velocity_violation: None,
         };
         map.build_table();
+        // checked once here: every strut built from the map asks (a design study builds many)
+        map.velocity_violation = map.find_monotonicity_violation();
         Ok(map)
     }
 
@@ -389,6 +393,10 @@ impl ValveMap {
     /// with velocity (the drop must fall as the velocity rises: more compression speed, more
     /// drop), or `None` if it is monotonic. Returns `(velocity_m_s, current_a, increase_pa)`.
     pub fn monotonicity_violation(&self) -> Option<(f64, f64, f64)> {
+        self.velocity_violation
+    }
+
+    fn find_monotonicity_violation(&self) -> Option<(f64, f64, f64)> {
         let (i0, i1) = self.current_range();
         for a in 0..49 {
             let i = i0 + (i1 - i0) * a as f64 / 48.0;

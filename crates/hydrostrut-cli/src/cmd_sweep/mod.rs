@@ -1,0 +1,249 @@
+//! `hydrostrut sweep`: a design study of the quarter car on every core. The runs come from
+//! `hydrostrut_vehicle::sweep`; this reads the spec and its files, keeps a journal so that an
+//! interrupted sweep resumes, splits it into shards, merges them, and writes the results and the
+//! Pareto fronts.
+
+mod merge;
+mod pareto;
+mod table;
+
+use anyhow::{bail, Context, Result};
+use clap::{Args, Subcommand};
+use hydrostrut::config::StrutConfig;
+use hydrostrut_vehicle::config::{self as vconfig, VehicleConfig};
+use hydrostrut_vehicle::sweep::{execute, spec, Sweep};
+use std::path::{Path, PathBuf};
+
+/// `hydrostrut sweep ...`.
+#[derive(Args, Debug)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct SweepArgs {
+    #[command(subcommand)]
+    command: Option<SweepCommand>,
+    #[command(flatten)]
+    run: RunArgs,
+}
+
+#[derive(Subcommand, Debug)]
+enum SweepCommand {
+    /// Join the result files of the shards of one sweep into one, in run order.
+    Merge(merge::MergeArgs),
+    /// The non-dominated designs of a results file: plots and a table.
+    Pareto(pareto::ParetoArgs),
+    /// Runs per second of the quarter car on the full strut on every core.
+    Bench(BenchArgs),
+}
+
+/// Running a sweep.
+#[derive(Args, Debug)]
+struct RunArgs {
+    /// The sweep specification (TOML).
+    #[arg(long)]
+    spec: Option<PathBuf>,
+    /// Results CSV: one row per run with every factor and metric.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Run only shard K of N (runs i with i mod N = K, K from 0), as a job array does.
+    #[arg(long, value_name = "K/N")]
+    shard: Option<String>,
+    /// Threads (default: every core).
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+    /// Skip the Pareto plots and table written beside the results.
+    #[arg(long)]
+    no_pareto: bool,
+}
+
+/// `hydrostrut sweep bench`.
+#[derive(Args, Debug)]
+struct BenchArgs {
+    /// Runs.
+    #[arg(long, default_value_t = 16)]
+    runs: usize,
+    /// Simulated time of each run, s.
+    #[arg(long, default_value_t = 60.0)]
+    duration: f64,
+    /// Threads (default: every core).
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+}
+
+/// FNV-1a, 64 bits: the identity of a sweep (its spec and the files it names) in the journal and
+/// the results, so that a resume or a merge never mixes two sweeps.
+fn fnv1a(parts: &[&str]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for p in parts {
+        for b in p.bytes().chain([0u8]) {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    h
+}
+
+fn read(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path).with_context(|| format!("{}: cannot read", path.display()))
+}
+
+/// The sweep of the spec at `path`, and its identity.
+pub fn load(path: &Path) -> Result<(Sweep, u64)> {
+    let text = read(path)?;
+    let s = spec::parse(&text, &path.display().to_string()).map_err(anyhow::Error::msg)?;
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let (vehicle, vtext) = match &s.vehicle {
+        Some(f) => {
+            let p = dir.join(f);
+            let t = read(&p)?;
+            (vconfig::parse(&t, &p.display().to_string())?, t)
+        }
+        None => (VehicleConfig::default(), String::new()),
+    };
+    let (strut, sdir, stext) = match &s.strut {
+        Some(f) => {
+            let p = dir.join(f);
+            let (c, d) = crate::config_file::load(Some(&p))?;
+            (c, d, read(&p)?)
+        }
+        None => (
+            StrutConfig::full_layout(),
+            PathBuf::from("."),
+            String::new(),
+        ),
+    };
+    let data = hydrostrut::io::load_data(&strut, &sdir)?;
+    let id = fnv1a(&[&text, &vtext, &stext]);
+    let sweep = Sweep::new(s, vehicle, strut, data)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    Ok((sweep, id))
+}
+
+fn shard(text: &Option<String>) -> Result<(usize, usize)> {
+    let Some(t) = text else { return Ok((0, 1)) };
+    let bad = || anyhow::anyhow!("--shard {t}: expected K/N with 0 <= K < N");
+    let (k, n) = t.split_once('/').ok_or_else(bad)?;
+    let (k, n): (usize, usize) = (
+        k.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if n == 0 || k >= n {
+        return Err(bad());
+    }
+    Ok((k, n))
+}
+
+pub fn run(a: SweepArgs) -> Result<()> {
+    match a.command {
+        Some(SweepCommand::Merge(m)) => merge::run(m),
+        Some(SweepCommand::Pareto(p)) => pareto::run(p),
+        Some(SweepCommand::Bench(b)) => bench(b),
+        None => sweep(a.run),
+    }
+}
+
+fn sweep(a: RunArgs) -> Result<()> {
+    let (Some(spec_path), Some(out)) = (&a.spec, &a.out) else {
+        bail!("hydrostrut sweep needs --spec FILE and --out FILE.csv (or a subcommand: merge, pareto, bench)");
+    };
+    let (sweep, id) = load(spec_path)?;
+    let (k, n) = shard(&a.shard)?;
+    let header = table::Header {
+        id,
+        runs: sweep.len(),
+        shard: (k, n),
+        columns: table::columns(&sweep),
+    };
+    let journal = table::journal_path(out);
+    let mut done = table::read_journal(&journal, &header)?;
+    let todo: Vec<usize> = (k..sweep.len())
+        .step_by(n)
+        .filter(|i| !done.contains_key(i))
+        .collect();
+    if !done.is_empty() {
+        eprintln!("resuming: {} runs done, {} to go", done.len(), todo.len());
+    }
+    let mut writer = table::Journal::open(&journal, &header)?;
+    let bar = crate::progress::runs(todo.len() as u64);
+    let mut failure: Option<anyhow::Error> = None;
+    execute(&sweep, &todo, a.threads, |row| {
+        let record = table::record(&row);
+        if let Err(e) = writer.append(&record) {
+            failure = Some(e);
+            return false;
+        }
+        done.insert(row.run, record);
+        bar.inc(1);
+        true
+    })
+    .map_err(anyhow::Error::msg)?;
+    bar.finish_and_clear();
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    drop(writer);
+    let status = table::status_column(&header.columns);
+    let failed = done.values().filter(|r| r[status] != "ok").count();
+    table::write_results(out, &header, done.values())?;
+    std::fs::remove_file(&journal).ok();
+    println!(
+        "{} runs ({} failed) of {} steps each: {}",
+        done.len(),
+        failed,
+        sweep.steps_per_run(),
+        out.display()
+    );
+    if !a.no_pareto && n == 1 {
+        pareto::write_beside(out)?;
+    }
+    Ok(())
+}
+
+fn bench(b: BenchArgs) -> Result<()> {
+    let text = format!(
+        "[run]\nduration_s = {}\nroads = [\"iso:C\"]\nspeeds_kmh = [72.0]\nseeds = [{}]\n",
+        b.duration,
+        (1..=b.runs)
+            .map(|s| s.to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let dir = tempfile_dir()?;
+    let path = dir.join("bench.toml");
+    std::fs::write(&path, &text)?;
+    let (sweep, _) = load(&path)?;
+    std::fs::remove_dir_all(&dir).ok();
+    let all: Vec<usize> = (0..sweep.len()).collect();
+    let start = std::time::Instant::now();
+    let mut failed = 0;
+    execute(&sweep, &all, b.threads, |r| {
+        failed += usize::from(r.error.is_some());
+        true
+    })
+    .map_err(anyhow::Error::msg)?;
+    let s = start.elapsed().as_secs_f64();
+    let threads = if b.threads == 0 {
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    } else {
+        b.threads
+    };
+    let steps = (sweep.len() * sweep.steps_per_run()) as f64;
+    println!(
+        "{} runs of {} s (full strut, class C at 72 km/h, 1 kHz) on {threads} threads in {s:.2} s: {:.2} runs/s, {:.3e} steps/s ({:.3e} per thread); 10 000 such runs would take {:.1} min{}",
+        sweep.len(),
+        b.duration,
+        sweep.len() as f64 / s,
+        steps / s,
+        steps / s / threads as f64,
+        10_000.0 * s / sweep.len() as f64 / 60.0,
+        if failed > 0 { format!(" ({failed} failed)") } else { String::new() }
+    );
+    Ok(())
+}
+
+fn tempfile_dir() -> Result<PathBuf> {
+    let d = std::env::temp_dir().join(format!("hydrostrut-sweep-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&d)?;
+    Ok(d)
+}

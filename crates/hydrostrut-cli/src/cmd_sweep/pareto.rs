@@ -1,0 +1,217 @@
+//! The non-dominated designs of a sweep's results: each design (with its controller) is judged
+//! by its metrics averaged over the roads, speeds and seeds it ran on (a design with a failed
+//! run is left out and counted); W_k-weighted RMS against the dynamic tyre load and against the
+//! travel RMS, both minimised. Plots of every design with the front drawn through the
+//! non-dominated ones, and a table of them.
+
+use super::table::{read_records, status_column};
+use crate::output::OutputFile;
+use crate::plot::{line_plot, Series};
+use anyhow::{bail, Result};
+use clap::Args;
+use hydrostrut_vehicle::sweep::pareto::front;
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// `hydrostrut sweep pareto`.
+#[derive(Args, Debug)]
+pub struct ParetoArgs {
+    /// A sweep's results CSV.
+    #[arg(long)]
+    results: PathBuf,
+    /// Folder of the plots and the table (default: beside the results).
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+pub fn run(a: ParetoArgs) -> Result<()> {
+    let out = a.out.clone().unwrap_or_else(|| {
+        a.results
+            .parent()
+            .map(Path::to_path_buf)
+            .unwrap_or_default()
+    });
+    std::fs::create_dir_all(&out).ok();
+    write(&a.results, &out)
+}
+
+/// The Pareto plots and table beside `results`.
+pub fn write_beside(results: &Path) -> Result<()> {
+    let dir = results
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("."));
+    write(results, &dir)
+}
+
+/// A design's runs: its factor values, the sums of both objectives, the runs summed, and
+/// whether every run succeeded.
+struct Group {
+    factors: Vec<String>,
+    x: f64,
+    y: f64,
+    runs: usize,
+    all_ok: bool,
+}
+
+const COMFORT: &str = "weighted_rms_m_s2";
+const OTHERS: [(&str, &str, &str); 2] = [
+    (
+        "dynamic_tyre_load_ratio",
+        "tyre",
+        "dynamic tyre load RMS / static load",
+    ),
+    ("travel_m.rms", "travel", "travel RMS, m"),
+];
+
+fn write(results: &Path, dir: &Path) -> Result<()> {
+    let (header, records) = read_records(results)?;
+    let cols = &header.columns;
+    let col = |name: &str| cols.iter().position(|c| c == name);
+    let Some(cx) = col(COMFORT) else {
+        bail!(
+            "{}: no column {COMFORT}: keep it among the spec's metrics for a Pareto front",
+            results.display()
+        );
+    };
+    let status = status_column(cols);
+    let (design, controller) = (
+        col("design").unwrap_or(1),
+        col("controller").unwrap_or(status - 1),
+    );
+    let factors: Vec<usize> = (2..col("road").unwrap_or(2)).collect();
+    let stem = results
+        .file_stem()
+        .map(|s| s.to_string_lossy().to_string())
+        .unwrap_or_else(|| "results".into());
+    for (name, short, label) in OTHERS {
+        let Some(cy) = col(name) else { continue };
+        // mean of both objectives per design and controller over its runs
+        let mut groups: BTreeMap<(usize, String), Group> = BTreeMap::new();
+        for r in records.values() {
+            let d: usize = r[design].parse().unwrap_or(usize::MAX);
+            let e = groups.entry((d, r[controller].clone())).or_insert(Group {
+                factors: factors.iter().map(|&k| r[k].clone()).collect(),
+                x: 0.0,
+                y: 0.0,
+                runs: 0,
+                all_ok: true,
+            });
+            let (x, y) = (
+                r[cx].parse::<f64>().unwrap_or(f64::NAN),
+                r[cy].parse::<f64>().unwrap_or(f64::NAN),
+            );
+            if r[status] != "ok" || !x.is_finite() || !y.is_finite() {
+                e.all_ok = false;
+            } else {
+                e.x += x;
+                e.y += y;
+                e.runs += 1;
+            }
+        }
+        let keys: Vec<_> = groups.keys().cloned().collect();
+        let pts: Vec<(f64, f64)> = keys
+            .iter()
+            .map(|k| {
+                let g = &groups[k];
+                if g.all_ok && g.runs > 0 {
+                    (g.x / g.runs as f64, g.y / g.runs as f64)
+                } else {
+                    (f64::NAN, f64::NAN)
+                }
+            })
+            .collect();
+        let on = front(&pts);
+        let excluded = pts.iter().filter(|p| p.0.is_nan()).count();
+        let mut series = Vec::new();
+        let mut by_controller: BTreeMap<String, Vec<(f64, f64)>> = BTreeMap::new();
+        for (k, p) in keys.iter().zip(&pts) {
+            if p.0.is_finite() {
+                let v = by_controller.entry(k.1.clone()).or_default();
+                v.push(*p);
+                v.push((f64::NAN, f64::NAN)); // one dot each
+            }
+        }
+        let labels: Vec<String> = by_controller
+            .keys()
+            .map(|c| format!("designs, {c}"))
+            .collect();
+        for ((_, v), l) in by_controller.into_iter().zip(&labels) {
+            series.push(Series {
+                label: l.as_str(),
+                points: v,
+                wide: false,
+            });
+        }
+        let mut f: Vec<(f64, f64)> = pts
+            .iter()
+            .zip(&on)
+            .filter(|(_, o)| **o)
+            .map(|(p, _)| *p)
+            .collect();
+        f.sort_by(|a, b| a.0.total_cmp(&b.0));
+        series.push(Series {
+            label: "non-dominated",
+            points: f,
+            wide: true,
+        });
+        line_plot(
+            &dir.join(format!("{stem}_pareto_{short}.png")),
+            &format!(
+                "Pareto front: comfort against {short}{}",
+                if excluded > 0 {
+                    format!(" ({excluded} designs with failed runs left out)")
+                } else {
+                    String::new()
+                }
+            ),
+            "W_k-weighted RMS body acceleration, m/s2 (mean over roads, speeds, seeds)",
+            label,
+            &series,
+        )?;
+        // the table of the front
+        let mut header: Vec<String> = vec!["design".into(), "controller".into()];
+        header.extend(factors.iter().map(|&k| cols[k].clone()));
+        header.extend([
+            format!("mean_{COMFORT}"),
+            format!("mean_{name}"),
+            "runs".into(),
+        ]);
+        let mut rows: Vec<Vec<String>> = Vec::new();
+        for ((k, g), (p, o)) in keys
+            .iter()
+            .map(|k| (k, &groups[k]))
+            .zip(pts.iter().zip(&on))
+        {
+            if *o {
+                let mut row = vec![k.0.to_string(), k.1.clone()];
+                row.extend(g.factors.iter().cloned());
+                row.extend([p.0.to_string(), p.1.to_string(), g.runs.to_string()]);
+                rows.push(row);
+            }
+        }
+        rows.sort_by(|a, b| {
+            let x = |r: &Vec<String>| r[r.len() - 3].parse::<f64>().unwrap_or(f64::NAN);
+            x(a).total_cmp(&x(b))
+        });
+        let path = dir.join(format!("{stem}_pareto_{short}.csv"));
+        let mut w = csv::Writer::from_writer(Vec::new());
+        w.write_record(&header)?;
+        for r in &rows {
+            w.write_record(r)?;
+        }
+        let bytes = w.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?;
+        let mut f = OutputFile::create(&path)?;
+        f.writer().write_all(&bytes)?;
+        f.commit()?;
+        println!(
+            "{} non-dominated of {} designs (comfort against {short}): {}",
+            rows.len(),
+            keys.len() - excluded,
+            path.display()
+        );
+    }
+    Ok(())
+}

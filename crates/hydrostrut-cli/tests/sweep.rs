@@ -1,0 +1,173 @@
+//! `hydrostrut sweep`: the same results whatever the thread count, sharded and merged, or
+//! interrupted and resumed; failed runs recorded with their reason; Pareto outputs.
+
+mod common;
+
+use common::{stderr, stdout, Dir};
+
+const SPEC: &str = r#"
+metrics = ["weighted_rms_m_s2", "dynamic_tyre_load_ratio", "travel_m.rms", "time_off_ground_s"]
+[run]
+duration_s = 1.5
+roads = ["iso:C", "iso:D"]
+speeds_kmh = [36.0]
+seeds = [1, 2]
+controllers = ["passive", "skyhook"]
+[design]
+kind = "grid"
+[[factor]]
+name = "accumulators.total_volume_m3"
+values = [0.05e-3, 0.27e-3, 0.4e-3]
+[[factor]]
+name = "accumulators.split_1"
+range = [0.3, 0.5]
+steps = 2
+"#;
+
+fn body(text: &str) -> Vec<&str> {
+    text.lines().collect()
+}
+
+#[test]
+fn threads_shards_and_a_resume_give_the_same_results_bitwise() {
+    let d = Dir::new();
+    d.write("s.toml", SPEC);
+    d.ok(&[
+        "sweep",
+        "--spec",
+        "s.toml",
+        "--out",
+        "one.csv",
+        "--threads",
+        "1",
+        "--no-pareto",
+    ]);
+    d.ok(&[
+        "sweep",
+        "--spec",
+        "s.toml",
+        "--out",
+        "two.csv",
+        "--threads",
+        "2",
+        "--no-pareto",
+    ]);
+    let one = d.read("one.csv");
+    assert_eq!(one, d.read("two.csv"), "one thread and two");
+    assert_eq!(
+        body(&one).len(),
+        2 + 48,
+        "a comment, a header and 3 x 2 designs x 8 runs"
+    );
+    for k in 0..3 {
+        d.ok(&[
+            "sweep",
+            "--spec",
+            "s.toml",
+            "--out",
+            &format!("s{k}.csv"),
+            "--shard",
+            &format!("{k}/3"),
+        ]);
+    }
+    // a shard short is refused; all of them merge into the whole sweep, byte for byte
+    let o = d.run(&["sweep", "merge", "--out", "m.csv", "s0.csv", "s2.csv"]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("in no shard"),
+        "{}",
+        stderr(&o)
+    );
+    d.ok(&[
+        "sweep", "merge", "--out", "m.csv", "s2.csv", "s0.csv", "s1.csv",
+    ]);
+    assert_eq!(d.read("m.csv"), one, "merged shards");
+    // an interrupted sweep: its journal holds some runs and a line cut off; the rerun does
+    // only the rest and gives the same file
+    let lines = body(&one);
+    let mut journal: String = lines[..2].iter().map(|l| format!("{l}\n")).collect();
+    for l in lines[2..].iter().step_by(3) {
+        journal.push_str(l);
+        journal.push('\n');
+    }
+    journal.push_str("17,2,0.00027");
+    d.write("r.csv.journal", journal);
+    let o = d.ok(&["sweep", "--spec", "s.toml", "--out", "r.csv", "--no-pareto"]);
+    assert!(
+        stderr(&o).contains("resuming: 16 runs done, 32 to go"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(d.read("r.csv"), one, "resumed");
+    assert!(
+        !d.path().join("r.csv.journal").exists(),
+        "the journal is gone once the results are whole"
+    );
+    // the journal of another sweep is not taken for this one's
+    d.write(
+        "x.csv.journal",
+        "# hydrostrut sweep 0000000000000001: 48 runs, shard 0/1\nrun\n",
+    );
+    let o = d.run(&["sweep", "--spec", "s.toml", "--out", "x.csv"]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("another sweep"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn failed_runs_are_rows_with_their_reason_and_the_front_is_written() {
+    let d = Dir::new();
+    d.write("s.toml", SPEC);
+    let o = d.ok(&["sweep", "--spec", "s.toml", "--out", "res.csv"]);
+    assert!(stdout(&o).contains("48 runs (16 failed)"), "{}", stdout(&o));
+    let text = d.read("res.csv");
+    let mut rows = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .from_reader(text.as_bytes());
+    let header = rows.headers().unwrap().clone();
+    let col = |n: &str| header.iter().position(|c| c == n).unwrap();
+    for r in rows.records() {
+        let r = r.unwrap();
+        let total: f64 = r[col("accumulators.total_volume_m3")].parse().unwrap();
+        if total < 0.1e-3 {
+            // 50 ml of gas cannot take the 64 ml the strut displaces at ride height
+            assert_eq!(&r[col("status")], "failed");
+            assert!(
+                r[col("error")].contains("gas volume"),
+                "{}",
+                &r[col("error")]
+            );
+            assert_eq!(&r[col("weighted_rms_m_s2")], "NaN");
+        } else {
+            assert_eq!(&r[col("status")], "ok");
+            assert!(r[col("weighted_rms_m_s2")].parse::<f64>().unwrap() > 0.1);
+        }
+    }
+    let front = d.read("res_pareto_tyre.csv");
+    assert!(front.lines().count() >= 2, "{front}");
+    assert!(d.path().join("res_pareto_travel.png").exists());
+}
+
+#[test]
+fn a_bad_spec_is_named() {
+    let d = Dir::new();
+    for (from, to, needle) in [
+        (
+            "accumulators.split_1",
+            "accumulator_9.charge_volume_m3",
+            "accumulator_9.charge_volume_m3",
+        ),
+        ("\"travel_m.rms\"", "\"comfort\"", "metric comfort"),
+        ("\"skyhook\"", "\"magic\"", "controller magic"),
+        ("iso:D", "iso:Q", "A to H"),
+    ] {
+        d.write("bad.toml", SPEC.replace(from, to));
+        let o = d.run(&["sweep", "--spec", "bad.toml", "--out", "b.csv"]);
+        assert!(
+            !o.status.success() && stderr(&o).contains(needle),
+            "{to}: {}",
+            stderr(&o)
+        );
+    }
+}

@@ -1,0 +1,308 @@
+//! The runs of a sweep: run `i` is design point `d` on road `r` at speed `s` with seed `e`
+//! under controller `c` (the design slowest, the controller fastest), computed from its index
+//! alone, so that any worker, thread or shard runs any subset and gets the same row. A run that
+//! fails (bottoming, cavitation, a configuration out of range) gives a row with its reason.
+
+use super::design::design;
+use super::spec::SweepSpec;
+use crate::config::{self as vconfig, VehicleConfig};
+use crate::control::ControllerKind;
+use crate::level::level;
+use crate::road::spec::{build, parse_event, Base};
+use crate::run::{run, RunOptions};
+use hydrostrut::config::{StrutConfig, StrutData};
+use hydrostrut::valve::ValveParams;
+
+/// The derived factor: the total charge volume of the accumulators, m3.
+pub const TOTAL_VOLUME: &str = "accumulators.total_volume_m3";
+/// The derived factor: accumulator 1's share of the total charge volume.
+pub const SPLIT_1: &str = "accumulators.split_1";
+
+/// One run's result: the metrics kept (NaN for a failed run) and its status.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepRow {
+    /// Run index.
+    pub run: usize,
+    /// Design point.
+    pub design: usize,
+    /// The factors' values.
+    pub factors: Vec<f64>,
+    /// Road (`iso:C`).
+    pub road: String,
+    /// Speed, km/h.
+    pub speed_kmh: f64,
+    /// Road seed.
+    pub seed: u64,
+    /// Controller.
+    pub controller: String,
+    /// `None` when the run succeeded, else why it failed.
+    pub error: Option<String>,
+    /// Levelled charge pressures of accumulators 1 and 2, Pa (NaN when absent or failed).
+    pub charge_pressure_pa: [f64; 2],
+    /// The metrics kept, in the order of [`Sweep::metric_names`].
+    pub metrics: Vec<f64>,
+}
+
+/// A sweep ready to run: the spec, its design, the base configurations and the strut's data.
+#[derive(Debug, Clone)]
+pub struct Sweep {
+    spec: SweepSpec,
+    design: Vec<Vec<f64>>,
+    vehicle: VehicleConfig,
+    strut: StrutConfig,
+    data: StrutData,
+    metrics: Vec<String>,
+    controllers: Vec<String>,
+}
+
+/// Every scalar metric of a run by its name (nested with a dot), in `metrics.json` order.
+pub fn metric_values(m: &crate::metrics::Metrics) -> Vec<(String, f64)> {
+    fn walk(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, f64)>) {
+        match v {
+            serde_json::Value::Object(map) => {
+                for (k, x) in map {
+                    let name = if prefix.is_empty() {
+                        k.clone()
+                    } else {
+                        format!("{prefix}.{k}")
+                    };
+                    walk(&name, x, out);
+                }
+            }
+            other => out.push((prefix.to_string(), other.as_f64().unwrap_or(f64::NAN))),
+        }
+    }
+    let mut out = Vec::new();
+    walk("", &serde_json::to_value(m).unwrap_or_default(), &mut out);
+    out
+}
+
+fn all_metric_names() -> Vec<String> {
+    let m = crate::metrics::MetricsAccount::new(1e-3, 1.0, 0.0).metrics();
+    metric_values(&m).into_iter().map(|(k, _)| k).collect()
+}
+
+impl Sweep {
+    /// The sweep of `spec` on the base configurations and the strut's data files (read by the
+    /// front end); every name in the spec is checked here.
+    pub fn new(
+        spec: SweepSpec,
+        vehicle: VehicleConfig,
+        strut: StrutConfig,
+        data: StrutData,
+    ) -> Result<Self, String> {
+        let design = design(&spec.design, &spec.factors)?;
+        // factors: names the tables know, not ones that change how the data are built
+        for f in &spec.factors {
+            let name = f.name.as_str();
+            if name == TOTAL_VOLUME || name == SPLIT_1 {
+                continue;
+            }
+            let (section, key) = name
+                .split_once('.')
+                .ok_or_else(|| format!("factor {name}: expected section.key"))?;
+            let known = if vconfig::sections().iter().any(|(s, _)| *s == section) {
+                vehicle.get_f64(section, key).is_some()
+            } else {
+                strut.get_f64(section, key).is_some()
+            };
+            if !known {
+                return Err(format!("factor {name}: no numeric parameter of that name in the vehicle's or the strut's table"));
+            }
+            let k = ValveParams::KEYS;
+            if section.starts_with("valve")
+                && (key == k.map_transform_scale_pa || key == k.max_current_a)
+            {
+                return Err(format!("factor {name}: it changes how the valve map is built, which a sweep does not redo per run"));
+            }
+        }
+        let known = all_metric_names();
+        let metrics = if spec.metrics.is_empty() {
+            known.clone()
+        } else {
+            spec.metrics.clone()
+        };
+        if let Some(m) = metrics.iter().find(|m| !known.contains(m)) {
+            return Err(format!("metric {m}: not one of {}", known.join(", ")));
+        }
+        let r = &spec.run;
+        if r.roads.is_empty() || r.speeds_kmh.is_empty() || r.seeds.is_empty() {
+            return Err("run: roads, speeds_kmh and seeds need one value at least".into());
+        }
+        for road in &r.roads {
+            Base::parse(road).map_err(|e| e.to_string())?;
+        }
+        for e in &r.events {
+            parse_event(e).map_err(|e| e.to_string())?;
+        }
+        let controllers = if r.controllers.is_empty() {
+            vec![serde_json::to_value(vehicle.controller.kind)
+                .ok()
+                .and_then(|v| v.as_str().map(String::from))
+                .unwrap_or_else(|| "passive".into())]
+        } else {
+            r.controllers.clone()
+        };
+        for c in &controllers {
+            serde_json::from_value::<ControllerKind>(serde_json::Value::String(c.clone()))
+                .map_err(|_| format!("controller {c}: not passive, fail_safe, skyhook, skyhook_on_off, groundhook, hybrid, add or switch"))?;
+        }
+        Ok(Self {
+            spec,
+            design,
+            vehicle,
+            strut,
+            data,
+            metrics,
+            controllers,
+        })
+    }
+
+    /// Number of runs.
+    pub fn len(&self) -> usize {
+        let r = &self.spec.run;
+        self.design.len()
+            * r.roads.len()
+            * r.speeds_kmh.len()
+            * r.seeds.len()
+            * self.controllers.len()
+    }
+
+    /// Whether the sweep has no runs.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Steps of one run.
+    pub fn steps_per_run(&self) -> usize {
+        (self.spec.run.duration_s / self.vehicle.run.dt_s).round() as usize
+    }
+
+    /// The spec.
+    pub fn spec(&self) -> &SweepSpec {
+        &self.spec
+    }
+
+    /// Names of the factors, in row order.
+    pub fn factor_names(&self) -> Vec<String> {
+        self.spec.factors.iter().map(|f| f.name.clone()).collect()
+    }
+
+    /// Names of the metrics kept, in row order.
+    pub fn metric_names(&self) -> &[String] {
+        &self.metrics
+    }
+
+    /// Runs run `i` (panics if `i >= len()`).
+    pub fn run(&self, i: usize) -> SweepRow {
+        let r = &self.spec.run;
+        let mut k = i;
+        let c = k % self.controllers.len();
+        k /= self.controllers.len();
+        let e = k % r.seeds.len();
+        k /= r.seeds.len();
+        let s = k % r.speeds_kmh.len();
+        k /= r.speeds_kmh.len();
+        let rd = k % r.roads.len();
+        let d = k / r.roads.len();
+        let mut row = SweepRow {
+            run: i,
+            design: d,
+            factors: self.design[d].clone(),
+            road: r.roads[rd].clone(),
+            speed_kmh: r.speeds_kmh[s],
+            seed: r.seeds[e],
+            controller: self.controllers[c].clone(),
+            error: None,
+            charge_pressure_pa: [f64::NAN; 2],
+            metrics: vec![f64::NAN; self.metrics.len()],
+        };
+        if let Err(e) = self.fill(&mut row) {
+            row.error = Some(e);
+        }
+        row
+    }
+
+    fn fill(&self, row: &mut SweepRow) -> Result<(), String> {
+        let (mut v, mut s) = (self.vehicle, self.strut.clone());
+        let (mut total, mut split) = (None, None);
+        for (f, &x) in self.spec.factors.iter().zip(&row.factors) {
+            match f.name.as_str() {
+                TOTAL_VOLUME => total = Some(x),
+                SPLIT_1 => split = Some(x),
+                name => {
+                    let (section, key) = name.split_once('.').unwrap_or(("", name));
+                    if vconfig::sections().iter().any(|(n, _)| *n == section) {
+                        v.set_f64(section, key, x).map_err(|e| e.to_string())?;
+                    } else {
+                        s.set_f64(section, key, x)
+                            .map_err(|e| format!("{name}: {e}"))?;
+                    }
+                }
+            }
+        }
+        if total.is_some() || split.is_some() {
+            let a2 = s
+                .accumulator_2
+                .as_mut()
+                .ok_or("accumulators.*: the strut has one accumulator")?;
+            let (v1, v2) = (s.accumulator_1.charge_volume_m3, a2.charge_volume_m3);
+            let t = total.unwrap_or(v1 + v2);
+            let f1 = split.unwrap_or(v1 / (v1 + v2));
+            s.accumulator_1.charge_volume_m3 = t * f1;
+            a2.charge_volume_m3 = t * (1.0 - f1);
+        }
+        v.controller.kind =
+            serde_json::from_value(serde_json::Value::String(row.controller.clone()))
+                .map_err(|e| e.to_string())?;
+        v.validate().map_err(|e| e.to_string())?;
+        s.validate().map_err(|e| e.to_string())?;
+        let params = s.strut_params(&self.data).map_err(|e| e.to_string())?;
+        let l = level(&params, v.corner_data(), v.run.leveling).map_err(|e| e.to_string())?;
+        for (k, p) in l.report.charge_pressure_pa.iter().enumerate().take(2) {
+            row.charge_pressure_pa[k] = *p;
+        }
+        let (car, _) = l.into_car(v.run.dt_s);
+        let base = match Base::parse(&row.road).map_err(|e| e.to_string())? {
+            Base::Iso { class, .. } => Base::Iso {
+                class,
+                seed: row.seed,
+            },
+            other => other,
+        };
+        let events = self
+            .spec
+            .run
+            .events
+            .iter()
+            .map(|e| parse_event(e))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|e| e.to_string())?;
+        let r = &self.spec.run;
+        let speed = row.speed_kmh / 3.6;
+        let drive = build(
+            &base,
+            &events,
+            speed,
+            r.duration_s,
+            v.run.dt_s,
+            v.tyre.contact_length_m,
+        )
+        .map_err(|e| e.to_string())?;
+        let opt = RunOptions {
+            duration_s: r.duration_s,
+            settle_s: v.run.settle_s,
+            metrics_from_s: v.run.metrics_from_s,
+        };
+        let summary = run(&car, |t| drive.at(t), v.controller, None, opt, |_| true)
+            .map_err(|e| e.to_string())?;
+        let all = metric_values(&summary.metrics);
+        for (k, name) in self.metrics.iter().enumerate() {
+            row.metrics[k] = all
+                .iter()
+                .find(|(n, _)| n == name)
+                .map_or(f64::NAN, |x| x.1);
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,135 @@
+//! The sweep specification (TOML): the base configurations, the factors by their names in the
+//! one parameter table, the design over them (a full grid, or a Latin hypercube of N points
+//! with a seed), the roads, speeds, seeds and controllers every design is run on, and the
+//! metrics to keep.
+//!
+//! ```toml
+//! vehicle = "defender.toml"      # optional, relative to the spec (default: the Defender corner)
+//! strut = "4s4cvd.toml"          # optional (default: the full layout)
+//! metrics = ["weighted_rms_m_s2", "dynamic_tyre_load_ratio", "travel_m.rms"]   # default: all
+//!
+//! [run]
+//! duration_s = 60.0
+//! roads = ["iso:B", "iso:C", "iso:D"]
+//! speeds_kmh = [20.0, 40.0, 60.0]
+//! seeds = [1, 2, 3]
+//! controllers = ["passive", "skyhook"]    # default: the vehicle's
+//!
+//! [design]
+//! kind = "grid"                  # or "lhs" with points = N and seed = S
+//!
+//! [[factor]]
+//! name = "accumulators.total_volume_m3"
+//! range = [0.15e-3, 0.5e-3]
+//! steps = 4
+//!
+//! [[factor]]
+//! name = "controller.low_current_a"
+//! values = [0.0, 0.6]
+//! ```
+//!
+//! Factor names are `section.key` of the vehicle's or the strut's parameter table, or the two
+//! derived ones `accumulators.total_volume_m3` (both charge volumes scaled to this total, their
+//! ratio kept) and `accumulators.split_1` (the share of the total in accumulator 1).
+
+use serde::Deserialize;
+
+/// How the design points are chosen.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum DesignKind {
+    /// Every combination of the factors' levels.
+    #[default]
+    Grid,
+    /// A Latin hypercube of `points` points.
+    Lhs,
+}
+
+/// The design section.
+#[derive(Debug, Clone, PartialEq, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct DesignSection {
+    /// Grid or Latin hypercube.
+    #[serde(default)]
+    pub kind: DesignKind,
+    /// Points of a Latin hypercube.
+    #[serde(default)]
+    pub points: usize,
+    /// Seed of a Latin hypercube.
+    #[serde(default)]
+    pub seed: u64,
+}
+
+/// One factor: its levels as a list, or a range (with `steps` levels on a grid; sampled
+/// uniformly, or log-uniformly with `log = true`, in a hypercube).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Factor {
+    /// `section.key` in the parameter table, or a derived name.
+    pub name: String,
+    /// The levels.
+    #[serde(default)]
+    pub values: Option<Vec<f64>>,
+    /// The range `[low, high]`.
+    #[serde(default)]
+    pub range: Option<[f64; 2]>,
+    /// Levels of a range on a grid.
+    #[serde(default)]
+    pub steps: Option<usize>,
+    /// Logarithmic spacing of a range.
+    #[serde(default)]
+    pub log: bool,
+}
+
+/// What every design point is run on.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunSection {
+    /// Simulated time of each run, s.
+    pub duration_s: f64,
+    /// Roads (`iso:C`, `flat`): the seed comes from `seeds`.
+    pub roads: Vec<String>,
+    /// Speeds, km/h.
+    pub speeds_kmh: Vec<f64>,
+    /// Road seeds.
+    #[serde(default = "one_seed")]
+    pub seeds: Vec<u64>,
+    /// Controllers (empty: the vehicle's).
+    #[serde(default)]
+    pub controllers: Vec<String>,
+    /// Events on every road (`bump:START,HEIGHT,LENGTH`).
+    #[serde(default)]
+    pub events: Vec<String>,
+}
+
+fn one_seed() -> Vec<u64> {
+    vec![1]
+}
+
+/// A sweep specification.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepSpec {
+    /// Vehicle TOML, relative to the spec (read by the front end).
+    #[serde(default)]
+    pub vehicle: Option<String>,
+    /// Strut TOML, relative to the spec (read by the front end).
+    #[serde(default)]
+    pub strut: Option<String>,
+    /// Metrics to keep (names as in `metrics.json`, nested ones with a dot); empty: all.
+    #[serde(default)]
+    pub metrics: Vec<String>,
+    /// The runs.
+    pub run: RunSection,
+    /// The design.
+    #[serde(default)]
+    pub design: DesignSection,
+    /// The factors.
+    #[serde(default, rename = "factor")]
+    pub factors: Vec<Factor>,
+}
+
+/// Parses a specification; `source` names it in messages.
+pub fn parse(text: &str, source: &str) -> Result<SweepSpec, String> {
+    toml::from_str(text).map_err(|e| format!("{source}: {}", e.to_string().trim_end()))
+}
