@@ -17,13 +17,13 @@ for artefact in target/release/hydrostrut target/release/libhydrostrut_fmu.so; d
     [ -e "$artefact" ] || { echo "error: $artefact was not built" >&2; exit 1; }
 done
 
-echo "== Python tools in .venv (maturin, numpy, pytest, fmpy)"
+echo "== Python tools in .venv (maturin, numpy, pytest, fmpy; pandas, pyarrow, dask.distributed for the sweeps)"
 venv="$PWD/.venv"
 if [ ! -x "$venv/bin/python" ]; then
     python3 -m venv "$venv"
 fi
 py="$venv/bin/python"
-"$py" -m pip install --quiet --disable-pip-version-check "maturin>=1.5,<2" numpy pytest fmpy
+"$py" -m pip install --quiet --disable-pip-version-check "maturin>=1.5,<2" numpy pytest fmpy pandas pyarrow "dask[distributed]"
 
 echo "== build and install the Python package into .venv"
 rm -rf target/wheels

@@ -236,7 +236,7 @@ where
             let run = thinned(&run, px, 1.5);
             if run.len() == 1 {
                 chart
-                    .draw_series(std::iter::once(Circle::new(run[0], 1, st.filled())))
+                    .draw_series(std::iter::once(Circle::new(run[0], 3, st.filled())))
                     .map_err(|e| err(&e))?;
             }
             chart

@@ -15,6 +15,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::PathBuf;
 
+mod sweep;
 mod vehicle;
 
 create_exception!(_hydrostrut, HydrostrutError, PyException, "An error of the hydrostrut library (bad configuration, bad input, or a state the model does not cover).");
@@ -361,5 +362,6 @@ fn _hydrostrut(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(parameter_table, m)?)?;
     m.add_class::<Strut>()?;
     vehicle::register(m)?;
+    sweep::register(m)?;
     Ok(())
 }

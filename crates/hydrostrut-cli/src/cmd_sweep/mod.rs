@@ -7,11 +7,9 @@ mod merge;
 mod pareto;
 mod table;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{bail, Result};
 use clap::{Args, Subcommand};
-use hydrostrut::config::StrutConfig;
-use hydrostrut_vehicle::config::{self as vconfig, VehicleConfig};
-use hydrostrut_vehicle::sweep::{execute, spec, Sweep};
+use hydrostrut_vehicle::sweep::{execute, Sweep};
 use std::path::{Path, PathBuf};
 
 /// `hydrostrut sweep ...`.
@@ -68,56 +66,9 @@ struct BenchArgs {
     threads: usize,
 }
 
-/// FNV-1a, 64 bits: the identity of a sweep (its spec and the files it names) in the journal and
-/// the results, so that a resume or a merge never mixes two sweeps.
-fn fnv1a(parts: &[&str]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for p in parts {
-        for b in p.bytes().chain([0u8]) {
-            h ^= u64::from(b);
-            h = h.wrapping_mul(0x0100_0000_01b3);
-        }
-    }
-    h
-}
-
-fn read(path: &Path) -> Result<String> {
-    std::fs::read_to_string(path).with_context(|| format!("{}: cannot read", path.display()))
-}
-
 /// The sweep of the spec at `path`, and its identity.
 pub fn load(path: &Path) -> Result<(Sweep, u64)> {
-    let text = read(path)?;
-    let s = spec::parse(&text, &path.display().to_string()).map_err(anyhow::Error::msg)?;
-    let dir = path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let (vehicle, vtext) = match &s.vehicle {
-        Some(f) => {
-            let p = dir.join(f);
-            let t = read(&p)?;
-            (vconfig::parse(&t, &p.display().to_string())?, t)
-        }
-        None => (VehicleConfig::default(), String::new()),
-    };
-    let (strut, sdir, stext) = match &s.strut {
-        Some(f) => {
-            let p = dir.join(f);
-            let (c, d) = crate::config_file::load(Some(&p))?;
-            (c, d, read(&p)?)
-        }
-        None => (
-            StrutConfig::full_layout(),
-            PathBuf::from("."),
-            String::new(),
-        ),
-    };
-    let data = hydrostrut::io::load_data(&strut, &sdir)?;
-    let id = fnv1a(&[&text, &vtext, &stext]);
-    let sweep = Sweep::new(s, vehicle, strut, data)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
-    Ok((sweep, id))
+    hydrostrut_vehicle::sweep::load::load(path).map_err(anyhow::Error::msg)
 }
 
 fn shard(text: &Option<String>) -> Result<(usize, usize)> {

@@ -18,6 +18,7 @@ from ._hydrostrut import (
     output_table,
     parameter_table,
 )
+from .study import sweep
 
 __all__ = [
     "HydrostrutError",
@@ -26,4 +27,5 @@ __all__ = [
     "gas",
     "output_table",
     "parameter_table",
+    "sweep",
 ]

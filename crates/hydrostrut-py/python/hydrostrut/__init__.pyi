@@ -76,3 +76,14 @@ class Strut:
         currents may also be numbers, held over the whole run. Lengths must match, values be
         finite, time_s increase strictly; anything else raises HydrostrutError naming the
         argument."""
+
+def sweep(
+    spec: Union[str, os.PathLike],
+    executor: Any = None,
+    batch: Optional[int] = None,
+    out: Union[None, str, os.PathLike] = None,
+    indices: Optional[List[int]] = None,
+    progress: Any = None,
+) -> Any:
+    """Runs a sweep spec's runs on an executor (default: a local process pool; a Dask client's
+    `get_executor()` for a cluster) and returns a pandas DataFrame in run order."""

@@ -4,9 +4,12 @@
 //! - [`design`]: its points, a full grid or a Latin hypercube;
 //! - [`runner`]: [`Sweep`], run `i` from its index alone, failures recorded as rows;
 //! - [`execute`]: runs on every core (rayon), rows to a callback as they finish;
-//! - [`pareto`]: the non-dominated designs of two objectives.
+//! - [`pareto`]: the non-dominated designs of two objectives;
+//! - `load` (feature `io`): a sweep from its files, and its identity.
 
 pub mod design;
+#[cfg(feature = "io")]
+pub mod load;
 pub mod pareto;
 pub mod runner;
 pub mod spec;

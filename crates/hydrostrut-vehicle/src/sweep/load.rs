@@ -1,0 +1,63 @@
+//! A sweep from its files: the spec, and the vehicle and strut files it names (relative to the
+//! spec), with the strut's data files; and the sweep's identity, a hash of those texts, that
+//! results, journals and shards carry so that two sweeps are never mixed. The one loader of the
+//! command line and the Python package (behind the default `io` feature).
+
+use super::{spec, Sweep};
+use crate::config::{self as vconfig, VehicleConfig};
+use hydrostrut::config::StrutConfig;
+use std::path::{Path, PathBuf};
+
+/// FNV-1a, 64 bits, over the parts (each ended by a zero byte).
+pub fn fnv1a(parts: &[&str]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for p in parts {
+        for b in p.bytes().chain([0u8]) {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    h
+}
+
+fn read(path: &Path) -> Result<String, String> {
+    std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))
+}
+
+/// The sweep of the spec at `path` and its identity.
+pub fn load(path: &Path) -> Result<(Sweep, u64), String> {
+    let text = read(path)?;
+    let s = spec::parse(&text, &path.display().to_string())?;
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let (vehicle, vtext) = match &s.vehicle {
+        Some(f) => {
+            let p = dir.join(f);
+            let t = read(&p)?;
+            (
+                vconfig::parse(&t, &p.display().to_string()).map_err(|e| e.to_string())?,
+                t,
+            )
+        }
+        None => (VehicleConfig::default(), String::new()),
+    };
+    let (strut, sdir, stext) = match &s.strut {
+        Some(f) => {
+            let p = dir.join(f);
+            let (c, d) = hydrostrut::io::load_config(Some(&p)).map_err(|e| e.to_string())?;
+            (c, d, read(&p)?)
+        }
+        None => (
+            StrutConfig::full_layout(),
+            PathBuf::from("."),
+            String::new(),
+        ),
+    };
+    let data = hydrostrut::io::load_data(&strut, &sdir).map_err(|e| e.to_string())?;
+    let id = fnv1a(&[&text, &vtext, &stext]);
+    let sweep =
+        Sweep::new(s, vehicle, strut, data).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok((sweep, id))
+}
