@@ -129,7 +129,7 @@ pub fn runs(points: &[(f64, f64)], x_range: (f64, f64), columns: usize) -> Vec<V
 pub fn thinned(run: &[(f64, f64)], px: (f64, f64), min_px: f64) -> Vec<(f64, f64)> {
     let mut out: Vec<(f64, f64)> = Vec::with_capacity(run.len().min(8192));
     for (k, &p) in run.iter().enumerate() {
-        let far = out.last().map_or(true, |q| {
+        let far = out.last().is_none_or(|q| {
             let (dx, dy) = ((p.0 - q.0) * px.0, (p.1 - q.1) * px.1);
             dx * dx + dy * dy >= min_px * min_px
         });

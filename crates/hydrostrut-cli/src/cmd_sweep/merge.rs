@@ -11,10 +11,10 @@ use std::path::PathBuf;
 /// `hydrostrut sweep merge`.
 #[derive(Args, Debug)]
 pub struct MergeArgs {
-    /// The merged results CSV.
+    /// The merged results, `.csv` or `.parquet`.
     #[arg(long)]
     out: PathBuf,
-    /// The shards' results files.
+    /// The shards' results files (CSV or Parquet).
     #[arg(required = true)]
     shards: Vec<PathBuf>,
 }

@@ -5,6 +5,7 @@
 
 mod merge;
 mod pareto;
+mod parquet;
 mod table;
 
 use anyhow::{bail, Result};
@@ -38,7 +39,7 @@ struct RunArgs {
     /// The sweep specification (TOML).
     #[arg(long)]
     spec: Option<PathBuf>,
-    /// Results CSV: one row per run with every factor and metric.
+    /// Results, `.csv` or `.parquet`: one row per run with every factor and metric.
     #[arg(long)]
     out: Option<PathBuf>,
     /// Run only shard K of N (runs i with i mod N = K, K from 0), as a job array does.

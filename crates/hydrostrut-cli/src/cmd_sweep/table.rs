@@ -72,7 +72,8 @@ pub fn columns(s: &Sweep) -> Vec<String> {
     c
 }
 
-fn num(v: f64) -> String {
+/// A number as the shortest text that reads back to it.
+pub fn num(v: f64) -> String {
     let mut r = Row::new(1);
     r.push(v);
     let line = r.line();
@@ -109,8 +110,11 @@ pub fn journal_path(out: &Path) -> PathBuf {
     PathBuf::from(p)
 }
 
-/// The records of a file, by run index, after its header; `source` names it.
+/// The records of a results file (CSV, or Parquet by its extension), by run index.
 pub fn read_records(path: &Path) -> Result<(Header, BTreeMap<usize, Vec<String>>)> {
+    if super::parquet::is_parquet(path) {
+        return super::parquet::read(path);
+    }
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("{}: cannot read", path.display()))?;
     let source = path.display().to_string();
@@ -196,12 +200,16 @@ impl Journal {
     }
 }
 
-/// Writes the records in run order to `out` (beside it, then renamed into place).
+/// Writes the records in run order to `out` (beside it, then renamed into place): Parquet when
+/// its name ends in `.parquet`, else CSV.
 pub fn write_results<'a>(
     out: &Path,
     header: &Header,
     records: impl Iterator<Item = &'a Vec<String>>,
 ) -> Result<()> {
+    if super::parquet::is_parquet(out) {
+        return super::parquet::write(out, header, records);
+    }
     let mut f = OutputFile::create(out)?;
     let w = f.writer();
     writeln!(w, "{}", header.comment())?;
