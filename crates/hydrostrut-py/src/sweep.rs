@@ -66,23 +66,7 @@ impl SweepPlan {
     /// Column names of the rows.
     #[getter]
     fn columns(&self) -> Vec<String> {
-        let mut c: Vec<String> = vec!["run".into(), "design".into()];
-        c.extend(self.sweep.factor_names());
-        c.extend(
-            [
-                "road",
-                "speed_kmh",
-                "seed",
-                "controller",
-                "status",
-                "error",
-                "charge_pressure_1_pa",
-                "charge_pressure_2_pa",
-            ]
-            .map(String::from),
-        );
-        c.extend(self.sweep.metric_names().iter().cloned());
-        c
+        self.sweep.columns()
     }
 
     /// The rows of runs `indices`, computed here one after another with the GIL released.

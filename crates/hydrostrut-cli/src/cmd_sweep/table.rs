@@ -52,24 +52,7 @@ impl Header {
 
 /// The column names of a sweep's rows.
 pub fn columns(s: &Sweep) -> Vec<String> {
-    let mut c: Vec<String> = vec!["run".into(), "design".into()];
-    c.extend(s.factor_names());
-    c.extend(
-        [
-            "road",
-            "speed_kmh",
-            "seed",
-            "controller",
-            "status",
-            "error",
-            "charge_pressure_1_pa",
-            "charge_pressure_2_pa",
-        ]
-        .map(String::from),
-    );
-    c.extend(s.metric_names().iter().cloned());
-    // the status column follows the factors
-    c
+    s.columns()
 }
 
 /// A number as the shortest text that reads back to it.

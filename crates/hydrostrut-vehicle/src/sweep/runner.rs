@@ -188,6 +188,28 @@ impl Sweep {
         self.spec.factors.iter().map(|f| f.name.clone()).collect()
     }
 
+    /// Every column of a row, in order: run, design, the factors, road, speed_kmh, seed,
+    /// controller, status (`ok` or `failed`), error, the levelled charge pressures, the metrics.
+    pub fn columns(&self) -> Vec<String> {
+        let mut c: Vec<String> = vec!["run".into(), "design".into()];
+        c.extend(self.factor_names());
+        c.extend(
+            [
+                "road",
+                "speed_kmh",
+                "seed",
+                "controller",
+                "status",
+                "error",
+                "charge_pressure_1_pa",
+                "charge_pressure_2_pa",
+            ]
+            .map(String::from),
+        );
+        c.extend(self.metrics.iter().cloned());
+        c
+    }
+
     /// Names of the metrics kept, in row order.
     pub fn metric_names(&self) -> &[String] {
         &self.metrics
