@@ -22,7 +22,7 @@
 //!    time history;
 //! 8. [`linear`] and [`transmissibility`]: the analytic two-degree-of-freedom response and the
 //!    sine sweep;
-//! 9. [`bench`]: the timed scenario of `hydrostrut bench`.
+//! 9. [`mod@bench`]: the timed scenario of `hydrostrut bench`; [`sweep`]: design studies.
 //!
 //! ```
 //! use hydrostrut::config::StrutConfig;
