@@ -16,14 +16,19 @@ pub fn front(points: &[(f64, f64)]) -> Vec<bool> {
     });
     let mut on = vec![false; points.len()];
     let mut best = f64::INFINITY;
-    let mut last: Option<(f64, f64)> = None;
+    // the last point and whether it was on the front: an equal point shares its verdict
+    let mut last: Option<((f64, f64), bool)> = None;
     for k in order {
         let p = points[k];
-        if p.1 < best || last == Some(p) {
-            on[k] = true;
+        let verdict = match last {
+            Some((q, was)) if q == p => was,
+            _ => p.1 < best,
+        };
+        on[k] = verdict;
+        if verdict {
             best = best.min(p.1);
         }
-        last = Some(p);
+        last = Some((p, verdict));
     }
     on
 }
