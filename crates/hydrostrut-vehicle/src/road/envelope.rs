@@ -7,6 +7,10 @@
 //!
 //! The average by 16-point Gauss-Legendre quadrature on each half of the contact; the slope is
 //! exact. A step becomes a ramp over the contact length, so the road's rate stays finite.
+//!
+//! For a run, [`Tabulated`] evaluates that once on a grid of `L / 16` over the distance driven
+//! and interpolates it by cubic Hermite polynomials through the grid's heights and exact
+//! slopes: 18 evaluations of the profile a step become one table lookup.
 
 use super::{Profile, RoadError};
 
@@ -70,10 +74,70 @@ impl Profile for Enveloped {
     }
 }
 
+/// A profile tabulated on a uniform grid (heights and slopes) and interpolated by cubic Hermite
+/// polynomials; beyond the grid it holds the ends.
+pub struct Tabulated {
+    dx: f64,
+    z: Vec<f64>,
+    dz: Vec<f64>,
+}
+
+impl Tabulated {
+    /// `profile` from 0 to `length_m` on a grid of at most `dx_m`.
+    pub fn new(profile: &dyn Profile, length_m: f64, dx_m: f64) -> Self {
+        let n = ((length_m / dx_m).ceil() as usize).max(1);
+        let dx = length_m / n as f64;
+        let (z, dz) = (0..=n).map(|k| profile.at(k as f64 * dx)).unzip();
+        Self { dx, z, dz }
+    }
+}
+
+impl Profile for Tabulated {
+    #[inline]
+    fn at(&self, s_m: f64) -> (f64, f64) {
+        let n = self.z.len();
+        let u = (s_m / self.dx).clamp(0.0, (n - 1) as f64);
+        let k = (u.floor() as usize).min(n - 2);
+        let b = hydrostrut::interp::hermite::basis(u - k as f64);
+        let h = self.dx;
+        let z = b.h[0] * self.z[k]
+            + b.h[1] * self.z[k + 1]
+            + h * (b.d[0] * self.dz[k] + b.d[1] * self.dz[k + 1]);
+        let dz = (b.hp[0] * self.z[k] + b.hp[1] * self.z[k + 1]) / h
+            + b.dp[0] * self.dz[k]
+            + b.dp[1] * self.dz[k + 1];
+        (z, dz)
+    }
+
+    fn length_m(&self) -> f64 {
+        (self.z.len() - 1) as f64 * self.dx
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::road::{Event, EventKind, Events};
+
+    #[test]
+    fn the_table_follows_the_enveloped_road() {
+        let road = crate::road::RandomRoad::iso('C', 2.0, 60.0, 0.02, 2.83, 3).unwrap();
+        let e = Enveloped::new(Box::new(road), 0.2).unwrap();
+        let t = Tabulated::new(&e, 50.0, 0.2 / 16.0);
+        let (mut worst_z, mut worst_d, mut scale_z, mut scale_d) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        for k in 0..5000 {
+            let s = 0.37 + k as f64 * 0.0099;
+            let (a, b) = (e.at(s), t.at(s));
+            worst_z = worst_z.max((a.0 - b.0).abs());
+            worst_d = worst_d.max((a.1 - b.1).abs());
+            scale_z = scale_z.max(a.0.abs());
+            scale_d = scale_d.max(a.1.abs());
+        }
+        assert!(
+            worst_z < 1e-4 * scale_z && worst_d < 1e-3 * scale_d,
+            "{worst_z:e} of {scale_z:e}, {worst_d:e} of {scale_d:e}"
+        );
+    }
 
     #[test]
     fn a_step_becomes_a_ramp_over_the_contact_length() {

@@ -8,6 +8,7 @@
 
 use super::{
     Drive, Enveloped, Event, EventKind, Events, Profile, RandomRoad, RecordedRoad, RoadError, Sum,
+    Tabulated,
 };
 
 /// The base profile of a road.
@@ -134,7 +135,10 @@ pub fn build(
     parts.push(Box::new(Events::new(events.to_vec())?));
     let mut profile: Box<dyn Profile> = Box::new(Sum(parts));
     if contact_length_m > 0.0 {
-        profile = Box::new(Enveloped::new(profile, contact_length_m)?);
+        // the enveloped road tabulated once over the distance driven (see `envelope`)
+        let enveloped = Enveloped::new(profile, contact_length_m)?;
+        let driven = speed_m_s * duration_s + 1.0;
+        profile = Box::new(Tabulated::new(&enveloped, driven, contact_length_m / 16.0));
     }
     Drive::new(profile, speed_m_s)
 }

@@ -53,6 +53,17 @@ pub struct Sweep {
     data: StrutData,
     metrics: Vec<String>,
     controllers: Vec<String>,
+    instance: u64,
+}
+
+static INSTANCES: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+
+thread_local! {
+    /// The last levelled corner of this thread, by sweep instance and design: the runs of one
+    /// design (every road, speed, seed and controller) follow each other, and levelling builds a
+    /// strut per iteration.
+    static LEVELLED: std::cell::RefCell<Option<(u64, usize, crate::level::Leveled)>> =
+        const { std::cell::RefCell::new(None) };
 }
 
 /// Every scalar metric of a run by its name (nested with a dot), in `metrics.json` order.
@@ -155,6 +166,7 @@ impl Sweep {
             data,
             metrics,
             controllers,
+            instance: INSTANCES.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
         })
     }
 
@@ -279,8 +291,23 @@ impl Sweep {
                 .map_err(|e| e.to_string())?;
         v.validate().map_err(|e| e.to_string())?;
         s.validate().map_err(|e| e.to_string())?;
-        let params = s.strut_params(&self.data).map_err(|e| e.to_string())?;
-        let l = level(&params, v.corner_data(), v.run.leveling).map_err(|e| e.to_string())?;
+        let key = (self.instance, row.design);
+        let cached = LEVELLED.with(|c| {
+            c.borrow()
+                .as_ref()
+                .filter(|(i, d, _)| (*i, *d) == key)
+                .map(|(_, _, l)| l.clone())
+        });
+        let l = match cached {
+            Some(l) => l,
+            None => {
+                let params = s.strut_params(&self.data).map_err(|e| e.to_string())?;
+                let l =
+                    level(&params, v.corner_data(), v.run.leveling).map_err(|e| e.to_string())?;
+                LEVELLED.with(|c| *c.borrow_mut() = Some((key.0, key.1, l.clone())));
+                l
+            }
+        };
         for (k, p) in l.report.charge_pressure_pa.iter().enumerate().take(2) {
             row.charge_pressure_pa[k] = *p;
         }
