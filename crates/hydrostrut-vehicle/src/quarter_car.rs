@@ -117,7 +117,10 @@ pub struct CarOutput {
 }
 
 /// The velocity equation's root: safeguarded Newton on a function increasing with slope at
-/// least about 1 (`g(v) = v - r (u_s(v) - u_u(v))`).
+/// least 1 (`g(v) = v - r (u_s(v) - u_u(v))` when the friction curve rises), so the root lies
+/// within `|g(v0)|` of `v0`; a slope below 1 anywhere (a friction table that falls) makes it
+/// check and widen that bracket first. Stops when the Newton step is below 1e-10 (1 + |v|) m/s
+/// (a force error under 3e-5 N on the steepest friction).
 #[inline]
 fn solve_monotone(mut g: impl FnMut(f64) -> (f64, f64), v0: f64) -> f64 {
     let (mut gv, mut dg) = g(v0);
@@ -129,26 +132,30 @@ fn solve_monotone(mut g: impl FnMut(f64) -> (f64, f64), v0: f64) -> f64 {
     } else {
         (v0, v0 - gv)
     };
-    // widen if the slope falls below 1 somewhere (a friction table that is not monotone)
-    for _ in 0..60 {
-        let (a, b) = (g(lo).0, g(hi).0);
-        if a <= 0.0 && b >= 0.0 {
-            break;
-        }
-        let w = hi - lo;
-        if a > 0.0 {
-            lo -= w;
-        }
-        if b < 0.0 {
-            hi += w;
-        }
-    }
+    let mut checked = dg >= 1.0;
     let mut v = v0;
-    for _ in 0..60 {
+    for _ in 0..80 {
+        if !checked && dg < 1.0 {
+            // widen until the bracket holds a sign change
+            for _ in 0..60 {
+                let (a, b) = (g(lo).0, g(hi).0);
+                if a <= 0.0 && b >= 0.0 {
+                    break;
+                }
+                let w = hi - lo;
+                if a > 0.0 {
+                    lo -= w;
+                }
+                if b < 0.0 {
+                    hi += w;
+                }
+            }
+            checked = true;
+        }
         if gv > 0.0 {
-            hi = v;
+            hi = hi.min(v);
         } else {
-            lo = v;
+            lo = lo.max(v);
         }
         let newton = v - gv / dg;
         let next = if dg > 0.0 && newton > lo && newton < hi {
@@ -156,7 +163,7 @@ fn solve_monotone(mut g: impl FnMut(f64) -> (f64, f64), v0: f64) -> f64 {
         } else {
             0.5 * (lo + hi)
         };
-        if (next - v).abs() <= 1e-13 * (1.0 + v.abs()) || hi - lo <= 1e-15 {
+        if (next - v).abs() <= 1e-10 * (1.0 + v.abs()) || hi - lo <= 1e-15 {
             return next;
         }
         v = next;
