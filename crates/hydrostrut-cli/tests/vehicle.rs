@@ -82,6 +82,9 @@ fn a_recorded_profile_and_the_switch_on_a_handling_signal() {
         "sw",
         "--plots",
         "none",
+        // the default map's 1.2 A cavitates in rebound near 0.24 m/s: handle at 0.9 A
+        "--set",
+        "controller.high_current_a=0.9",
     ]);
     let history = d.read("sw/history.csv");
     let mut lines = history.lines();

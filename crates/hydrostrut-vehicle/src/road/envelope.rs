@@ -8,9 +8,11 @@
 //! The average by 16-point Gauss-Legendre quadrature on each half of the contact; the slope is
 //! exact. A step becomes a ramp over the contact length, so the road's rate stays finite.
 //!
-//! For a run, [`Tabulated`] evaluates that once on a grid of `L / 16` over the distance driven
-//! and interpolates it by cubic Hermite polynomials through the grid's heights and exact
-//! slopes: 18 evaluations of the profile a step become one table lookup.
+//! For a run, [`Tabulated::enveloped`] makes that average once on a grid of `h = L / 16` over the
+//! distance driven, from one evaluation of the profile per grid point: the integral of the cubic
+//! Hermite interpolant through the grid's heights and slopes is exact per interval,
+//! `h (z_k + z_k+1) / 2 + h^2 (z'_k - z'_k+1) / 12`, so a running sum gives every window's
+//! average and `(z_k+8 - z_k-8) / L` its slope; a step then costs one table lookup.
 
 use super::{Profile, RoadError};
 
@@ -90,6 +92,33 @@ impl Tabulated {
         let (z, dz) = (0..=n).map(|k| profile.at(k as f64 * dx)).unzip();
         Self { dx, z, dz }
     }
+
+    /// `profile` averaged over `contact_length_m` (positive), from 0 to `length_m` (see the
+    /// module docs).
+    pub fn enveloped(profile: &dyn Profile, contact_length_m: f64, length_m: f64) -> Self {
+        const HALF: usize = 8;
+        let h = contact_length_m / (2 * HALF) as f64;
+        let n = ((length_m / h).ceil() as usize).max(1);
+        // samples from -L/2 to length + L/2
+        let (zs, ds): (Vec<f64>, Vec<f64>) = (0..=n + 2 * HALF)
+            .map(|k| profile.at((k as f64 - HALF as f64) * h))
+            .unzip();
+        // running integral of the Hermite interpolant
+        let mut c = vec![0.0; zs.len()];
+        for k in 1..zs.len() {
+            c[k] = c[k - 1] + h * 0.5 * (zs[k - 1] + zs[k]) + h * h / 12.0 * (ds[k - 1] - ds[k]);
+        }
+        let (z, dz) = (0..=n)
+            .map(|k| {
+                let (a, b) = (k, k + 2 * HALF);
+                (
+                    (c[b] - c[a]) / contact_length_m,
+                    (zs[b] - zs[a]) / contact_length_m,
+                )
+            })
+            .unzip();
+        Self { dx: h, z, dz }
+    }
 }
 
 impl Profile for Tabulated {
@@ -123,7 +152,8 @@ mod tests {
     fn the_table_follows_the_enveloped_road() {
         let road = crate::road::RandomRoad::iso('C', 2.0, 60.0, 0.02, 2.83, 3).unwrap();
         let e = Enveloped::new(Box::new(road), 0.2).unwrap();
-        let t = Tabulated::new(&e, 50.0, 0.2 / 16.0);
+        let road = crate::road::RandomRoad::iso('C', 2.0, 60.0, 0.02, 2.83, 3).unwrap();
+        let t = Tabulated::enveloped(&road, 0.2, 50.0);
         let (mut worst_z, mut worst_d, mut scale_z, mut scale_d) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
         for k in 0..5000 {
             let s = 0.37 + k as f64 * 0.0099;

@@ -7,8 +7,7 @@
 //! - the tyre's contact length for enveloping (0: point contact).
 
 use super::{
-    Drive, Enveloped, Event, EventKind, Events, Profile, RandomRoad, RecordedRoad, RoadError, Sum,
-    Tabulated,
+    Drive, Event, EventKind, Events, Profile, RandomRoad, RecordedRoad, RoadError, Sum, Tabulated,
 };
 
 /// The base profile of a road.
@@ -136,9 +135,13 @@ pub fn build(
     let mut profile: Box<dyn Profile> = Box::new(Sum(parts));
     if contact_length_m > 0.0 {
         // the enveloped road tabulated once over the distance driven (see `envelope`)
-        let enveloped = Enveloped::new(profile, contact_length_m)?;
+        super::positive("tyre contact_length_m", contact_length_m)?;
         let driven = speed_m_s * duration_s + 1.0;
-        profile = Box::new(Tabulated::new(&enveloped, driven, contact_length_m / 16.0));
+        profile = Box::new(Tabulated::enveloped(
+            profile.as_ref(),
+            contact_length_m,
+            driven,
+        ));
     }
     Drive::new(profile, speed_m_s)
 }
