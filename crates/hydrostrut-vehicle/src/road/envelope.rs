@@ -121,21 +121,23 @@ impl Tabulated {
     }
 }
 
+/// Height and slope at `s_m` of the cubic Hermite interpolant through heights `z` and slopes
+/// `dz` on the grid `k dx` (held at the ends): the one interpolation of sampled profiles.
+#[inline]
+pub(crate) fn grid_at(dx: f64, z: &[f64], dz: &[f64], s_m: f64) -> (f64, f64) {
+    let n = z.len();
+    let u = (s_m / dx).clamp(0.0, (n - 1) as f64);
+    let k = (u.floor() as usize).min(n - 2);
+    let b = hydrostrut::interp::hermite::basis(u - k as f64);
+    let height = b.h[0] * z[k] + b.h[1] * z[k + 1] + dx * (b.d[0] * dz[k] + b.d[1] * dz[k + 1]);
+    let slope = (b.hp[0] * z[k] + b.hp[1] * z[k + 1]) / dx + b.dp[0] * dz[k] + b.dp[1] * dz[k + 1];
+    (height, slope)
+}
+
 impl Profile for Tabulated {
     #[inline]
     fn at(&self, s_m: f64) -> (f64, f64) {
-        let n = self.z.len();
-        let u = (s_m / self.dx).clamp(0.0, (n - 1) as f64);
-        let k = (u.floor() as usize).min(n - 2);
-        let b = hydrostrut::interp::hermite::basis(u - k as f64);
-        let h = self.dx;
-        let z = b.h[0] * self.z[k]
-            + b.h[1] * self.z[k + 1]
-            + h * (b.d[0] * self.dz[k] + b.d[1] * self.dz[k + 1]);
-        let dz = (b.hp[0] * self.z[k] + b.hp[1] * self.z[k + 1]) / h
-            + b.dp[0] * self.dz[k]
-            + b.dp[1] * self.dz[k + 1];
-        (z, dz)
+        grid_at(self.dx, &self.z, &self.dz, s_m)
     }
 
     fn length_m(&self) -> f64 {

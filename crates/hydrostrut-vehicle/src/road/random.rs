@@ -4,7 +4,6 @@
 
 use super::{Profile, RoadError};
 use hydrostrut::input::road::{class_gd_n0, Road};
-use hydrostrut::interp::hermite::basis;
 
 /// A random road profile.
 #[derive(Debug, Clone)]
@@ -56,18 +55,7 @@ impl Profile for RandomRoad {
     #[inline]
     fn at(&self, s_m: f64) -> (f64, f64) {
         let r = &self.road;
-        let n = r.height_m.len();
-        let u = (s_m / r.dx_m).clamp(0.0, (n - 1) as f64);
-        let k = (u.floor() as usize).min(n - 2);
-        let b = basis(u - k as f64);
-        let h = r.dx_m;
-        let z = b.h[0] * r.height_m[k]
-            + b.h[1] * r.height_m[k + 1]
-            + h * (b.d[0] * r.slope[k] + b.d[1] * r.slope[k + 1]);
-        let dz = (b.hp[0] * r.height_m[k] + b.hp[1] * r.height_m[k + 1]) / h
-            + b.dp[0] * r.slope[k]
-            + b.dp[1] * r.slope[k + 1];
-        (z, dz)
+        super::envelope::grid_at(r.dx_m, &r.height_m, &r.slope, s_m)
     }
 
     fn length_m(&self) -> f64 {
