@@ -87,13 +87,7 @@ impl std::fmt::Debug for Drive {
 impl Drive {
     /// `profile` at `speed_m_s` (positive, at most 1000 km/h).
     pub fn new(profile: Box<dyn Profile>, speed_m_s: f64) -> Result<Self, RoadError> {
-        if !(speed_m_s.is_finite() && speed_m_s > 0.0 && speed_m_s <= 1000.0 / 3.6) {
-            return Err(RoadError::Invalid {
-                name: "speed".into(),
-                value: speed_m_s,
-                reason: "m/s must be positive and at most 1000 km/h".into(),
-            });
-        }
+        check_speed(speed_m_s)?;
         let z0 = profile.at(0.0).0;
         Ok(Self {
             profile,
@@ -117,6 +111,19 @@ impl Drive {
     pub fn at(&self, t_s: f64) -> (f64, f64) {
         let (z, slope) = self.profile.at(self.speed_m_s * t_s);
         (z - self.z0, self.speed_m_s * slope)
+    }
+}
+
+/// A speed must be finite, positive and at most 1000 km/h.
+pub(crate) fn check_speed(speed_m_s: f64) -> Result<(), RoadError> {
+    if speed_m_s.is_finite() && speed_m_s > 0.0 && speed_m_s <= 1000.0 / 3.6 {
+        Ok(())
+    } else {
+        Err(RoadError::Invalid {
+            name: "speed".into(),
+            value: speed_m_s,
+            reason: "m/s must be positive and at most 1000 km/h".into(),
+        })
     }
 }
 

@@ -98,13 +98,8 @@ pub fn build(
     dt_s: f64,
     contact_length_m: f64,
 ) -> Result<Drive, RoadError> {
-    if !(speed_m_s.is_finite() && speed_m_s > 0.0 && speed_m_s <= 1000.0 / 3.6) {
-        return Err(RoadError::Invalid {
-            name: "speed".into(),
-            value: speed_m_s,
-            reason: "m/s must be positive and at most 1000 km/h".into(),
-        });
-    }
+    // before a road is generated for it
+    super::check_speed(speed_m_s)?;
     super::positive("duration_s", duration_s)?;
     let length = speed_m_s * duration_s + contact_length_m + 1.0;
     let mut parts: Vec<Box<dyn Profile>> = Vec::new();
