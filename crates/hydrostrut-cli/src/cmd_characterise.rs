@@ -232,10 +232,17 @@ pub fn write_damping(
     for (c, l) in curves.iter().zip(&labels) {
         let peak = c.force_n.iter().fold(0.0f64, |m, f| m.max(f.abs()));
         let vmax = c.velocity_m_s.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let note = if (c.frequency_hz - curves[0].frequency_hz).abs() > 1e-12 {
-            " (frequency lowered: the faster sine cavitates)"
+        let note = if c.largest_cavity_m3 > 0.0 {
+            format!(
+                " (cavitates even at {} Hz: {:.3} s at the plateau, largest cavity {:.2} ml)",
+                c.frequency_hz,
+                c.cavitating_s,
+                c.largest_cavity_m3 * 1e6
+            )
+        } else if (c.frequency_hz - curves[0].frequency_hz).abs() > 1e-12 {
+            " (frequency lowered: the faster sine cavitates)".to_string()
         } else {
-            ""
+            String::new()
         };
         println!("{l:<22} peak {peak:>9.0} N at up to {vmax:.3} m/s{note}");
     }

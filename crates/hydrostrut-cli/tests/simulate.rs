@@ -109,13 +109,13 @@ fn bad_input_files_name_file_row_and_column() {
         "time_s,displacement_m,current_1_a\n0,0,0\n0.001,0,2.0\n",
         &["t = 0.001 s", "current 2 A"],
     );
-    // failing half-way through a run leaves no output either: cavitation in rebound at 1.2 A
+    // failing half-way through a run leaves no output either: the accumulator bottoms out
     let mut csv = String::from("time_s,displacement_m,velocity_m_s,current_1_a\n");
     for k in 0..=100 {
         let t = k as f64 * 0.001;
-        csv.push_str(&format!("{t},{},0.6,1.2\n", 0.6 * t));
+        csv.push_str(&format!("{t},{},-5,0\n", -5.0 * t));
     }
-    expect_failure(&csv, &["cavitate", "t = "]);
+    expect_failure(&csv, &["no gas volume left", "t = "]);
 }
 
 #[test]

@@ -22,9 +22,11 @@ fn valve_map_points_are_recovered() {
     for i in [0.0, 0.3, 0.6, 0.9, 1.2] {
         for v in [0.05, 0.1, 0.2, 0.3, 0.4] {
             let s = signal::triangle(0.03, v, 1.0, 1e-3, i, None).unwrap();
-            let Ok(rows) = simulate_collect(&strut, &s) else {
+            let rows = simulate_collect(&strut, &s).unwrap();
+            if rows.iter().any(|o| o.cavity_m3 > 0.0) {
+                // the rebound cavitates: the drop measured there is the column's, not the valve's
                 continue;
-            }; // rebound cavitates: the bench could not run it
+            }
             let mut text = String::from("time_s,displacement_m,current_1_a,dp_valve_1_pa\n");
             for o in &rows {
                 let dp =

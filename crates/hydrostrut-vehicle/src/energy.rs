@@ -6,8 +6,9 @@
 //! W_road = sum F_t dz_r = D_tyre + D_stop + D_strut + Q + dE
 //! ```
 //!
-//! Work by the trapezoidal rule on the road's displacement, dissipation and heat by the
-//! trapezoidal rule on their rates in time. The masses' discrete kinetic energy
+//! Work by the trapezoidal rule on the road's displacement; the tyre's dissipation as the rest
+//! of the work done on it over each step ([`crate::tyre::step_dissipation_j`]); the other
+//! dissipation and heat by the trapezoidal rule on their rates in time. The masses' discrete kinetic energy
 //! ([`crate::quarter_car`]) balances the trapezoidal work exactly, so the gap left is the
 //! quadrature of the tyre, stops and strut: second order in the step.
 
@@ -44,9 +45,21 @@ impl EnergyBalance {
             - self.stored_change_j
     }
 
-    /// The gap relative to the work done by the road.
+    /// The energy turnover, J: the magnitude of every term, `sum |F_t dz_r| + D_tyre + D_stop
+    /// + D_strut + |Q| + |dE|`. A step down releases far more gravity than the road does work
+    /// (650 J against 51 J for a 100 mm step), so the road's work alone is no scale.
+    pub fn turnover_j(&self) -> f64 {
+        self.road_work_done_j
+            + self.tyre_dissipated_j.abs()
+            + self.stop_dissipated_j.abs()
+            + self.strut_dissipated_j.abs()
+            + self.heat_j.abs()
+            + self.stored_change_j.abs()
+    }
+
+    /// The gap relative to the energy turnover ([`EnergyBalance::turnover_j`]).
     pub fn relative_gap(&self) -> f64 {
-        self.gap_j() / self.road_work_done_j
+        self.gap_j() / self.turnover_j()
     }
 }
 
@@ -81,7 +94,7 @@ impl EnergyAccount {
         let e = &mut self.balance;
         e.road_work_j += w;
         e.road_work_done_j += w.abs();
-        e.tyre_dissipated_j += trap(a.tyre.dissipation_w, b.tyre.dissipation_w);
+        e.tyre_dissipated_j += crate::tyre::step_dissipation_j(&a.tyre, &b.tyre);
         e.stop_dissipated_j += trap(a.stop.dissipation_w, b.stop.dissipation_w);
         e.strut_dissipated_j += trap(a.element.dissipation_w, b.element.dissipation_w);
         e.heat_j += trap(a.element.heat_loss_w, b.element.heat_loss_w);

@@ -109,6 +109,10 @@ pub struct Metrics {
     pub heat_j: f64,
     /// Highest gas temperature of any accumulator, K (`NaN` without a strut).
     pub peak_gas_temperature_k: f64,
+    /// Time the strut's oil column spent separated (a cavity open), s.
+    pub cavitating_s: f64,
+    /// Largest cavity volume in the strut, m3.
+    pub largest_cavity_m3: f64,
     /// Commanded physical current of valve 1, A.
     pub current_cmd_1_a: Stats,
     /// Commanded physical current of valve 2, A.
@@ -157,6 +161,8 @@ pub struct MetricsAccount {
     dissipated: [f64; 4],
     last: Option<CarOutput>,
     peak_t: f64,
+    cavitating: f64,
+    largest_cavity: f64,
     currents: [Moments; 4],
 }
 
@@ -191,6 +197,8 @@ impl MetricsAccount {
             dissipated: [0.0; 4],
             last: None,
             peak_t: f64::NAN,
+            cavitating: 0.0,
+            largest_cavity: 0.0,
             currents: [Moments::default(); 4],
         }
     }
@@ -243,11 +251,17 @@ impl MetricsAccount {
             self.rebound += dt * fraction(p.stop.rebound_m, o.stop.rebound_m);
             let trap = |x: f64, y: f64| 0.5 * (x + y) * dt;
             self.dissipated[0] += trap(p.element.dissipation_w, o.element.dissipation_w);
-            self.dissipated[1] += trap(p.tyre.dissipation_w, o.tyre.dissipation_w);
+            self.dissipated[1] += crate::tyre::step_dissipation_j(&p.tyre, &o.tyre);
             self.dissipated[2] += trap(p.stop.dissipation_w, o.stop.dissipation_w);
             self.dissipated[3] += trap(p.element.heat_loss_w, o.element.heat_loss_w);
+            if let (Some(a), Some(b)) = (&p.element.strut, &o.element.strut) {
+                if a.cavity_m3 > 0.0 || b.cavity_m3 > 0.0 {
+                    self.cavitating += dt;
+                }
+            }
         }
         if let Some(s) = &o.element.strut {
+            self.largest_cavity = self.largest_cavity.max(s.cavity_m3);
             let t = if s.v_gas_2_m3 > 0.0 {
                 s.t_gas_1_k.max(s.t_gas_2_k)
             } else {
@@ -303,6 +317,8 @@ impl MetricsAccount {
             stop_dissipated_j: self.dissipated[2],
             heat_j: self.dissipated[3],
             peak_gas_temperature_k: self.peak_t,
+            cavitating_s: self.cavitating,
+            largest_cavity_m3: self.largest_cavity,
             current_cmd_1_a: self.currents[0].stats(),
             current_cmd_2_a: self.currents[1].stats(),
             current_eff_1_a: self.currents[2].stats(),

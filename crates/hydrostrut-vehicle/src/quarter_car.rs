@@ -33,7 +33,7 @@
 use crate::error::VehicleError;
 use crate::params::{CornerParams, StrokeParams, TyreParams};
 use crate::stops::{stops, StopState};
-use crate::suspension::{ElementOutput, Suspension};
+use crate::suspension::{ElementOutput, Suspension, VelocityDependent};
 use crate::tyre::{tyre, TyreState};
 
 /// The corner's data as the model reads it.
@@ -210,7 +210,12 @@ impl<S: Suspension> QuarterCar<S> {
                 -wheel_load
             )));
         }
-        let f_rest = out.force_n - out.implicit_n;
+        let f_rest = out.force_n
+            - self
+                .element
+                .velocity_force(&mut st, self.dt_s, current_a)
+                .eval(0.0)
+                .0;
         let state = CarState {
             time_s: 0.0,
             body_m: 0.0,
@@ -287,7 +292,7 @@ impl<S: Suspension> QuarterCar<S> {
         let wheel = |f: f64| -> (f64, bool) {
             let b = wu + h * (-g + r * f / mu);
             let uc = (b + h / mu * (kt * d + ct * vr)) / (1.0 + h * ct / mu);
-            if kt * d + ct * (vr - uc) > 0.0 {
+            if d > 0.0 && kt * d + ct * (vr - uc) > 0.0 {
                 (uc, true)
             } else {
                 (b, false)
@@ -295,9 +300,9 @@ impl<S: Suspension> QuarterCar<S> {
         };
         // 2. the strut velocity at t_n+1
         let f_hat = 2.0 * s.f_rest - s.f_rest_prev;
-        let element = &self.element;
+        let implicit = self.element.velocity_force(&mut s.element, dt, current_a);
         let residual = |v: f64| {
-            let (fi, dfi) = element.implicit_force(v);
+            let (fi, dfi) = implicit.eval(v);
             let st = stops(stroke, travel, v);
             let f = f_hat + fi + st.force_n;
             let us = ws + h * (-g - r * f / mm);
@@ -334,7 +339,7 @@ impl<S: Suspension> QuarterCar<S> {
         s.body_m_s2 = a_s;
         s.wheel_m_s2 = a_u;
         s.f_rest_prev = s.f_rest;
-        s.f_rest = e.force_n - e.implicit_n;
+        s.f_rest = e.force_n - implicit.eval(v).0;
         Ok(CarOutput {
             time_s,
             road,

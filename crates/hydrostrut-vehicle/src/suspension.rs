@@ -4,9 +4,9 @@
 //!
 //! The element's force `F(x, v)` follows the strut's sign convention (negative when it resists
 //! compression); `x` is its displacement, `v` its velocity. The part of the force that changes
-//! steeply with velocity (the strut's friction, a linear damper) is also given alone, as a
-//! function of velocity, so that the coupling can treat it implicitly (see
-//! [`crate::quarter_car`]).
+//! steeply with velocity over a step (the strut's friction and valves, a linear damper) is also
+//! given alone, as a function of velocity, so that the coupling can treat it implicitly (see
+//! [`crate::quarter_car`] and [`hydrostrut::strut::VelocityForce`]).
 
 use hydrostrut::strut::{StepOutput, Strut, StrutInput, StrutModel, StrutState};
 use hydrostrut::StepError;
@@ -16,8 +16,6 @@ use hydrostrut::StepError;
 pub struct ElementOutput {
     /// Force, N (negative when it resists compression).
     pub force_n: f64,
-    /// The part of the force given by [`Suspension::implicit_force`] at the step's velocity, N.
-    pub implicit_n: f64,
     /// Energy stored in the element, J (arbitrary zero).
     pub stored_j: f64,
     /// Power dissipated inside (valves, friction, a damper), W.
@@ -32,6 +30,11 @@ pub struct ElementOutput {
 pub trait Suspension {
     /// State carried from step to step.
     type State: Copy + std::fmt::Debug;
+
+    /// The velocity-dependent force of one step.
+    type VelocityForce<'a>: VelocityDependent
+    where
+        Self: 'a;
 
     /// Number of valves the commands address (0 for a linear element).
     fn valves(&self) -> usize;
@@ -83,9 +86,40 @@ pub trait Suspension {
         current_a: [f64; 2],
     ) -> Result<ElementOutput, StepError>;
 
-    /// The steep velocity-dependent part of the force at `v_m_s`, N, and its slope `dF/dv`,
-    /// N s/m: a function of velocity alone, the same inside [`Suspension::step`].
-    fn implicit_force(&self, v_m_s: f64) -> (f64, f64);
+    /// The steep velocity-dependent part of the force over the coming step of `dt` (s) under
+    /// `current_a` (A), as a function of the velocity alone: what the coupling takes
+    /// implicitly. May renew caches in `state` that the step would renew; changes nothing else.
+    fn velocity_force<'a>(
+        &'a self,
+        state: &mut Self::State,
+        dt: f64,
+        current_a: [f64; 2],
+    ) -> Self::VelocityForce<'a>;
+}
+
+/// The steep velocity-dependent part of an element's force over one step (friction, the
+/// valves' pressure drop, a viscous damper), from [`Suspension::velocity_force`].
+pub trait VelocityDependent {
+    /// The force at velocity `v_m_s`, N, and its slope `dF/dv`, N s/m.
+    fn eval(&self, v_m_s: f64) -> (f64, f64);
+}
+
+impl VelocityDependent for hydrostrut::strut::VelocityForce<'_> {
+    #[inline]
+    fn eval(&self, v_m_s: f64) -> (f64, f64) {
+        hydrostrut::strut::VelocityForce::eval(self, v_m_s)
+    }
+}
+
+/// A viscous damper's force `c v` as a [`VelocityDependent`] part.
+#[derive(Debug, Clone, Copy)]
+pub struct Viscous(pub f64);
+
+impl VelocityDependent for Viscous {
+    #[inline]
+    fn eval(&self, v_m_s: f64) -> (f64, f64) {
+        (self.0 * v_m_s, self.0)
+    }
 }
 
 /// The strut's stored energy as the first-law balance counts it (`hydrostrut_lab::energy`):
@@ -93,7 +127,6 @@ pub trait Suspension {
 fn strut_output(o: StepOutput, p_atm: f64) -> ElementOutput {
     ElementOutput {
         force_n: o.force_n,
-        implicit_n: o.friction_n,
         stored_j: o.gas_internal_energy_1_j
             + o.gas_internal_energy_2_j
             + p_atm * (o.v_gas_1_m3 + o.v_gas_2_m3)
@@ -106,6 +139,7 @@ fn strut_output(o: StepOutput, p_atm: f64) -> ElementOutput {
 
 impl Suspension for Strut {
     type State = StrutState;
+    type VelocityForce<'a> = hydrostrut::strut::VelocityForce<'a>;
 
     fn valves(&self) -> usize {
         self.accumulators()
@@ -163,8 +197,13 @@ impl Suspension for Strut {
     }
 
     #[inline]
-    fn implicit_force(&self, v_m_s: f64) -> (f64, f64) {
-        self.friction().pchip().eval_with_derivative(v_m_s)
+    fn velocity_force<'a>(
+        &'a self,
+        state: &mut StrutState,
+        dt: f64,
+        current_a: [f64; 2],
+    ) -> hydrostrut::strut::VelocityForce<'a> {
+        Strut::velocity_force(self, state, dt, current_a)
     }
 }
 
@@ -186,7 +225,6 @@ impl LinearSuspension {
         let d = x - self.reference_m;
         ElementOutput {
             force_n: self.reference_force_n + self.stiffness_n_m * d + self.damping_n_s_m * v,
-            implicit_n: self.damping_n_s_m * v,
             stored_j: self.reference_force_n * d + 0.5 * self.stiffness_n_m * d * d,
             dissipation_w: self.damping_n_s_m * v * v,
             heat_loss_w: 0.0,
@@ -197,6 +235,7 @@ impl LinearSuspension {
 
 impl Suspension for LinearSuspension {
     type State = ();
+    type VelocityForce<'a> = Viscous;
 
     fn valves(&self) -> usize {
         0
@@ -217,7 +256,7 @@ impl Suspension for LinearSuspension {
         Ok(self.output(x_m, v_m_s))
     }
 
-    fn implicit_force(&self, v_m_s: f64) -> (f64, f64) {
-        (self.damping_n_s_m * v_m_s, self.damping_n_s_m)
+    fn velocity_force(&self, _: &mut (), _: f64, _: [f64; 2]) -> Viscous {
+        Viscous(self.damping_n_s_m)
     }
 }

@@ -178,3 +178,86 @@ fn the_locked_strut_is_stable_and_converges() {
         );
     }
 }
+
+/// The default corner (0.6 A) over a 100 mm deep, 0.5 m long pothole at 60 km/h at step `dt`:
+/// the run's summary and the largest tyre force seen while the wheel was above the road.
+fn pothole(dt: f64, contact_length_m: f64) -> (Summary, f64) {
+    let mut vehicle = VehicleConfig::default();
+    vehicle.controller.low_current_a = 0.6;
+    let hole = Events::new(vec![Event {
+        kind: EventKind::Pothole,
+        start_m: 5.0,
+        height_m: 0.1,
+        length_m: 0.5,
+    }])
+    .unwrap();
+    let profile: Box<dyn hydrostrut_vehicle::road::Profile> = if contact_length_m > 0.0 {
+        Box::new(
+            hydrostrut_vehicle::road::Enveloped::new(Box::new(hole), contact_length_m).unwrap(),
+        )
+    } else {
+        Box::new(hole)
+    };
+    let road = Drive::new(profile, 60.0 / 3.6).unwrap();
+    let car = common::car(&vehicle, dt);
+    let opt = RunOptions {
+        duration_s: 1.5,
+        settle_s: 0.5,
+        metrics_from_s: 0.0,
+    };
+    let mut above: f64 = 0.0;
+    let s = run(
+        &car,
+        |t| road.at(t),
+        vehicle.controller,
+        None,
+        opt,
+        |r| {
+            // the tyre's elastic energy is zero exactly while the wheel is above the road
+            let t = &r.out.tyre;
+            if t.force_n > 0.0 && t.energy_j == 0.0 {
+                above = above.max(t.force_n);
+            }
+            true
+        },
+    )
+    .unwrap();
+    (s, above)
+}
+
+#[test]
+fn over_a_pothole_the_tyre_pushes_only_in_contact_and_the_energy_closes() {
+    // before: up to 9.6 kN (point contact) and 1.44 kN (enveloped) while the wheel was still
+    // above the road, work no term counted, so the gap did not fall as the step halved
+    for contact in [0.2, 0.0] {
+        let mut gaps = Vec::new();
+        for dt in [1e-3, 0.5e-3, 0.25e-3] {
+            let (s, above) = pothole(dt, contact);
+            let e = s.energy;
+            println!(
+                "pothole, contact length {contact} m, dt {dt}: gap {:.3} J = {:.2e} of the \
+                 turnover {:.0} J, largest tyre force above the road {above} N, {:.3} s off \
+                 the ground",
+                e.gap_j(),
+                e.relative_gap(),
+                e.turnover_j(),
+                s.metrics.time_off_ground_s
+            );
+            assert_eq!(above, 0.0, "the tyre pushed {above} N above the road");
+            assert!(
+                s.metrics.time_off_ground_s > 0.0,
+                "the wheel leaves the road"
+            );
+            // the default enveloped tyre closes the balance at the default step; point contact
+            // cannot resolve the hole's 5 cm edges (10 cm in 3 ms at 60 km/h) at 1 ms
+            if contact > 0.0 && dt > 0.3e-3 {
+                assert!(e.relative_gap().abs() < 1e-3, "gap {:e}", e.relative_gap());
+            }
+            gaps.push(e.gap_j().abs());
+        }
+        assert!(
+            gaps[1] < gaps[0] && gaps[2] < gaps[1],
+            "the gap falls with the step: {gaps:?}"
+        );
+    }
+}

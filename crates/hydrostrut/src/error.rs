@@ -154,20 +154,6 @@ pub enum StepError {
         /// Why it is not possible.
         reason: String,
     },
-    /// The strut pressure fell to or below zero absolute: the oil cavitates.
-    #[error("t = {} s: strut pressure {p_strut_pa:.4e} Pa absolute is not positive: the oil would cavitate (gas {p_gas_pa:.4e} Pa, valve pressure drop {dp_valve_pa:.4e} Pa at velocity {} m/s); the model does not cover cavitation", seconds(*time_s), significant(*velocity_m_s))]
-    Cavitation {
-        /// Simulated time, s.
-        time_s: f64,
-        /// Strut pressure, Pa.
-        p_strut_pa: f64,
-        /// Gas pressure, Pa.
-        p_gas_pa: f64,
-        /// Valve pressure drop, Pa.
-        dp_valve_pa: f64,
-        /// Strut velocity, m/s.
-        velocity_m_s: f64,
-    },
     /// A command current is outside the valve's range.
     #[error("t = {} s: valve {valve} current {current_a} A is outside 0..={max_a} A", seconds(*time_s))]
     CurrentOutOfRange {

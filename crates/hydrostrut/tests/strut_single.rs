@@ -112,13 +112,19 @@ fn bottoming_is_an_error_that_names_the_time() {
 }
 
 #[test]
-fn cavitation_is_an_error_that_names_the_time() {
-    // Rebound at 0.6 m/s with 1.2 A: the valve drop exceeds the gas pressure.
+fn a_hard_rebound_separates_the_column_at_the_cavitation_pressure() {
+    // Rebound at 0.6 m/s with 1.2 A: the valve drop would exceed the gas pressure; the strut
+    // pressure holds at p_c and a cavity opens instead of an error
     let strut = strut_with(|_| {});
     let series = signal::triangle(0.04, 0.6, 1.0, 0.001, 1.2, None).unwrap();
-    let e = simulate_collect(&strut, &series).unwrap_err();
-    assert!(matches!(e, StepError::Cavitation { .. }), "{e}");
-    assert!(e.to_string().contains("cavitate"), "{e}");
+    let rows = simulate_collect(&strut, &series).unwrap();
+    let cavity = rows.iter().map(|o| o.cavity_m3).fold(0.0, f64::max);
+    assert!(cavity > 1e-7, "largest cavity {cavity} m3");
+    assert!(rows.iter().all(|o| o.p_strut_pa >= 2.0e3));
+    assert!(rows
+        .iter()
+        .filter(|o| o.cavity_m3 > 0.0)
+        .all(|o| o.p_strut_pa == 2.0e3));
 }
 
 #[test]

@@ -212,12 +212,17 @@ pub fn run(a: RunArgs) -> Result<()> {
         m.time_on_rebound_stop_s
     );
     println!(
-        "dissipated: strut {:.0} J, tyre {:.0} J, stops {:.0} J; peak gas {:.1} K; energy balance gap {:.1e} of the road's work",
+        "dissipated: strut {:.0} J, tyre {:.0} J, stops {:.0} J; peak gas {:.1} K; energy balance gap {:.1e} of the energy turnover",
         m.strut_dissipated_j,
         m.tyre_dissipated_j,
         m.stop_dissipated_j,
         m.peak_gas_temperature_k,
         summary.energy.relative_gap()
+    );
+    println!(
+        "cavitation: {:.3} s with the oil column separated, largest cavity {:.2} ml",
+        m.cavitating_s,
+        m.largest_cavity_m3 * 1e6
     );
     if a.plots != "none" {
         plots(&a, &p.car.element, &kept, &welch)?;

@@ -2,7 +2,6 @@
 //! each damping current, for the soft and (full layout) the stiff spring.
 
 use super::{CharacteriseError, Paths};
-use hydrostrut::error::StepError;
 use hydrostrut::input::signal;
 use hydrostrut::simulate::simulate_collect;
 use hydrostrut::strut::Strut;
@@ -21,6 +20,11 @@ pub struct DampingCurve {
     /// Damping force, N: the step output `damping_force_n`, whose power is the valves'
     /// dissipation (`-A dp_valve_1` in the single layout).
     pub force_n: Vec<f64>,
+    /// Largest cavity of the recorded period, m3 (0: the column stayed whole; otherwise the
+    /// curve shows the cavitation plateau even at the lowest frequency tried).
+    pub largest_cavity_m3: f64,
+    /// Time the recorded period spent cavitating, s.
+    pub cavitating_s: f64,
 }
 
 /// Damping characteristics (Figure 22): for the soft spring (every path open; the single path
@@ -52,19 +56,27 @@ pub fn damping(
                 match simulate_collect(strut, &series) {
                     Ok(rows) => {
                         let half = rows.len() / 2;
+                        let recorded = &rows[half..];
+                        let largest = recorded.iter().map(|o| o.cavity_m3).fold(0.0, f64::max);
+                        if largest > 0.0 && attempt < 4 {
+                            // the column separates in rebound: a slower sine shows the valve
+                            attempt += 1;
+                            f *= 0.5;
+                            continue;
+                        }
                         out.push(DampingCurve {
                             paths,
                             current_a: i_d,
                             frequency_hz: f,
-                            velocity_m_s: rows[half..].iter().map(|o| o.velocity_m_s).collect(),
+                            velocity_m_s: recorded.iter().map(|o| o.velocity_m_s).collect(),
                             // the step's own definition of the damping force (one definition)
-                            force_n: rows[half..].iter().map(|o| o.damping_force_n).collect(),
+                            force_n: recorded.iter().map(|o| o.damping_force_n).collect(),
+                            largest_cavity_m3: largest,
+                            cavitating_s: recorded.iter().filter(|o| o.cavity_m3 > 0.0).count()
+                                as f64
+                                * dt,
                         });
                         break;
-                    }
-                    Err(StepError::Cavitation { .. }) if attempt < 4 => {
-                        attempt += 1;
-                        f *= 0.5;
                     }
                     Err(error) => {
                         return Err(CharacteriseError::Step {

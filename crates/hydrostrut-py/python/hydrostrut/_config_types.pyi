@@ -22,6 +22,8 @@ class OilSection(TypedDict):
     """effective bulk modulus of the oil (beta of Eq. 8); air in the oil lowers it [Pa]; default: assumed: 1.5 GPa, mineral oil ISO VG 46 (Shell Tellus S2 V46) 1.4-1.8 GPa"""
     strut_side_volume_m3: float
     """oil between piston and valves: the only spring when every valve blocks [m3]; default: assumed: 0.12 l"""
+    cavitation_pressure_pa: float
+    """absolute pressure at which the oil column separates and a cavity opens (p_c): the strut pressure never falls below it [Pa]; default: assumed: 2 kPa absolute, an effective gas-release pressure of mineral oil (its vapour pressure proper is below 100 Pa at 40 C)"""
 
 class Accumulator1Section(TypedDict):
     """[accumulator_1]"""

@@ -7,9 +7,10 @@
 //! `A` is the piston area (rod force and displaced volume, as in the paper), `p_atm` the
 //! atmospheric pressure outside the rod and at oil filling (0 recovers the paper's Eq. 1). With
 //! every valve blocked only the oil between the piston and the valves is compressed:
-//! `dp_strut = (beta / V_strut_side) dV_displaced`. The force is split into friction, a damping
-//! part whose power is the valves' dissipation and a conservative (spring) part
-//! (`StepOutput::split_force`).
+//! `dp_strut = (beta / V_strut_side) dV_displaced`. The strut pressure never falls below the
+//! cavitation pressure `p_c`: the column separates there (`cavity`). The force is split into
+//! friction, a damping part whose power is the valves' dissipation and a conservative (spring)
+//! part (`StepOutput::split_force`).
 
 use super::{StepOutput, StrutInput, StrutParams};
 use crate::error::{ConfigError, StepError};
@@ -26,6 +27,8 @@ pub(crate) struct Cylinder {
     pub p_atm: f64,
     /// Compliance of the strut-side oil, `V_strut_side / beta`, m3/Pa.
     pub kappa_strut_m3_pa: f64,
+    /// Cavitation pressure `p_c`, Pa absolute (see `cavity`).
+    pub p_cav_pa: f64,
     /// Friction.
     pub friction: FrictionCurve,
 }
@@ -43,6 +46,8 @@ pub(crate) struct CylinderState {
     pub oil_stored_m3: f64,
     /// Strut pressure at the end of the last step, Pa.
     pub p_strut_pa: f64,
+    /// Volume of the cavity where the column has separated, m3 (0 while it is whole).
+    pub cavity_m3: f64,
 }
 
 impl Cylinder {
@@ -55,6 +60,7 @@ impl Cylinder {
             area_m2: std::f64::consts::PI * p.cylinder.piston_diameter_m.powi(2) / 4.0,
             p_atm: p.cylinder.atmospheric_pressure_pa,
             kappa_strut_m3_pa: p.oil.strut_side_volume_m3 / p.oil.bulk_modulus_pa,
+            p_cav_pa: p.oil.cavitation_pressure_pa,
             friction: p.friction.clone(),
         })
     }
@@ -93,28 +99,6 @@ impl Cylinder {
         }
     }
 
-    /// The strut pressure must stay positive: the model does not cover cavitation.
-    #[inline]
-    pub fn check_cavitation(
-        time_s: f64,
-        p_strut_pa: f64,
-        p_gas_pa: f64,
-        dp_valve_pa: f64,
-        velocity_m_s: f64,
-    ) -> Result<(), StepError> {
-        if p_strut_pa.is_nan() || p_strut_pa <= 0.0 {
-            Err(StepError::Cavitation {
-                time_s,
-                p_strut_pa,
-                p_gas_pa,
-                dp_valve_pa,
-                velocity_m_s,
-            })
-        } else {
-            Ok(())
-        }
-    }
-
     /// The cylinder's part of a step's outputs: force, friction and the oil bookkeeping (the
     /// spring and damping parts follow once the valves' outputs are in).
     #[inline]
@@ -131,6 +115,15 @@ impl Cylinder {
             friction_n: friction,
             oil_displaced_m3: s.oil_displaced_m3,
             oil_stored_m3: s.oil_stored_m3,
+            cavity_m3: s.cavity_m3,
+            oil_energy_j: super::cavity::strut_side_energy(
+                s.p_strut_pa,
+                s.oil_stored_m3,
+                s.cavity_m3,
+                self.kappa_strut_m3_pa,
+                self.p_atm,
+                self.p_cav_pa,
+            ),
             current_cmd_1_a: input.current_1_a,
             ..StepOutput::default()
         }

@@ -13,6 +13,7 @@
 //! blocked the strut-side oil is compressed.
 
 use super::branch::{Branch, BranchState};
+use super::cavity;
 use super::cylinder::{Cylinder, CylinderState};
 use super::flow_split::{self, split_error, FlowSplit, SplitParams};
 use super::{StepOutput, StrutInput, StrutModel};
@@ -56,15 +57,6 @@ impl DualStrut {
         dp: [f64; 2],
         error_pa: f64,
     ) -> Result<StepOutput, StepError> {
-        // the path with the larger drop names the cavitation
-        let k = if dp[1].abs() > dp[0].abs() { 1 } else { 0 };
-        Cylinder::check_cavitation(
-            s.cylinder.time_s,
-            s.cylinder.p_strut_pa,
-            s.branches[k].gas.pressure_pa,
-            dp[k],
-            input.velocity_m_s,
-        )?;
         let mut o = self.cylinder.output(&s.cylinder, input);
         let p_atm = self.cylinder.p_atm;
         self.branches[0].output(&s.branches[0], dp[0], input.current_1_a, p_atm, &mut o);
@@ -146,6 +138,7 @@ impl StrutModel for DualStrut {
         let mut flow = [0.0; 2];
         let mut dp = [0.0; 2];
         let mut error = 0.0;
+        let mut cavity_0 = 0.0;
         let p_strut = match open {
             [true, false] => {
                 flow[0] = q3;
@@ -160,7 +153,16 @@ impl StrutModel for DualStrut {
             [false, false] => {
                 // every valve blocked from the start: the strut-side oil holds the pressure of
                 // the accumulators at rest, compressed by the displacement
-                gas[0].pressure_pa.max(gas[1].pressure_pa) + stored / c.kappa_strut_m3_pa
+                let (p, _, cav) = cavity::locked_column(
+                    gas[0].pressure_pa.max(gas[1].pressure_pa),
+                    0.0,
+                    0.0,
+                    stored,
+                    c.kappa_strut_m3_pa,
+                    c.p_cav_pa,
+                );
+                cavity_0 = cav;
+                p
             }
             [true, true] => {
                 // split the piston flow with the accumulators' pressures held (no step yet)
@@ -197,8 +199,9 @@ impl StrutModel for DualStrut {
                 time_s,
                 displacement_m: x,
                 oil_displaced_m3: displaced,
-                oil_stored_m3: stored,
-                p_strut_pa: p_strut,
+                oil_stored_m3: stored + cavity_0,
+                p_strut_pa: p_strut.max(c.p_cav_pa),
+                cavity_m3: cavity_0,
             },
             branches: [
                 BranchState::new(gas[0], id[0], flow[0], received[0]),
@@ -255,59 +258,147 @@ impl StrutModel for DualStrut {
         };
         let mut dp = [0.0; 2];
         let mut error = 0.0;
+        let moved = -c.area_m2 * (x - s.displacement_m);
+        let displaced = next.cylinder.oil_displaced_m3;
+        let (p_cav, p_atm) = (c.p_cav_pa, c.p_atm);
+        // the cavity closes first as the piston returns
+        dv3 -= s.cavity_m3;
+        next.cylinder.cavity_m3 = 0.0;
         match open {
             [true, true] => {
-                let [n0, n1] = &mut next.branches;
-                let problem = FlowSplit {
-                    branches: b,
-                    prep: &prep,
-                    slices: [b[0].slice(n0, id[0]), b[1].slice(n1, id[1])],
-                    flow_prev: [prev[0].flow_m3_s, prev[1].flow_m3_s],
-                    received_prev: [prev[0].oil_received_m3, prev[1].oil_received_m3],
-                    q3,
-                    dv3,
-                    w: super::flow_split::end_flow_weight(
-                        prev[0].flow_m3_s + prev[1].flow_m3_s,
-                        q3,
-                        -c.area_m2 * (x - s.displacement_m),
-                        dt,
-                    ),
-                    dt,
-                    p_atm: c.p_atm,
-                    area_m2: c.area_m2,
+                let slices = {
+                    let [n0, n1] = &mut next.branches;
+                    [b[0].slice(n0, id[0]), b[1].slice(n1, id[1])]
                 };
-                let solved = problem.solve(&self.split, time_s)?;
-                let t = &solved.trial;
-                let flows = [solved.q1, q3 - solved.q1];
-                for k in 0..2 {
-                    let n = &mut next.branches[k];
-                    n.gas = b[k].acc.with_carry(&t.fin[k]);
-                    n.oil_received_m3 = t.received[k];
-                    n.flow_m3_s = flows[k];
+                // the column separated at p_c: each accumulator delivers what its valve passes
+                let separated = |next: &mut DualState| -> Result<bool, StepError> {
+                    let mut got = [(prev[0].gas, 0.0, 0.0, 0.0); 2];
+                    for k in 0..2 {
+                        got[k] = cavity::cavitating_branch(
+                            &b[k], &prev[k], &prep[k], &slices[k], dt, p_cav, p_atm, c.area_m2,
+                        )
+                        .map_err(|e| b[k].advance_error(time_s, e))?;
+                    }
+                    let cav = got[0].1 + got[1].1 - displaced;
+                    if cav <= 0.0 {
+                        return Ok(false);
+                    }
+                    for k in 0..2 {
+                        let n = &mut next.branches[k];
+                        (n.gas, n.oil_received_m3, n.flow_m3_s) = (got[k].0, got[k].1, got[k].2);
+                    }
+                    next.cylinder.cavity_m3 = cav;
+                    next.cylinder.p_strut_pa = p_cav;
+                    Ok(true)
+                };
+                let mut done = false;
+                if s.cavity_m3 > 0.0 {
+                    done = separated(&mut next)?;
+                    if done {
+                        for k in 0..2 {
+                            dp[k] = p_cav - next.branches[k].gas.pressure_pa;
+                        }
+                    }
                 }
-                dp = t.dp;
-                error = solved.residual_pa.abs();
-                next.cylinder.p_strut_pa = t.fin[0].pressure_pa + t.dp[0];
+                if !done {
+                    let problem = FlowSplit {
+                        branches: b,
+                        prep: &prep,
+                        slices,
+                        flow_prev: [prev[0].flow_m3_s, prev[1].flow_m3_s],
+                        received_prev: [prev[0].oil_received_m3, prev[1].oil_received_m3],
+                        q3,
+                        dv3,
+                        w: super::flow_split::end_flow_weight(
+                            prev[0].flow_m3_s + prev[1].flow_m3_s,
+                            q3,
+                            moved,
+                            dt,
+                        ),
+                        dt,
+                        p_atm,
+                        area_m2: c.area_m2,
+                    };
+                    let solved = problem.solve(&self.split, time_s)?;
+                    let t = &solved.trial;
+                    let p_whole = t.fin[0].pressure_pa + t.dp[0];
+                    if p_whole < p_cav && s.cavity_m3 <= 0.0 && separated(&mut next)? {
+                        for k in 0..2 {
+                            dp[k] = p_cav - next.branches[k].gas.pressure_pa;
+                        }
+                    } else {
+                        let flows = [solved.q1, q3 - solved.q1];
+                        for k in 0..2 {
+                            let n = &mut next.branches[k];
+                            n.gas = b[k].acc.with_carry(&t.fin[k]);
+                            n.oil_received_m3 = t.received[k];
+                            n.flow_m3_s = flows[k];
+                        }
+                        dp = if p_whole >= p_cav {
+                            t.dp
+                        } else {
+                            [p_cav - t.fin[0].pressure_pa, p_cav - t.fin[1].pressure_pa]
+                        };
+                        error = solved.residual_pa.abs();
+                        next.cylinder.p_strut_pa = p_whole.max(p_cav);
+                    }
+                }
             }
             [a, _] if a || open[1] => {
                 let (j, o) = if a { (0, 1) } else { (1, 0) };
                 let received = prev[j].oil_received_m3 + dv3;
-                next.branches[j].gas = finish(j, received)?;
+                let gas_j = finish(j, received)?;
                 next.branches[o].gas = finish(o, prev[o].oil_received_m3)?;
-                next.branches[j].oil_received_m3 = received;
-                next.branches[j].flow_m3_s = q3;
                 next.branches[o].flow_m3_s = 0.0;
-                dp[j] = b[j].slice(&mut next.branches[j], id[j]).pressure_drop(q3);
-                next.cylinder.p_strut_pa = next.branches[j].gas.pressure_pa + dp[j];
+                let slice = b[j].slice(&mut next.branches[j], id[j]);
+                let dp_whole = slice.pressure_drop(q3);
+                let p_whole = gas_j.pressure_pa + dp_whole;
+                let mut whole = true;
+                if s.cavity_m3 > 0.0 || p_whole < p_cav {
+                    let (g, r, q, d) = cavity::cavitating_branch(
+                        &b[j], &prev[j], &prep[j], &slice, dt, p_cav, p_atm, c.area_m2,
+                    )
+                    .map_err(|e| b[j].advance_error(time_s, e))?;
+                    let cav = r + prev[o].oil_received_m3 - displaced;
+                    if cav > 0.0 {
+                        whole = false;
+                        let n = &mut next.branches[j];
+                        (n.gas, n.oil_received_m3, n.flow_m3_s) = (g, r, q);
+                        dp[j] = d;
+                        next.cylinder.cavity_m3 = cav;
+                        next.cylinder.p_strut_pa = p_cav;
+                    }
+                }
+                if whole {
+                    let n = &mut next.branches[j];
+                    (n.gas, n.oil_received_m3, n.flow_m3_s) = (gas_j, received, q3);
+                    if p_whole >= p_cav {
+                        dp[j] = dp_whole;
+                        next.cylinder.p_strut_pa = p_whole;
+                    } else {
+                        dp[j] = p_cav - gas_j.pressure_pa;
+                        next.cylinder.p_strut_pa = p_cav;
+                    }
+                }
             }
             _ => {
-                // every valve blocked: the oil between piston and valves is compressed
+                // every valve blocked: the oil between piston and valves is compressed (or
+                // separates)
                 for k in 0..2 {
                     next.branches[k].gas = finish(k, prev[k].oil_received_m3)?;
                     next.branches[k].flow_m3_s = 0.0;
                 }
-                next.cylinder.oil_stored_m3 = stored + dv3;
-                next.cylinder.p_strut_pa = s.p_strut_pa + dv3 / c.kappa_strut_m3_pa;
+                let (p, held, cav) = cavity::locked_column(
+                    s.p_strut_pa,
+                    stored,
+                    s.cavity_m3,
+                    moved,
+                    c.kappa_strut_m3_pa,
+                    p_cav,
+                );
+                next.cylinder.oil_stored_m3 = held;
+                next.cylinder.cavity_m3 = cav;
+                next.cylinder.p_strut_pa = p;
             }
         }
         if open[0] || open[1] {

@@ -17,12 +17,14 @@
 //! inside the state, private. A step allocates nothing.
 
 mod branch;
+mod cavity;
 mod cylinder;
 mod dual;
 pub mod flow_split;
 mod output;
 mod params;
 mod single;
+mod velocity_force;
 
 pub use crate::input::StrutInput;
 pub use branch::BranchState;
@@ -31,6 +33,7 @@ pub use flow_split::{SplitKeys, SplitMethod, SplitParams};
 pub use output::{output_columns, StepOutput, OUTPUT_COLUMNS, SINGLE_COLUMNS};
 pub use params::{BranchParams, CylinderKeys, CylinderParams, OilKeys, OilParams, StrutParams};
 pub use single::{SingleState, SingleStrut};
+pub use velocity_force::VelocityForce;
 
 use crate::accumulator::Accumulator;
 use crate::error::{ConfigError, StepError};

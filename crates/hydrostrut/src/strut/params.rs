@@ -25,6 +25,11 @@ crate::parameters! {
         strut_side_volume_m3: f64 = 0.12e-3, "m3", Bound::Positive,
             "oil between piston and valves: the only spring when every valve blocks",
             "assumed: 0.12 l";
+        /// Cavitation pressure `p_c`: below it the oil column separates (vapour and released
+        /// air lumped).
+        cavitation_pressure_pa: f64 = 2.0e3, "Pa", Bound::NonNegative,
+            "absolute pressure at which the oil column separates and a cavity opens (p_c): the strut pressure never falls below it",
+            "assumed: 2 kPa absolute, an effective gas-release pressure of mineral oil (its vapour pressure proper is below 100 Pa at 40 C)";
     }
 }
 

@@ -7,9 +7,11 @@
 //!
 //! The oil the piston displaces over a step, `-A (x_n+1 - x_n)`, goes to the accumulator while
 //! its valve is open; while it blocks, the strut-side oil is compressed and released into the
-//! accumulator when the valve opens again.
+//! accumulator when the valve opens again. Where the strut pressure would fall below the
+//! cavitation pressure the column separates (see `cavity`).
 
 use super::branch::{Branch, BranchState};
+use super::cavity;
 use super::cylinder::{Cylinder, CylinderState};
 use super::{StepOutput, StrutInput, StrutModel};
 use crate::error::StepError;
@@ -48,14 +50,6 @@ impl SingleStrut {
         input: &StrutInput,
         dp: f64,
     ) -> Result<StepOutput, StepError> {
-        let gas = &s.branch.gas;
-        Cylinder::check_cavitation(
-            s.cylinder.time_s,
-            s.cylinder.p_strut_pa,
-            gas.pressure_pa,
-            dp,
-            input.velocity_m_s,
-        )?;
         let out = self.outputs(s, input, dp);
         out.check_finite(s.cylinder.time_s)?;
         Ok(out)
@@ -101,17 +95,22 @@ impl StrutModel for SingleStrut {
             .equilibrium(received, c.p_atm)
             .map_err(|e| b.advance_error(time_s, e))?;
         let q3 = -c.area_m2 * input.velocity_m_s;
-        let (flow, dp, p_strut) = if open {
+        let (flow, dp, p_strut, stored, cavity) = if open {
             let dp = b.valve.pressure_drop(q3, id);
-            (q3, dp, gas.pressure_pa + dp)
+            let p = (gas.pressure_pa + dp).max(c.p_cav_pa);
+            (q3, p - gas.pressure_pa, p, stored, 0.0)
         } else {
             // blocked from the start: the strut-side oil holds the accumulator's pressure at
-            // rest, compressed by the displacement
-            (
+            // rest, compressed by the displacement (separated where it would fall below p_c)
+            let (p, held, cavity) = cavity::locked_column(
+                gas.pressure_pa.max(c.p_cav_pa),
                 0.0,
                 0.0,
-                gas.pressure_pa.max(0.0) + stored / c.kappa_strut_m3_pa,
-            )
+                stored,
+                c.kappa_strut_m3_pa,
+                c.p_cav_pa,
+            );
+            (0.0, 0.0, p, held, cavity)
         };
         let state = SingleState {
             cylinder: CylinderState {
@@ -120,6 +119,7 @@ impl StrutModel for SingleStrut {
                 oil_displaced_m3: displaced,
                 oil_stored_m3: stored,
                 p_strut_pa: p_strut,
+                cavity_m3: cavity,
             },
             branch: BranchState::new(gas, id, flow, received),
         };
@@ -145,25 +145,61 @@ impl StrutModel for SingleStrut {
         let prep = b.prepare(&state.branch);
         let open = !b.is_blocked(id);
         // everything is computed before the state changes, so that an error leaves it as it was
-        let (gas, received, flow, stored, p_strut, dp) = if open {
-            // the oil displaced this step, and any released from compression in the strut
+        let (gas, received, flow, stored, cavity, p_strut, dp) = if open {
             let q3 = -c.area_m2 * input.velocity_m_s;
-            let received = state.branch.oil_received_m3 + (moved + s.oil_stored_m3);
+            // the column whole at the end of the step: the accumulator holds the displaced oil
+            // (the cavity closed first, any oil compressed in the strut released)
+            let received = state.branch.oil_received_m3 + (moved + s.oil_stored_m3 - s.cavity_m3);
             let gas = b
                 .finish(&prep, received, c.p_atm)
                 .map_err(|e| b.advance_error(time_s, e))?;
-            let dp = b.slice(&mut state.branch, id).pressure_drop(q3);
-            (gas, received, q3, 0.0, gas.pressure_pa + dp, dp)
+            let slice = b.slice(&mut state.branch, id);
+            let dp = slice.pressure_drop(q3);
+            let whole = (gas, received, q3, 0.0, 0.0, gas.pressure_pa + dp, dp);
+            if s.cavity_m3 <= 0.0 && whole.5 >= c.p_cav_pa {
+                whole
+            } else {
+                // the column separated at p_c, or stays separated while the cavity is open
+                let (cgas, crec, cq, cdp) = cavity::cavitating_branch(
+                    b,
+                    &state.branch,
+                    &prep,
+                    &slice,
+                    dt,
+                    c.p_cav_pa,
+                    c.p_atm,
+                    c.area_m2,
+                )
+                .map_err(|e| b.advance_error(time_s, e))?;
+                let cav = crec - (s.oil_displaced_m3 + moved);
+                if cav > 0.0 {
+                    (cgas, crec, cq, 0.0, cav, c.p_cav_pa, cdp)
+                } else {
+                    // the cavity closed within the step: the column is whole again
+                    let (p, d) = if whole.5 >= c.p_cav_pa {
+                        (whole.5, dp)
+                    } else {
+                        (c.p_cav_pa, c.p_cav_pa - gas.pressure_pa)
+                    };
+                    (gas, received, q3, 0.0, 0.0, p, d)
+                }
+            }
         } else {
-            // the valve blocks: the oil between piston and valve is compressed
+            // the valve blocks: the oil between piston and valve is compressed (or separates)
             let received = state.branch.oil_received_m3;
             let gas = b
                 .finish(&prep, received, c.p_atm)
                 .map_err(|e| b.advance_error(time_s, e))?;
-            let p_strut = s.p_strut_pa + moved / c.kappa_strut_m3_pa;
-            (gas, received, 0.0, s.oil_stored_m3 + moved, p_strut, 0.0)
+            let (p_strut, held, cavity) = cavity::locked_column(
+                s.p_strut_pa,
+                s.oil_stored_m3,
+                s.cavity_m3,
+                moved,
+                c.kappa_strut_m3_pa,
+                c.p_cav_pa,
+            );
+            (gas, received, 0.0, held, cavity, p_strut, 0.0)
         };
-        Cylinder::check_cavitation(time_s, p_strut, gas.pressure_pa, dp, input.velocity_m_s)?;
         // every output follows from these and the (finite) inputs: a non-finite one is a step
         // error, named by its output column, and the state stays as it was
         if !(gas.pressure_pa.is_finite()
@@ -186,6 +222,7 @@ impl StrutModel for SingleStrut {
             oil_displaced_m3: s.oil_displaced_m3 - c.area_m2 * (x - s.displacement_m),
             oil_stored_m3: stored,
             p_strut_pa: p_strut,
+            cavity_m3: cavity,
         };
         let n = &mut next.branch;
         n.gas = gas;
