@@ -45,9 +45,10 @@ impl EnergyBalance {
             - self.stored_change_j
     }
 
-    /// The energy turnover, J: the magnitude of every term, `sum |F_t dz_r| + D_tyre + D_stop
-    /// + D_strut + |Q| + |dE|`. A step down releases far more gravity than the road does work
-    /// (650 J against 51 J for a 100 mm step), so the road's work alone is no scale.
+    /// The energy turnover, J: the magnitude of every term,
+    /// `sum |F_t dz_r| + D_tyre + D_stop + D_strut + |Q| + |dE|`. A step down releases far more
+    /// gravity than the road does work (650 J against 51 J for a 100 mm step), so the road's
+    /// work alone is no scale.
     pub fn turnover_j(&self) -> f64 {
         self.road_work_done_j
             + self.tyre_dissipated_j.abs()
