@@ -134,12 +134,18 @@ pub fn sweep<S: Suspension>(
     Ok(points)
 }
 
-/// The strut's static rates for the linearised response: the spring rate `dF/dx` over a 1 ms
-/// step of 0.1 mm at rest (the gas has no time to exchange heat: the dynamic rate), and the
-/// damping rate as the secant of the damping force and friction at `v_ref` (m/s) with the
-/// valves at the damping current `i_d` (A), in N/m and N s/m. The strut starts at rest at
-/// `x_m` with every valve open and then holds `current_a` for 0.5 s (as a levelled corner
-/// does), so that a valve the command blocks keeps the oil it had.
+/// The strut's static rates for the linearised response: the spring rate `dF_s/dx` of the
+/// conservative force over a 0.1 mm ramp in 10 ms at the matching velocity, held 10 ms for the
+/// open valves to even out the accumulators' pressures (too short for the gas to exchange
+/// heat: the dynamic rate), and the damping rate as the secant of the damping force and
+/// friction at `v_ref` (m/s) with the valves at the damping current `i_d` (A), in N/m and
+/// N s/m. The strut starts at rest at `x_m` with every valve open and then holds `current_a`
+/// for 0.5 s (as a levelled corner does), so that a valve the command blocks keeps the oil it
+/// had.
+///
+/// A probe that moved the strut in one step with no velocity would route the displaced oil
+/// by the flow split's end flows, which are zero: the soft spring read 28.8 kN/m against the
+/// 33.6 kN/m a 1 Hz sine measures.
 pub fn linearise(
     strut: &hydrostrut::strut::Strut,
     x_m: f64,
@@ -154,9 +160,20 @@ pub fn linearise(
     for _ in 0..500 {
         o = Suspension::step(strut, &mut s, 1e-3, x_m, 0.0, current_a).map_err(e)?;
     }
-    let dx = 1e-4;
-    let o1 = Suspension::step(strut, &mut s, 1e-3, x_m + dx, 0.0, current_a).map_err(e)?;
-    let k = (o1.force_n - o.force_n) / dx;
+    let (dx, ramp, hold, dt) = (1e-4, 10, 10, 1e-3);
+    let v = dx / (ramp as f64 * dt);
+    let mut o1 = o;
+    for k in 1..=ramp + hold {
+        let (x, vk) = if k <= ramp {
+            (x_m + dx * k as f64 / ramp as f64, v)
+        } else {
+            (x_m + dx, 0.0)
+        };
+        o1 = Suspension::step(strut, &mut s, dt, x, vk, current_a).map_err(e)?;
+    }
+    let spring =
+        |o: &crate::suspension::ElementOutput| o.strut.map_or(o.force_n, |s| s.spring_force_n);
+    let k = (spring(&o1) - spring(&o)) / dx;
     let n = (0..strut.accumulators())
         .filter(|&k| open[k])
         .count()

@@ -190,3 +190,71 @@ fn fail_safe_commands_no_current_and_leaves_accumulator_1_alone_at_its_softest()
     .unwrap();
     assert!(moved[0] > 1e-5 && moved[1] == 0.0, "flows {moved:?}");
 }
+
+/// The strut's rate measured as a bench would: a 1 Hz, 2 mm sine about the levelled
+/// position, the least-squares slope of the conservative force against displacement over the
+/// second period, N/m.
+fn measured_rate(
+    car: &hydrostrut_vehicle::quarter_car::QuarterCar<hydrostrut::strut::Strut>,
+    current_a: [f64; 2],
+) -> f64 {
+    use hydrostrut_vehicle::suspension::Suspension;
+    let x0 = car.offset_m + car.ride_height_m();
+    let open_a = hydrostrut_vehicle::level::open_currents(&car.element);
+    let (mut s, _) = car.element.start(0.0, x0, open_a).unwrap();
+    for _ in 0..500 {
+        car.element.step(&mut s, 1e-3, x0, 0.0, current_a).unwrap();
+    }
+    let (a, w, dt) = (2e-3, 2.0 * std::f64::consts::PI, 1e-4);
+    let (mut sx, mut sf, mut sxx, mut sxf, mut n) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for k in 1..=20_000 {
+        let t = k as f64 * dt;
+        let (x, v) = (a * (w * t).sin(), a * w * (w * t).cos());
+        let o = car.element.step(&mut s, dt, x0 + x, v, current_a).unwrap();
+        if t > 1.0 {
+            let f = o.strut.unwrap().spring_force_n;
+            sx += x;
+            sf += f;
+            sxx += x * x;
+            sxf += x * f;
+            n += 1.0;
+        }
+    }
+    (n * sxf - sx * sf) / (n * sxx - sx * sx)
+}
+
+#[test]
+fn the_linearised_rate_is_the_rate_a_sine_measures() {
+    // before: the soft spring (both accumulators) read 28.8 kN/m against 33.6 measured
+    // (CoolProp isentropic with the oil's compliance: 33.7)
+    for state in [
+        SpringState::Both,
+        SpringState::Accumulator1,
+        SpringState::Accumulator2,
+    ] {
+        let mut vehicle = VehicleConfig::default();
+        vehicle.controller.spring_state = state;
+        let car = common::car(&vehicle, 1e-3);
+        let x = car.offset_m + car.ride_height_m();
+        let cmd = [0, 1].map(|k| {
+            if state.blocks(k) {
+                car.element.command(k, car.element.blocking_current(k))
+            } else {
+                car.element.command(k, 0.0)
+            }
+        });
+        let open = [!state.blocks(0), !state.blocks(1)];
+        let (k, _) = linearise(&car.element, x, cmd, open, 0.1, 0.0).unwrap();
+        let measured = measured_rate(&car, cmd);
+        println!(
+            "{state:?}: linearised {:.2} kN/m, 1 Hz 2 mm sine {:.2} kN/m ({:+.2} %)",
+            k / 1e3,
+            measured / 1e3,
+            100.0 * (k / measured - 1.0)
+        );
+        assert!(
+            (k / measured - 1.0).abs() < 0.03,
+            "{state:?}: {k} against {measured}"
+        );
+    }
+}

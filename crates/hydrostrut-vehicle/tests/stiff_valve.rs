@@ -83,3 +83,43 @@ fn soft_spring_at_1_2_a_on_class_d_at_72_kmh_agrees_with_a_quarter_of_the_step()
 fn accumulator_1_alone_at_1_2_a_on_class_d_at_50_kmh_runs_and_agrees() {
     check(SpringState::Accumulator1, 50.0);
 }
+
+#[test]
+fn blow_off_on_both_valves_runs_through_on_class_d_under_skyhook_on_off() {
+    // before: "flow split ... did not converge in 80 iterations" at 18.48 s (3 MPa) and
+    // 36.35 s (2 MPa): the explicit valve force made the strut's velocity and displacement
+    // disagree from step to step
+    use hydrostrut_vehicle::control::ControllerKind;
+    for p in [2e6, 3e6] {
+        let mut vehicle = VehicleConfig::default();
+        vehicle.controller.kind = ControllerKind::SkyhookOnOff;
+        let car = common::car_with(&vehicle, 1e-3, |c| {
+            c.valve_1.blow_off_pressure_pa = p;
+            if let Some(v) = c.valve_2.as_mut() {
+                v.blow_off_pressure_pa = p;
+            }
+        });
+        let duration = 40.0;
+        let road = common::iso_road('D', 50.0 / 3.6, duration, 1);
+        let opt = RunOptions {
+            duration_s: duration,
+            settle_s: vehicle.run.settle_s,
+            metrics_from_s: 0.0,
+        };
+        let s = run(
+            &car,
+            |t| road.at(t),
+            vehicle.controller,
+            None,
+            opt,
+            |_| true,
+        )
+        .unwrap_or_else(|e| panic!("blow-off at {p} Pa: {e}"));
+        println!(
+            "blow-off {p} Pa: W_k {:.3} m/s2, gap {:.2e}",
+            s.metrics.weighted_rms_m_s2,
+            s.energy.relative_gap()
+        );
+        assert!(s.energy.relative_gap().abs() < 1e-3);
+    }
+}

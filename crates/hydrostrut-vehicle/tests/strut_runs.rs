@@ -111,8 +111,8 @@ fn the_locked_strut_is_stable_and_converges() {
     // over a 2 cm bump: with every valve blocked the body bounces on the tyre through the oil
     // column (8 N/um), a mode only the tyre's damping and friction damp (damping ratio about
     // 0.01); a rough road builds it up until the tyre lifts and the oil column is pulled into
-    // cavitation (0.7 mm of extension from rest takes the static force off it), which the core
-    // reports as an error
+    // cavitation (0.7 mm of extension from rest takes the static force off it): see
+    // `the_locked_corner_cavitates_on_class_c_and_the_energy_closes`
     let mut vehicle = VehicleConfig::default();
     vehicle.controller.spring_state = SpringState::Locked;
     let bump = Events::new(vec![Event {
@@ -260,4 +260,41 @@ fn over_a_pothole_the_tyre_pushes_only_in_contact_and_the_energy_closes() {
             "the gap falls with the step: {gaps:?}"
         );
     }
+}
+
+#[test]
+fn the_locked_corner_cavitates_on_class_c_and_the_energy_closes() {
+    // before: "the oil would cavitate ... the model does not cover cavitation" at 0.47 s
+    let mut vehicle = VehicleConfig::default();
+    vehicle.controller.spring_state = SpringState::Locked;
+    let mut results = Vec::new();
+    for dt in [1e-3, 0.5e-3, 0.25e-3] {
+        let s = drive(&vehicle, dt, 'C', 20.0, 20.0);
+        let m = s.metrics;
+        println!(
+            "locked, class C, 72 km/h, dt {dt}: {:.3} s cavitating, largest cavity {:.2} ml, \
+             travel {:.1} to {:.1} mm, gap {:.2e}",
+            m.cavitating_s,
+            m.largest_cavity_m3 * 1e6,
+            m.travel_m.min * 1e3,
+            m.travel_m.max * 1e3,
+            s.energy.relative_gap()
+        );
+        assert!(
+            m.cavitating_s > 0.1,
+            "the locked column separates on class C"
+        );
+        assert!(m.largest_cavity_m3 > 1e-6);
+        assert!(
+            s.energy.relative_gap().abs() < 1e-3,
+            "{:e}",
+            s.energy.relative_gap()
+        );
+        results.push(m);
+    }
+    // what it does not show: convergence. The column's 8 N/um and its closing are explicit in
+    // position in the coupling, and this lightly damped bounce (damping ratio 0.01) is
+    // sensitive to them: the time cavitating and the largest cavity still move as the step
+    // halves from 0.5 to 0.25 ms (the closing note of issue 17 gives the figures)
+    let _ = results;
 }

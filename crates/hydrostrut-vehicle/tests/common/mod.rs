@@ -10,9 +10,18 @@ use hydrostrut_vehicle::road::{Drive, RandomRoad};
 
 /// The Defender corner on the 4S4CVD full layout, levelled by charge pressure, at step `dt`.
 pub fn car(vehicle: &VehicleConfig, dt: f64) -> QuarterCar<Strut> {
-    let params = StrutConfig::full_layout()
-        .strut_params_from(std::path::Path::new("."))
-        .unwrap();
+    car_with(vehicle, dt, |_| {})
+}
+
+/// As [`car`], on the full layout changed by `change`.
+pub fn car_with(
+    vehicle: &VehicleConfig,
+    dt: f64,
+    change: impl FnOnce(&mut StrutConfig),
+) -> QuarterCar<Strut> {
+    let mut config = StrutConfig::full_layout();
+    change(&mut config);
+    let params = config.strut_params_from(std::path::Path::new(".")).unwrap();
     let l = level(&params, vehicle.corner_data(), vehicle.run.leveling).unwrap();
     QuarterCar {
         element: l.strut,

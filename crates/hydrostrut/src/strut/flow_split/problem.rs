@@ -158,7 +158,8 @@ impl FlowSplit<'_> {
                 } else {
                     (q_a, scale)
                 };
-                let root = solve(
+                // a linearisation that cannot be solved leaves the exact residual to solve
+                let Ok(root) = solve(
                     lin,
                     q3,
                     start,
@@ -167,8 +168,9 @@ impl FlowSplit<'_> {
                         tolerance_pa: 0.1 * tol,
                         ..*p
                     },
-                )
-                .map_err(|e| split_error(time_s, e))?;
+                ) else {
+                    break;
+                };
                 let (r, t) = self.residual(root.q1).map_err(err)?;
                 q_a = root.q1;
                 r_a = r;
