@@ -301,8 +301,11 @@ impl<S: Suspension> QuarterCar<S> {
         // 2. the strut velocity at t_n+1
         let f_hat = 2.0 * s.f_rest - s.f_rest_prev;
         let implicit = self.element.velocity_force(&mut s.element, dt, current_a);
+        // the last evaluation of the velocity force, for the rest force after the solve
+        let last = std::cell::Cell::new((f64::NAN, 0.0, 0.0));
         let residual = |v: f64| {
             let (fi, dfi) = implicit.eval(v);
+            last.set((v, fi, dfi));
             let st = stops(stroke, travel, v);
             let f = f_hat + fi + st.force_n;
             let us = ws + h * (-g - r * f / mm);
@@ -319,6 +322,15 @@ impl<S: Suspension> QuarterCar<S> {
         };
         let v0 = r * ((ws + h * s.body_m_s2) - (wu + h * s.wheel_m_s2));
         let v = solve_monotone(residual, v0);
+        // the root lies within the last Newton step (1e-10 m/s) of the last evaluation
+        let (v_last, f_last, df_last) = last.get();
+        let f_velocity = if v_last == v {
+            f_last
+        } else if (v - v_last).abs() <= 1e-8 * (1.0 + v.abs()) {
+            f_last + df_last * (v - v_last)
+        } else {
+            implicit.eval(v).0
+        };
         // 3. the strut's step and the second kick with its force
         let x = self.offset_m + stroke.ride_height_m + travel;
         let e = self
@@ -339,7 +351,7 @@ impl<S: Suspension> QuarterCar<S> {
         s.body_m_s2 = a_s;
         s.wheel_m_s2 = a_u;
         s.f_rest_prev = s.f_rest;
-        s.f_rest = e.force_n - implicit.eval(v).0;
+        s.f_rest = e.force_n - f_velocity;
         Ok(CarOutput {
             time_s,
             road,

@@ -11,10 +11,12 @@
 //!
 //! - one open valve: its map slice, `dp = dp_V(Q3)`, exact;
 //! - two open valves (the flow split): the piston flow divided in the ratio of the last step,
-//!   `Q1 = phi Q3`, `Q2 = (1 - phi) Q3`, and the two drops weighted by the valves' conductances
-//!   `g_i = 1 / dp_i'` there, `dp = (g1 dp_1(Q1) + g2 dp_2(Q2)) / (g1 + g2)`: the slope of two
-//!   conductances in parallel, `1 / (g1 + g2)`, for valves that share the flow evenly, and the
-//!   exact drop for equal valves at equal pressures;
+//!   `Q1 = phi Q3`, `Q2 = (1 - phi) Q3`, and the two drops weighted by the same fractions,
+//!   `dp = phi dp_1(Q1) + (1 - phi) dp_2(Q2)`, whose slope `phi^2 dp_1' + (1 - phi)^2 dp_2'` is
+//!   that of two conductances `g_i = 1 / dp_i'` in parallel, `1 / (g1 + g2)`, wherever the flow
+//!   divides as the conductances do (`phi = g1 / (g1 + g2)`; near a flow reversal `phi` is
+//!   taken from the conductances at the last flows); the exact drop for equal valves at equal
+//!   pressures;
 //! - every valve blocked: no velocity dependence but the friction (the locked column's
 //!   stiffness depends on position).
 //!
@@ -39,9 +41,9 @@ enum Paths<'a> {
     None,
     /// One valve open: its slice and the accumulator pressure `P`, Pa.
     One(ValveSlice<'a>, f64),
-    /// Two valves open: slices, the flow fraction `phi` of valve 1, the conductance weight of
-    /// valve 1 `g1 / (g1 + g2)`, the flow-weighted accumulator pressure, Pa.
-    Two([ValveSlice<'a>; 2], f64, f64, f64),
+    /// Two valves open: slices, the flow fraction `phi` of valve 1, the flow-weighted
+    /// accumulator pressure, Pa.
+    Two([ValveSlice<'a>; 2], f64, f64),
 }
 
 /// The velocity-dependent force of one coming step (see the [module docs](self)), from
@@ -69,11 +71,11 @@ impl VelocityForce<'_> {
                 let (dp, s) = s.pressure_drop_with_slope(q3);
                 (dp, s, *p)
             }
-            Paths::Two(s, phi, w1, p) => {
+            Paths::Two(s, phi, p) => {
+                let psi = 1.0 - phi;
                 let (d1, s1) = s[0].pressure_drop_with_slope(phi * q3);
-                let (d2, s2) = s[1].pressure_drop_with_slope((1.0 - phi) * q3);
-                let w2 = 1.0 - w1;
-                (w1 * d1 + w2 * d2, w1 * phi * s1 + w2 * (1.0 - phi) * s2, *p)
+                let (d2, s2) = s[1].pressure_drop_with_slope(psi * q3);
+                (phi * d1 + psi * d2, phi * phi * s1 + psi * psi * s2, *p)
             }
         };
         let floor = self.p_cav_pa - p_acc;
@@ -131,17 +133,17 @@ impl Strut {
                     (None, None) => Paths::None,
                     (Some((sl, p)), None) | (None, Some((sl, p))) => Paths::One(sl, p),
                     (Some((sa, _)), Some((sb, _))) => {
-                        let g = [conductance(&sa, flows[0]), conductance(&sb, flows[1])];
-                        let w1 = g[0] / (g[0] + g[1]);
                         let total = flows[0] + flows[1];
-                        let phi = if total.abs() > 1e-3 * (flows[0].abs() + flows[1].abs())
+                        let phi = if total.abs() > 0.1 * (flows[0].abs() + flows[1].abs())
                             && total.abs() > 1e-12
                         {
                             (flows[0] / total).clamp(0.0, 1.0)
                         } else {
-                            w1
+                            // near a reversal (or a circulation between the accumulators)
+                            let g = [conductance(&sa, flows[0]), conductance(&sb, flows[1])];
+                            g[0] / (g[0] + g[1])
                         };
-                        Paths::Two([sa, sb], phi, w1, phi * p0 + (1.0 - phi) * p1)
+                        Paths::Two([sa, sb], phi, phi * p0 + (1.0 - phi) * p1)
                     }
                 }
             }
