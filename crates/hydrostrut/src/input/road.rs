@@ -200,7 +200,7 @@ impl Road {
         let n = self.height_m.len();
         let z0 = self.height_m[0];
         let series = InputSeries {
-            time_s: (0..n).map(|k| k as f64 * dt).collect(),
+            time_s: (0..n).map(|k| super::signal::grid_time(k, dt)).collect(),
             displacement_m: self
                 .height_m
                 .iter()

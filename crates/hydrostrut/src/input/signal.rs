@@ -62,9 +62,42 @@ fn times(duration: f64, dt: f64) -> Result<Vec<f64>, SignalError> {
         });
     }
     let n = n as usize;
-    let mut t: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
-    t.push(duration);
+    let mut t: Vec<f64> = (0..n).map(|k| grid_time(k, dt)).collect();
+    // an end within rounding of the grid's next point is that point, as the grid writes it
+    let end = grid_time(n, dt);
+    t.push(if (end - duration).abs() <= 1e-9 * dt {
+        end
+    } else {
+        duration
+    });
     Ok(t)
+}
+
+/// The time of sample `k` on a uniform grid of step `dt` (s), as a decimal grid writes it: for a
+/// step that is a short decimal `m / 10^d` (0.001, 0.00025, 0.003) the correctly rounded
+/// `k m / 10^d` (sample 9 of a 1 ms grid is 0.009, not 0.009000000000000001); otherwise `k dt`.
+///
+/// ```
+/// use hydrostrut::input::signal::grid_time;
+/// assert_eq!(grid_time(9, 0.001).to_string(), "0.009");
+/// assert_eq!(grid_time(400, 0.001), 0.4);
+/// assert_eq!(grid_time(3, 0.1), 0.3);
+/// assert_eq!(grid_time(7, 1.0 / 3.0), 7.0 * (1.0 / 3.0));
+/// ```
+pub fn grid_time(k: usize, dt: f64) -> f64 {
+    let mut scale = 1.0;
+    for _ in 0..=12 {
+        let m = (dt * scale).round();
+        if m / scale == dt && m < 1e6 {
+            let km = k as f64 * m;
+            if km < 9.0e15 {
+                return km / scale;
+            }
+            break;
+        }
+        scale *= 10.0;
+    }
+    k as f64 * dt
 }
 
 fn series(
