@@ -60,6 +60,9 @@ fn base_unit(unit: &str) -> Option<&'static str> {
         "A" => r#"A="1""#,
         "J" => r#"kg="1" m="2" s="-2""#,
         "W" => r#"kg="1" m="2" s="-3""#,
+        "N/m" => r#"kg="1" s="-2""#,
+        // a conductance: m3/s per Pa = m4 s / kg
+        "m3/(s Pa)" => r#"kg="-1" m="4" s="1""#,
         _ => return None,
     })
 }

@@ -76,18 +76,29 @@ pub fn variables(cfg: &StrutConfig) -> Vec<Variable> {
         if valve == Some(2) && !dual {
             continue; // a single-accumulator strut has no valve 2
         }
-        let max = valve.and_then(|n| max_current[n as usize - 1]);
+        // the upper bound is the parameter valve_N.max_current_a, which the importer may change:
+        // a static max would go stale, so the description names it and the step checks it
+        let bounded = valve.and_then(|n| max_current[n as usize - 1]);
+        let description = match valve {
+            Some(n) if bounded.is_some() => {
+                format!(
+                    "{desc}; 0 to valve_{n}.max_current_a (default {} A)",
+                    bounded.unwrap()
+                )
+            }
+            _ => desc.to_string(),
+        };
         out.push(Variable {
             vr: k as u32,
             name: name.to_string(),
             unit: unit.to_string(),
-            description: desc.to_string(),
+            description,
             causality: Causality::Input,
             start: Some(0.0),
             index: k,
             integer: false,
-            min: max.map(|_| 0.0),
-            max,
+            min: bounded.map(|_| 0.0),
+            max: None,
         });
     }
     let n = if cfg.accumulator_2.is_some() {

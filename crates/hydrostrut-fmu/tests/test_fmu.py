@@ -122,7 +122,12 @@ def test_the_fmu_validates(fmu):
     # bounds where the FMU enforces them, base units, and the metadata
     by_name = {v.name: v for v in md.modelVariables}
     assert by_name["current_1_a"].min == "0.0" or float(by_name["current_1_a"].min) == 0.0
-    assert float(by_name["current_2_a"].max) == 1.5
+    # the currents' upper bound is the parameter valve_N.max_current_a, which an importer may
+    # change: no stale static max, the description names it
+    assert by_name["current_2_a"].max is None
+    assert "valve_2.max_current_a" in by_name["current_2_a"].description
+    k = [u for u in md.unitDefinitions if u.name == "m3/(s Pa)"][0]
+    assert (k.baseUnit.kg, k.baseUnit.m, k.baseUnit.s) == (-1, 4, 1)
     assert float(by_name["accumulator_1.ambient_temperature_k"].min) == 200.0
     assert md.coSimulation.canInterpolateInputs
     assert md.version and md.license and md.author and md.generationDateAndTime

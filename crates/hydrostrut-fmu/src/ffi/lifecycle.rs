@@ -23,12 +23,32 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
 pub unsafe extern "C" fn fmi2SetDebugLogging(
     c: *mut c_void,
     logging_on: c_int,
-    _n: usize,
-    _categories: *const *const c_char,
+    n: usize,
+    categories: *const *const c_char,
 ) -> fmi2Status {
     with(c, |i| {
-        i.logging = logging_on != 0;
-        FMI2_OK
+        let mut names = Vec::with_capacity(n);
+        if n > 0 {
+            if categories.is_null() {
+                return i.fail("fmi2SetDebugLogging: null categories array");
+            }
+            // SAFETY: the importer passes an array of n C strings.
+            let list = unsafe { std::slice::from_raw_parts(categories, n) };
+            for &p in list {
+                if p.is_null() {
+                    return i.fail("fmi2SetDebugLogging: a null category name");
+                }
+                // SAFETY: a C string of the importer's.
+                match unsafe { std::ffi::CStr::from_ptr(p) }.to_str() {
+                    Ok(s) => names.push(s),
+                    Err(_) => return i.fail("fmi2SetDebugLogging: a category name is not UTF-8"),
+                }
+            }
+        }
+        match i.set_logging(logging_on != 0, &names) {
+            Ok(()) => FMI2_OK,
+            Err(e) => i.fail(&e),
+        }
     })
 }
 
@@ -70,6 +90,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 logger,
                 env,
                 logging: logging_on != 0,
+                categories: super::initial_categories(logging_on != 0),
                 instance,
             }))
         },

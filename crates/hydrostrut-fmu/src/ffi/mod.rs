@@ -52,7 +52,78 @@ pub struct Component {
     pub(crate) logger: Logger,
     pub(crate) env: *mut c_void,
     pub(crate) logging: bool,
+    /// Which of the categories (errors, warnings, every message) are logged.
+    pub(crate) categories: [bool; 3],
     pub(crate) instance: Instance,
+}
+
+/// The log categories the model description declares, in the order of
+/// [`Component::categories`].
+pub(crate) const CATEGORIES: [&str; 3] = ["logStatusError", "logStatusWarning", "logAll"];
+
+/// The categories logged after `fmi2SetDebugLogging(logging_on, names)` from `current`.
+pub(crate) fn categories_after(
+    current: [bool; 3],
+    logging_on: bool,
+    names: &[&str],
+) -> Result<[bool; 3], String> {
+    if names.is_empty() {
+        return Ok([logging_on; 3]);
+    }
+    let mut next = current;
+    for n in names {
+        match CATEGORIES.iter().position(|c| c == n) {
+            Some(2) => next = [logging_on; 3],
+            Some(k) => next[k] = logging_on,
+            None => {
+                return Err(format!(
+                    "fmi2SetDebugLogging: unknown log category `{n}` (the FMU has {})",
+                    CATEGORIES.join(", ")
+                ))
+            }
+        }
+    }
+    Ok(next)
+}
+
+#[cfg(test)]
+mod logging_tests {
+    use super::*;
+
+    #[test]
+    fn debug_logging_follows_logging_on_and_the_categories() {
+        // instantiated with logging off: errors and warnings, no information
+        let off = initial_categories(false);
+        assert_eq!(off, [true, true, false]);
+        // no categories: logging_on applies to all
+        assert_eq!(categories_after(off, true, &[]).unwrap(), [true; 3]);
+        assert_eq!(categories_after(off, false, &[]).unwrap(), [false; 3]);
+        // named categories switch only themselves; logAll switches every one
+        let on = [true; 3];
+        assert_eq!(
+            categories_after(on, false, &["logStatusWarning"]).unwrap(),
+            [true, false, true]
+        );
+        assert_eq!(
+            categories_after(on, false, &["logAll"]).unwrap(),
+            [false; 3]
+        );
+        assert_eq!(
+            categories_after([false; 3], true, &["logStatusError"]).unwrap(),
+            [true, false, false]
+        );
+        let e = categories_after(on, true, &["logNonsense"]).unwrap_err();
+        assert!(
+            e.contains("logNonsense") && e.contains("logStatusError"),
+            "{e}"
+        );
+    }
+}
+
+/// The categories logged after `fmi2Instantiate(loggingOn)`: errors and warnings always, every
+/// message only with logging on.
+pub(crate) fn initial_categories(logging_on: bool) -> [bool; 3] {
+    [true, true, logging_on]
 }
 
 /// Sends `message` to the importer's logger, if it has one.
@@ -87,12 +158,28 @@ pub(crate) fn log_to(
 }
 
 impl Component {
-    /// Logs `message` (at OK only when logging is on).
+    /// Logs `message` if its category is on (`logStatusError`, `logStatusWarning`, or
+    /// `logAll` for the rest).
     pub(crate) fn log(&self, status: fmi2Status, message: &str) {
-        if status == FMI2_OK && !self.logging {
+        let k = if status >= FMI2_ERROR {
+            0
+        } else if status == FMI2_WARNING {
+            1
+        } else {
+            2
+        };
+        if !self.categories[k] {
             return;
         }
         log_to(self.logger, self.env, self.name.as_ptr(), status, message);
+    }
+
+    /// `fmi2SetDebugLogging`: with no categories `logging_on` applies to every category; with
+    /// some, to those named (`logAll` names every one). An unknown name is an error.
+    pub(crate) fn set_logging(&mut self, logging_on: bool, names: &[&str]) -> Result<(), String> {
+        self.categories = categories_after(self.categories, logging_on, names)?;
+        self.logging = self.categories.iter().any(|&c| c);
+        Ok(())
     }
 
     /// Logs an error and returns `fmi2Error`.

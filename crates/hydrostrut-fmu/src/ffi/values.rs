@@ -40,7 +40,8 @@ unsafe fn get_values<T>(
     })
 }
 
-/// `fmi2Set<Type>`: every value of `vr` through `set`, or the first failure logged.
+/// `fmi2Set<Type>`: every value of `vr` through `set` if `check` passes for all of them (all or
+/// none are set), or the first failure logged.
 ///
 /// # Safety
 /// `vr` and `value` must point to `nvr` elements (the importer's arrays).
@@ -50,6 +51,7 @@ unsafe fn set_values<T: Copy>(
     nvr: usize,
     value: *const T,
     name: &str,
+    integer: bool,
     set: impl Fn(&mut crate::instance::Instance, u32, T) -> Result<(), String>,
 ) -> fmi2Status {
     with(c, |i| {
@@ -66,6 +68,11 @@ unsafe fn set_values<T: Copy>(
                 std::slice::from_raw_parts(value, nvr),
             )
         };
+        for r in vr {
+            if let Err(e) = i.instance.check_set(*r, integer) {
+                return i.fail(&format!("{name}: {e} (no value of this call was set)"));
+            }
+        }
         for (r, v) in vr.iter().zip(value) {
             if let Err(e) = set(&mut i.instance, *r, *v) {
                 return i.fail(&format!("{name}: {e}"));
@@ -94,7 +101,11 @@ pub unsafe extern "C" fn fmi2SetReal(
     value: *const f64,
 ) -> fmi2Status {
     // SAFETY: the importer's arrays of nvr elements.
-    unsafe { set_values(c, vr, nvr, value, "fmi2SetReal", |i, r, v| i.set_real(r, v)) }
+    unsafe {
+        set_values(c, vr, nvr, value, "fmi2SetReal", false, |i, r, v| {
+            i.set_real(r, v)
+        })
+    }
 }
 
 #[no_mangle]
@@ -117,7 +128,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
 ) -> fmi2Status {
     // SAFETY: the importer's arrays of nvr elements.
     unsafe {
-        set_values(c, vr, nvr, value, "fmi2SetInteger", |i, r, v| {
+        set_values(c, vr, nvr, value, "fmi2SetInteger", true, |i, r, v| {
             i.set_integer(r, v)
         })
     }

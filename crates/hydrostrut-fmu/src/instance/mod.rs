@@ -325,15 +325,40 @@ impl Instance {
     /// Sets variable `vr` (inputs at any time before termination, parameters before
     /// initialisation ends).
     pub fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        if let Ok((_, v)) = self.variable(vr) {
-            if v.integer {
-                return Err(format!(
-                    "{} is an Integer variable (fmi2SetInteger)",
-                    v.name
-                ));
-            }
-        }
+        self.check_set(vr, false)?;
         self.set_value(vr, value)
+    }
+
+    /// Whether variable `vr` may be set now as a Real (`integer` false) or an Integer: the
+    /// checks of [`Instance::set_real`] and [`Instance::set_integer`] without setting anything,
+    /// so that a call with many values applies all of them or none.
+    pub fn check_set(&self, vr: u32, integer: bool) -> Result<(), String> {
+        if matches!(self.phase, Phase::Terminated | Phase::Failed) {
+            return Err("setting a variable after termination or an error".into());
+        }
+        let (_, v) = self.variable(vr)?;
+        if v.integer && !integer {
+            return Err(format!(
+                "{} is an Integer variable (fmi2SetInteger)",
+                v.name
+            ));
+        }
+        if !v.integer && integer {
+            return Err(format!("{} is a Real variable (fmi2SetReal)", v.name));
+        }
+        match v.causality {
+            Causality::Input => Ok(()),
+            Causality::Output => Err(format!("{} is an output and cannot be set", v.name)),
+            Causality::Parameter
+                if !matches!(self.phase, Phase::Instantiated | Phase::Initialization) =>
+            {
+                Err(format!(
+                    "parameter {} is fixed after initialisation",
+                    v.name
+                ))
+            }
+            Causality::Parameter => Ok(()),
+        }
     }
 
     /// The value of Integer variable `vr` (a whole-number parameter).
@@ -348,10 +373,7 @@ impl Instance {
 
     /// Sets Integer variable `vr` (a whole-number parameter, before initialisation ends).
     pub fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
-        let (_, v) = self.variable(vr)?;
-        if !v.integer {
-            return Err(format!("{} is a Real variable (fmi2SetReal)", v.name));
-        }
+        self.check_set(vr, true)?;
         self.set_value(vr, f64::from(value))
     }
 
@@ -387,6 +409,12 @@ impl Instance {
     /// `fmi2DoStep(t, h)`: advances the strut from `t` to `t + h` along the inputs set at `t`,
     /// carried over the step (module docs), with the currents held.
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        if self.phase == Phase::Failed {
+            return Err(format!(
+                "the instance has failed (at t = {} s): reset it with fmi2Reset or free it",
+                self.time
+            ));
+        }
         if self.phase != Phase::Stepping {
             return Err("fmi2DoStep is allowed only after fmi2ExitInitializationMode".into());
         }
@@ -400,6 +428,23 @@ impl Instance {
                 "fmi2DoStep: currentCommunicationPoint {t} differs from the FMU's time {}",
                 self.time
             ));
+        }
+        // a bad input is named as the importer set it, before the step carries it into others
+        for (k, name) in [
+            "displacement_m",
+            "velocity_m_s",
+            "current_1_a",
+            "current_2_a",
+        ]
+        .iter()
+        .enumerate()
+        {
+            if !self.inputs[k].is_finite() {
+                return Err(format!(
+                    "t = {} s: input `{name}` = {} must be finite",
+                    self.time, self.inputs[k]
+                ));
+            }
         }
         let input = self.input_after(self.time, h);
         let (strut, state) = match (&self.strut, &mut self.state) {

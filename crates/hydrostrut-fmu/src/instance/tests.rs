@@ -185,3 +185,38 @@ fn whole_number_parameters_are_integer_variables() {
     let e = i.exit_initialization().unwrap_err();
     assert!(e.contains("flow_split.paper_max_evaluations"), "{e}");
 }
+
+#[test]
+fn a_bad_input_is_named_and_a_failed_instance_asks_for_a_reset() {
+    let mut i = Instance::new(StrutConfig::full_layout(), PathBuf::from("."));
+    i.setup_experiment(0.0).unwrap();
+    i.enter_initialization().unwrap();
+    i.exit_initialization().unwrap();
+    // a NaN velocity is the velocity's fault, not the displacement's it is carried into
+    i.set_real(vr(&i, "velocity_m_s"), f64::NAN).unwrap();
+    let e = i.do_step(0.0, 1e-3).unwrap_err();
+    assert!(e.contains("`velocity_m_s`") && e.contains("NaN"), "{e}");
+    // a step the model refuses fails the instance; then it says what to do
+    i.set_real(vr(&i, "velocity_m_s"), 0.0).unwrap();
+    i.set_real(vr(&i, "current_1_a"), 7.0).unwrap();
+    assert!(i.do_step(0.0, 1e-3).is_err());
+    assert_eq!(i.phase(), Phase::Failed);
+    let e = i.do_step(0.0, 1e-3).unwrap_err();
+    assert!(e.contains("has failed") && e.contains("fmi2Reset"), "{e}");
+}
+
+#[test]
+fn every_value_of_a_set_call_is_checked_before_any_is_set() {
+    let mut i = Instance::new(StrutConfig::full_layout(), PathBuf::from("."));
+    let (x, f) = (vr(&i, "displacement_m"), vr(&i, "force_n"));
+    // the first value could be set, the second cannot: check_set refuses the call whole
+    assert!(i.check_set(x, false).is_ok());
+    assert!(i.check_set(f, false).is_err());
+    assert!(i
+        .check_set(vr(&i, "flow_split.paper_max_evaluations"), false)
+        .is_err());
+    assert!(i
+        .check_set(vr(&i, "flow_split.paper_max_evaluations"), true)
+        .is_ok());
+    assert!(i.check_set(99_999, false).is_err());
+}
