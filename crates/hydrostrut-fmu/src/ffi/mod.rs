@@ -86,40 +86,6 @@ pub(crate) fn categories_after(
     Ok(next)
 }
 
-#[cfg(test)]
-mod logging_tests {
-    use super::*;
-
-    #[test]
-    fn debug_logging_follows_logging_on_and_the_categories() {
-        // instantiated with logging off: errors and warnings, no information
-        let off = initial_categories(false);
-        assert_eq!(off, [true, true, false]);
-        // no categories: logging_on applies to all
-        assert_eq!(categories_after(off, true, &[]).unwrap(), [true; 3]);
-        assert_eq!(categories_after(off, false, &[]).unwrap(), [false; 3]);
-        // named categories switch only themselves; logAll switches every one
-        let on = [true; 3];
-        assert_eq!(
-            categories_after(on, false, &["logStatusWarning"]).unwrap(),
-            [true, false, true]
-        );
-        assert_eq!(
-            categories_after(on, false, &["logAll"]).unwrap(),
-            [false; 3]
-        );
-        assert_eq!(
-            categories_after([false; 3], true, &["logStatusError"]).unwrap(),
-            [true, false, false]
-        );
-        let e = categories_after(on, true, &["logNonsense"]).unwrap_err();
-        assert!(
-            e.contains("logNonsense") && e.contains("logStatusError"),
-            "{e}"
-        );
-    }
-}
-
 /// The categories logged after `fmi2Instantiate(loggingOn)`: errors and warnings always, every
 /// message only with logging on.
 pub(crate) fn initial_categories(logging_on: bool) -> [bool; 3] {
@@ -225,5 +191,39 @@ pub(crate) unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
     } else {
         // SAFETY: the importer passes NUL-terminated strings.
         unsafe { CStr::from_ptr(p) }.to_str().ok()
+    }
+}
+
+#[cfg(test)]
+mod logging_tests {
+    use super::*;
+
+    #[test]
+    fn debug_logging_follows_logging_on_and_the_categories() {
+        // instantiated with logging off: errors and warnings, no information
+        let off = initial_categories(false);
+        assert_eq!(off, [true, true, false]);
+        // no categories: logging_on applies to all
+        assert_eq!(categories_after(off, true, &[]).unwrap(), [true; 3]);
+        assert_eq!(categories_after(off, false, &[]).unwrap(), [false; 3]);
+        // named categories switch only themselves; logAll switches every one
+        let on = [true; 3];
+        assert_eq!(
+            categories_after(on, false, &["logStatusWarning"]).unwrap(),
+            [true, false, true]
+        );
+        assert_eq!(
+            categories_after(on, false, &["logAll"]).unwrap(),
+            [false; 3]
+        );
+        assert_eq!(
+            categories_after([false; 3], true, &["logStatusError"]).unwrap(),
+            [true, false, false]
+        );
+        let e = categories_after(on, true, &["logNonsense"]).unwrap_err();
+        assert!(
+            e.contains("logNonsense") && e.contains("logStatusError"),
+            "{e}"
+        );
     }
 }

@@ -207,7 +207,7 @@ fn a_bad_input_is_named_and_a_failed_instance_asks_for_a_reset() {
 
 #[test]
 fn every_value_of_a_set_call_is_checked_before_any_is_set() {
-    let mut i = Instance::new(StrutConfig::full_layout(), PathBuf::from("."));
+    let i = Instance::new(StrutConfig::full_layout(), PathBuf::from("."));
     let (x, f) = (vr(&i, "displacement_m"), vr(&i, "force_n"));
     // the first value could be set, the second cannot: check_set refuses the call whole
     assert!(i.check_set(x, false).is_ok());
