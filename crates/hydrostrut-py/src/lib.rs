@@ -113,13 +113,22 @@ pub(crate) fn array_arg(
     obj: &Bound<'_, PyAny>,
     broadcast: Option<usize>,
 ) -> PyResult<Vec<f64>> {
+    let py = obj.py();
+    if obj.is_instance_of::<pyo3::types::PyBool>() {
+        return Err(err(format!("{name}: a boolean is not a number")));
+    }
+    if obj.is_instance_of::<pyo3::types::PyComplex>() {
+        return Err(err(format!(
+            "{name}: a complex number is not a real one (take .real if that is meant)"
+        )));
+    }
     if let Some(n) = broadcast {
         // a number: a Python or NumPy scalar, or a 0-d array
         let scalar = match obj.getattr("ndim") {
             Ok(nd) => nd.extract::<usize>().map(|d| d == 0).unwrap_or(false),
             Err(_) => obj.len().is_err(),
         };
-        if scalar && !obj.is_instance_of::<pyo3::types::PyBool>() {
+        if scalar && obj.getattr("dtype").is_err() {
             if let Ok(x) = obj
                 .extract::<f64>()
                 .or_else(|_| obj.call_method0("__float__")?.extract::<f64>())
@@ -128,23 +137,95 @@ pub(crate) fn array_arg(
             }
         }
     }
-    if obj.is_instance_of::<pyo3::types::PyBool>() {
-        return Err(err(format!("{name}: a boolean is not a number")));
+    // what NumPy makes of it, checked before any conversion drops information
+    let np = py.import("numpy")?;
+    let ma = np.getattr("ma")?;
+    if ma
+        .call_method1("isMaskedArray", (obj,))?
+        .extract::<bool>()?
+    {
+        let masked: bool = ma
+            .call_method1("getmaskarray", (obj,))?
+            .call_method0("any")?
+            .extract()?;
+        if masked {
+            return Err(err(format!(
+                "{name}: masked values have no number to simulate with: fill them \
+                 (`.filled(value)`) or leave them out (`.compressed()`)"
+            )));
+        }
     }
-    let a: PyArrayLike1<'_, f64, AllowTypeChange> = obj.extract().map_err(|e| {
-        err(format!(
-            "{name}: expected a one-dimensional array of numbers{} ({e})",
+    let arr = np
+        .call_method1("asarray", (obj,))
+        .map_err(|e| err(format!("{name}: not an array of numbers ({e})")))?;
+    let kind: String = arr.getattr("dtype")?.getattr("kind")?.extract()?;
+    match kind.as_str() {
+        "c" => {
+            return Err(err(format!(
+                "{name}: complex values are not real ones (take .real if that is meant)"
+            )))
+        }
+        "b" => return Err(err(format!("{name}: booleans are not numbers"))),
+        "f" | "i" | "u" | "O" => {}
+        other => {
+            return Err(err(format!(
+                "{name}: an array of dtype kind `{other}` is not an array of numbers"
+            )))
+        }
+    }
+    let ndim: usize = arr.getattr("ndim")?.extract()?;
+    let shape: Vec<usize> = arr.getattr("shape")?.extract()?;
+    if let Some(n) = broadcast {
+        // NumPy's broadcasting: a 0-d or length-1 array stands for every sample
+        if ndim == 0 || (ndim == 1 && shape[0] == 1) {
+            let x: f64 = arr
+                .call_method1("reshape", (-1,))?
+                .get_item(0)?
+                .call_method0("__float__")
+                .and_then(|f| f.extract())
+                .map_err(|e| err(format!("{name}: not a number ({e})")))?;
+            return Ok(vec![x; n]);
+        }
+    }
+    if ndim != 1 {
+        return Err(err(format!(
+            "{name}: expected a one-dimensional array{}, got one of shape {shape:?}",
             if broadcast.is_some() {
                 " or a number"
             } else {
                 ""
             }
+        )));
+    }
+    let a: PyArrayLike1<'_, f64, AllowTypeChange> = arr.extract().map_err(|e: PyErr| {
+        let e = e.to_string().replace('\n', " ");
+        err(format!(
+            "{name}: expected a one-dimensional array of numbers ({e})"
         ))
     })?;
     Ok(match a.as_slice() {
         Ok(contiguous) => contiguous.to_vec(),
         Err(_) => a.as_array().iter().copied().collect(),
     })
+}
+
+/// Checks every value of the current argument `name` (valve `k`, 0-based) against the valve's
+/// range `0..=max_current_a`, naming the argument and the index of the first one outside.
+fn check_currents(
+    strut: &hydrostrut::strut::Strut,
+    k: usize,
+    name: &str,
+    values: &[f64],
+) -> PyResult<()> {
+    let max = strut.valve(k).params().max_current_a;
+    match values.iter().position(|&i| !(i >= 0.0 && i <= max)) {
+        None => Ok(()),
+        Some(j) => Err(err(format!(
+            "{name}[{j}] = {} A is outside the valve's range 0 to {max} A (valve_{}.max_current_a)",
+            values[j],
+            k + 1
+        ))),
+    }
 }
 
 /// Refuses booleans anywhere in a configuration dict: no parameter is one, and Python would
@@ -327,16 +408,22 @@ impl Strut {
     ) -> PyResult<Bound<'py, PyDict>> {
         let t = array_arg("time_s", time_s, None)?;
         let n = t.len();
+        let i1 = array_arg("current_1_a", current_1_a, Some(n))?;
+        let i2 = current_2_a
+            .map(|a| array_arg("current_2_a", a, Some(n)))
+            .transpose()?;
+        check_currents(&self.strut, 0, "current_1_a", &i1)?;
+        if let (Some(i2), 2) = (&i2, self.strut.accumulators()) {
+            check_currents(&self.strut, 1, "current_2_a", i2)?;
+        }
         let series = InputSeries::new(
             t,
             array_arg("displacement_m", displacement_m, None)?,
-            array_arg("current_1_a", current_1_a, Some(n))?,
+            i1,
             velocity_m_s
                 .map(|a| array_arg("velocity_m_s", a, None))
                 .transpose()?,
-            current_2_a
-                .map(|a| array_arg("current_2_a", a, Some(n)))
-                .transpose()?,
+            i2,
         )
         .map_err(err)?;
         let strut = &self.strut;

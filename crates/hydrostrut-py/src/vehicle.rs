@@ -76,6 +76,9 @@ fn history_table() -> Vec<(&'static str, &'static str, &'static str)> {
 /// duration_s=20, controller=None, profile=None, handling=None)` -> `(history, metrics)`.
 #[pyfunction]
 #[pyo3(signature = (vehicle = None, strut = None, *, road = "iso:C", events = Vec::new(), speed_kmh = 72.0, duration_s = 20.0, controller = None, profile = None, handling = None))]
+#[pyo3(
+    text_signature = "(vehicle=None, strut=None, *, road='iso:C', events=(), speed_kmh=72.0, duration_s=20.0, controller=None, profile=None, handling=None)"
+)]
 #[allow(clippy::too_many_arguments)]
 fn vehicle_run<'py>(
     py: Python<'py>,
@@ -177,10 +180,29 @@ fn vehicle_transmissibility<'py>(
     amplitude_m: f64,
     controller: Option<&str>,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let frequencies_hz = array_arg("frequencies_hz", frequencies_hz, None)?;
+    if frequencies_hz.is_empty() {
+        return Err(err(
+            "frequencies_hz: no frequency to sweep (give at least one, in Hz)",
+        ));
+    }
+    if let Some(f) = frequencies_hz
+        .iter()
+        .find(|f| !(f.is_finite() && **f > 0.0))
+    {
+        return Err(err(format!(
+            "frequencies_hz: {f} Hz must be finite and positive"
+        )));
+    }
+    if !(amplitude_m.is_finite() && amplitude_m > 0.0) {
+        return Err(err(format!(
+            "amplitude_m = {amplitude_m} m must be finite and positive"
+        )));
+    }
     let (v, car, _) = prepare(py, vehicle, strut, controller)?;
     let opt = SweepOptions {
         amplitude_m,
-        frequencies_hz: array_arg("frequencies_hz", frequencies_hz, None)?,
+        frequencies_hz,
         ..SweepOptions::default()
     };
     let points = py.detach(|| sweep(&car, v.controller, &opt)).map_err(err)?;

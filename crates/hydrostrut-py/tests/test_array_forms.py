@@ -88,3 +88,41 @@ def test_booleans_are_not_numbers(strut):
     cfg["oil"]["volume_m3"] = True
     with pytest.raises(hydrostrut.HydrostrutError, match="oil.volume_m3"):
         hydrostrut.Strut(cfg)
+
+
+def test_a_length_1_array_is_broadcast_like_a_0_d_one(strut, reference):
+    t, x, v = sine()
+    for current in (np.array([0.6]), [0.6], (0.6,)):
+        r = strut.simulate(t, x, current, velocity_m_s=v)
+        assert np.array_equal(r["force_n"], reference), type(current)
+
+
+def test_complex_and_masked_values_are_refused_without_warnings(strut):
+    import warnings
+
+    t, x, v = sine()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # one ComplexWarning per element was the old behaviour
+        with pytest.raises(hydrostrut.HydrostrutError, match="displacement_m.*complex"):
+            strut.simulate(t, x.astype(complex), 0.6, velocity_m_s=v)
+        with pytest.raises(hydrostrut.HydrostrutError, match="current_1_a.*complex"):
+            strut.simulate(t, x, 0.6 + 0j, velocity_m_s=v)
+    masked = np.ma.masked_array(x, mask=np.arange(len(x)) == 7)
+    with pytest.raises(hydrostrut.HydrostrutError, match="displacement_m.*masked"):
+        strut.simulate(t, masked, 0.6, velocity_m_s=v)
+    # a masked array with nothing masked is its data
+    whole = np.ma.masked_array(x, mask=False)
+    r = strut.simulate(t, whole, 0.6, velocity_m_s=v)
+    assert np.array_equal(r["force_n"], strut.simulate(t, x, 0.6, velocity_m_s=v)["force_n"])
+
+
+def test_two_d_and_range_errors_name_the_argument_in_one_line(strut):
+    t, x, v = sine()
+    with pytest.raises(hydrostrut.HydrostrutError) as e:
+        strut.simulate(t, np.stack([x, x]), 0.6)
+    assert "displacement_m" in str(e.value) and "\n" not in str(e.value), str(e.value)
+    assert "(2, 501)" in str(e.value)
+    currents = np.full(len(t), 0.6)
+    currents[12] = 2.0
+    with pytest.raises(hydrostrut.HydrostrutError, match=r"current_1_a\[12\] = 2 A"):
+        strut.simulate(t, x, currents, velocity_m_s=v)

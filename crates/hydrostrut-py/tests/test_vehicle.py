@@ -75,3 +75,23 @@ def test_errors_name_what_is_wrong():
         hv.run(v)
     with pytest.raises(hydrostrut.HydrostrutError, match="frequencies_hz"):
         hv.transmissibility(frequencies_hz="fast")
+
+
+def test_the_signature_and_errors_read_as_the_user_wrote_them(tmp_path):
+    import inspect
+
+    assert "Ellipsis" not in str(inspect.signature(hv.run))
+    assert "events=()" in str(inspect.signature(hv.run))
+    with pytest.raises(hydrostrut.HydrostrutError) as e:
+        hv.run(road="iso:Q", duration_s=0.1)
+    assert "NaN" not in str(e.value) and "iso:Q" in str(e.value), str(e.value)
+    with pytest.raises(hydrostrut.HydrostrutError) as e:
+        hv.run(road="flat", events=["bump:1,2"], duration_s=0.1)
+    assert "NaN" not in str(e.value) and "bump:1,2" in str(e.value), str(e.value)
+    with pytest.raises(hydrostrut.HydrostrutError) as e:
+        hv.run(road="flat", speed_kmh=5000, duration_s=0.1)
+    assert "5000 km/h" in str(e.value), str(e.value)
+    with pytest.raises(hydrostrut.HydrostrutError, match="frequencies_hz"):
+        hv.transmissibility(frequencies_hz=[])
+    with pytest.raises(hydrostrut.HydrostrutError, match="no_such_spec.toml"):
+        hydrostrut.sweep(str(tmp_path / "no_such_spec.toml"))

@@ -72,10 +72,15 @@ class Strut:
     ) -> Dict[str, "np.ndarray"]:
         """A whole run (GIL released): one float64 array per output column.
 
-        Arrays may be NumPy arrays of any numeric dtype and strides, lists or tuples; the
-        currents may also be numbers, held over the whole run. Lengths must match, values be
-        finite, time_s increase strictly; anything else raises HydrostrutError naming the
-        argument."""
+        Arrays may be NumPy arrays of any real numeric dtype and strides, lists or tuples; the
+        currents may also be numbers or length-1 arrays, held over the whole run. Lengths must
+        match, values be finite, time_s increase strictly, currents lie in their valve's range;
+        complex values, booleans and masked values are refused. Anything else raises
+        HydrostrutError naming the argument (and the index of the first bad value).
+
+        current_2_a is the physical command of valve 2 (full layout). Left out it is 0 A, and
+        valve 2 is normally closed: 0 A blocks it, so the strut runs on accumulator 1 alone
+        (the fail-safe stiff spring)."""
 
 def sweep(
     spec: Union[str, os.PathLike],

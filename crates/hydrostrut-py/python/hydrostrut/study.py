@@ -18,7 +18,7 @@ import math
 import os
 from concurrent.futures import Executor, ProcessPoolExecutor
 
-from ._hydrostrut import SweepPlan
+from ._hydrostrut import HydrostrutError, SweepPlan
 
 __all__ = ["SweepPlan", "run_batch", "sweep"]
 
@@ -28,7 +28,10 @@ _PLANS = {}
 def _plan(spec):
     """The sweep of `spec`, loaded once per process."""
     key = os.path.abspath(spec)
-    stamp = os.stat(key).st_mtime_ns
+    try:
+        stamp = os.stat(key).st_mtime_ns
+    except OSError as e:
+        raise HydrostrutError(f"sweep spec {spec}: {e.strerror}") from None
     cached = _PLANS.get(key)
     if cached is None or cached[0] != stamp:
         cached = (stamp, SweepPlan(key))

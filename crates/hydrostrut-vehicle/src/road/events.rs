@@ -31,9 +31,8 @@ impl EventKind {
             "bump" => Ok(EventKind::Bump),
             "pothole" => Ok(EventKind::Pothole),
             "step" => Ok(EventKind::Step),
-            other => Err(RoadError::Invalid {
-                name: format!("event `{other}`"),
-                value: f64::NAN,
+            other => Err(RoadError::Malformed {
+                what: format!("event kind `{other}`"),
                 reason: "is not bump, pothole or step".into(),
             }),
         }

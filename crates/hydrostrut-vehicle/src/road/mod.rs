@@ -37,6 +37,20 @@ pub enum RoadError {
         /// What is required.
         reason: String,
     },
+    /// A road or event text that does not parse: no value to show, only what it should be.
+    #[error("road: {what} {reason}")]
+    Malformed {
+        /// The text, quoted.
+        what: String,
+        /// What is required.
+        reason: String,
+    },
+    /// A speed out of range, given back in km/h as users give it.
+    #[error("road: speed {} km/h ({speed_m_s} m/s) must be positive and at most 1000 km/h", speed_m_s * 3.6)]
+    Speed {
+        /// The speed, m/s.
+        speed_m_s: f64,
+    },
     /// The core's generator refused the road.
     #[error(transparent)]
     Generator(#[from] hydrostrut::input::road::RoadError),
@@ -119,11 +133,7 @@ pub(crate) fn check_speed(speed_m_s: f64) -> Result<(), RoadError> {
     if speed_m_s.is_finite() && speed_m_s > 0.0 && speed_m_s <= 1000.0 / 3.6 {
         Ok(())
     } else {
-        Err(RoadError::Invalid {
-            name: "speed".into(),
-            value: speed_m_s,
-            reason: "m/s must be positive and at most 1000 km/h".into(),
-        })
+        Err(RoadError::Speed { speed_m_s })
     }
 }
 

@@ -23,9 +23,8 @@ impl RandomRoad {
         n_max: f64,
         seed: u64,
     ) -> Result<Self, RoadError> {
-        let gd = class_gd_n0(class).ok_or_else(|| RoadError::Invalid {
-            name: format!("class {class}"),
-            value: f64::NAN,
+        let gd = class_gd_n0(class).ok_or_else(|| RoadError::Malformed {
+            what: format!("class {class}"),
             reason: "is not an ISO 8608 class (A to H)".into(),
         })?;
         Self::from_spectrum(gd, waviness, length_m, dx_m, n_max, seed)

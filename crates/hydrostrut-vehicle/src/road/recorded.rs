@@ -43,12 +43,9 @@ impl RecordedRoad {
                 ));
             }
         }
-        let pchip = Pchip::new(distance_m, elevation_m).map_err(|e| {
-            bad(
-                format!("{source}: the profile ({e})"),
-                f64::NAN,
-                "cannot be interpolated",
-            )
+        let pchip = Pchip::new(distance_m, elevation_m).map_err(|e| RoadError::Malformed {
+            what: format!("{source}: the profile"),
+            reason: format!("cannot be interpolated ({e})"),
         })?;
         Ok(Self {
             pchip,

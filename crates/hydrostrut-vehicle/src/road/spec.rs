@@ -29,9 +29,8 @@ pub enum Base {
 impl Base {
     /// `flat`, `iso:C` or `iso:C:SEED` (a recorded profile is data: [`Base::Recorded`]).
     pub fn parse(text: &str) -> Result<Self, RoadError> {
-        let bad = |reason: &str| RoadError::Invalid {
-            name: format!("road `{text}`"),
-            value: f64::NAN,
+        let bad = |reason: &str| RoadError::Malformed {
+            what: format!("`{text}`"),
             reason: reason.into(),
         };
         let parts: Vec<&str> = text.split(':').collect();
@@ -61,12 +60,11 @@ impl Base {
 
 /// An event from `KIND:START,HEIGHT,LENGTH` (metres).
 pub fn parse_event(text: &str) -> Result<Event, RoadError> {
-    let bad = || {
-        RoadError::Invalid {
-        name: format!("event `{text}`"),
-        value: f64::NAN,
-        reason: "is not KIND:START,HEIGHT,LENGTH with KIND bump, pothole or step (metres), as in bump:10,0.05,0.5".into(),
-    }
+    let bad = || RoadError::Malformed {
+        what: format!("event `{text}`"),
+        reason: "is not KIND:START,HEIGHT,LENGTH with KIND bump, pothole or step (metres), as in \
+                 bump:10,0.05,0.5"
+            .into(),
     };
     let (kind, rest) = text.split_once(':').ok_or_else(bad)?;
     let kind = EventKind::parse(kind)?;
