@@ -46,7 +46,7 @@ enum Paths<'a> {
     Two([ValveSlice<'a>; 2], f64, f64),
 }
 
-/// The velocity-dependent force of one coming step (see the [module docs](self)), from
+/// The velocity-dependent force of one coming step (friction and the open valves), from
 /// [`Strut::velocity_force`].
 #[derive(Debug, Clone, Copy)]
 pub struct VelocityForce<'a> {
