@@ -223,3 +223,60 @@ fn rejects_bad_maps() {
     .unwrap_err();
     assert!(e.to_string().contains("rows 2 and 3"), "{e}");
 }
+
+#[test]
+fn swapped_current_labels_are_reported_in_the_datas_own_terms() {
+    // the 0.3 A and 0.6 A labels swapped: the data fall by megapascals from "0.3" to "0.6" A;
+    // before, the warning described only the corrected interpolant's residual (a 39.5 Pa fall)
+    // and the points the map then departs from went unsaid
+    let text: String = VALVE_MAP_CSV
+        .lines()
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            if f.len() == 3 && (f[1] == "0.3" || f[1] == "0.6") {
+                let swapped = if f[1] == "0.3" { "0.6" } else { "0.3" };
+                format!("{},{},{}\n", f[0], swapped, f[2])
+            } else {
+                format!("{l}\n")
+            }
+        })
+        .collect();
+    let t = Table::read(
+        text.as_bytes(),
+        "swapped.csv",
+        &hydrostrut::io::data::VALVE_MAP_COLUMNS,
+        &[],
+    )
+    .unwrap();
+    let m = valve_map_from_table(
+        &t,
+        options(MapMethod::Pchip, MapTransform::Asinh { scale_pa: 1e5 }),
+    )
+    .unwrap();
+    let f = m.data_findings();
+    println!("{f:#?}");
+    let inversion = f
+        .iter()
+        .find(|s| s.contains("the data have less damping at more current"))
+        .expect("the data's own inversion is reported");
+    assert!(
+        inversion.contains("swapped.csv") && inversion.contains("row "),
+        "{inversion}"
+    );
+    assert!(
+        f.iter()
+            .any(|s| s.contains("departs from the data point of row")),
+        "the points the corrected map does not reproduce are named: {f:?}"
+    );
+    // the default data say nothing of the kind
+    let clean = valve_map_from_table(
+        &default_table(),
+        options(MapMethod::Pchip, MapTransform::Asinh { scale_pa: 1e5 }),
+    )
+    .unwrap();
+    assert!(
+        clean.data_findings().is_empty(),
+        "{:?}",
+        clean.data_findings()
+    );
+}

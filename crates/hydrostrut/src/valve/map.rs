@@ -131,6 +131,7 @@ pub struct ValveMap {
     current_max_a: f64,
     source: String,
     velocity_violation: Option<(f64, f64, f64)>,
+    data_findings: Vec<String>,
 }
 
 impl ValveMap {
@@ -204,10 +205,12 @@ impl ValveMap {
             current_max_a,
             source: origin.source.to_string(),
             velocity_violation: None,
+            data_findings: Vec::new(),
         };
         map.build_table();
         // checked once here: every strut built from the map asks (a design study builds many)
         map.velocity_violation = map.find_monotonicity_violation();
+        map.data_findings = super::data_checks::findings(&origin, v, i, dp, &map);
         Ok(map)
     }
 
@@ -257,6 +260,12 @@ impl ValveMap {
             }
         }
         worst
+    }
+
+    /// What the data say about themselves (inversions in current, points the map does not
+    /// reproduce), one message each, found when the map was built.
+    pub fn data_findings(&self) -> &[String] {
+        &self.data_findings
     }
 
     /// Largest relative deviation of the tabulated map from the spline, measured at build time

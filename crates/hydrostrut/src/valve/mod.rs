@@ -11,6 +11,7 @@
 //!   convention, and an optional [`BlowOff`] valve in parallel (`blow_off`).
 
 mod blow_off;
+mod data_checks;
 mod map;
 mod params;
 mod response;

@@ -134,7 +134,7 @@ impl Valve {
     /// a drop that rises with velocity somewhere (negative damping there), or one that falls
     /// as the current rises (the worst place of a dense grid).
     pub fn warnings(&self, section: &str) -> Vec<String> {
-        let mut out = Vec::new();
+        let mut out: Vec<String> = self.map.data_findings().to_vec();
         let keys = ValveParams::KEYS;
         let name = |key: &str| crate::params::qualified(section, key);
         if let Some((v, i, rise)) = self.map.monotonicity_violation() {
@@ -147,7 +147,7 @@ impl Valve {
         }
         if let Some((v, ia, ib, fall)) = self.map.current_monotonicity_violation() {
             out.push(format!(
-                "{}: the valve map has less damping at more current: at v = {v:.4} m/s the drop falls by {fall:.4e} Pa from {ia:.4} A to {ib:.4} A (the worst place); {} = \"pchip\" keeps it rising with current between the data",
+                "{}: the interpolated valve map has less damping at more current: at v = {v:.4} m/s the drop falls by {fall:.4e} Pa from {ia:.4} A to {ib:.4} A (the worst place); {} = \"pchip\" keeps it rising with current between the data",
                 self.map.source(),
                 name(keys.map_method)
             ));
