@@ -211,15 +211,27 @@ pub fn write_damping(
     let series: Vec<Series> = curves
         .iter()
         .zip(&labels)
-        .map(|(c, l)| Series {
-            wide: false,
-            label: l,
-            points: c
-                .velocity_m_s
-                .iter()
-                .zip(&c.force_n)
-                .map(|(v, f)| (*v, *f))
-                .collect(),
+        .map(|(c, l)| {
+            // near a reversal the accumulators still exchange oil through the valves: the
+            // dissipated power over a vanishing piston velocity is no characteristic of the valve,
+            // so the curve is broken there (the CSV keeps every point)
+            let vmax = c.velocity_m_s.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            Series {
+                wide: false,
+                label: l,
+                points: c
+                    .velocity_m_s
+                    .iter()
+                    .zip(&c.force_n)
+                    .map(|(v, f)| {
+                        if v.abs() < 0.03 * vmax {
+                            (f64::NAN, f64::NAN)
+                        } else {
+                            (*v, *f)
+                        }
+                    })
+                    .collect(),
+            }
         })
         .collect();
     line_plot(
