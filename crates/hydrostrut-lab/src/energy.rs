@@ -55,7 +55,9 @@ pub fn balance(rows: &[StepOutput], p_atm: f64) -> EnergyBalance {
         let trap = |f: &dyn Fn(&StepOutput) -> f64| 0.5 * (f(x) + f(y)) * dt;
         b.work_j += trap(&|o| o.force_n * o.velocity_m_s);
         b.work_done_j += trap(&|o| (o.force_n * o.velocity_m_s).abs());
-        b.dissipated_j += trap(&|o| o.valve_power_1_w + o.valve_power_2_w + o.friction_power_w);
+        b.dissipated_j += trap(&|o| {
+            o.valve_power_1_w + o.valve_power_2_w + o.friction_power_w + o.release_power_w
+        });
         b.heat_j += trap(&|o| o.heat_loss_1_w + o.heat_loss_2_w);
     }
     if let (Some(first), Some(last)) = (rows.first(), rows.last()) {

@@ -13,6 +13,11 @@ use hydrostrut_lab::energy::balance;
 use std::path::Path;
 
 fn check(name: &str, cfg: &StrutConfig, s: &InputSeries) {
+    check_within(name, cfg, s, 1e-4);
+}
+
+/// The balance of `s` on `cfg`, its gap within `limit` of the work done; the relative gap.
+fn check_within(name: &str, cfg: &StrutConfig, s: &InputSeries, limit: f64) -> f64 {
     let strut = cfg.build(Path::new(".")).unwrap();
     let out = simulate_collect(&strut, s).unwrap();
     let b = balance(&out, strut.atmospheric_pressure_pa());
@@ -29,7 +34,8 @@ fn check(name: &str, cfg: &StrutConfig, s: &InputSeries) {
         gap.abs() / abs
     );
     assert!(d > 0.0 && q.is_finite());
-    assert!(gap.abs() <= 1e-4 * abs, "{name}: gap {gap} J of {abs} J");
+    assert!(gap.abs() <= limit * abs, "{name}: gap {gap} J of {abs} J");
+    gap / abs
 }
 
 #[test]
@@ -66,4 +72,32 @@ fn the_first_law_closes_over_a_sine_and_a_road_in_both_layouts() {
         &full,
         &road.to_series(speed, 1e-3, 0.44, 0.3, Some(0.9)).unwrap(),
     );
+}
+
+#[test]
+fn the_first_law_closes_through_lock_ups_and_releases() {
+    // the valve blocks and opens every 0.25 s on a 30 mm sine: the column shut in while
+    // compressed holds energy (in oil_energy_j; the driven locked strut reaches 100 MPa), and
+    // the opening valve throttles its excess away in one step (release_power_w). Before, that
+    // excess was in no term: a gap of 0.56 of the work done. What is left is the quadrature at
+    // the kinks of locking and releasing: it falls with the step.
+    for (name, cfg, two) in [
+        ("single lock-ups", StrutConfig::test_layout(), false),
+        ("full lock-ups", StrutConfig::full_layout(), true),
+    ] {
+        let mut gaps = Vec::new();
+        for dt in [1e-3, 0.5e-3] {
+            let mut s =
+                signal::sine(0.03, 1.3, 3.0, dt, 0.3, if two { Some(1.2) } else { None }).unwrap();
+            for k in 0..s.len() {
+                if (s.time_s[k] / 0.25) as usize % 2 == 1 {
+                    // valve 1 blocks at 1.5 A; valve 2 (normally closed) blocks at 0 A
+                    s.current_1_a[k] = 1.5;
+                    s.current_2_a[k] = 0.0;
+                }
+            }
+            gaps.push(check_within(&format!("{name}, dt {dt}"), &cfg, &s, 2.5e-3));
+        }
+        assert!(gaps[1].abs() < gaps[0].abs(), "{name}: {gaps:?}");
+    }
 }

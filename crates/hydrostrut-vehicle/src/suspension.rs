@@ -131,7 +131,10 @@ fn strut_output(o: StepOutput, p_atm: f64) -> ElementOutput {
             + o.gas_internal_energy_2_j
             + p_atm * (o.v_gas_1_m3 + o.v_gas_2_m3)
             + o.oil_energy_j,
-        dissipation_w: o.valve_power_1_w + o.valve_power_2_w + o.friction_power_w,
+        dissipation_w: o.valve_power_1_w
+            + o.valve_power_2_w
+            + o.friction_power_w
+            + o.release_power_w,
         heat_loss_w: o.heat_loss_1_w + o.heat_loss_2_w,
         strut: Some(o),
     }

@@ -192,3 +192,11 @@ pub(crate) fn strut_side_energy(
     let p_ref = p_strut - stored / kappa;
     (p_ref - p_atm) * stored + 0.5 * stored * stored / kappa + (p_atm - p_cav_pa) * cavity
 }
+
+/// The energy a column shut in at `p_ref` and compressed by `V_s` (m3) loses when a valve
+/// opens onto an accumulator at `P` (Pa): `V_s^2 / (2 kappa) + (p_ref - P) V_s`, J, what the
+/// column held beyond the work `(P - p_atm) V_s` the accumulator receives with the oil.
+pub(crate) fn release_energy(p_strut: f64, stored: f64, kappa: f64, p_acc: f64) -> f64 {
+    let p_ref = p_strut - stored / kappa;
+    0.5 * stored * stored / kappa + (p_ref - p_acc) * stored
+}

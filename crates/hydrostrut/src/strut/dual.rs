@@ -405,7 +405,15 @@ impl StrutModel for DualStrut {
             next.cylinder.oil_stored_m3 = 0.0;
         }
         // every check passes before the state changes, so that an error leaves it as it was
-        let out = self.output(&next, input, dp, error)?;
+        let mut out = self.output(&next, input, dp, error)?;
+        if (open[0] || open[1]) && s.oil_stored_m3 != 0.0 {
+            // a valve opened on the column shut in: its excess is throttled away this step
+            let j = if open[0] { 0 } else { 1 };
+            let p_acc = 0.5 * (prev[j].gas.pressure_pa + next.branches[j].gas.pressure_pa);
+            out.release_power_w =
+                cavity::release_energy(s.p_strut_pa, s.oil_stored_m3, c.kappa_strut_m3_pa, p_acc)
+                    / dt;
+        }
         *state = next;
         Ok(out)
     }

@@ -45,6 +45,7 @@ outputs! {
     gas_internal_energy_1_j, "J", "internal energy of the gas of accumulator 1, m u(T, v) (real gas; arbitrary zero)";
     oil_energy_j, "J", "energy stored in the oil: the accumulator oil's compression sum kappa_i (P_i - p_atm)^2 / 2, the strut-side column's while every valve blocks, the cavity's (p_atm - p_c) V_c";
     cavity_m3, "m3", "volume of the cavity where the oil column has separated at the cavitation pressure (0 while the column is whole)";
+    release_power_w, "W", "power throttled away over the step in which a valve opens on a column shut in compressed: its excess energy V_s^2 / (2 kappa_s) + (p_ref - P) V_s over the step (0 otherwise)";
     p_gas_2_pa, "Pa", "gas pressure of accumulator 2, absolute";
     t_gas_2_k, "K", "gas temperature of accumulator 2";
     v_gas_2_m3, "m3", "gas volume of accumulator 2";
@@ -63,7 +64,7 @@ outputs! {
 }
 
 /// Number of output columns of a single-accumulator strut.
-pub const SINGLE_COLUMNS: usize = 21;
+pub const SINGLE_COLUMNS: usize = 22;
 
 /// Velocity below which the damping force fades to zero, m/s: `F_d = P_v v / (v^2 + v_e^2)`
 /// stays finite at rest, where the valves may still pass flow between the accumulators.

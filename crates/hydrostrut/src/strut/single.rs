@@ -143,6 +143,7 @@ impl StrutModel for SingleStrut {
         let s = state.cylinder;
         let moved = -c.area_m2 * (x - s.displacement_m);
         let prep = b.prepare(&state.branch);
+        let state_gas_p = state.branch.gas.pressure_pa;
         let open = !b.is_blocked(id);
         // everything is computed before the state changes, so that an error leaves it as it was
         let (gas, received, flow, stored, cavity, p_strut, dp) = if open {
@@ -229,6 +230,14 @@ impl StrutModel for SingleStrut {
         n.damping_current_a = id;
         n.flow_m3_s = flow;
         n.oil_received_m3 = received;
-        Ok(self.outputs(next, input, dp))
+        let mut out = self.outputs(next, input, dp);
+        if open && s.oil_stored_m3 != 0.0 {
+            // the valve opened on the column shut in: its excess is throttled away this step
+            let p_acc = 0.5 * (state_gas_p + gas.pressure_pa);
+            out.release_power_w =
+                cavity::release_energy(s.p_strut_pa, s.oil_stored_m3, c.kappa_strut_m3_pa, p_acc)
+                    / dt;
+        }
+        Ok(out)
     }
 }
