@@ -24,6 +24,22 @@ fn peak(points: &[hydrostrut_vehicle::transmissibility::Point]) -> (f64, f64) {
     (x_peak.exp(), y[1])
 }
 
+/// The physical commands that put the strut in spring `state` at the softest damping, and
+/// which valves are open.
+fn state_commands(
+    car: &hydrostrut_vehicle::quarter_car::QuarterCar<hydrostrut::strut::Strut>,
+    state: SpringState,
+) -> ([f64; 2], [bool; 2]) {
+    let cmd = [0, 1].map(|k| {
+        if state.blocks(k) {
+            car.element.command(k, car.element.blocking_current(k))
+        } else {
+            car.element.command(k, 0.0)
+        }
+    });
+    (cmd, [!state.blocks(0), !state.blocks(1)])
+}
+
 #[test]
 fn the_four_spring_states_order_the_body_frequency_as_their_rates() {
     let mut results = Vec::new();
@@ -36,14 +52,7 @@ fn the_four_spring_states_order_the_body_frequency_as_their_rates() {
         let car = common::car(&vehicle, 1e-3);
         // the static rate of the strut in this state (valves at rest: blocked ones blocked)
         let x = car.offset_m + car.ride_height_m();
-        let cmd = [0, 1].map(|k| {
-            if state.blocks(k) {
-                car.element.command(k, car.element.blocking_current(k))
-            } else {
-                car.element.command(k, 0.0)
-            }
-        });
-        let open = [!state.blocks(0), !state.blocks(1)];
+        let (cmd, open) = state_commands(&car, state);
         let (k, _) = linearise(&car.element, x, cmd, open, 0.1, 0.0).unwrap();
         // locked, the body bounces on the tyre through the oil column with a damping ratio of
         // about 0.01: a small road amplitude keeps the oil column from cavitating at resonance
@@ -236,14 +245,7 @@ fn the_linearised_rate_is_the_rate_a_sine_measures() {
         vehicle.controller.spring_state = state;
         let car = common::car(&vehicle, 1e-3);
         let x = car.offset_m + car.ride_height_m();
-        let cmd = [0, 1].map(|k| {
-            if state.blocks(k) {
-                car.element.command(k, car.element.blocking_current(k))
-            } else {
-                car.element.command(k, 0.0)
-            }
-        });
-        let open = [!state.blocks(0), !state.blocks(1)];
+        let (cmd, open) = state_commands(&car, state);
         let (k, _) = linearise(&car.element, x, cmd, open, 0.1, 0.0).unwrap();
         let measured = measured_rate(&car, cmd);
         println!(
