@@ -171,3 +171,43 @@ fn a_bad_spec_is_named() {
         );
     }
 }
+
+#[test]
+fn a_spec_that_would_lose_or_repeat_a_factor_is_refused() {
+    // before: a third value of a range was dropped silently, and a factor named twice gave
+    // duplicate columns; both ran with exit 0
+    let d = Dir::new();
+    d.write(
+        "three.toml",
+        SPEC.replace("range = [0.3, 0.5]", "range = [0.3, 0.5, 0.7]"),
+    );
+    let o = d.run(&["sweep", "--spec", "three.toml", "--out", "t.csv"]);
+    assert!(!o.status.success(), "exit 0 with a three-value range");
+    assert!(
+        stderr(&o).contains("a range is [low, high]"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!d.path().join("t.csv").exists() && !d.path().join("t.csv.journal").exists());
+    d.write(
+        "twice.toml",
+        format!("{SPEC}[[factor]]\nname = \"accumulators.split_1\"\nvalues = [0.4]\n"),
+    );
+    let o = d.run(&["sweep", "--spec", "twice.toml", "--out", "w.csv"]);
+    assert!(!o.status.success(), "exit 0 with a factor named twice");
+    assert!(stderr(&o).contains("named twice"), "{}", stderr(&o));
+}
+
+#[test]
+fn pareto_of_a_table_without_a_status_column_is_an_error_not_a_panic() {
+    // before: a panic at pareto.rs:106 (exit 101)
+    let d = Dir::new();
+    d.write(
+        "r.csv",
+        "# hydrostrut sweep d8dfbc2b0c388ec2: 2 runs, shard 0/1\n\
+         run,design,weighted_rms_m_s2,dynamic_tyre_load_ratio\n0,0,1.0,0.2\n1,1,0.9,0.3\n",
+    );
+    let o = d.run(&["sweep", "pareto", "--results", "r.csv"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("status"), "{}", stderr(&o));
+}

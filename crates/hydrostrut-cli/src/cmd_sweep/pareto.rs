@@ -76,12 +76,29 @@ fn write(results: &Path, dir: &Path) -> Result<()> {
             results.display()
         );
     };
-    let status = status_column(cols);
-    let (design, controller) = (
-        col("design").unwrap_or(1),
-        col("controller").unwrap_or(status - 1),
-    );
-    let factors: Vec<usize> = (2..col("road").unwrap_or(2)).collect();
+    // the columns a sweep writes, each required by name (a table of another shape is named,
+    // not indexed out of range)
+    let need = |name: &str| {
+        col(name).ok_or_else(|| {
+            anyhow::anyhow!(
+                "{}: no column `{name}`: not a results table of `hydrostrut sweep` (it has {})",
+                results.display(),
+                cols.join(", ")
+            )
+        })
+    };
+    let status = need("status")?;
+    debug_assert_eq!(status, status_column(cols));
+    let (design, controller, road) = (need("design")?, need("controller")?, need("road")?);
+    if let Some((run, r)) = records.iter().find(|(_, r)| r.len() != cols.len()) {
+        bail!(
+            "{}: run {run} has {} cells where the header has {} columns",
+            results.display(),
+            r.len(),
+            cols.len()
+        );
+    }
+    let factors: Vec<usize> = (2..road).collect();
     let stem = results
         .file_stem()
         .map(|s| s.to_string_lossy().to_string())

@@ -70,8 +70,8 @@ pub struct Factor {
     /// The levels.
     #[serde(default)]
     pub values: Option<Vec<f64>>,
-    /// The range `[low, high]`.
-    #[serde(default)]
+    /// The range `[low, high]` (exactly two values).
+    #[serde(default, deserialize_with = "pair")]
     pub range: Option<[f64; 2]>,
     /// Levels of a range on a grid.
     #[serde(default)]
@@ -129,7 +129,32 @@ pub struct SweepSpec {
     pub factors: Vec<Factor>,
 }
 
-/// Parses a specification; `source` names it in messages.
+/// A range of exactly two values (serde's fixed-size arrays ignore the elements past the
+/// second, so `[0, 0.3, 0.6]` would lose its last value silently).
+fn pair<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<[f64; 2]>, D::Error> {
+    let v: Option<Vec<f64>> = Option::deserialize(d)?;
+    match v {
+        None => Ok(None),
+        Some(v) if v.len() == 2 => Ok(Some([v[0], v[1]])),
+        Some(v) => Err(serde::de::Error::custom(format!(
+            "a range is [low, high], two values, not {} ({v:?}): list levels as `values`",
+            v.len()
+        ))),
+    }
+}
+
+/// Parses a specification; `source` names it in messages. A factor named twice is refused
+/// (its columns would repeat).
 pub fn parse(text: &str, source: &str) -> Result<SweepSpec, String> {
-    toml::from_str(text).map_err(|e| format!("{source}: {}", e.to_string().trim_end()))
+    let spec: SweepSpec =
+        toml::from_str(text).map_err(|e| format!("{source}: {}", e.to_string().trim_end()))?;
+    for (k, f) in spec.factors.iter().enumerate() {
+        if spec.factors[..k].iter().any(|g| g.name == f.name) {
+            return Err(format!(
+                "{source}: factor `{}` is named twice: each factor once",
+                f.name
+            ));
+        }
+    }
+    Ok(spec)
 }
