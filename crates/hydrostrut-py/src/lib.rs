@@ -188,8 +188,19 @@ pub(crate) fn array_arg(
         }
     }
     if ndim != 1 {
+        // the shape as Python writes it: (2, 501), (3,), ()
+        let shape = match shape.as_slice() {
+            [n] => format!("({n},)"),
+            dims => format!(
+                "({})",
+                dims.iter()
+                    .map(|d| d.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        };
         return Err(err(format!(
-            "{name}: expected a one-dimensional array{}, got one of shape {shape:?}",
+            "{name}: expected a one-dimensional array{}, got one of shape {shape}",
             if broadcast.is_some() {
                 " or a number"
             } else {
