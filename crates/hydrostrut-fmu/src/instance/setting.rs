@@ -60,32 +60,17 @@ impl Instance {
         self.set_value(vr, f64::from(value))
     }
 
-    /// Sets variable `vr` whatever its type (the checks of causality and phase).
+    /// Sets variable `vr` whatever its type, after [`Instance::check_set`] has passed for it
+    /// (both callers check first: the checks of type, causality and phase live in one place).
     fn set_value(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        if matches!(self.phase, Phase::Terminated | Phase::Failed) {
-            return Err("setting a variable after termination or an error".into());
-        }
         let (k, v) = self.variable(vr)?;
         let (causality, index) = (v.causality, v.index);
         self.initial = None;
-        let name = || &self.variables[k].name;
         match causality {
-            Causality::Input => {
-                self.inputs[index] = value;
-                Ok(())
-            }
-            Causality::Output => Err(format!("{} is an output and cannot be set", name())),
-            Causality::Parameter => {
-                if matches!(self.phase, Phase::Instantiated | Phase::Initialization) {
-                    self.parameters[k] = Some(value);
-                    Ok(())
-                } else {
-                    Err(format!(
-                        "parameter {} is fixed after initialisation",
-                        name()
-                    ))
-                }
-            }
+            Causality::Input => self.inputs[index] = value,
+            Causality::Parameter => self.parameters[k] = Some(value),
+            Causality::Output => unreachable!("check_set refuses outputs"),
         }
+        Ok(())
     }
 }
