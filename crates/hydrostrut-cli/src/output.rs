@@ -32,6 +32,16 @@ fn unregister(temp: &Path) {
     }
 }
 
+/// Marks `temp` for removal by the signal handler until [`unregister_temporary`].
+pub fn register_temporary(temp: &Path) {
+    register(temp);
+}
+
+/// Ends [`register_temporary`].
+pub fn unregister_temporary(temp: &Path) {
+    unregister(temp);
+}
+
 /// Removes every temporary file being written and exits with 130 on SIGINT, SIGTERM or SIGHUP.
 pub fn install_signal_cleanup() {
     let _ = ctrlc::set_handler(|| {

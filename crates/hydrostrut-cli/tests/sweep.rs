@@ -28,6 +28,18 @@ fn body(text: &str) -> Vec<&str> {
     text.lines().collect()
 }
 
+/// FNV-1a, 64 bits: the check of a journal record.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+/// A results line as the journal writes it: the record, a comma, its hash.
+fn journal_line(record: &str) -> String {
+    format!("{record},{:016x}\n", fnv1a(record.as_bytes()))
+}
+
 #[test]
 fn threads_shards_and_a_resume_give_the_same_results_bitwise() {
     let d = Dir::new();
@@ -86,14 +98,13 @@ fn threads_shards_and_a_resume_give_the_same_results_bitwise() {
     let lines = body(&one);
     let mut journal: String = lines[..2].iter().map(|l| format!("{l}\n")).collect();
     for l in lines[2..].iter().step_by(3) {
-        journal.push_str(l);
-        journal.push('\n');
+        journal.push_str(&journal_line(l));
     }
     journal.push_str("17,2,0.00027");
     d.write("r.csv.journal", journal);
     let o = d.ok(&["sweep", "--spec", "s.toml", "--out", "r.csv", "--no-pareto"]);
     assert!(
-        stderr(&o).contains("resuming: 16 runs done, 32 to go"),
+        stderr(&o).contains("16 runs done, 32 to go"),
         "{}",
         stderr(&o)
     );
@@ -138,7 +149,7 @@ fn failed_runs_are_rows_with_their_reason_and_the_front_is_written() {
                 "{}",
                 &r[col("error")]
             );
-            assert_eq!(&r[col("weighted_rms_m_s2")], "NaN");
+            assert_eq!(&r[col("weighted_rms_m_s2")], "", "no value: an empty cell");
         } else {
             assert_eq!(&r[col("status")], "ok");
             assert!(r[col("weighted_rms_m_s2")].parse::<f64>().unwrap() > 0.1);

@@ -57,6 +57,10 @@ pub enum Bound {
     Between(f64, f64),
     /// Finite and at least the value.
     AtLeast(f64),
+    /// Finite and from the first value to the second, both included.
+    Within(f64, f64),
+    /// Exactly `0` (the feature off), or from the first value to the second, both included.
+    ZeroOr(f64, f64),
 }
 
 impl Bound {
@@ -69,6 +73,8 @@ impl Bound {
             Bound::TimeConstant => v >= 0.0,
             Bound::Between(lo, hi) => v.is_finite() && v > lo && v < hi,
             Bound::AtLeast(lo) => v.is_finite() && v >= lo,
+            Bound::Within(lo, hi) => v.is_finite() && v >= lo && v <= hi,
+            Bound::ZeroOr(lo, hi) => v == 0.0 || (v.is_finite() && v >= lo && v <= hi),
         }
     }
 
@@ -83,6 +89,12 @@ impl Bound {
             Bound::Between(lo, hi) => format!("must be between {lo} and {hi} {unit}")
                 .trim_end()
                 .to_string(),
+            Bound::Within(lo, hi) => format!("must be from {lo} to {hi} {unit}")
+                .trim_end()
+                .to_string(),
+            Bound::ZeroOr(lo, hi) => format!("must be 0 or from {lo} to {hi} {unit}")
+                .trim_end()
+                .to_string(),
             Bound::AtLeast(lo) => format!("must be at least {lo} {unit}")
                 .trim_end()
                 .to_string(),
@@ -93,7 +105,8 @@ impl Bound {
     pub fn min(&self) -> Option<f64> {
         match *self {
             Bound::Positive | Bound::NonNegative | Bound::TimeConstant => Some(0.0),
-            Bound::Between(lo, _) | Bound::AtLeast(lo) => Some(lo),
+            Bound::Between(lo, _) | Bound::AtLeast(lo) | Bound::Within(lo, _) => Some(lo),
+            Bound::ZeroOr(..) => Some(0.0),
             Bound::Any => None,
         }
     }
@@ -101,7 +114,7 @@ impl Bound {
     /// The largest value allowed, if there is one (for FMI `max`).
     pub fn max(&self) -> Option<f64> {
         match *self {
-            Bound::Between(_, hi) => Some(hi),
+            Bound::Between(_, hi) | Bound::Within(_, hi) | Bound::ZeroOr(_, hi) => Some(hi),
             _ => None,
         }
     }

@@ -3,9 +3,12 @@
 //! interrupted sweep resumes, splits it into shards, merges them, and writes the results and the
 //! Pareto fronts.
 
+mod journal;
 mod merge;
 mod pareto;
 mod parquet;
+mod records;
+mod results;
 mod table;
 
 use anyhow::{bail, Result};
@@ -45,8 +48,8 @@ struct RunArgs {
     /// Run only shard K of N (runs i with i mod N = K, K from 0), as a job array does.
     #[arg(long, value_name = "K/N")]
     shard: Option<String>,
-    /// Threads (default: every core).
-    #[arg(long, default_value_t = 0)]
+    /// Threads (0, the default: every core; at most 1024, never more than runs to do).
+    #[arg(long, default_value_t = 0, value_parser = threads)]
     threads: usize,
     /// Skip the Pareto plots and table written beside the results.
     #[arg(long)]
@@ -62,9 +65,19 @@ struct BenchArgs {
     /// Simulated time of each run, s.
     #[arg(long, default_value_t = 60.0)]
     duration: f64,
-    /// Threads (default: every core).
-    #[arg(long, default_value_t = 0)]
+    /// Threads (0, the default: every core; at most 1024).
+    #[arg(long, default_value_t = 0, value_parser = threads)]
     threads: usize,
+}
+
+fn threads(text: &str) -> Result<usize, String> {
+    match text.trim().parse::<usize>() {
+        Ok(t) if t <= hydrostrut_vehicle::sweep::MAX_THREADS => Ok(t),
+        _ => Err(format!(
+            "expected a whole number of threads from 0 (every core) to {}",
+            hydrostrut_vehicle::sweep::MAX_THREADS
+        )),
+    }
 }
 
 /// The sweep of the spec at `path`, and its identity.
@@ -101,54 +114,95 @@ fn sweep(a: RunArgs) -> Result<()> {
     };
     let (sweep, id) = load(spec_path)?;
     let (k, n) = shard(&a.shard)?;
+    if k >= sweep.len() {
+        bail!(
+            "--shard {k}/{n}: the sweep has {} runs, so shard {k} has none",
+            sweep.len()
+        );
+    }
     let header = table::Header {
         id,
         runs: sweep.len(),
         shard: (k, n),
         columns: table::columns(&sweep),
     };
-    let journal = table::journal_path(out);
-    let mut done = table::read_journal(&journal, &header)?;
-    let todo: Vec<usize> = (k..sweep.len())
-        .step_by(n)
-        .filter(|i| !done.contains_key(i))
-        .collect();
-    if !done.is_empty() {
-        eprintln!("resuming: {} runs done, {} to go", done.len(), todo.len());
+    // the output first: a folder, a missing directory, a full device is an error before any run
+    let regular = results::is_regular(out);
+    let mut table = results::Results::create(out, &header)?;
+    let journal_path = if regular {
+        journal::path_beside(out)
+    } else {
+        // standard output, a device or a FIFO has no "beside": the journal of this sweep's
+        // shard lives in the temporary folder, where a rerun finds it
+        std::env::temp_dir().join(format!(
+            "hydrostrut-sweep-{id:016x}-shard-{k}-of-{n}.journal"
+        ))
+    };
+    let mut journal = journal::Journal::open(&journal_path, &header)?;
+    let todo = header.shard_runs() - journal.resumed();
+    if journal.resumed() > 0 {
+        eprintln!(
+            "resuming from {}: {} runs done, {todo} to go",
+            journal_path.display(),
+            journal.resumed()
+        );
     }
-    let mut writer = table::Journal::open(&journal, &header)?;
-    let bar = crate::progress::runs(todo.len() as u64);
+    let done = journal.done_set();
+    let bar = crate::progress::runs(todo as u64);
     let mut failure: Option<anyhow::Error> = None;
-    execute(&sweep, &todo, a.threads, |row| {
-        let record = table::record(&row);
-        if let Err(e) = writer.append(&record) {
-            failure = Some(e);
-            return false;
-        }
-        done.insert(row.run, record);
-        bar.inc(1);
-        true
-    })
+    execute(
+        &sweep,
+        (k, n),
+        |i| done.contains(i),
+        a.threads,
+        |row| {
+            if let Err(e) = journal.append(row.run, &table::record(&row)) {
+                failure = Some(e);
+                return false;
+            }
+            bar.inc(1);
+            true
+        },
+    )
     .map_err(anyhow::Error::msg)?;
     bar.finish_and_clear();
     if let Some(e) = failure {
         return Err(e);
     }
-    drop(writer);
     let status = table::status_column(&header.columns);
-    let failed = done.values().filter(|r| r[status] != "ok").count();
-    table::write_results(out, &header, done.values())?;
-    std::fs::remove_file(&journal).ok();
-    println!(
-        "{} runs ({} failed) of {} steps each: {}",
-        done.len(),
-        failed,
+    let mut failed = 0;
+    for rec in journal.records() {
+        let rec = rec?;
+        failed += usize::from(rec[status] != "ok");
+        table.push(rec)?;
+    }
+    table.commit()?;
+    let summary = format!(
+        "{} runs ({failed} failed) of {} steps each: {}",
+        journal.count(),
         sweep.steps_per_run(),
         out.display()
     );
-    if !a.no_pareto && n == 1 {
-        pareto::write_beside(out)?;
+    if out.as_os_str() == "-" {
+        eprintln!("{summary}");
+    } else {
+        println!("{summary}");
     }
+    if !a.no_pareto && n == 1 {
+        if regular {
+            pareto::write_from(
+                &header,
+                || Ok(journal.records()),
+                &journal_path.display().to_string(),
+                &pareto::stem(out),
+                &pareto::dir_beside(out),
+            )?;
+        } else {
+            eprintln!("no Pareto plots for {}: not a file to write beside (run `hydrostrut sweep pareto --results FILE` on a saved copy)", out.display());
+        }
+    }
+    // only now: a rerun after an interruption anywhere above finds every run done
+    journal.remove();
     Ok(())
 }
 
@@ -166,13 +220,18 @@ fn bench(b: BenchArgs) -> Result<()> {
     std::fs::write(&path, &text)?;
     let (sweep, _) = load(&path)?;
     std::fs::remove_dir_all(&dir).ok();
-    let all: Vec<usize> = (0..sweep.len()).collect();
     let start = std::time::Instant::now();
     let mut failed = 0;
-    execute(&sweep, &all, b.threads, |r| {
-        failed += usize::from(r.error.is_some());
-        true
-    })
+    execute(
+        &sweep,
+        (0, 1),
+        |_| false,
+        b.threads,
+        |r| {
+            failed += usize::from(r.error.is_some());
+            true
+        },
+    )
     .map_err(anyhow::Error::msg)?;
     let s = start.elapsed().as_secs_f64();
     let threads = if b.threads == 0 {

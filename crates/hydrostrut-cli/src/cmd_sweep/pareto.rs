@@ -4,7 +4,8 @@
 //! travel RMS, both minimised. Plots of every design with the front drawn through the
 //! non-dominated ones, and a table of them.
 
-use super::table::{read_records, status_column};
+use super::records::open;
+use super::table::{status_column, Header};
 use crate::output::OutputFile;
 use crate::plot::{line_plot, Series};
 use anyhow::{bail, Result};
@@ -36,20 +37,27 @@ pub fn run(a: ParetoArgs) -> Result<()> {
     write(&a.results, &out)
 }
 
-/// The Pareto plots and table beside `results`.
-pub fn write_beside(results: &Path) -> Result<()> {
-    let dir = results
+/// The folder beside `results`.
+pub fn dir_beside(results: &Path) -> PathBuf {
+    results
         .parent()
         .filter(|d| !d.as_os_str().is_empty())
         .map(Path::to_path_buf)
-        .unwrap_or_else(|| PathBuf::from("."));
-    write(results, &dir)
+        .unwrap_or_else(|| PathBuf::from("."))
 }
 
-/// A design's runs: its factor values, the sums of both objectives, the runs summed, and
-/// whether every run succeeded.
+/// The name the plots and tables of `results` start with.
+pub fn stem(results: &Path) -> String {
+    results
+        .file_stem()
+        .map(|s| s.to_string_lossy().to_string())
+        .unwrap_or_else(|| "results".into())
+}
+
+/// A design's runs (with one controller): the sums of both objectives, the runs summed, and
+/// whether every run succeeded. Its factors are read again for the designs on the front only,
+/// so that memory grows with the designs by a few words each.
 struct Group {
-    factors: Vec<String>,
     x: f64,
     y: f64,
     runs: usize,
@@ -67,22 +75,40 @@ const OTHERS: [(&str, &str, &str); 2] = [
 ];
 
 fn write(results: &Path, dir: &Path) -> Result<()> {
-    let (header, records) = read_records(results)?;
+    let header = open(results)?.header().clone();
+    write_from(
+        &header,
+        || Ok(open(results)?.map(|r| r.map(|(_, rec)| rec))),
+        &results.display().to_string(),
+        &stem(results),
+        dir,
+    )
+}
+
+/// The Pareto plots and tables of the records `pass` gives (in run order, every time it is
+/// called: two passes an objective) of a table with `header`, named `stem`, into `dir`.
+pub fn write_from<I, F>(
+    header: &Header,
+    mut pass: F,
+    source: &str,
+    stem: &str,
+    dir: &Path,
+) -> Result<()>
+where
+    I: Iterator<Item = Result<Vec<String>>>,
+    F: FnMut() -> Result<I>,
+{
     let cols = &header.columns;
     let col = |name: &str| cols.iter().position(|c| c == name);
     let Some(cx) = col(COMFORT) else {
-        bail!(
-            "{}: no column {COMFORT}: keep it among the spec's metrics for a Pareto front",
-            results.display()
-        );
+        bail!("{source}: no column {COMFORT}: keep it among the spec's metrics for a Pareto front");
     };
     // the columns a sweep writes, each required by name (a table of another shape is named,
     // not indexed out of range)
     let need = |name: &str| {
         col(name).ok_or_else(|| {
             anyhow::anyhow!(
-                "{}: no column `{name}`: not a results table of `hydrostrut sweep` (it has {})",
-                results.display(),
+                "{source}: no column `{name}`: not a results table of `hydrostrut sweep` (it has {})",
                 cols.join(", ")
             )
         })
@@ -90,27 +116,23 @@ fn write(results: &Path, dir: &Path) -> Result<()> {
     let status = need("status")?;
     debug_assert_eq!(status, status_column(cols));
     let (design, controller, road) = (need("design")?, need("controller")?, need("road")?);
-    if let Some((run, r)) = records.iter().find(|(_, r)| r.len() != cols.len()) {
-        bail!(
-            "{}: run {run} has {} cells where the header has {} columns",
-            results.display(),
-            r.len(),
-            cols.len()
-        );
-    }
     let factors: Vec<usize> = (2..road).collect();
-    let stem = results
-        .file_stem()
-        .map(|s| s.to_string_lossy().to_string())
-        .unwrap_or_else(|| "results".into());
     for (name, short, label) in OTHERS {
         let Some(cy) = col(name) else { continue };
         // mean of both objectives per design and controller over its runs
-        let mut groups: BTreeMap<(usize, String), Group> = BTreeMap::new();
-        for r in records.values() {
+        let mut controllers: Vec<String> = Vec::new();
+        let mut groups: BTreeMap<(usize, usize), Group> = BTreeMap::new();
+        for r in pass()? {
+            let r = r?;
             let d: usize = r[design].parse().unwrap_or(usize::MAX);
-            let e = groups.entry((d, r[controller].clone())).or_insert(Group {
-                factors: factors.iter().map(|&k| r[k].clone()).collect(),
+            let c = match controllers.iter().position(|c| *c == r[controller]) {
+                Some(c) => c,
+                None => {
+                    controllers.push(r[controller].clone());
+                    controllers.len() - 1
+                }
+            };
+            let e = groups.entry((d, c)).or_insert(Group {
                 x: 0.0,
                 y: 0.0,
                 runs: 0,
@@ -128,11 +150,10 @@ fn write(results: &Path, dir: &Path) -> Result<()> {
                 e.runs += 1;
             }
         }
-        let keys: Vec<_> = groups.keys().cloned().collect();
-        let pts: Vec<(f64, f64)> = keys
-            .iter()
-            .map(|k| {
-                let g = &groups[k];
+        let keys: Vec<(usize, usize)> = groups.keys().copied().collect();
+        let pts: Vec<(f64, f64)> = groups
+            .values()
+            .map(|g| {
                 if g.all_ok && g.runs > 0 {
                     (g.x / g.runs as f64, g.y / g.runs as f64)
                 } else {
@@ -146,7 +167,7 @@ fn write(results: &Path, dir: &Path) -> Result<()> {
         let mut by_controller: BTreeMap<String, Vec<(f64, f64)>> = BTreeMap::new();
         for (k, p) in keys.iter().zip(&pts) {
             if p.0.is_finite() {
-                let v = by_controller.entry(k.1.clone()).or_default();
+                let v = by_controller.entry(controllers[k.1].clone()).or_default();
                 v.push(*p);
                 v.push((f64::NAN, f64::NAN)); // one dot each
             }
@@ -196,6 +217,23 @@ fn write(results: &Path, dir: &Path) -> Result<()> {
             format!("mean_{name}"),
             "runs".into(),
         ]);
+        // the factors of the designs on the front, read again
+        let mut on_front: BTreeMap<(usize, usize), Option<Vec<String>>> = keys
+            .iter()
+            .zip(&on)
+            .filter(|(_, o)| **o)
+            .map(|(k, _)| (*k, None))
+            .collect();
+        for r in pass()? {
+            let r = r?;
+            let d: usize = r[design].parse().unwrap_or(usize::MAX);
+            let Some(c) = controllers.iter().position(|c| *c == r[controller]) else {
+                continue;
+            };
+            if let Some(slot @ None) = on_front.get_mut(&(d, c)) {
+                *slot = Some(factors.iter().map(|&k| r[k].clone()).collect());
+            }
+        }
         let mut rows: Vec<Vec<String>> = Vec::new();
         for ((k, g), (p, o)) in keys
             .iter()
@@ -203,8 +241,8 @@ fn write(results: &Path, dir: &Path) -> Result<()> {
             .zip(pts.iter().zip(&on))
         {
             if *o {
-                let mut row = vec![k.0.to_string(), k.1.clone()];
-                row.extend(g.factors.iter().cloned());
+                let mut row = vec![k.0.to_string(), controllers[k.1].clone()];
+                row.extend(on_front[k].iter().flatten().cloned());
                 row.extend([p.0.to_string(), p.1.to_string(), g.runs.to_string()]);
                 rows.push(row);
             }

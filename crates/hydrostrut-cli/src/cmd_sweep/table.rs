@@ -1,15 +1,38 @@
 //! The results table of a sweep: a comment line with the sweep's identity, run count and shard,
 //! a header, one CSV record per run (numbers as the shortest text that reads back to the same
-//! value); the journal that a running sweep appends to (and a resumed one reads), and the
-//! results written in run order.
+//! value, an empty cell where a failed run has none), and the checks every record read back
+//! passes: its length, its run (in range, in this shard, after the one before) and its numbers.
 
 use crate::number::Row;
-use crate::output::OutputFile;
-use anyhow::{bail, Context, Result};
-use hydrostrut_vehicle::sweep::{Sweep, SweepRow};
-use std::collections::BTreeMap;
-use std::io::Write;
-use std::path::{Path, PathBuf};
+use anyhow::{bail, Result};
+use hydrostrut_vehicle::sweep::{runner::MAX_RUNS, Sweep, SweepRow};
+
+/// The columns holding text.
+pub const TEXT: [&str; 4] = ["road", "controller", "status", "error"];
+/// The columns holding whole numbers.
+pub const INTEGER: [&str; 3] = ["run", "design", "seed"];
+
+/// What a column holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// Text.
+    Text,
+    /// A whole number (never empty).
+    Integer,
+    /// A number, or empty where a failed run has none.
+    Number,
+}
+
+/// What the column `name` holds.
+pub fn kind(name: &str) -> Kind {
+    if TEXT.contains(&name) {
+        Kind::Text
+    } else if INTEGER.contains(&name) {
+        Kind::Integer
+    } else {
+        Kind::Number
+    }
+}
 
 /// What identifies a results file.
 #[derive(Debug, Clone, PartialEq)]
@@ -25,14 +48,23 @@ pub struct Header {
 }
 
 impl Header {
-    fn comment(&self) -> String {
+    /// The first line of a results file.
+    pub fn comment(&self) -> String {
         format!(
             "# hydrostrut sweep {:016x}: {} runs, shard {}/{}",
             self.id, self.runs, self.shard.0, self.shard.1
         )
     }
 
-    /// The header of `text`'s first two lines.
+    /// The runs of this shard (counted, never allocated by).
+    pub fn shard_runs(&self) -> usize {
+        let (k, n) = self.shard;
+        self.runs.saturating_sub(k).div_ceil(n)
+    }
+
+    /// The header of `text`'s first two lines, checked: a shard `K/N` with `K < N`, at most
+    /// [`MAX_RUNS`] runs, the columns of a sweep (`run` first, `status` among them, none empty
+    /// or twice).
     pub fn parse(first: &str, second: &str, source: &str) -> Result<Self> {
         let bad = || {
             anyhow::anyhow!("{source}: not a hydrostrut sweep file (its first line is `{first}`)")
@@ -41,13 +73,93 @@ impl Header {
         let (id, rest) = rest.split_once(": ").ok_or_else(bad)?;
         let (runs, shard) = rest.split_once(" runs, shard ").ok_or_else(bad)?;
         let (k, n) = shard.split_once('/').ok_or_else(bad)?;
-        Ok(Self {
+        let h = Self {
             id: u64::from_str_radix(id, 16).map_err(|_| bad())?,
             runs: runs.parse().map_err(|_| bad())?,
             shard: (k.parse().map_err(|_| bad())?, n.parse().map_err(|_| bad())?),
             columns: second.split(',').map(String::from).collect(),
-        })
+        };
+        h.check(source)?;
+        Ok(h)
     }
+
+    /// Checks the claims of a header read from `source` before anything is sized by them.
+    pub fn check(&self, source: &str) -> Result<()> {
+        let (k, n) = self.shard;
+        if n == 0 || k >= n {
+            bail!("{source}: shard {k}/{n} in its header: expected K/N with 0 <= K < N");
+        }
+        if self.runs == 0 || self.runs > MAX_RUNS {
+            bail!(
+                "{source}: {} runs in its header: a sweep has 1 to {MAX_RUNS}",
+                self.runs
+            );
+        }
+        let c = &self.columns;
+        if c.first().map(String::as_str) != Some("run") || !c.iter().any(|x| x == "status") {
+            bail!("{source}: its columns are not a sweep's (`run` first, `status` among them)");
+        }
+        if let Some((i, x)) = c
+            .iter()
+            .enumerate()
+            .find(|(i, x)| x.is_empty() || c[..*i].contains(x))
+        {
+            bail!("{source}: column {} (`{x}`) is empty or named twice", i + 1);
+        }
+        Ok(())
+    }
+
+    /// Checks one record of this table: as many cells as columns, its run in range, in this
+    /// shard and after `last` (the rows are in run order), every number a number. `row` is
+    /// its line (1-based) or position in `source`.
+    pub fn check_record(
+        &self,
+        rec: &[String],
+        last: Option<usize>,
+        source: &str,
+        row: usize,
+    ) -> Result<usize> {
+        if rec.len() != self.columns.len() {
+            bail!(
+                "{source}, row {row}: {} cells where the header has {} columns",
+                rec.len(),
+                self.columns.len()
+            );
+        }
+        let run: usize = rec[0]
+            .parse()
+            .map_err(|_| anyhow::anyhow!("{source}, row {row}: run `{}` is not a run", rec[0]))?;
+        let (k, n) = self.shard;
+        if run >= self.runs || run % n != k {
+            bail!(
+                "{source}, row {row}: run {run} is not a run of shard {k}/{n} of a sweep of {} runs",
+                self.runs
+            );
+        }
+        if last.is_some_and(|l| run <= l) {
+            bail!(
+                "{source}, row {row}: run {run} after run {} (rows are in run order, each once)",
+                last.unwrap_or(0)
+            );
+        }
+        check_cells(&self.columns, rec).map_err(|e| anyhow::anyhow!("{source}, row {row}: {e}"))?;
+        Ok(run)
+    }
+}
+
+/// Every cell of `rec` of the kind its column holds.
+pub fn check_cells(columns: &[String], rec: &[String]) -> Result<()> {
+    for (c, x) in columns.iter().zip(rec) {
+        let ok = match kind(c) {
+            Kind::Text => true,
+            Kind::Integer => x.parse::<i64>().is_ok(),
+            Kind::Number => x.is_empty() || x.parse::<f64>().is_ok(),
+        };
+        if !ok {
+            bail!("column {c} holds `{x}`, not a number");
+        }
+    }
+    Ok(())
 }
 
 /// The column names of a sweep's rows.
@@ -55,15 +167,19 @@ pub fn columns(s: &Sweep) -> Vec<String> {
     s.columns()
 }
 
-/// A number as the shortest text that reads back to it.
+/// A number as the shortest text that reads back to it; empty for a value a run does not have
+/// (NaN).
 pub fn num(v: f64) -> String {
+    if v.is_nan() {
+        return String::new();
+    }
     let mut r = Row::new(1);
     r.push(v);
     let line = r.line();
     String::from_utf8_lossy(&line[..line.len() - 1]).into_owned()
 }
 
-/// One run as text fields.
+/// One run as text fields (an error's line breaks as spaces: one record, one line).
 pub fn record(r: &SweepRow) -> Vec<String> {
     let mut f = vec![r.run.to_string(), r.design.to_string()];
     f.extend(r.factors.iter().map(|&x| num(x)));
@@ -72,7 +188,12 @@ pub fn record(r: &SweepRow) -> Vec<String> {
     f.push(r.seed.to_string());
     f.push(r.controller.clone());
     f.push(if r.error.is_some() { "failed" } else { "ok" }.into());
-    f.push(r.error.clone().unwrap_or_default());
+    f.push(
+        r.error
+            .as_deref()
+            .unwrap_or_default()
+            .replace(['\n', '\r'], " "),
+    );
     f.extend(r.charge_pressure_pa.iter().map(|&x| num(x)));
     f.extend(r.metrics.iter().map(|&x| num(x)));
     f
@@ -86,69 +207,8 @@ pub fn status_column(columns: &[String]) -> usize {
         .unwrap_or(columns.len())
 }
 
-/// Where a sweep writing `out` keeps its journal.
-pub fn journal_path(out: &Path) -> PathBuf {
-    let mut p = out.as_os_str().to_owned();
-    p.push(".journal");
-    PathBuf::from(p)
-}
-
-/// The records of a results file (CSV, or Parquet by its extension), by run index.
-pub fn read_records(path: &Path) -> Result<(Header, BTreeMap<usize, Vec<String>>)> {
-    if super::parquet::is_parquet(path) {
-        return super::parquet::read(path);
-    }
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("{}: cannot read", path.display()))?;
-    let source = path.display().to_string();
-    let mut lines = text.splitn(3, '\n');
-    let (first, second) = (lines.next().unwrap_or(""), lines.next().unwrap_or(""));
-    let header = Header::parse(first, second, &source)?;
-    let body = lines.next().unwrap_or("");
-    let mut reader = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .flexible(false)
-        .from_reader(body.as_bytes());
-    let mut out = BTreeMap::new();
-    for (k, rec) in reader.records().enumerate() {
-        let rec = match rec {
-            Ok(r) => r,
-            // a journal cut off mid-record by an interruption: its last, partial line is dropped
-            Err(_) => break,
-        };
-        if rec.len() != header.columns.len() {
-            break;
-        }
-        let run: usize = rec[0]
-            .parse()
-            .with_context(|| format!("{source}: row {} has run `{}`", k + 3, &rec[0]))?;
-        out.insert(run, rec.iter().map(String::from).collect());
-    }
-    Ok((header, out))
-}
-
-/// The runs a journal holds for this sweep (none when there is no journal).
-pub fn read_journal(path: &Path, header: &Header) -> Result<BTreeMap<usize, Vec<String>>> {
-    if !path.exists() {
-        return Ok(BTreeMap::new());
-    }
-    let (h, records) = read_records(path)?;
-    if h != *header {
-        bail!(
-            "{}: the journal of another sweep (or shard); remove it to start afresh",
-            path.display()
-        );
-    }
-    Ok(records)
-}
-
-/// A journal open for appending, each record flushed as it comes.
-pub struct Journal {
-    file: std::fs::File,
-    name: String,
-}
-
-fn csv_line(fields: &[String]) -> Result<Vec<u8>> {
+/// One CSV record, its line ended.
+pub fn csv_line(fields: &[String]) -> Result<Vec<u8>> {
     let mut w = csv::WriterBuilder::new()
         .has_headers(false)
         .from_writer(Vec::new());
@@ -156,49 +216,15 @@ fn csv_line(fields: &[String]) -> Result<Vec<u8>> {
     w.into_inner().map_err(|e| anyhow::anyhow!("{e}"))
 }
 
-impl Journal {
-    /// Opens (or creates, with the header) the journal at `path`.
-    pub fn open(path: &Path, header: &Header) -> Result<Self> {
-        let fresh = !path.exists();
-        let mut file = std::fs::OpenOptions::new()
-            .create(true)
-            .append(true)
-            .open(path)
-            .with_context(|| format!("{}: cannot open the journal", path.display()))?;
-        if fresh {
-            writeln!(file, "{}", header.comment())?;
-            writeln!(file, "{}", header.columns.join(","))?;
-        }
-        Ok(Self {
-            file,
-            name: path.display().to_string(),
-        })
+/// The fields of one CSV line (without its line end).
+pub fn csv_fields(line: &[u8]) -> Result<Vec<String>> {
+    let mut r = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(line);
+    match r.records().next() {
+        Some(Ok(rec)) => Ok(rec.iter().map(String::from).collect()),
+        Some(Err(e)) => bail!("{e}"),
+        None => Ok(vec![String::new()]),
     }
-
-    /// Appends one record.
-    pub fn append(&mut self, record: &[String]) -> Result<()> {
-        self.file
-            .write_all(&csv_line(record)?)
-            .with_context(|| format!("{}: cannot write", self.name))
-    }
-}
-
-/// Writes the records in run order to `out` (beside it, then renamed into place): Parquet when
-/// its name ends in `.parquet`, else CSV.
-pub fn write_results<'a>(
-    out: &Path,
-    header: &Header,
-    records: impl Iterator<Item = &'a Vec<String>>,
-) -> Result<()> {
-    if super::parquet::is_parquet(out) {
-        return super::parquet::write(out, header, records);
-    }
-    let mut f = OutputFile::create(out)?;
-    let w = f.writer();
-    writeln!(w, "{}", header.comment())?;
-    writeln!(w, "{}", header.columns.join(","))?;
-    for r in records {
-        w.write_all(&csv_line(r)?)?;
-    }
-    f.commit()
 }

@@ -53,8 +53,9 @@ impl Controller {
                 ControlParams::KEYS.high_current_a
             )));
         }
-        let every = ((1.0 / (params.rate_hz * dt)).round() as usize).max(1);
-        let delay = (params.delay_s / dt).round() as usize;
+        let every = (((1.0 / (params.rate_hz * dt)).round().min(1e12)) as usize).max(1);
+        // bounded by the table (delay_s at most 1 s); clamped so that no value overflows
+        let delay = (params.delay_s / dt).round().clamp(0.0, 1e7) as usize;
         Ok(Self {
             params,
             every,

@@ -103,11 +103,11 @@ hydrostrut::parameters! {
             "control law: passive, fail_safe, skyhook, skyhook_on_off, groundhook, hybrid, add (acceleration-driven damper), switch (4S4 ride/handling)",
             "passive: fixed currents";
         /// Sample rate of the controller.
-        rate_hz: f64 = 500.0, "Hz", Bound::Positive,
+        rate_hz: f64 = 500.0, "Hz", Bound::Within(0.01, 1e6),
             "sample rate of the controller (rounded to a whole number of time steps)",
             "assumption: 500 Hz, a typical semi-active ECU";
         /// Delay from a sample to its command reaching the valves.
-        delay_s: f64 = 0.002, "s", Bound::NonNegative,
+        delay_s: f64 = 0.002, "s", Bound::Within(0.0, 1.0),
             "delay from a sample to its command reaching the valve drivers (rounded to time steps)",
             "assumption: one sample of computation and communication";
         /// Spring state (every law but `switch` and `fail_safe`).
@@ -115,32 +115,32 @@ hydrostrut::parameters! {
             "spring state: both, accumulator1, accumulator2, locked",
             "both accumulators: the 4S4's soft ride spring";
         /// Damping current of the passive law, and the low current of the others.
-        low_current_a: f64 = 0.0, "A", Bound::NonNegative,
+        low_current_a: f64 = 0.0, "A", Bound::Within(0.0, 100.0),
             "damping current of the passive law, the low state of the on-off laws and the ride mode of the switch; the least the tracking laws command",
             "0 A: the lowest damping";
         /// High damping current of the on-off laws, the switch's handling mode, and the most the
         /// tracking laws command.
-        high_current_a: f64 = 1.2, "A", Bound::NonNegative,
+        high_current_a: f64 = 1.2, "A", Bound::Within(0.0, 100.0),
             "high damping current of the on-off laws and the switch's handling mode; the most the tracking laws command (at most the map's highest current)",
             "1.2 A: the highest characterised current of the default map";
         /// Skyhook reference damping `c_sky`.
-        sky_n_s_m: f64 = 4000.0, "N s/m", Bound::NonNegative,
+        sky_n_s_m: f64 = 4000.0, "N s/m", Bound::Within(0.0, 1e7),
             "skyhook damping on the body's absolute velocity (at the wheel)",
             "assumption: about critical damping of 570 kg on its 1.2 Hz spring is 8.6 kN s/m; half of it";
         /// Groundhook reference damping `c_gnd`.
-        ground_n_s_m: f64 = 2000.0, "N s/m", Bound::NonNegative,
+        ground_n_s_m: f64 = 2000.0, "N s/m", Bound::Within(0.0, 1e7),
             "groundhook damping on the wheel's absolute velocity (at the wheel)",
             "assumption";
         /// Hybrid weight `alpha` of skyhook against groundhook.
-        hybrid_alpha: f64 = 0.5, "-", Bound::Between(-1e-12, 1.0 + 1e-12),
+        hybrid_alpha: f64 = 0.5, "-", Bound::Within(0.0, 1.0),
             "weight of skyhook in the hybrid law (1: skyhook, 0: groundhook)",
             "Ahmadian's hybrid control, an even mix";
         /// Handling indicator above which the switch goes to handling mode.
-        handling_on: f64 = 3.0, "-", Bound::Any,
+        handling_on: f64 = 3.0, "-", Bound::Within(-1e9, 1e9),
             "switch: handling mode when |signal| rises above this (lateral acceleration in m/s2, for example)",
             "assumption: 0.3 g lateral acceleration";
         /// Handling indicator below which the switch returns to ride mode.
-        handling_off: f64 = 2.0, "-", Bound::Any,
+        handling_off: f64 = 2.0, "-", Bound::Within(-1e9, 1e9),
             "switch: ride mode again when |signal| falls below this (hysteresis; at most handling_on)",
             "assumption: 0.2 g";
         /// Spring state of the switch's handling mode.

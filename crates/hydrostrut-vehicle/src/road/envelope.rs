@@ -85,20 +85,28 @@ pub struct Tabulated {
 }
 
 impl Tabulated {
-    /// `profile` from 0 to `length_m` on a grid of at most `dx_m`.
-    pub fn new(profile: &dyn Profile, length_m: f64, dx_m: f64) -> Self {
-        let n = ((length_m / dx_m).ceil() as usize).max(1);
+    /// `profile` from 0 to `length_m` on a grid of at most `dx_m` (at most [`MAX_SAMPLES`]).
+    pub fn new(profile: &dyn Profile, length_m: f64, dx_m: f64) -> Result<Self, RoadError> {
+        let n = samples(length_m, dx_m, "the tabulated road")?;
         let dx = length_m / n as f64;
         let (z, dz) = (0..=n).map(|k| profile.at(k as f64 * dx)).unzip();
-        Self { dx, z, dz }
+        Ok(Self { dx, z, dz })
     }
 
     /// `profile` averaged over `contact_length_m` (positive), from 0 to `length_m` (see the
     /// module docs).
-    pub fn enveloped(profile: &dyn Profile, contact_length_m: f64, length_m: f64) -> Self {
+    pub fn enveloped(
+        profile: &dyn Profile,
+        contact_length_m: f64,
+        length_m: f64,
+    ) -> Result<Self, RoadError> {
         const HALF: usize = 8;
         let h = contact_length_m / (2 * HALF) as f64;
-        let n = ((length_m / h).ceil() as usize).max(1);
+        let n = samples(
+            length_m,
+            h,
+            "the enveloped road (tyre contact_length_m / 16)",
+        )?;
         // samples from -L/2 to length + L/2
         let (zs, ds): (Vec<f64>, Vec<f64>) = (0..=n + 2 * HALF)
             .map(|k| profile.at((k as f64 - HALF as f64) * h))
@@ -117,7 +125,26 @@ impl Tabulated {
                 )
             })
             .unzip();
-        Self { dx: h, z, dz }
+        Ok(Self { dx: h, z, dz })
+    }
+}
+
+/// The most samples a tabulated road holds (two arrays of them: 800 MB).
+pub const MAX_SAMPLES: f64 = 5e7;
+
+/// Intervals of `length_m` on a grid of `dx_m`, counted as a float before any allocation.
+fn samples(length_m: f64, dx_m: f64, what: &str) -> Result<usize, RoadError> {
+    let n = (length_m / dx_m).ceil();
+    if n.is_finite() && n <= MAX_SAMPLES && dx_m > 0.0 {
+        Ok((n as usize).max(1))
+    } else {
+        Err(RoadError::Invalid {
+            name: format!("{what}: its length"),
+            value: length_m,
+            reason: format!(
+                "m on a grid of {dx_m} m gives {n:e} samples, at most {MAX_SAMPLES:e}: shorten the run or lengthen the contact"
+            ),
+        })
     }
 }
 
@@ -155,7 +182,7 @@ mod tests {
         let road = crate::road::RandomRoad::iso('C', 2.0, 60.0, 0.02, 2.83, 3).unwrap();
         let e = Enveloped::new(Box::new(road), 0.2).unwrap();
         let road = crate::road::RandomRoad::iso('C', 2.0, 60.0, 0.02, 2.83, 3).unwrap();
-        let t = Tabulated::enveloped(&road, 0.2, 50.0);
+        let t = Tabulated::enveloped(&road, 0.2, 50.0).unwrap();
         let (mut worst_z, mut worst_d, mut scale_z, mut scale_d) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
         for k in 0..5000 {
             let s = 0.37 + k as f64 * 0.0099;

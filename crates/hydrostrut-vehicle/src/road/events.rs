@@ -10,7 +10,7 @@
 //! ramps), so the road's rate `V dz/ds` stays finite; a tyre envelopes sharper edges
 //! ([`super::Enveloped`]).
 
-use super::{positive, Profile, RoadError};
+use super::{Profile, RoadError};
 use std::f64::consts::PI;
 
 /// The shape of an event.
@@ -93,24 +93,23 @@ impl Event {
 pub struct Events(Vec<Event>);
 
 impl Events {
-    /// The events, each checked: finite start at or after 0, finite height, positive length.
+    /// The events, each checked: start 0 to 1e7 m, height -2 to 2 m, length 1 mm to 10 km.
     pub fn new(events: Vec<Event>) -> Result<Self, RoadError> {
         for (k, e) in events.iter().enumerate() {
             let n = |what: &str| format!("event {} {what}", k + 1);
-            positive(&n("length_m"), e.length_m)?;
-            if !(e.start_m.is_finite() && e.start_m >= 0.0) {
-                return Err(RoadError::Invalid {
-                    name: n("start_m"),
-                    value: e.start_m,
-                    reason: "must be finite and at least 0".into(),
-                });
-            }
-            if !e.height_m.is_finite() {
-                return Err(RoadError::Invalid {
-                    name: n("height_m"),
-                    value: e.height_m,
-                    reason: "must be finite".into(),
-                });
+            // bounds of a road's features, so that no event makes a height or slope overflow
+            for (what, v, lo, hi) in [
+                ("start_m", e.start_m, 0.0, 1e7),
+                ("height_m", e.height_m, -2.0, 2.0),
+                ("length_m", e.length_m, 1e-3, 1e4),
+            ] {
+                if !(v.is_finite() && v >= lo && v <= hi) {
+                    return Err(RoadError::Invalid {
+                        name: n(what),
+                        value: v,
+                        reason: format!("must be from {lo} to {hi} m"),
+                    });
+                }
             }
         }
         Ok(Self(events))

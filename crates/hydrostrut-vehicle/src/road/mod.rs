@@ -19,7 +19,7 @@ mod random;
 mod recorded;
 pub mod spec;
 
-pub use envelope::{Enveloped, Tabulated};
+pub use envelope::{Enveloped, Tabulated, MAX_SAMPLES};
 pub use events::{Event, EventKind, Events};
 pub use random::RandomRoad;
 pub use recorded::RecordedRoad;

@@ -134,7 +134,7 @@ pub fn build(
             profile.as_ref(),
             contact_length_m,
             driven,
-        ));
+        )?);
     }
     Drive::new(profile, speed_m_s)
 }

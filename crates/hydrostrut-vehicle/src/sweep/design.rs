@@ -6,8 +6,20 @@
 use super::spec::{DesignKind, DesignSection, Factor};
 use hydrostrut::input::road::SplitMix64;
 
-/// The levels of a factor on a grid.
+/// The most design points (of a grid or a hypercube).
+pub const MAX_POINTS: usize = 1_000_000;
+
+/// The most factors of a sweep.
+pub const MAX_FACTORS: usize = 64;
+
+/// The levels of a factor on a grid (at most [`MAX_POINTS`], counted before allocating).
 pub fn levels(f: &Factor) -> Result<Vec<f64>, String> {
+    if let Some(n) = f.steps.filter(|&n| n > MAX_POINTS) {
+        return Err(format!(
+            "factor {}: steps = {n}, at most {MAX_POINTS}",
+            f.name
+        ));
+    }
     match (&f.values, f.range, f.steps) {
         (Some(v), None, None) if !v.is_empty() => Ok(v.clone()),
         (None, Some([lo, hi]), Some(n)) if n >= 1 => Ok((0..n)
@@ -36,8 +48,61 @@ fn along(f: &Factor, lo: f64, hi: f64, u: f64) -> f64 {
     }
 }
 
-/// The design: one row of factor values per point.
-pub fn design(section: &DesignSection, factors: &[Factor]) -> Result<Vec<Vec<f64>>, String> {
+/// The points of a design: a grid's levels (its points made from the index, the first factor
+/// slowest), or a hypercube's table.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Design {
+    /// Every combination of each factor's levels.
+    Grid(Vec<Vec<f64>>),
+    /// Rows of `factors` values, one per point.
+    Table {
+        /// Points.
+        points: usize,
+        /// Values per point.
+        factors: usize,
+        /// The points, row after row.
+        values: Vec<f64>,
+    },
+}
+
+impl Design {
+    /// Number of points.
+    pub fn len(&self) -> usize {
+        match self {
+            // checked when the grid was made
+            Design::Grid(levels) => levels.iter().map(Vec::len).product(),
+            Design::Table { points, .. } => *points,
+        }
+    }
+
+    /// Whether there are no points.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The factors' values at point `i` (`i < len()`).
+    pub fn point(&self, mut i: usize) -> Vec<f64> {
+        match self {
+            Design::Grid(levels) => {
+                let mut row = vec![0.0; levels.len()];
+                for (k, l) in levels.iter().enumerate().rev() {
+                    row[k] = l[i % l.len()];
+                    i /= l.len();
+                }
+                row
+            }
+            Design::Table {
+                factors, values, ..
+            } => values[i * factors..(i + 1) * factors].to_vec(),
+        }
+    }
+}
+
+/// The design of `factors` (at most [`MAX_FACTORS`], [`MAX_POINTS`] points).
+pub fn design(section: &DesignSection, factors: &[Factor]) -> Result<Design, String> {
+    if factors.len() > MAX_FACTORS {
+        return Err(format!("{} factors: at most {MAX_FACTORS}", factors.len()));
+    }
     for f in factors {
         if let Some([lo, hi]) = f.range {
             if !(lo.is_finite() && hi.is_finite() && lo <= hi) || (f.log && lo <= 0.0) {
@@ -56,30 +121,27 @@ pub fn design(section: &DesignSection, factors: &[Factor]) -> Result<Vec<Vec<f64
     match section.kind {
         DesignKind::Grid => {
             let levels: Vec<Vec<f64>> = factors.iter().map(levels).collect::<Result<_, _>>()?;
-            let total: usize = levels.iter().map(Vec::len).product();
-            if total > 10_000_000 {
-                return Err(format!("the grid has {total} points, at most 1e7"));
+            let total = levels.iter().try_fold(1usize, |t, l| {
+                t.checked_mul(l.len()).filter(|&t| t <= MAX_POINTS)
+            });
+            if total.is_none() {
+                let points: f64 = levels.iter().map(|l| l.len() as f64).product();
+                return Err(format!(
+                    "the grid has {points:e} points, at most {MAX_POINTS}: fewer levels, or a Latin hypercube"
+                ));
             }
-            Ok((0..total)
-                .map(|mut i| {
-                    let mut row = vec![0.0; levels.len()];
-                    for (k, l) in levels.iter().enumerate().rev() {
-                        row[k] = l[i % l.len()];
-                        i /= l.len();
-                    }
-                    row
-                })
-                .collect())
+            Ok(Design::Grid(levels))
         }
         DesignKind::Lhs => {
             let n = section.points;
-            if n == 0 || n > 10_000_000 {
+            if n == 0 || n > MAX_POINTS {
                 return Err(format!(
-                    "design.points = {n}: a Latin hypercube needs 1 to 1e7 points"
+                    "design.points = {n}: a Latin hypercube needs 1 to {MAX_POINTS} points"
                 ));
             }
             let mut rng = SplitMix64::new(section.seed);
-            let mut rows = vec![vec![0.0; factors.len()]; n];
+            let width = factors.len();
+            let mut values = vec![0.0; n * width];
             for (k, f) in factors.iter().enumerate() {
                 // a random permutation of the strata (Fisher-Yates), a uniform point in each
                 let mut strata: Vec<usize> = (0..n).collect();
@@ -87,9 +149,9 @@ pub fn design(section: &DesignSection, factors: &[Factor]) -> Result<Vec<Vec<f64
                     let r = (rng.next_f64() * (j + 1) as f64) as usize;
                     strata.swap(j, r.min(j));
                 }
-                for (row, &s) in rows.iter_mut().zip(&strata) {
+                for (p, &s) in strata.iter().enumerate() {
                     let u = (s as f64 + rng.next_f64()) / n as f64;
-                    row[k] = match (&f.values, f.range) {
+                    values[p * width + k] = match (&f.values, f.range) {
                         (Some(v), None) if !v.is_empty() => {
                             v[((u * v.len() as f64) as usize).min(v.len() - 1)]
                         }
@@ -103,7 +165,11 @@ pub fn design(section: &DesignSection, factors: &[Factor]) -> Result<Vec<Vec<f64
                     };
                 }
             }
-            Ok(rows)
+            Ok(Design::Table {
+                points: n,
+                factors: width,
+                values,
+            })
         }
     }
 }
@@ -136,9 +202,9 @@ mod tests {
         ];
         let g = design(&DesignSection::default(), &f).unwrap();
         assert_eq!(g.len(), 6);
-        assert_eq!(g[0], vec![0.0, 10.0]);
-        assert_eq!(g[1], vec![0.0, 20.0]);
-        assert_eq!(g[5], vec![1.0, 20.0]);
+        assert_eq!(g.point(0), vec![0.0, 10.0]);
+        assert_eq!(g.point(1), vec![0.0, 20.0]);
+        assert_eq!(g.point(5), vec![1.0, 20.0]);
         let s = DesignSection {
             kind: DesignKind::Lhs,
             points: 50,
@@ -151,9 +217,8 @@ mod tests {
         let h = design(&s, &f).unwrap();
         assert_eq!(h, design(&s, &f).unwrap(), "the same seed, the same points");
         for (k, (lo, hi)) in [(0.0, 5.0), (-1.0, 1.0)].into_iter().enumerate() {
-            let mut strata: Vec<usize> = h
-                .iter()
-                .map(|r| ((r[k] - lo) / (hi - lo) * 50.0) as usize)
+            let mut strata: Vec<usize> = (0..h.len())
+                .map(|p| ((h.point(p)[k] - lo) / (hi - lo) * 50.0) as usize)
                 .collect();
             strata.sort();
             assert_eq!(
@@ -165,5 +230,37 @@ mod tests {
         assert!(design(&s, &[factor("a", [1.0, 0.0], None)])
             .unwrap_err()
             .contains("low <= high"));
+    }
+
+    #[test]
+    fn sizes_are_checked_before_anything_is_allocated() {
+        let two = |k: usize| Factor {
+            name: format!("f{k}"),
+            values: Some(vec![0.0, 1.0]),
+            range: None,
+            steps: None,
+            log: false,
+        };
+        // 2^64 points overflowed to a sweep of none; 2^40 are refused by their count
+        let e = design(
+            &DesignSection::default(),
+            &(0..64).map(two).collect::<Vec<_>>(),
+        )
+        .unwrap_err();
+        assert!(e.contains("at most 1000000"), "{e}");
+        let e = design(
+            &DesignSection::default(),
+            &(0..65).map(two).collect::<Vec<_>>(),
+        )
+        .unwrap_err();
+        assert!(e.contains("at most 64"), "{e}");
+        let e = design(
+            &DesignSection::default(),
+            &[factor("a", [0.0, 1.0], Some(usize::MAX))],
+        )
+        .unwrap_err();
+        assert!(e.contains("steps = 18446744073709551615"), "{e}");
+        let empty = design(&DesignSection::default(), &[]).unwrap();
+        assert_eq!((empty.len(), empty.point(0)), (1, vec![]));
     }
 }

@@ -8,16 +8,26 @@ use crate::config::{self as vconfig, VehicleConfig};
 use hydrostrut::config::StrutConfig;
 use std::path::{Path, PathBuf};
 
+const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+const FNV_PRIME: u64 = 0x0100_0000_01b3;
+
 /// FNV-1a, 64 bits, over the parts (each ended by a zero byte).
 pub fn fnv1a(parts: &[&str]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut h = FNV_OFFSET;
     for p in parts {
         for b in p.bytes().chain([0u8]) {
             h ^= u64::from(b);
-            h = h.wrapping_mul(0x0100_0000_01b3);
+            h = h.wrapping_mul(FNV_PRIME);
         }
     }
     h
+}
+
+/// FNV-1a, 64 bits, of `bytes` (a journal record's check).
+pub fn fnv1a_bytes(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(FNV_OFFSET, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(FNV_PRIME)
+    })
 }
 
 fn read(path: &Path) -> Result<String, String> {

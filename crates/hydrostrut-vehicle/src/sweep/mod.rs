@@ -18,15 +18,34 @@ pub use runner::{Sweep, SweepRow};
 
 use rayon::prelude::*;
 
-/// Runs `indices` of `sweep` on `threads` threads (0: every core), handing each row to `row`
-/// as it finishes (in no particular order) on the calling thread; `row` returns `false` to stop
-/// (runs already started finish and are handed over).
+/// The most threads [`execute`] starts.
+pub const MAX_THREADS: usize = 1024;
+
+/// Runs shard `k` of `n` of `sweep` (runs `i` with `i mod n = k`) but those `skip` names, on
+/// `threads` threads (0: every core; never more than runs to do, at most [`MAX_THREADS`]),
+/// handing each row to `row` as it finishes (in no particular order) on the calling thread;
+/// `row` returns `false` to stop (runs already started finish and are handed over). Nothing
+/// is allocated per run beyond the row.
 pub fn execute(
     sweep: &Sweep,
-    indices: &[usize],
+    (k, n): (usize, usize),
+    skip: impl Fn(usize) -> bool + Sync,
     threads: usize,
     mut row: impl FnMut(SweepRow) -> bool,
 ) -> Result<(), String> {
+    if n == 0 || k >= n {
+        return Err(format!("shard {k}/{n}: expected 0 <= K < N"));
+    }
+    if threads > MAX_THREADS {
+        return Err(format!("threads = {threads}: at most {MAX_THREADS}"));
+    }
+    let count = sweep.len().saturating_sub(k).div_ceil(n);
+    let threads = if threads == 0 {
+        std::thread::available_parallelism().map_or(1, |t| t.get())
+    } else {
+        threads
+    }
+    .clamp(1, count.max(1));
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -34,11 +53,12 @@ pub fn execute(
     let stop = std::sync::atomic::AtomicBool::new(false);
     let (tx, rx) = std::sync::mpsc::channel::<SweepRow>();
     std::thread::scope(|scope| {
-        let stop = &stop;
+        let (stop, skip) = (&stop, &skip);
         scope.spawn(move || {
             pool.install(|| {
-                indices.par_iter().for_each_with(tx, |tx, &i| {
-                    if !stop.load(std::sync::atomic::Ordering::Relaxed) {
+                (0..count).into_par_iter().for_each_with(tx, |tx, j| {
+                    let i = k + j * n;
+                    if !skip(i) && !stop.load(std::sync::atomic::Ordering::Relaxed) {
                         let _ = tx.send(sweep.run(i));
                     }
                 })

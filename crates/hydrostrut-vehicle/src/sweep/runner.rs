@@ -3,7 +3,7 @@
 //! alone, so that any worker, thread or shard runs any subset and gets the same row. A run that
 //! fails (bottoming, cavitation, a configuration out of range) gives a row with its reason.
 
-use super::design::design;
+use super::design::{design, Design};
 use super::spec::SweepSpec;
 use crate::config::{self as vconfig, VehicleConfig};
 use crate::control::ControllerKind;
@@ -43,11 +43,18 @@ pub struct SweepRow {
     pub metrics: Vec<f64>,
 }
 
+/// The most runs of a sweep.
+pub const MAX_RUNS: usize = 100_000_000;
+
+/// The longest run of a sweep, s.
+pub const MAX_DURATION_S: f64 = 1e5;
+
 /// A sweep ready to run: the spec, its design, the base configurations and the strut's data.
 #[derive(Debug, Clone)]
 pub struct Sweep {
     spec: SweepSpec,
-    design: Vec<Vec<f64>>,
+    design: Design,
+    runs: usize,
     vehicle: VehicleConfig,
     strut: StrutConfig,
     data: StrutData,
@@ -140,12 +147,45 @@ impl Sweep {
         if r.roads.is_empty() || r.speeds_kmh.is_empty() || r.seeds.is_empty() {
             return Err("run: roads, speeds_kmh and seeds need one value at least".into());
         }
+        // what is wrong for every run is refused here, before any run
+        vehicle
+            .validate()
+            .map_err(|e| format!("the vehicle: {e}"))?;
+        strut.validate().map_err(|e| format!("the strut: {e}"))?;
+        let dt = vehicle.run.dt_s;
+        if !(r.duration_s.is_finite() && r.duration_s >= dt && r.duration_s <= MAX_DURATION_S) {
+            return Err(format!(
+                "run.duration_s = {}: must be from one time step ({dt} s) to {MAX_DURATION_S} s",
+                r.duration_s
+            ));
+        }
+        for &v in &r.speeds_kmh {
+            if !(v.is_finite() && v > 0.0 && v <= 1000.0) {
+                return Err(format!(
+                    "run.speeds_kmh: {v} km/h, must be above 0 and at most 1000"
+                ));
+            }
+            // the longest road a run tabulates (ISO roads on a grid of speed x dt, at most 2 cm)
+            let driven = v / 3.6 * r.duration_s;
+            let samples = driven / (v / 3.6 * dt).min(0.02);
+            if samples > crate::road::MAX_SAMPLES {
+                return Err(format!(
+                    "run: {} s at {v} km/h drives {driven:.0} m, {samples:e} road samples, at most {:e}: shorten the runs",
+                    r.duration_s,
+                    crate::road::MAX_SAMPLES
+                ));
+            }
+        }
         for road in &r.roads {
             Base::parse(road).map_err(|e| e.to_string())?;
         }
-        for e in &r.events {
-            parse_event(e).map_err(|e| e.to_string())?;
-        }
+        let events = r
+            .events
+            .iter()
+            .map(|e| parse_event(e))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|e| e.to_string())?;
+        crate::road::Events::new(events).map_err(|e| format!("run.events: {e}"))?;
         let controllers = if r.controllers.is_empty() {
             vec![serde_json::to_value(vehicle.controller.kind)
                 .ok()
@@ -158,9 +198,29 @@ impl Sweep {
             serde_json::from_value::<ControllerKind>(serde_json::Value::String(c.clone()))
                 .map_err(|_| format!("controller {c}: not passive, fail_safe, skyhook, skyhook_on_off, groundhook, hybrid, add or switch"))?;
         }
+        let runs = [
+            design.len(),
+            r.roads.len(),
+            r.speeds_kmh.len(),
+            r.seeds.len(),
+            controllers.len(),
+        ]
+        .into_iter()
+        .try_fold(1usize, |t, n| t.checked_mul(n).filter(|&t| t <= MAX_RUNS))
+        .ok_or_else(|| {
+            format!(
+                "the sweep has more than {MAX_RUNS} runs ({} designs x {} roads x {} speeds x {} seeds x {} controllers)",
+                design.len(),
+                r.roads.len(),
+                r.speeds_kmh.len(),
+                r.seeds.len(),
+                controllers.len()
+            )
+        })?;
         Ok(Self {
             spec,
             design,
+            runs,
             vehicle,
             strut,
             data,
@@ -172,12 +232,7 @@ impl Sweep {
 
     /// Number of runs.
     pub fn len(&self) -> usize {
-        let r = &self.spec.run;
-        self.design.len()
-            * r.roads.len()
-            * r.speeds_kmh.len()
-            * r.seeds.len()
-            * self.controllers.len()
+        self.runs
     }
 
     /// Whether the sweep has no runs.
@@ -227,7 +282,7 @@ impl Sweep {
         &self.metrics
     }
 
-    /// Runs run `i` (panics if `i >= len()`).
+    /// Runs run `i` (panics if `i >= len()`: [`Sweep::try_run`] does not).
     pub fn run(&self, i: usize) -> SweepRow {
         let r = &self.spec.run;
         let mut k = i;
@@ -242,7 +297,7 @@ impl Sweep {
         let mut row = SweepRow {
             run: i,
             design: d,
-            factors: self.design[d].clone(),
+            factors: self.design.point(d),
             road: r.roads[rd].clone(),
             speed_kmh: r.speeds_kmh[s],
             seed: r.seeds[e],
@@ -255,6 +310,18 @@ impl Sweep {
             row.error = Some(e);
         }
         row
+    }
+
+    /// Runs run `i`, or says that the sweep has no such run.
+    pub fn try_run(&self, i: usize) -> Result<SweepRow, String> {
+        if i < self.runs {
+            Ok(self.run(i))
+        } else {
+            Err(format!(
+                "run {i}: the sweep has runs 0 to {}",
+                self.runs - 1
+            ))
+        }
     }
 
     fn fill(&self, row: &mut SweepRow) -> Result<(), String> {
