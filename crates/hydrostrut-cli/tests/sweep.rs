@@ -222,3 +222,55 @@ fn pareto_of_a_table_without_a_status_column_is_an_error_not_a_panic() {
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("status"), "{}", stderr(&o));
 }
+
+#[test]
+fn an_edited_data_file_is_another_sweep() {
+    // a strut whose friction comes from a file; the journal of the sweep before the file was
+    // edited (its runs read the old table) is refused, and shards before and after do not merge
+    let d = Dir::new();
+    let friction = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../hydrostrut/data/friction_synthetic.csv"
+    );
+    let table = std::fs::read_to_string(friction).unwrap();
+    d.write("friction.csv", &table);
+    let strut = String::from_utf8(d.ok(&["config"]).stdout)
+        .unwrap()
+        .replace("table_file = \"embedded\"", "table_file = \"friction.csv\"");
+    d.write("strut.toml", strut);
+    let spec = "strut = \"strut.toml\"\nmetrics = [\"weighted_rms_m_s2\"]\n[run]\nduration_s = 0.2\nroads = [\"iso:C\"]\nspeeds_kmh = [36.0]\nseeds = [1, 2]\n";
+    d.write("s.toml", spec);
+    d.ok(&[
+        "sweep", "--spec", "s.toml", "--out", "a.csv", "--shard", "0/2",
+    ]);
+    // an interrupted sweep's journal: the header alone
+    let header: String = d
+        .read("a.csv")
+        .lines()
+        .take(2)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let header = header.replace("shard 0/2", "shard 0/1");
+    d.write("r.csv.journal", &header);
+    // the table edited: one friction value changed in its last digit
+    let data_line = table.lines().position(|l| !l.starts_with('#')).unwrap() + 1;
+    let mut lines: Vec<String> = table.lines().map(String::from).collect();
+    lines[data_line].push('1');
+    d.write("friction.csv", lines.join("\n") + "\n");
+    let o = d.run(&["sweep", "--spec", "s.toml", "--out", "r.csv"]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("another sweep"),
+        "{}",
+        stderr(&o)
+    );
+    d.ok(&[
+        "sweep", "--spec", "s.toml", "--out", "b.csv", "--shard", "1/2",
+    ]);
+    let o = d.run(&["sweep", "merge", "--out", "m.csv", "a.csv", "b.csv"]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("another sweep"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!d.path().join("m.csv").exists());
+}

@@ -1,6 +1,8 @@
 //! A sweep from its files: the spec, and the vehicle and strut files it names (relative to the
-//! spec), with the strut's data files; and the sweep's identity, a hash of those texts, that
-//! results, journals and shards carry so that two sweeps are never mixed. The one loader of the
+//! spec), with the strut's data files; and the sweep's identity, a hash of those texts, of the
+//! data loaded from the files they name (valve maps, friction tables, or the embedded defaults)
+//! and of the package's version, that results, journals and shards carry so that two sweeps,
+//! or one before and after an edit of its data, are never mixed. The one loader of the
 //! command line and the Python package (behind the default `io` feature).
 
 use super::{spec, Sweep};
@@ -66,7 +68,10 @@ pub fn load(path: &Path) -> Result<(Sweep, u64), String> {
         ),
     };
     let data = hydrostrut::io::load_data(&strut, &sdir).map_err(|e| e.to_string())?;
-    let id = fnv1a(&[&text, &vtext, &stext]);
+    // the identity: the texts, the data the runs read (every valve map and friction table, as
+    // loaded, the embedded defaults too) and the version that runs them
+    let content = format!("{:?}", data);
+    let id = fnv1a(&[&text, &vtext, &stext, &content, env!("CARGO_PKG_VERSION")]);
     let sweep =
         Sweep::new(s, vehicle, strut, data).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok((sweep, id))

@@ -155,7 +155,7 @@ impl Sweep {
         let dt = vehicle.run.dt_s;
         if !(r.duration_s.is_finite() && r.duration_s >= dt && r.duration_s <= MAX_DURATION_S) {
             return Err(format!(
-                "run.duration_s = {}: must be from one time step ({dt} s) to {MAX_DURATION_S} s",
+                "run.duration_s = {:?}: must be from one time step ({dt} s) to {MAX_DURATION_S} s",
                 r.duration_s
             ));
         }
