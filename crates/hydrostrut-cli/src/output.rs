@@ -42,12 +42,30 @@ pub fn unregister_temporary(temp: &Path) {
     unregister(temp);
 }
 
-/// Removes every temporary file being written and exits with 130 on SIGINT, SIGTERM or SIGHUP.
+/// Folders made for an output, removed by the signal handler when they are still empty.
+static MADE_FOLDERS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+fn remove_temporary(p: &Path) {
+    if p.is_dir() {
+        let _ = std::fs::remove_dir_all(p);
+    } else {
+        let _ = std::fs::remove_file(p);
+    }
+}
+
+/// Removes every temporary file (and staging folder) being written and every folder made for
+/// them that is still empty, and exits with 130 on SIGINT, SIGTERM or SIGHUP. A set of outputs
+/// being moved into place ([`Staging::commit`]) is moved whole first: the handler waits for it.
 pub fn install_signal_cleanup() {
     let _ = ctrlc::set_handler(|| {
         if let Ok(t) = TEMPORARIES.lock() {
             for p in t.iter() {
-                let _ = std::fs::remove_file(p);
+                remove_temporary(p);
+            }
+        }
+        if let Ok(d) = MADE_FOLDERS.lock() {
+            for p in d.iter() {
+                let _ = std::fs::remove_dir(p);
             }
         }
         eprintln!("interrupted: no output was left half-written");
@@ -113,13 +131,47 @@ pub fn destination(target: &Path) -> Result<Destination> {
     Ok(Destination::Replace(real))
 }
 
+/// Removes the temporary files (`.tmp-PID-...`) in `dir` of processes that no longer run,
+/// left by a kill that no handler sees (SIGKILL, a power cut). Only where the process table
+/// can be read (`/proc`); elsewhere they are left.
+pub fn clean_stale(dir: &Path) {
+    let proc = Path::new("/proc/self");
+    if !proc.exists() {
+        return;
+    }
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for e in entries.flatten() {
+        let name = e.file_name();
+        let Some(rest) = name.to_str().and_then(|n| n.strip_prefix(".tmp-")) else {
+            continue;
+        };
+        let Some(pid) = rest.split('-').next().and_then(|p| p.parse::<u32>().ok()) else {
+            continue;
+        };
+        if pid != std::process::id() && !Path::new("/proc").join(pid.to_string()).exists() {
+            remove_temporary(&e.path());
+        }
+    }
+}
+
+/// A temporary name beside `real` for this process: `.tmp-PID-NAME`.
+pub fn temp_name_beside(real: &Path) -> Result<PathBuf> {
+    temp_beside(real)
+}
+
 /// A temporary file name beside `real` that keeps its extension (plot backends choose the
-/// format by it).
+/// format by it); stale ones of dead processes there are removed first.
 fn temp_beside(real: &Path) -> Result<PathBuf> {
     let name = real
         .file_name()
         .with_context(|| format!("{}: not a file name", real.display()))?;
-    let dir = real.parent().unwrap_or(Path::new("."));
+    let dir = real
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    clean_stale(dir);
     Ok(dir.join(format!(
         ".tmp-{}-{}",
         std::process::id(),
@@ -323,4 +375,92 @@ pub fn write_csv(path: &Path, header: &[&str], rows: impl Iterator<Item = Vec<f6
         }
     }
     f.commit()
+}
+
+/// The outputs of one run written into a staging folder inside their folder, and moved into
+/// place together by [`Staging::commit`] (the signal handler waits for the move), so that a
+/// folder never holds one run's history beside another's metrics. The folder is made when
+/// missing and removed again, if still empty, when the run fails.
+pub struct Staging {
+    dir: PathBuf,
+    stage: PathBuf,
+    made: bool,
+    done: bool,
+}
+
+impl Staging {
+    /// Starts the outputs of `dir`.
+    pub fn create(dir: &Path) -> Result<Self> {
+        let made = !dir.exists();
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("{}: cannot create", dir.display()))?;
+        if made {
+            if let Ok(mut d) = MADE_FOLDERS.lock() {
+                d.push(dir.to_path_buf());
+            }
+        }
+        clean_stale(dir);
+        let stage = dir.join(format!(".tmp-{}-run", std::process::id()));
+        register(&stage);
+        let s = Self {
+            dir: dir.to_path_buf(),
+            stage,
+            made,
+            done: false,
+        };
+        std::fs::create_dir_all(&s.stage)
+            .with_context(|| format!("{}: cannot create", s.stage.display()))?;
+        Ok(s)
+    }
+
+    /// Where the output `name` is written until the commit.
+    pub fn path(&self, name: &str) -> PathBuf {
+        self.stage.join(name)
+    }
+
+    /// Moves every staged output into the folder, the signal handler held off meanwhile.
+    pub fn commit(mut self) -> Result<()> {
+        let mut names: Vec<PathBuf> = std::fs::read_dir(&self.stage)?
+            .map(|e| e.map(|e| e.path()))
+            .collect::<std::io::Result<_>>()?;
+        names.sort();
+        let guard = TEMPORARIES.lock();
+        let mut result = Ok(());
+        for p in &names {
+            if let Some(name) = p.file_name() {
+                if let Err(e) = std::fs::rename(p, self.dir.join(name)) {
+                    result = Err(e).with_context(|| {
+                        format!("{}: cannot move into place", self.dir.join(name).display())
+                    });
+                    break;
+                }
+            }
+        }
+        let _ = std::fs::remove_dir_all(&self.stage);
+        if let Ok(mut t) = guard {
+            t.retain(|p| *p != self.stage);
+        }
+        self.done = true;
+        self.forget_made();
+        result
+    }
+
+    fn forget_made(&self) {
+        if let Ok(mut d) = MADE_FOLDERS.lock() {
+            d.retain(|p| *p != self.dir);
+        }
+    }
+}
+
+impl Drop for Staging {
+    fn drop(&mut self) {
+        if !self.done {
+            let _ = std::fs::remove_dir_all(&self.stage);
+            unregister(&self.stage);
+            if self.made {
+                let _ = std::fs::remove_dir(&self.dir);
+            }
+            self.forget_made();
+        }
+    }
 }

@@ -203,3 +203,95 @@ fn a_reader_that_stops_early_ends_the_run_quietly() {
         out.status
     );
 }
+
+#[test]
+fn an_interrupted_vehicle_run_leaves_the_previous_runs_outputs_whole() {
+    // before: a signal after history.csv was moved into place left it beside the previous
+    // run's metrics.json; an interrupted run into a new folder left the folder behind
+    let d = Dir::new();
+    d.ok(&["vehicle", "run", "--duration", "1", "--out", "v"]);
+    let before: Vec<(String, Vec<u8>)> = {
+        let mut f: Vec<_> = std::fs::read_dir(d.path().join("v"))
+            .unwrap()
+            .map(|e| {
+                let e = e.unwrap();
+                (
+                    e.file_name().to_string_lossy().into_owned(),
+                    std::fs::read(e.path()).unwrap(),
+                )
+            })
+            .collect();
+        f.sort();
+        f
+    };
+    for (out, signal) in [("v", "INT"), ("fresh", "TERM")] {
+        let child = Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
+            .args(["vehicle", "run", "--duration", "3000", "--out", out])
+            .current_dir(d.path())
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        // until the staged history is being written
+        let start = std::time::Instant::now();
+        let staged = || {
+            std::fs::read_dir(d.path().join(out)).is_ok_and(|mut r| {
+                r.any(|e| {
+                    e.unwrap()
+                        .file_name()
+                        .to_string_lossy()
+                        .starts_with(".tmp-")
+                })
+            })
+        };
+        while !staged() && start.elapsed().as_secs() < 30 {
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        std::thread::sleep(std::time::Duration::from_millis(300));
+        let status = Command::new("kill")
+            .args([&format!("-{signal}"), &child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(status.success());
+        let o = child.wait_with_output().unwrap();
+        assert!(
+            !o.status.success(),
+            "SIG{signal}: the run was not interrupted"
+        );
+    }
+    let mut after: Vec<(String, Vec<u8>)> = std::fs::read_dir(d.path().join("v"))
+        .unwrap()
+        .map(|e| {
+            let e = e.unwrap();
+            (
+                e.file_name().to_string_lossy().into_owned(),
+                std::fs::read(e.path()).unwrap(),
+            )
+        })
+        .collect();
+    after.sort();
+    assert!(
+        after == before,
+        "the previous run's outputs changed or gained a temporary"
+    );
+    assert!(
+        !d.path().join("fresh").exists(),
+        "the interrupted run's new folder is left"
+    );
+}
+
+#[test]
+fn temporaries_of_a_killed_process_are_cleaned_by_the_next_run() {
+    let d = Dir::new();
+    d.sine_input();
+    // what a SIGKILL leaves: a temporary of a process that no longer runs
+    let dead = {
+        let mut c = Command::new("true").spawn().unwrap();
+        let id = c.id();
+        c.wait().unwrap();
+        id
+    };
+    d.write(&format!(".tmp-{dead}-out.csv"), "half a file");
+    d.ok(&["simulate", "--input", "in.csv", "--output", "out.csv"]);
+    assert!(leftovers(&d).is_empty(), "{:?}", leftovers(&d));
+}

@@ -129,9 +129,7 @@ impl Journal {
         }
         if fresh {
             // the header beside, then renamed into place: never a journal without it
-            let mut tmp = path.as_os_str().to_owned();
-            tmp.push(format!(".tmp-{}", std::process::id()));
-            let tmp = PathBuf::from(tmp);
+            let tmp = crate::output::temp_name_beside(path)?;
             crate::output::register_temporary(&tmp);
             let written =
                 std::fs::write(&tmp, head.as_bytes()).and_then(|_| std::fs::rename(&tmp, path));

@@ -5,7 +5,7 @@
 
 use super::{describe_level, Setup};
 use crate::number::Row;
-use crate::output::OutputFile;
+use crate::output::{OutputFile, Staging};
 use crate::plot::{line_plot, line_plot_log_x, Series};
 use anyhow::{Context, Result};
 use clap::Args;
@@ -15,7 +15,7 @@ use hydrostrut_vehicle::psd::StreamingWelch;
 use hydrostrut_vehicle::road::spec::{build, parse_event, Base};
 use hydrostrut_vehicle::run::{run as run_car, RunOptions, Signal};
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// `hydrostrut vehicle run`.
 #[derive(Args, Debug)]
@@ -115,11 +115,11 @@ pub fn run(a: RunArgs) -> Result<()> {
         }
         None => None,
     };
-    std::fs::create_dir_all(&a.out)
-        .with_context(|| format!("{}: cannot create", a.out.display()))?;
+    // every output staged, then moved into the folder together
+    let stage = Staging::create(&a.out)?;
     eprintln!("{}", describe_level(&p.level));
 
-    let mut csv = OutputFile::create(&a.out.join("history.csv"))?;
+    let mut csv = OutputFile::create(&stage.path("history.csv"))?;
     let header: Vec<&str> = HISTORY_COLUMNS.iter().map(|c| c.0).collect();
     writeln!(csv.writer(), "{}", header.join(","))?;
     let steps = (a.duration / dt).round().max(1.0) as usize;
@@ -191,7 +191,7 @@ pub fn run(a: RunArgs) -> Result<()> {
             "controller": p.vehicle.controller,
         },
     });
-    let mut f = OutputFile::create(&a.out.join("metrics.json"))?;
+    let mut f = OutputFile::create(&stage.path("metrics.json"))?;
     writeln!(f.writer(), "{}", serde_json::to_string_pretty(&json)?)?;
     f.commit()?;
 
@@ -225,8 +225,9 @@ pub fn run(a: RunArgs) -> Result<()> {
         m.largest_cavity_m3 * 1e6
     );
     if a.plots != "none" {
-        plots(&a, &p.car.element, &kept, &welch)?;
+        plots(&a, &stage.path(""), &p.car.element, &kept, &welch)?;
     }
+    stage.commit()?;
     println!("wrote {}", a.out.display());
     Ok(())
 }
@@ -240,6 +241,7 @@ fn column(name: &str) -> usize {
 
 fn plots(
     a: &RunArgs,
+    dir: &Path,
     strut: &hydrostrut::strut::Strut,
     kept: &[[f64; HISTORY_COLUMNS.len()]],
     welch: &StreamingWelch,
@@ -254,7 +256,7 @@ fn plots(
     let title = format!("{} at {} km/h", a.road, a.speed_kmh);
     let plot = |file: &str, what: &str, unit: &str, series: &[Series]| {
         line_plot(
-            &a.out.join(format!("{file}.{ext}")),
+            &dir.join(format!("{file}.{ext}")),
             &format!("{what}, {title}"),
             "time, s",
             unit,
@@ -311,7 +313,7 @@ fn plots(
         }
     }
     line_plot(
-        &a.out.join(format!("currents.{ext}")),
+        &dir.join(format!("currents.{ext}")),
         &format!("valve damping currents, first 5 s, {title}"),
         "time, s",
         "damping current, A",
@@ -326,7 +328,7 @@ fn plots(
             .map(|(f, g)| (*f, *g))
             .collect();
         line_plot_log_x(
-            &a.out.join(format!("weighted_psd.{ext}")),
+            &dir.join(format!("weighted_psd.{ext}")),
             &format!("W_k-weighted body acceleration, {title}"),
             "frequency, Hz (logarithmic)",
             "PSD, (m/s2)2/Hz",
