@@ -37,7 +37,12 @@ def cli_table(tmp_path, spec):
     out = tmp_path / "cli.csv"
     subprocess.run([cli(), "sweep", "--spec", str(spec), "--out", str(out), "--no-pareto"],
                    check=True, capture_output=True)
-    return pd.read_csv(out, comment="#", keep_default_na=False, na_values=["NaN"])
+    df = pd.read_csv(out, comment="#", keep_default_na=False)
+    # an empty cell is a value a failed run does not have (the texts keep theirs)
+    for c in df.columns:
+        if c not in ("road", "controller", "status", "error"):
+            df[c] = pd.to_numeric(df[c].replace("", np.nan))
+    return df
 
 
 def assert_same(df, ref):
@@ -63,6 +68,40 @@ def test_a_local_pool_gives_the_command_lines_rows(tmp_path):
     with ThreadPoolExecutor(2) as ex:
         part = hydrostrut.sweep(spec, executor=ex, indices=[5, 1, 3], batch=2)
     assert list(part["run"]) == [1, 3, 5]
+
+
+def test_the_command_line_takes_pythons_tables_and_bad_items_are_named(tmp_path):
+    spec = write_spec(tmp_path, duration=0.5, seeds=(1,))
+    cli_csv = tmp_path / "cli.csv"
+    subprocess.run([cli(), "sweep", "--spec", str(spec), "--out", str(cli_csv), "--no-pareto"],
+                   check=True, capture_output=True)
+    df = hydrostrut.sweep(spec, out=tmp_path / "py.parquet")
+    hydrostrut.sweep(spec, out=tmp_path / "py.csv")
+    # failed runs' values are nulls, so that a mean skips them
+    import pyarrow.parquet as pq
+    col = pq.read_table(tmp_path / "py.parquet").column("weighted_rms_m_s2")
+    assert col.null_count == (df["status"] == "failed").sum() > 0
+    # before: refused by merge and pareto; now merged back into the command line's file
+    for name in ("py.parquet", "py.csv"):
+        back = tmp_path / f"back-{name}.csv"
+        subprocess.run([cli(), "sweep", "merge", "--out", str(back), str(tmp_path / name)],
+                       check=True, capture_output=True)
+        assert back.read_bytes() == cli_csv.read_bytes(), name
+        r = subprocess.run([cli(), "sweep", "pareto", "--results", str(tmp_path / name),
+                            "--out", str(tmp_path / f"front-{name}")], capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+    # before: an empty table for batch=-1, raw ValueError and OverflowError for 0 and [-1]
+    from concurrent.futures import ThreadPoolExecutor
+    with ThreadPoolExecutor(1) as ex:
+        for bad in (-1, 0, 1.5, "2", True):
+            with pytest.raises(hydrostrut.HydrostrutError, match="batch"):
+                hydrostrut.sweep(spec, executor=ex, batch=bad)
+        for bad in ([-1], [len(df)], [0.5], ["x"], [2**70]):
+            with pytest.raises(hydrostrut.HydrostrutError, match="indices"):
+                hydrostrut.sweep(spec, executor=ex, indices=bad)
+        part = hydrostrut.sweep(spec, executor=ex, indices=np.array([2, 0], dtype=np.int16),
+                                batch=np.int64(1))
+    assert list(part["run"]) == [0, 2]
 
 
 def test_a_dask_cluster_gives_the_same_rows_even_when_a_worker_dies(tmp_path):

@@ -4,7 +4,7 @@
 //! naming the file and the row.
 
 use super::parquet;
-use super::table::Header;
+use super::table::{kind, num, Header, Kind};
 use anyhow::{Context, Result};
 use std::fs::File;
 use std::io::{BufRead, BufReader};
@@ -96,11 +96,20 @@ impl Iterator for Records {
         };
         let row = self.row + self.first_row;
         self.row += 1;
-        Some(rec.and_then(|rec: Vec<String>| {
+        Some(rec.and_then(|mut rec: Vec<String>| {
             let run = self
                 .header
                 .check_record(&rec, self.last, &self.source, row)?;
             self.last = Some(run);
+            // every number in the one form the command line writes (a table written
+            // elsewhere, by Python, may spell 0.00005 as 5e-05)
+            for (c, x) in self.header.columns.iter().zip(rec.iter_mut()) {
+                if kind(c) == Kind::Number && !x.is_empty() {
+                    if let Ok(v) = x.parse::<f64>() {
+                        *x = num(v);
+                    }
+                }
+            }
             Ok((run, rec))
         }))
     }

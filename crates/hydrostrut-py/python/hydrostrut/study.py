@@ -55,7 +55,9 @@ def sweep(spec, executor=None, batch=None, out=None, indices=None, progress=None
     """
     plan = _plan(spec)
     spec = os.path.abspath(spec)
-    todo = list(range(plan.runs)) if indices is None else sorted(set(int(i) for i in indices))
+    todo = list(range(plan.runs)) if indices is None else _indices(indices, plan.runs)
+    if batch is not None:
+        batch = _batch(batch)
     own = executor is None
     if own:
         executor = ProcessPoolExecutor()
@@ -87,9 +89,104 @@ def sweep(spec, executor=None, batch=None, out=None, indices=None, progress=None
         return table
     df = pd.DataFrame(rows, columns=columns)
     if out is not None:
-        out = str(out)
-        if out.endswith(".parquet"):
-            df.to_parquet(out, index=False)
-        else:
-            df.to_csv(out, index=False)
+        _write(df, str(out), plan)
     return df
+
+
+def _whole(value, what):
+    """`value` as a Python int when it is a whole number (an int, a NumPy integer, 3.0)."""
+    if isinstance(value, bool):
+        raise HydrostrutError(f"{what}: {value!r} is not a whole number")
+    try:
+        whole = int(value)
+    except (TypeError, ValueError, OverflowError):
+        raise HydrostrutError(f"{what}: {value!r} is not a whole number") from None
+    if whole != value:
+        raise HydrostrutError(f"{what}: {value!r} is not a whole number")
+    return whole
+
+
+def _indices(indices, runs):
+    """The sorted distinct runs of `indices`, each checked to be a run of the sweep."""
+    if isinstance(indices, (str, bytes)):
+        raise HydrostrutError("indices: a sequence of run indices, not text")
+    try:
+        items = list(indices)
+    except TypeError:
+        items = [indices]
+    todo = set()
+    for i in items:
+        k = _whole(i, "indices")
+        if not 0 <= k < runs:
+            raise HydrostrutError(f"indices: run {k} is not a run of this sweep (0 to {runs - 1})")
+        todo.add(k)
+    return sorted(todo)
+
+
+def _batch(batch):
+    k = _whole(batch, "batch")
+    if k < 1:
+        raise HydrostrutError(f"batch = {k}: runs per task, at least 1")
+    return k
+
+
+_TEXT = ("road", "controller", "status", "error")
+_INTEGER = ("run", "design", "seed")
+
+
+def _write(df, out, plan):
+    """The table as the command line writes it, so that `hydrostrut sweep merge` and `pareto`
+    take it: Parquet with the sweep's identity in its metadata, integers, texts and nullable
+    float64 (a failed run's values null); CSV after the identity's comment line, empty cells
+    where a run has no value. Written beside and renamed into place."""
+    comment = f"# hydrostrut sweep {plan.id}: {plan.runs} runs, shard 0/1"
+    folder = os.path.dirname(os.path.abspath(out))
+    temp = os.path.join(folder, f".tmp-{os.getpid()}-{os.path.basename(out)}")
+    try:
+        if out.endswith(".parquet"):
+            import pyarrow as pa
+            import pyarrow.parquet as pq
+
+            fields, arrays = [], []
+            for c in df.columns:
+                values = df[c].tolist()
+                if c in _TEXT:
+                    t = pa.string()
+                elif c in _INTEGER:
+                    t = pa.int64()
+                else:
+                    t = pa.float64()
+                    values = [None if v is None or v != v else float(v) for v in values]
+                fields.append(pa.field(c, t, nullable=c not in _INTEGER))
+                arrays.append(pa.array(values, type=t))
+            meta = {
+                "hydrostrut.sweep": plan.id,
+                "hydrostrut.runs": str(plan.runs),
+                "hydrostrut.shard": "0/1",
+            }
+            table = pa.Table.from_arrays(arrays, schema=pa.schema(fields, metadata=meta))
+            pq.write_table(table, temp, compression="NONE")
+        else:
+            import csv
+
+            with open(temp, "w", newline="") as f:
+                f.write(comment + "\n")
+                w = csv.writer(f, lineterminator="\n")
+                w.writerow(df.columns)
+                for row in df.itertuples(index=False):
+                    w.writerow(_cell(c, v) for c, v in zip(df.columns, row))
+        os.replace(temp, out)
+    finally:
+        if os.path.exists(temp):
+            os.remove(temp)
+
+
+def _cell(column, v):
+    if column in _TEXT:
+        return "" if v is None else str(v)
+    if column in _INTEGER:
+        return str(int(v))
+    if v is None or v != v:
+        return ""
+    f = float(v)
+    return str(int(f)) if f.is_integer() and abs(f) < 1e15 else repr(f)
