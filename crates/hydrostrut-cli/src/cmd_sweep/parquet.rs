@@ -144,8 +144,27 @@ pub struct Reader {
     name: String,
 }
 
+/// `f()`, with a panic of the Parquet reader (it has some on malformed metadata) turned into
+/// an error naming the file, and its message kept off standard error.
+fn guarded<T>(name: &str, f: impl FnOnce() -> Result<T>) -> Result<T> {
+    let hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f));
+    std::panic::set_hook(hook);
+    match r {
+        Ok(r) => r,
+        Err(_) => {
+            anyhow::bail!("{name}: not a valid Parquet file (its metadata or data are damaged)")
+        }
+    }
+}
+
 /// The header of the Parquet file at `path` and a reader of its records.
 pub fn open(path: &Path) -> Result<(Header, Reader)> {
+    guarded(&path.display().to_string(), || open_unguarded(path))
+}
+
+fn open_unguarded(path: &Path) -> Result<(Header, Reader)> {
     let name = path.display().to_string();
     let file = std::fs::File::open(path).with_context(|| format!("{name}: cannot open"))?;
     let builder = ParquetRecordBatchReaderBuilder::try_new(file)
@@ -229,7 +248,14 @@ impl Iterator for Reader {
                     return Some(self.cells(b, self.row - 1));
                 }
             }
-            match self.batches.next()? {
+            let name = self.name.clone();
+            let batches = &mut self.batches;
+            let next = guarded(&name, || Ok(batches.next()));
+            let next = match next {
+                Ok(n) => n?,
+                Err(e) => return Some(Err(e)),
+            };
+            match next {
                 Ok(b) => {
                     self.batch = Some(b);
                     self.row = 0;
