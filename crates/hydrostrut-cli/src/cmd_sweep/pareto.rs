@@ -5,7 +5,7 @@
 //! non-dominated ones, and a table of them.
 
 use super::records::open;
-use super::table::{status_column, Header};
+use super::table::{csv_line, status_column, Header};
 use crate::output::OutputFile;
 use crate::plot::{line_plot, Series};
 use anyhow::{bail, Result};
@@ -218,7 +218,8 @@ where
             "runs".into(),
         ]);
         // the factors of the designs on the front, read again
-        let mut on_front: BTreeMap<(usize, usize), Option<Vec<String>>> = keys
+        // the factors of the designs on the front, read again (one CSV fragment each)
+        let mut on_front: BTreeMap<(usize, usize), Option<Box<[u8]>>> = keys
             .iter()
             .zip(&on)
             .filter(|(_, o)| **o)
@@ -231,39 +232,35 @@ where
                 continue;
             };
             if let Some(slot @ None) = on_front.get_mut(&(d, c)) {
-                *slot = Some(factors.iter().map(|&k| r[k].clone()).collect());
+                let cells: Vec<String> = factors.iter().map(|&k| r[k].clone()).collect();
+                *slot = Some(csv_line(&cells)?.into_boxed_slice());
             }
         }
-        let mut rows: Vec<Vec<String>> = Vec::new();
-        for ((k, g), (p, o)) in keys
-            .iter()
-            .map(|k| (k, &groups[k]))
-            .zip(pts.iter().zip(&on))
-        {
-            if *o {
-                let mut row = vec![k.0.to_string(), controllers[k.1].clone()];
-                row.extend(on_front[k].iter().flatten().cloned());
-                row.extend([p.0.to_string(), p.1.to_string(), g.runs.to_string()]);
-                rows.push(row);
-            }
-        }
-        rows.sort_by(|a, b| {
-            let x = |r: &Vec<String>| r[r.len() - 3].parse::<f64>().unwrap_or(f64::NAN);
-            x(a).total_cmp(&x(b))
-        });
+        // the front by its comfort, written row by row
+        let mut order: Vec<usize> = (0..keys.len()).filter(|&i| on[i]).collect();
+        order.sort_by(|&a, &b| pts[a].0.total_cmp(&pts[b].0));
         let path = dir.join(format!("{stem}_pareto_{short}.csv"));
-        let mut w = csv::Writer::from_writer(Vec::new());
-        w.write_record(&header)?;
-        for r in &rows {
-            w.write_record(r)?;
-        }
-        let bytes = w.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?;
         let mut f = OutputFile::create(&path)?;
-        f.writer().write_all(&bytes)?;
+        let w = f.writer();
+        w.write_all(&csv_line(&header)?)?;
+        for &i in &order {
+            let k = keys[i];
+            let mut head = csv_line(&[k.0.to_string(), controllers[k.1].clone()])?;
+            head.pop();
+            w.write_all(&head)?;
+            if let Some(Some(cells)) = on_front.get(&k) {
+                if !factors.is_empty() {
+                    w.write_all(b",")?;
+                    w.write_all(&cells[..cells.len() - 1])?;
+                }
+            }
+            let (p, g) = (pts[i], &groups[&k]);
+            writeln!(w, ",{},{},{}", p.0, p.1, g.runs)?;
+        }
         f.commit()?;
         println!(
             "{} non-dominated of {} designs (comfort against {short}): {}",
-            rows.len(),
+            order.len(),
             keys.len() - excluded,
             path.display()
         );
