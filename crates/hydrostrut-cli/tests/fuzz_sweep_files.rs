@@ -6,7 +6,8 @@
 //!   that merges again unchanged, or exit 1 with a message and no output; never a panic, an
 //!   abort or a signal);
 //! - hostile `--set` values of every vehicle parameter on `vehicle run` (the same outcomes);
-//! every process under a time limit (a hang fails the test).
+//!
+//! Every process runs under a time limit (a hang fails the test).
 
 mod common;
 

@@ -121,7 +121,10 @@ where
         let Some(cy) = col(name) else { continue };
         // mean of both objectives per design and controller over its runs
         let mut controllers: Vec<String> = Vec::new();
-        let mut groups: BTreeMap<(usize, usize), Group> = BTreeMap::new();
+        // in the order the runs come (a design's runs follow each other): the group of a
+        // record is among the last design's, else searched for
+        let mut groups: Vec<((usize, usize), Group)> = Vec::new();
+        let mut current = 0;
         for r in pass()? {
             let r = r?;
             let d: usize = r[design].parse().unwrap_or(usize::MAX);
@@ -132,12 +135,35 @@ where
                     controllers.len() - 1
                 }
             };
-            let e = groups.entry((d, c)).or_insert(Group {
-                x: 0.0,
-                y: 0.0,
-                runs: 0,
-                all_ok: true,
-            });
+            let at = match groups[current..].iter().position(|(k, _)| *k == (d, c)) {
+                Some(j) => current + j,
+                // a later design is new; only an earlier one (a table out of design order)
+                // is searched for
+                None => match groups
+                    .last()
+                    .is_some_and(|(k, _)| k.0 >= d)
+                    .then(|| groups.iter().position(|(k, _)| *k == (d, c)))
+                    .flatten()
+                {
+                    Some(j) => j,
+                    None => {
+                        if groups.last().is_some_and(|(k, _)| k.0 != d) {
+                            current = groups.len();
+                        }
+                        groups.push((
+                            (d, c),
+                            Group {
+                                x: 0.0,
+                                y: 0.0,
+                                runs: 0,
+                                all_ok: true,
+                            },
+                        ));
+                        groups.len() - 1
+                    }
+                },
+            };
+            let e = &mut groups[at].1;
             let (x, y) = (
                 r[cx].parse::<f64>().unwrap_or(f64::NAN),
                 r[cy].parse::<f64>().unwrap_or(f64::NAN),
@@ -150,10 +176,11 @@ where
                 e.runs += 1;
             }
         }
-        let keys: Vec<(usize, usize)> = groups.keys().copied().collect();
+        groups.sort_by_key(|(k, _)| *k);
+        let keys: Vec<(usize, usize)> = groups.iter().map(|(k, _)| *k).collect();
         let pts: Vec<(f64, f64)> = groups
-            .values()
-            .map(|g| {
+            .iter()
+            .map(|(_, g)| {
                 if g.all_ok && g.runs > 0 {
                     (g.x / g.runs as f64, g.y / g.runs as f64)
                 } else {
@@ -254,7 +281,7 @@ where
                     w.write_all(&cells[..cells.len() - 1])?;
                 }
             }
-            let (p, g) = (pts[i], &groups[&k]);
+            let (p, g) = (pts[i], &groups[i].1);
             writeln!(w, ",{},{},{}", p.0, p.1, g.runs)?;
         }
         f.commit()?;
