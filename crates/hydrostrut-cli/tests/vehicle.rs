@@ -200,3 +200,46 @@ fn bad_input_is_named_with_a_non_zero_exit() {
         "{e}"
     );
 }
+
+#[test]
+fn set_takes_a_word_for_a_choice_and_names_a_wrong_one() {
+    // before: `--set controller.spring_state=both` failed with "not a number"
+    let d = Dir::new();
+    d.ok(&[
+        "vehicle",
+        "run",
+        "--duration",
+        "0.2",
+        "--plots",
+        "none",
+        "--set",
+        "controller.spring_state=accumulator1",
+        "--set",
+        "valve_1.map_method=thin_plate",
+        "--out",
+        "a",
+    ]);
+    let m = metrics(&d, "a");
+    assert_eq!(
+        m["run"]["controller"]["spring_state"], "accumulator1",
+        "{m}"
+    );
+    for (set, needle) in [
+        ("controller.spring_state=magic", "expected one of `both`"),
+        ("controller.rate_hz=fast", "`fast` is not a number"),
+        ("controller.no_such=word", "no parameter `no_such`"),
+    ] {
+        let o = d.run(&[
+            "vehicle",
+            "run",
+            "--duration",
+            "0.2",
+            "--set",
+            set,
+            "--out",
+            "b",
+        ]);
+        assert_eq!(o.status.code(), Some(1), "{set}");
+        assert!(stderr(&o).contains(needle), "{set}: {}", stderr(&o));
+    }
+}

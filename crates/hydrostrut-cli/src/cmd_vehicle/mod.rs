@@ -72,11 +72,19 @@ impl Setup {
             let (section, key) = name
                 .split_once('.')
                 .with_context(|| format!("--set {s}: expected SECTION.KEY=VALUE"))?;
-            let value: f64 = value
-                .trim()
-                .parse()
-                .with_context(|| format!("--set {s}: `{value}` is not a number"))?;
-            if vconfig::sections().iter().any(|(n, _)| *n == section) {
+            let vehicle_section = vconfig::sections().iter().any(|(n, _)| *n == section);
+            let Ok(value) = value.trim().parse::<f64>() else {
+                // a word: a choice (a law, a spring state, a method) or a file, set through the
+                // configuration's TOML form so that the table's own reader checks it
+                let word = value.trim();
+                if vehicle_section {
+                    vehicle = set_word(&vehicle, section, key, word, s)?;
+                } else {
+                    strut = set_word(&strut, section, key, word, s)?;
+                }
+                continue;
+            };
+            if vehicle_section {
                 vehicle.set_f64(section, key, value)?;
             } else {
                 strut
@@ -134,4 +142,29 @@ pub fn run(c: VehicleCommand) -> Result<()> {
         VehicleCommand::Run(a) => run::run(a),
         VehicleCommand::Transmissibility(a) => sweep::run(a),
     }
+}
+
+/// `cfg` with `section.key` set to the word `word` through its TOML form (`--set` of a choice or
+/// a file name); an unknown parameter, or a word it does not take, is an error naming both.
+fn set_word<T: serde::Serialize + serde::de::DeserializeOwned>(
+    cfg: &T,
+    section: &str,
+    key: &str,
+    word: &str,
+    s: &str,
+) -> Result<T> {
+    let mut v = toml::Value::try_from(cfg).with_context(|| format!("--set {s}"))?;
+    let table = v
+        .get_mut(section)
+        .and_then(|t| t.as_table_mut())
+        .with_context(|| format!("--set {s}: no section [{section}]"))?;
+    if !table.contains_key(key) {
+        anyhow::bail!("--set {s}: no parameter `{key}` in [{section}]");
+    }
+    if table.get(key).is_some_and(|x| !x.is_str()) {
+        anyhow::bail!("--set {s}: `{word}` is not a number");
+    }
+    table.insert(key.to_string(), toml::Value::String(word.to_string()));
+    v.try_into()
+        .map_err(|e: toml::de::Error| anyhow::anyhow!("--set {s}: {}", e.to_string().trim_end()))
 }
