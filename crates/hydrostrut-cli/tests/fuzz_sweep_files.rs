@@ -11,7 +11,7 @@
 
 mod common;
 
-use common::{stderr, Dir};
+use common::{journal_line, stderr, Dir};
 use hydrostrut::input::road::SplitMix64;
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
@@ -57,12 +57,6 @@ fn run_limited(d: &Dir, args: &[&str], what: &str) -> Output {
     o
 }
 
-fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
-    })
-}
-
 #[test]
 fn a_journal_torn_at_any_byte_of_its_last_record_gives_the_whole_results() {
     let d = Dir::new();
@@ -83,7 +77,7 @@ fn a_journal_torn_at_any_byte_of_its_last_record_gives_the_whole_results() {
         whole.push('\n');
     }
     for l in &lines[2..] {
-        whole.push_str(&format!("{l},{:016x}\n", fnv1a(l.as_bytes())));
+        whole.push_str(&journal_line(l));
     }
     // the last record's bytes: from the end of the one before to the end of the file
     let last_start = whole[..whole.len() - 1].rfind('\n').unwrap() + 1;

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{stderr, stdout, Dir};
+use common::{files, stderr, stdout, Dir};
 use std::os::unix::fs::FileTypeExt;
 use std::process::{Command, Stdio};
 
@@ -210,20 +210,7 @@ fn an_interrupted_vehicle_run_leaves_the_previous_runs_outputs_whole() {
     // run's metrics.json; an interrupted run into a new folder left the folder behind
     let d = Dir::new();
     d.ok(&["vehicle", "run", "--duration", "1", "--out", "v"]);
-    let before: Vec<(String, Vec<u8>)> = {
-        let mut f: Vec<_> = std::fs::read_dir(d.path().join("v"))
-            .unwrap()
-            .map(|e| {
-                let e = e.unwrap();
-                (
-                    e.file_name().to_string_lossy().into_owned(),
-                    std::fs::read(e.path()).unwrap(),
-                )
-            })
-            .collect();
-        f.sort();
-        f
-    };
+    let before = files(&d.path().join("v"));
     for (out, signal) in [("v", "INT"), ("fresh", "TERM")] {
         let child = Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
             .args(["vehicle", "run", "--duration", "3000", "--out", out])
@@ -259,17 +246,7 @@ fn an_interrupted_vehicle_run_leaves_the_previous_runs_outputs_whole() {
             "SIG{signal}: the run was not interrupted"
         );
     }
-    let mut after: Vec<(String, Vec<u8>)> = std::fs::read_dir(d.path().join("v"))
-        .unwrap()
-        .map(|e| {
-            let e = e.unwrap();
-            (
-                e.file_name().to_string_lossy().into_owned(),
-                std::fs::read(e.path()).unwrap(),
-            )
-        })
-        .collect();
-    after.sort();
+    let after = files(&d.path().join("v"));
     assert!(
         after == before,
         "the previous run's outputs changed or gained a temporary"

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{stderr, stdout, Dir};
+use common::{journal_line, stderr, stdout, Dir};
 
 const SPEC: &str = r#"
 metrics = ["weighted_rms_m_s2", "dynamic_tyre_load_ratio", "travel_m.rms", "time_off_ground_s"]
@@ -26,18 +26,6 @@ steps = 2
 
 fn body(text: &str) -> Vec<&str> {
     text.lines().collect()
-}
-
-/// FNV-1a, 64 bits: the check of a journal record.
-fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
-    })
-}
-
-/// A results line as the journal writes it: the record, a comma, its hash.
-fn journal_line(record: &str) -> String {
-    format!("{record},{:016x}\n", fnv1a(record.as_bytes()))
 }
 
 #[test]

@@ -74,3 +74,28 @@ pub fn stderr(o: &Output) -> String {
 pub fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).to_string()
 }
+
+/// A results line as a sweep's journal writes it: the record, a comma, the FNV-1a hash (64
+/// bits) of the record's bytes as 16 hex digits, a line end.
+pub fn journal_line(record: &str) -> String {
+    let h = record.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    });
+    format!("{record},{h:016x}\n")
+}
+
+/// The files of the folder `dir` with their bytes, by name.
+pub fn files(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut f: Vec<(String, Vec<u8>)> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| {
+            let e = e.unwrap();
+            (
+                e.file_name().to_string_lossy().into_owned(),
+                std::fs::read(e.path()).unwrap(),
+            )
+        })
+        .collect();
+    f.sort();
+    f
+}
