@@ -143,7 +143,6 @@ fn the_output_is_checked_before_the_first_run() {
     for (out, needle) in [
         ("folder", "is a directory"),
         ("dangling.csv", "does not exist"),
-        ("no/such/r.csv", "does not exist"),
         ("/dev/full", "/dev/full"),
     ] {
         let o = d.run(&["sweep", "--spec", "s.toml", "--out", out]);
@@ -156,6 +155,16 @@ fn the_output_is_checked_before_the_first_run() {
         );
     }
     assert!(!std::path::Path::new("/dev/full.journal").exists());
+    // a missing folder is made, as the README's `--out study/results.csv` needs
+    d.ok(&[
+        "sweep",
+        "--spec",
+        "s.toml",
+        "--out",
+        "study/r.csv",
+        "--no-pareto",
+    ]);
+    assert!(d.path().join("study/r.csv").exists());
     // standard output: the CSV alone (the summary on standard error); the same as a file
     d.ok(&["sweep", "--spec", "s.toml", "--out", "r.csv", "--no-pareto"]);
     let o = d.ok(&["sweep", "--spec", "s.toml", "--out", "-"]);

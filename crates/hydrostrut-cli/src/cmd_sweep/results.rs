@@ -20,6 +20,7 @@ pub enum Results {
 impl Results {
     /// Starts `out` with `header`; the header of a CSV is written through at once.
     pub fn create(out: &Path, header: &Header) -> Result<Self> {
+        make_folder(out)?;
         if parquet::is_parquet(out) {
             return Ok(Self::Parquet(Box::new(parquet::Writer::create(
                 out, header,
@@ -53,4 +54,25 @@ impl Results {
 /// Whether `out` is a file a rename replaces (not standard output, a device or a FIFO).
 pub fn is_regular(out: &Path) -> bool {
     matches!(crate::output::destination(out), Ok(Destination::Replace(_)))
+}
+
+/// Makes the missing folder of `out` (`study/` of `--out study/results.csv`); a link is left
+/// to its target, which must have a folder.
+fn make_folder(out: &Path) -> Result<()> {
+    let is_link = std::fs::symlink_metadata(out).is_ok_and(|m| m.file_type().is_symlink());
+    if out.as_os_str() == "-" || is_link {
+        return Ok(());
+    }
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        if !dir.exists() {
+            std::fs::create_dir_all(dir).map_err(|e| {
+                anyhow::anyhow!(
+                    "{}: cannot make its folder {}: {e}",
+                    out.display(),
+                    dir.display()
+                )
+            })?;
+        }
+    }
+    Ok(())
 }
