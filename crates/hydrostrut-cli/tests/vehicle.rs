@@ -243,3 +243,55 @@ fn set_takes_a_word_for_a_choice_and_names_a_wrong_one() {
         assert!(stderr(&o).contains(needle), "{set}: {}", stderr(&o));
     }
 }
+
+#[test]
+fn metrics_record_what_ran_and_the_standards_comfort_band() {
+    let d = Dir::new();
+    let vehicle = String::from_utf8(d.ok(&["vehicle", "config"]).stdout).unwrap();
+    d.write("v.toml", &vehicle);
+    let o = d.ok(&[
+        "vehicle",
+        "run",
+        "--vehicle",
+        "v.toml",
+        "--duration",
+        "1",
+        "--plots",
+        "none",
+        "--set",
+        "corner.sprung_mass_kg=600",
+        "--out",
+        "a",
+    ]);
+    let m = metrics(&d, "a");
+    let p = &m["provenance"];
+    assert_eq!(p["hydrostrut_version"], env!("CARGO_PKG_VERSION"));
+    assert_eq!(
+        p["vehicle"]["corner"]["sprung_mass_kg"], 600.0,
+        "the settings applied"
+    );
+    assert!(p["strut"]["accumulator_2"].is_object(), "the full layout");
+    // the vehicle file by its content's FNV-1a
+    let h = vehicle.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    });
+    assert_eq!(p["inputs"][0]["role"], "vehicle");
+    assert_eq!(p["inputs"][0]["fnv1a_64"], format!("{h:016x}"));
+    let a_w = m["metrics"]["weighted_rms_m_s2"].as_f64().unwrap();
+    let band = m["iso2631_comfort"]["annex_c_reaction"].as_str().unwrap();
+    assert!(
+        stdout(&o).contains(&format!("({band} by Annex C)")),
+        "{}",
+        stdout(&o)
+    );
+    // ISO 2631-1 Annex C: 0.315 to 0.63 m/s2 "a little uncomfortable", 0.5 to 1 "fairly"
+    let expected = match a_w {
+        x if x < 0.315 => "not uncomfortable",
+        x if x < 0.5 => "a little uncomfortable",
+        x if x < 0.63 => "a little to fairly uncomfortable",
+        x if x < 0.8 => "fairly uncomfortable",
+        _ => "fairly to uncomfortable",
+    };
+    assert!(a_w < 1.0, "{a_w}");
+    assert_eq!(band, expected, "{a_w}");
+}

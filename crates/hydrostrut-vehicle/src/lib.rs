@@ -46,6 +46,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod bench;
+pub mod comfort;
 pub mod config;
 pub mod control;
 pub mod energy;

@@ -148,7 +148,7 @@ fn sweep(a: RunArgs) -> Result<()> {
         );
     }
     let done = journal.done_set();
-    let bar = crate::progress::runs(todo as u64);
+    let mut bar = crate::progress::runs(todo as u64);
     let mut failure: Option<anyhow::Error> = None;
     execute(
         &sweep,
@@ -160,7 +160,7 @@ fn sweep(a: RunArgs) -> Result<()> {
                 failure = Some(e);
                 return false;
             }
-            bar.inc(1);
+            bar.inc();
             true
         },
     )

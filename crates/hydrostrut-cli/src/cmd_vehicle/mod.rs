@@ -46,8 +46,53 @@ pub struct Setup {
 /// A levelled quarter car and what went into it.
 pub struct Prepared {
     pub vehicle: VehicleConfig,
+    /// The strut's configuration, settings applied.
+    pub strut: StrutConfig,
+    /// Every file read (the vehicle and strut files, their data files), with its content's
+    /// FNV-1a hash.
+    pub inputs: Vec<Input>,
     pub car: QuarterCar<hydrostrut::strut::Strut>,
     pub level: LevelReport,
+}
+
+/// A file a run read, named by its path, and its content's FNV-1a hash (64 bits, hex).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Input {
+    /// What it is (`vehicle`, `strut`, `valve_1.map_file`, `road profile`, ...).
+    pub role: String,
+    /// Its path as given.
+    pub path: String,
+    /// FNV-1a of its bytes.
+    pub fnv1a_64: String,
+}
+
+/// The input `path` of `role`, its content hashed.
+pub fn input(role: &str, path: &Path) -> Result<Input> {
+    let bytes = std::fs::read(path).with_context(|| format!("{}: cannot read", path.display()))?;
+    Ok(Input {
+        role: role.into(),
+        path: path.display().to_string(),
+        fnv1a_64: format!(
+            "{:016x}",
+            hydrostrut_vehicle::sweep::load::fnv1a_bytes(&bytes)
+        ),
+    })
+}
+
+/// The data files a strut configuration names (every `*_file` that is not `embedded`).
+fn data_files(strut: &StrutConfig, dir: &Path) -> Result<Vec<Input>> {
+    let mut out = Vec::new();
+    let v = toml::Value::try_from(strut).context("the strut configuration")?;
+    for (section, t) in v.as_table().into_iter().flatten() {
+        for (key, x) in t.as_table().into_iter().flatten() {
+            if let (true, Some(name)) = (key.ends_with("_file"), x.as_str()) {
+                if name != "embedded" {
+                    out.push(input(&format!("{section}.{key}"), &dir.join(name))?);
+                }
+            }
+        }
+    }
+    Ok(out)
 }
 
 fn read(path: &Path) -> Result<String> {
@@ -106,8 +151,18 @@ impl Setup {
             eprintln!("warning: {w}");
         }
         let (car, report) = l.into_car(vehicle.run.dt_s);
+        let mut inputs = Vec::new();
+        if let Some(p) = &self.vehicle {
+            inputs.push(input("vehicle", p)?);
+        }
+        if let Some(p) = &self.strut {
+            inputs.push(input("strut", p)?);
+        }
+        inputs.extend(data_files(&strut, &dir)?);
         Ok(Prepared {
             vehicle,
+            strut,
+            inputs,
             car,
             level: report,
         })

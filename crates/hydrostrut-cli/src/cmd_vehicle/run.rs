@@ -77,6 +77,7 @@ const PLOT_POINTS: usize = 60_000;
 
 pub fn run(a: RunArgs) -> Result<()> {
     let mut p = a.setup.prepare()?;
+    let mut inputs = p.inputs.clone();
     if let Some(k) = &a.controller {
         p.vehicle.controller.kind = controller_kind(k)?;
     }
@@ -85,6 +86,7 @@ pub fn run(a: RunArgs) -> Result<()> {
         Some(file) => {
             let path = PathBuf::from(file);
             let t = read_table(&path, &["distance_m", "elevation_m"])?;
+            inputs.push(super::input("road profile", &path)?);
             Base::Recorded(
                 t.column("distance_m").unwrap_or_default().to_vec(),
                 t.column("elevation_m").unwrap_or_default().to_vec(),
@@ -107,6 +109,7 @@ pub fn run(a: RunArgs) -> Result<()> {
     let handling = match &a.handling {
         Some(path) => {
             let t = read_table(path, &["time_s", a.handling_column.as_str()])?;
+            inputs.push(super::input("handling signal", path)?);
             Some(Signal::new(
                 t.column("time_s").unwrap_or_default().to_vec(),
                 t.column(&a.handling_column).unwrap_or_default().to_vec(),
@@ -181,6 +184,16 @@ pub fn run(a: RunArgs) -> Result<()> {
             "relative_gap": summary.energy.relative_gap(),
         },
         "static": p.level,
+        "iso2631_comfort": {
+            "weighted_rms_m_s2": m.weighted_rms_m_s2,
+            "annex_c_reaction": hydrostrut_vehicle::comfort::reaction(m.weighted_rms_m_s2),
+        },
+        "provenance": {
+            "hydrostrut_version": env!("CARGO_PKG_VERSION"),
+            "vehicle": p.vehicle,
+            "strut": p.strut,
+            "inputs": inputs,
+        },
         "run": {
             "road": a.road,
             "events": a.events,
@@ -196,8 +209,12 @@ pub fn run(a: RunArgs) -> Result<()> {
     f.commit()?;
 
     println!(
-        "weighted RMS {:.3} m/s2, VDV {:.3} m/s1.75, crest factor {:.2}, MTVV {:.3} m/s2",
-        m.weighted_rms_m_s2, m.vdv_m_s1_75, m.crest_factor, m.running_rms_max_m_s2
+        "ISO 2631-1 W_k weighted RMS {:.3} m/s2 ({} by Annex C), VDV {:.3} m/s1.75, crest factor {:.2}, MTVV {:.3} m/s2",
+        m.weighted_rms_m_s2,
+        hydrostrut_vehicle::comfort::reaction(m.weighted_rms_m_s2),
+        m.vdv_m_s1_75,
+        m.crest_factor,
+        m.running_rms_max_m_s2
     );
     println!(
         "dynamic tyre load {:.3} of {:.0} N static, least {:.0} N, {:.3} s off the ground",
