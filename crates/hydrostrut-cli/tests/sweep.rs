@@ -262,3 +262,57 @@ fn an_edited_data_file_is_another_sweep() {
     );
     assert!(!d.path().join("m.csv").exists());
 }
+
+#[test]
+fn a_recorded_profile_is_a_road_of_a_sweep_and_part_of_its_identity() {
+    let d = Dir::new();
+    let sample = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/roads/class_c_with_bump.csv"
+    );
+    let profile = std::fs::read_to_string(sample).unwrap();
+    d.write("road.csv", &profile);
+    d.write(
+        "s.toml",
+        "metrics = [\"weighted_rms_m_s2\"]\n[run]\nduration_s = 2.0\nroads = [\"profile:road.csv\", \"iso:C\"]\nspeeds_kmh = [36.0]\n",
+    );
+    d.ok(&["sweep", "--spec", "s.toml", "--out", "a.csv", "--no-pareto"]);
+    let a = d.read("a.csv");
+    let rows: Vec<&str> = a.lines().skip(2).collect();
+    assert_eq!(rows.len(), 2);
+    assert!(
+        rows[0].contains(",profile:road.csv,") && rows[0].contains(",ok,"),
+        "{a}"
+    );
+    // the same profile through vehicle run gives the same comfort figure
+    d.ok(&[
+        "vehicle",
+        "run",
+        "--road",
+        "profile:road.csv",
+        "--speed-kmh",
+        "36",
+        "--duration",
+        "2",
+        "--plots",
+        "none",
+        "--out",
+        "v",
+    ]);
+    let m: serde_json::Value = serde_json::from_str(&d.read("v/metrics.json")).unwrap();
+    let w = m["metrics"]["weighted_rms_m_s2"].as_f64().unwrap();
+    let cell: f64 = rows[0].rsplit(',').next().unwrap().parse().unwrap();
+    assert_eq!(cell, w, "sweep and vehicle run on the same profile");
+    // an edited profile is another sweep; a missing one is named before any run
+    let header = a.lines().next().unwrap().to_string();
+    d.write("road.csv", profile.replacen("0.0,", "0.0,1", 1));
+    d.ok(&["sweep", "--spec", "s.toml", "--out", "b.csv", "--no-pareto"]);
+    assert_ne!(d.read("b.csv").lines().next().unwrap(), header);
+    std::fs::remove_file(d.path().join("road.csv")).unwrap();
+    let o = d.run(&["sweep", "--spec", "s.toml", "--out", "c.csv"]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("road.csv"),
+        "{}",
+        stderr(&o)
+    );
+}

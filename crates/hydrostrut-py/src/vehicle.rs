@@ -99,7 +99,11 @@ fn vehicle_run<'py>(
             array_arg("profile elevation_m", z, None)?,
             "profile".into(),
         ),
-        None => Base::parse(road).map_err(err)?,
+        None => {
+            hydrostrut_vehicle::road::profile_file::base(road, std::path::Path::new("."))
+                .map_err(err)?
+                .0
+        }
     };
     let events = events
         .iter()

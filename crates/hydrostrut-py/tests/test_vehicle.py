@@ -95,3 +95,17 @@ def test_the_signature_and_errors_read_as_the_user_wrote_them(tmp_path):
         hv.transmissibility(frequencies_hz=[])
     with pytest.raises(hydrostrut.HydrostrutError, match="no_such_spec.toml"):
         hydrostrut.sweep(str(tmp_path / "no_such_spec.toml"))
+
+
+def test_a_profile_file_is_a_road_string_as_on_the_command_line(tmp_path):
+    import os
+    sample = os.path.join(os.path.dirname(__file__), "..", "..", "..", "examples", "roads",
+                          "class_c_with_bump.csv")
+    rows = [l for l in open(sample) if not l.startswith("#")][1:]
+    s = np.array([float(l.split(",")[0]) for l in rows])
+    z = np.array([float(l.split(",")[1]) for l in rows])
+    _, by_file = hv.run(road=f"profile:{sample}", speed_kmh=36, duration_s=2)
+    _, by_arrays = hv.run(profile=(s, z), speed_kmh=36, duration_s=2)
+    assert by_file["metrics"]["weighted_rms_m_s2"] == by_arrays["metrics"]["weighted_rms_m_s2"]
+    with pytest.raises(hydrostrut.HydrostrutError, match="no_such.csv"):
+        hv.run(road="profile:no_such.csv", duration_s=1)

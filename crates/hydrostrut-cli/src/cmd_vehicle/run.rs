@@ -12,7 +12,7 @@ use clap::Args;
 use hydrostrut_vehicle::control::ControllerKind;
 use hydrostrut_vehicle::history::{values, HISTORY_COLUMNS};
 use hydrostrut_vehicle::psd::StreamingWelch;
-use hydrostrut_vehicle::road::spec::{build, parse_event, Base};
+use hydrostrut_vehicle::road::spec::{build, parse_event};
 use hydrostrut_vehicle::run::{run as run_car, RunOptions, Signal};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -82,19 +82,14 @@ pub fn run(a: RunArgs) -> Result<()> {
         p.vehicle.controller.kind = controller_kind(k)?;
     }
     let speed = a.speed_kmh / 3.6;
-    let base = match a.road.strip_prefix("profile:") {
-        Some(file) => {
-            let path = PathBuf::from(file);
-            let t = read_table(&path, &["distance_m", "elevation_m"])?;
-            inputs.push(super::input("road profile", &path)?);
-            Base::Recorded(
-                t.column("distance_m").unwrap_or_default().to_vec(),
-                t.column("elevation_m").unwrap_or_default().to_vec(),
-                path.display().to_string(),
-            )
-        }
-        None => Base::parse(&a.road)?,
-    };
+    let (base, profile) = hydrostrut_vehicle::road::profile_file::base(&a.road, Path::new("."))
+        .map_err(anyhow::Error::msg)?;
+    if profile.is_some() {
+        let file = a
+            .road
+            .trim_start_matches(hydrostrut_vehicle::road::profile_file::PREFIX);
+        inputs.push(super::input("road profile", Path::new(file))?);
+    }
     let events = a
         .events
         .iter()

@@ -11,10 +11,13 @@
 //! - [`RecordedRoad`]: a measured profile (`distance_m, elevation_m`), shape-preserving;
 //! - [`Enveloped`]: the tyre's enveloping, the profile averaged over the contact length;
 //! - [`Drive`]: any of them (or their sum) at a speed, as the quarter car reads it;
-//! - [`spec`]: a road in a few words (`iso:C`, `bump:10,0.05,0.5`), as the front ends take it.
+//! - [`spec`]: a road in a few words (`iso:C`, `bump:10,0.05,0.5`), as the front ends take it;
+//! - `profile_file` (feature `io`): `profile:FILE.csv`, a recorded profile read from a file.
 
 mod envelope;
 mod events;
+#[cfg(feature = "io")]
+pub mod profile_file;
 mod random;
 mod recorded;
 pub mod spec;

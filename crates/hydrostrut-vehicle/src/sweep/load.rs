@@ -70,9 +70,27 @@ pub fn load(path: &Path) -> Result<(Sweep, u64), String> {
     let data = hydrostrut::io::load_data(&strut, &sdir).map_err(|e| e.to_string())?;
     // the identity: the texts, the data the runs read (every valve map and friction table, as
     // loaded, the embedded defaults too) and the version that runs them
+    // and the recorded roads (`profile:FILE`, relative to the spec) by their bytes
+    let mut bases = Vec::new();
+    let mut profiles = String::new();
+    for r in &s.run.roads {
+        let (b, bytes) = crate::road::profile_file::base(r, dir)
+            .map_err(|e| format!("{}: road {r}: {e}", path.display()))?;
+        if let Some(bytes) = bytes {
+            profiles.push_str(&format!("{r}:{:016x};", fnv1a_bytes(&bytes)));
+        }
+        bases.push(b);
+    }
     let content = format!("{:?}", data);
-    let id = fnv1a(&[&text, &vtext, &stext, &content, env!("CARGO_PKG_VERSION")]);
-    let sweep =
-        Sweep::new(s, vehicle, strut, data).map_err(|e| format!("{}: {e}", path.display()))?;
+    let id = fnv1a(&[
+        &text,
+        &vtext,
+        &stext,
+        &content,
+        &profiles,
+        env!("CARGO_PKG_VERSION"),
+    ]);
+    let sweep = Sweep::with_roads(s, bases, vehicle, strut, data)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
     Ok((sweep, id))
 }

@@ -53,6 +53,7 @@ pub const MAX_DURATION_S: f64 = 1e5;
 #[derive(Debug, Clone)]
 pub struct Sweep {
     spec: SweepSpec,
+    bases: Vec<Base>,
     design: Design,
     runs: usize,
     vehicle: VehicleConfig,
@@ -109,6 +110,37 @@ impl Sweep {
         strut: StrutConfig,
         data: StrutData,
     ) -> Result<Self, String> {
+        let bases = spec
+            .run
+            .roads
+            .iter()
+            .map(|r| {
+                if r.starts_with("profile:") {
+                    Err(format!("road {r}: a recorded profile is read by the loader (`sweep::load`), relative to the spec"))
+                } else {
+                    Base::parse(r).map_err(|e| e.to_string())
+                }
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Self::with_roads(spec, bases, vehicle, strut, data)
+    }
+
+    /// As [`Sweep::new`], with the roads of `spec.run.roads` given as bases (in their order), as
+    /// the loader reads recorded profiles (`profile:FILE`).
+    pub fn with_roads(
+        spec: SweepSpec,
+        bases: Vec<Base>,
+        vehicle: VehicleConfig,
+        strut: StrutConfig,
+        data: StrutData,
+    ) -> Result<Self, String> {
+        if bases.len() != spec.run.roads.len() {
+            return Err(format!(
+                "{} roads given for the {} of the spec",
+                bases.len(),
+                spec.run.roads.len()
+            ));
+        }
         let design = design(&spec.design, &spec.factors)?;
         // factors: names the tables know, not ones that change how the data are built
         for f in &spec.factors {
@@ -176,9 +208,6 @@ impl Sweep {
                 ));
             }
         }
-        for road in &r.roads {
-            Base::parse(road).map_err(|e| e.to_string())?;
-        }
         let events = r
             .events
             .iter()
@@ -219,6 +248,7 @@ impl Sweep {
         })?;
         Ok(Self {
             spec,
+            bases,
             design,
             runs,
             vehicle,
@@ -379,12 +409,19 @@ impl Sweep {
             row.charge_pressure_pa[k] = *p;
         }
         let (car, _) = l.into_car(v.run.dt_s);
-        let base = match Base::parse(&row.road).map_err(|e| e.to_string())? {
+        let rd = self
+            .spec
+            .run
+            .roads
+            .iter()
+            .position(|r| *r == row.road)
+            .unwrap_or(0);
+        let base = match &self.bases[rd] {
             Base::Iso { class, .. } => Base::Iso {
-                class,
+                class: *class,
                 seed: row.seed,
             },
-            other => other,
+            other => other.clone(),
         };
         let events = self
             .spec
