@@ -51,13 +51,17 @@ pub struct ResponseArgs {
     common: Common,
 }
 
-/// Options of both.
+/// Options of every characterisation.
 #[derive(Args, Debug)]
 pub struct Common {
-    /// Configuration TOML (default: the embedded test layout; `hydrostrut config --layout full`
-    /// prints the full layout's).
+    /// Configuration TOML (default: the embedded layout of --layout; `hydrostrut config
+    /// --layout full` prints the full layout's).
     #[arg(long)]
     config: Option<PathBuf>,
+    /// Layout when no --config is given: the test layout (one accumulator, the bench unit of
+    /// the paper's Sections 3-4), as every command defaults to, or the full 4S4CVD.
+    #[arg(long, default_value = "single", value_parser = ["single", "full"])]
+    layout: String,
     /// Output directory (created if absent).
     #[arg(long, default_value = "hydrostrut-characteristics")]
     out: PathBuf,
@@ -75,10 +79,6 @@ pub struct SpringArgs {
     /// Strut velocity of the triangle, m/s (slow: the paper's spring test ran at 1 mm/s).
     #[arg(long, visible_alias = "speed", default_value_t = 0.001)]
     velocity: f64,
-    /// Layout when no --config is given: the full layout's four spring characteristics (the
-    /// rates the README quotes), or the test layout's.
-    #[arg(long, default_value = "full", value_parser = ["single", "full"])]
-    layout: String,
     #[command(flatten)]
     common: Common,
 }
@@ -102,7 +102,13 @@ pub struct DampingArgs {
 fn load(common: &Common) -> Result<Strut> {
     std::fs::create_dir_all(&common.out)
         .map_err(|e| anyhow::anyhow!("{}: cannot create: {e}", common.out.display()))?;
-    Ok(config_file::load_strut(common.config.as_deref())?.2)
+    if common.config.is_some() {
+        return Ok(config_file::load_strut(common.config.as_deref())?.2);
+    }
+    let cfg = hydrostrut::config::StrutConfig::default_for(hydrostrut::config::Layout::parse(
+        &common.layout,
+    )?);
+    config_file::build(&cfg, Path::new("."), None)
 }
 
 /// Writes spring characteristics into `dir`: `spring_characteristics.csv` and `.png`; the
@@ -416,17 +422,7 @@ pub fn run(c: CharacteriseCommand) -> Result<()> {
     match c {
         CharacteriseCommand::Response(a) => response(a)?,
         CharacteriseCommand::Spring(a) => {
-            let strut = if a.common.config.is_some() {
-                load(&a.common)?
-            } else {
-                std::fs::create_dir_all(&a.common.out).map_err(|e| {
-                    anyhow::anyhow!("{}: cannot create: {e}", a.common.out.display())
-                })?;
-                let cfg = hydrostrut::config::StrutConfig::default_for(
-                    hydrostrut::config::Layout::parse(&a.layout)?,
-                );
-                config_file::build(&cfg, Path::new("."), None)?
-            };
+            let strut = load(&a.common)?;
             let n = strut.accumulators();
             let curves = characterise::spring(&strut, a.amplitude, a.velocity, a.common.dt)?;
             let condition = format!("{} mm/s, +-{} mm", 1e3 * a.velocity, 1e3 * a.amplitude);

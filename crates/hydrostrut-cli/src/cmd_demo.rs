@@ -88,7 +88,7 @@ pub fn run(a: DemoArgs) -> Result<()> {
 }
 
 /// The full layout's scenarios (Section 5): the 400 mm/s triangle with damping current 0.9 A
-/// on both valves, stopped at the bottom of its stroke, to show the accumulators equalise
+/// on both valves, stopped at 0.25 s (20 mm extended, on its rebound stroke), to show the accumulators equalise
 /// through the valves once the piston stands still (Figures 19-20); and both characteristics.
 fn full_layout(a: &DemoArgs) -> Result<()> {
     let cfg = StrutConfig::full_layout();

@@ -48,12 +48,12 @@ enum Command {
     /// Spring and damping characteristics (the paper's Figures 21 and 22).
     #[command(subcommand)]
     Characterise(cmd_characterise::CharacteriseCommand),
-    /// Fit the valve map or the friction table to test-bench recordings.
+    /// Fit the valve map, the friction table, the spring parameters or the valve response to test-bench recordings.
     #[command(subcommand)]
     Fit(cmd_fit::FitCommand),
     /// Run the model on a measured recording and compare force and pressures.
     Compare(cmd_compare::CompareArgs),
-    /// Nanoseconds per step of a fixed scenario, single and full strut.
+    /// Nanoseconds per step: the single and full strut (every flow-split method), end to end through CSV, and the quarter car.
     Bench(cmd_bench::BenchArgs),
     /// Package an FMI 2.0 co-simulation FMU of the strut.
     Fmu(cmd_fmu::FmuArgs),

@@ -94,9 +94,9 @@ fn response_times_are_simulated_and_extracted_from_recordings() {
 }
 
 #[test]
-fn spring_characteristics_default_to_the_full_layout_with_the_lock_up_rate() {
+fn spring_characteristics_of_the_full_layout_with_the_lock_up_rate() {
     let d = Dir::new();
-    let o = d.ok(&["characterise", "spring", "--out", "s"]);
+    let o = d.ok(&["characterise", "spring", "--layout", "full", "--out", "s"]);
     let text = common::stdout(&o);
     assert_eq!(text.matches("N/mm at -10..-20 mm").count(), 3, "{text}");
     // the locked strut: A^2 beta / V_strut_side = 8.1 N/um
