@@ -260,11 +260,16 @@ fn plots(
 ) -> Result<()> {
     let ext = &a.plots;
     let t = column("time_s");
-    let curve = |label: &'static str, name: &str| Series {
+    // the files hold SI; the plots the units an engineer reads (mm, kN)
+    let scaled = |label: &'static str, name: &str, scale: f64| Series {
         label,
-        points: kept.iter().map(|r| (r[t], r[column(name)])).collect(),
+        points: kept
+            .iter()
+            .map(|r| (r[t], scale * r[column(name)]))
+            .collect(),
         wide: false,
     };
+    let curve = |label: &'static str, name: &str| scaled(label, name, 1.0);
     let title = format!("{} at {} km/h", a.road, a.speed_kmh);
     let plot = |file: &str, what: &str, unit: &str, series: &[Series]| {
         line_plot(
@@ -287,14 +292,14 @@ fn plots(
     plot(
         "travel",
         "strut travel from ride height",
-        "m",
-        &[curve("travel", "travel_m")],
+        "mm",
+        &[scaled("travel", "travel_m", 1e3)],
     )?;
     plot(
         "tyre_force",
         "tyre force",
-        "N",
-        &[curve("tyre", "tyre_force_n")],
+        "kN",
+        &[scaled("tyre", "tyre_force_n", 1e-3)],
     )?;
     // damping currents (the map's axis, the same sense for both valves) over the first 5 s,
     // where a controller's switching can be seen
@@ -304,7 +309,10 @@ fn plots(
         ["valve 1 commanded", "valve 1 effective"],
         ["valve 2 commanded", "valve 2 effective"],
     ];
-    for (k, labels) in labels.iter().enumerate().take(strut.accumulators()) {
+    // valve 2 first, its effective current wide, valve 1 thin on top: where both valves have
+    // the same current (both open at one command) valve 1 is not hidden under valve 2
+    let valves = strut.accumulators().min(2);
+    for (k, labels) in labels.iter().enumerate().take(valves).rev() {
         for (j, name) in [
             format!("current_cmd_{}_a", k + 1),
             format!("current_eff_{}_a", k + 1),
@@ -320,7 +328,7 @@ fn plots(
                     .filter(|r| r[t] <= window)
                     .map(|r| (r[t], strut.valve(k).damping_current(r[c])))
                     .collect(),
-                wide: j == 1,
+                wide: j == 1 && (k == 1 || valves == 1),
             });
         }
     }
