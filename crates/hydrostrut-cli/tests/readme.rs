@@ -1,0 +1,171 @@
+//! The README stays true: every `hydrostrut` command of its shell blocks is run as written (in a
+//! scratch folder holding a copy of `examples/`, the binary on PATH) and must exit 0, or is on
+//! the list below with the reason it is not run here; a command added to the README without
+//! either fails this test. Figures the README quotes are compared with what the commands print.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// Commands not run here, by their start, and why.
+const NOT_RUN: [(&str, &str); 8] = [
+    ("hydrostrut fit ", "needs the user's bench recordings (bench/); the fits are tested on generated recordings in tests/fit.rs"),
+    ("hydrostrut characterise response --measured bench/", "needs the user's recording; tested on a generated one in tests/characterise.rs"),
+    ("hydrostrut compare ", "needs the user's recording and fitted.toml; tested in tests/compare.rs"),
+    ("hydrostrut config > my.toml", "writes the file the user edits for the fit workflow (the printed default is tested in tests/config_gas.rs)"),
+    ("hydrostrut sweep --spec examples/accumulator_volume_study.toml", "1728 runs, about a minute on two cores: scripts/accumulator_study.sh; the same path is run here on a small spec"),
+    ("hydrostrut sweep --spec study.toml --out \"shard_", "a Slurm job array's line (its variables); shards are tested in tests/sweep.rs"),
+    ("hydrostrut sweep merge --out results.parquet shard_", "merges the job array's shards; tested in tests/sweep.rs"),
+    ("hydrostrut fmu ", "packaged and driven by FMPy in crates/hydrostrut-fmu/tests"),
+];
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// The commands of the README's `sh` blocks that start with `hydrostrut`, continuation lines
+/// joined, comments removed.
+fn commands(readme: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let (mut in_sh, mut line) = (false, String::new());
+    for l in readme.lines() {
+        if l.starts_with("```") {
+            in_sh = l.trim() == "```sh";
+            continue;
+        }
+        if !in_sh {
+            continue;
+        }
+        let l = match l.find(" #") {
+            Some(k) if !l[..k].contains('"') => &l[..k],
+            _ => l,
+        };
+        let l = l.trim();
+        if let Some(head) = l.strip_suffix('\\') {
+            line.push_str(head.trim());
+            line.push(' ');
+            continue;
+        }
+        line.push_str(l);
+        let whole = std::mem::take(&mut line);
+        // the same binary, however the README reaches it
+        let whole = whole
+            .replace("target/release/hydrostrut ", "hydrostrut ")
+            .replace("cargo run --release -p hydrostrut-cli -- ", "hydrostrut ");
+        if whole.starts_with("hydrostrut ") {
+            out.push(whole.trim().to_string());
+        }
+    }
+    out
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        let target = to.join(e.file_name());
+        if e.file_type().unwrap().is_dir() {
+            copy_dir(&e.path(), &target);
+        } else {
+            std::fs::copy(e.path(), target).unwrap();
+        }
+    }
+}
+
+#[test]
+fn every_readme_command_runs_as_written_or_says_why_not() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let cmds = commands(&readme);
+    assert!(cmds.len() >= 15, "{cmds:?}");
+    assert!(
+        cmds.iter().any(|c| c.starts_with("hydrostrut demo ")),
+        "the main job: {cmds:?}"
+    );
+    let scratch = tempfile::tempdir().unwrap();
+    copy_dir(&root().join("examples"), &scratch.path().join("examples"));
+    let bin = Path::new(env!("CARGO_BIN_EXE_hydrostrut"))
+        .parent()
+        .unwrap()
+        .to_path_buf();
+    let path = format!(
+        "{}:{}",
+        bin.display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
+    let (mut ran, mut skipped) = (0, 0);
+    for c in &cmds {
+        if NOT_RUN.iter().any(|(start, _)| c.starts_with(start)) {
+            skipped += 1;
+            continue;
+        }
+        let o = Command::new("sh")
+            .args(["-c", c])
+            .env("PATH", &path)
+            .current_dir(scratch.path())
+            .output()
+            .unwrap();
+        assert!(
+            o.status.success(),
+            "README command `{c}` failed: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        ran += 1;
+    }
+    eprintln!("README: {ran} commands run, {skipped} not run (each with its reason)");
+    // every entry of the list still names a command of the README
+    for (start, why) in NOT_RUN {
+        assert!(
+            cmds.iter().any(|c| c.starts_with(start)),
+            "`{start}` ({why}) is no longer in the README: drop it from the list"
+        );
+    }
+}
+
+#[test]
+fn the_readmes_quoted_figures_are_what_the_commands_print() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let d = tempfile::tempdir().unwrap();
+    let run = |args: &[&str]| {
+        let o = Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
+            .args(args)
+            .current_dir(d.path())
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{args:?}");
+        String::from_utf8(o.stdout).unwrap()
+    };
+    // the version
+    let v = run(&["--version"]);
+    assert_eq!(
+        v.trim(),
+        format!("hydrostrut {}", env!("CARGO_PKG_VERSION"))
+    );
+    assert!(readme.contains(&format!("# {}, the crates' version", v.trim())));
+    // the spring rates: "measures 9.6, 17.5 and 27.6 N/mm for the first three ... and 8 N/um"
+    let quoted = "`hydrostrut characterise spring --layout full` measures ";
+    let at = readme.find(quoted).expect("the spring rates' sentence") + quoted.len();
+    let words: Vec<f64> = readme[at..at + 40]
+        .split([',', ' '])
+        .filter_map(|w| w.parse().ok())
+        .take(3)
+        .collect();
+    let out = run(&["characterise", "spring", "--layout", "full", "--out", "s"]);
+    let printed: Vec<f64> = out
+        .lines()
+        .filter(|l| l.contains("N/mm at -10..-20 mm"))
+        .filter_map(|l| {
+            l.split_whitespace()
+                .zip(l.split_whitespace().skip(1))
+                .find(|(_, u)| *u == "N/mm")
+                .and_then(|(x, _)| x.parse().ok())
+        })
+        .collect();
+    assert_eq!(words.len(), 3, "{words:?}");
+    assert_eq!(printed.len(), 3, "{out}");
+    for (q, p) in words.iter().zip(&printed) {
+        assert!(
+            (q - p).abs() <= 0.05,
+            "README {q} N/mm, printed {p} N/mm:\n{out}"
+        );
+    }
+    assert!(out.contains("8.09 N/um") && readme.contains("and 8 N/um for the blocked strut"));
+}
