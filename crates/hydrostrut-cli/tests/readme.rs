@@ -10,7 +10,7 @@ use std::process::Command;
 const NOT_RUN: [(&str, &str); 8] = [
     ("hydrostrut fit ", "needs the user's bench recordings (bench/); the fits are tested on generated recordings in tests/fit.rs"),
     ("hydrostrut characterise response --measured bench/", "needs the user's recording; tested on a generated one in tests/characterise.rs"),
-    ("hydrostrut compare ", "needs the user's recording and fitted.toml; tested in tests/compare.rs"),
+    ("hydrostrut compare --config fitted.toml", "needs the user's recording and fitted.toml; tested in tests/compare.rs"),
     ("hydrostrut config > my.toml", "writes the file the user edits for the fit workflow (the printed default is tested in tests/config_gas.rs)"),
     ("hydrostrut sweep --spec examples/accumulator_volume_study.toml", "1728 runs, about a minute on two cores: scripts/accumulator_study.sh; the same path is run here on a small spec"),
     ("hydrostrut sweep --spec study.toml --out \"shard_", "a Slurm job array's line (its variables); shards are tested in tests/sweep.rs"),
