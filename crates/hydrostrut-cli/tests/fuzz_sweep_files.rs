@@ -93,11 +93,37 @@ fn a_journal_torn_at_any_byte_of_its_last_record_gives_the_whole_results() {
         assert_eq!(d.read("r.csv"), reference, "a journal cut at byte {cut}");
         cuts += 1;
     }
+    // a kill at the journal's creation (before: the rerun refused the journal until it was
+    // deleted by hand): a header cut short is this sweep's, and replaced
+    let header_len = whole.find('\n').unwrap()
+        + 1
+        + whole[whole.find('\n').unwrap() + 1..].find('\n').unwrap()
+        + 1;
+    for cut in (0..header_len).step_by(9) {
+        d.write("r.csv.journal", &whole[..cut]);
+        let o = run_limited(
+            &d,
+            &["sweep", "--spec", "s.toml", "--out", "r.csv", "--no-pareto"],
+            &format!("header cut at byte {cut}"),
+        );
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "header cut at {cut}: {}",
+            stderr(&o)
+        );
+        assert_eq!(
+            d.read("r.csv"),
+            reference,
+            "a journal header cut at byte {cut}"
+        );
+        cuts += 1;
+    }
     // a second interruption after a torn one: the cut record is not glued to the next
     d.write("r.csv.journal", &whole[..last_start + 5]);
     d.ok(&["sweep", "--spec", "s.toml", "--out", "r.csv", "--no-pareto"]);
     assert_eq!(d.read("r.csv"), reference);
-    eprintln!("fuzz: {cuts} journals cut at every byte of the last record, 0 wrong results");
+    eprintln!("fuzz: {cuts} journals cut at every byte of the last record and through the header, 0 wrong results");
     assert!(cuts > 100);
 }
 
