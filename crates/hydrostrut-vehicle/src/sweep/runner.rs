@@ -54,6 +54,7 @@ pub const MAX_DURATION_S: f64 = 1e5;
 pub struct Sweep {
     spec: SweepSpec,
     bases: Vec<Base>,
+    events: Vec<crate::road::Event>,
     design: Design,
     runs: usize,
     vehicle: VehicleConfig,
@@ -214,7 +215,7 @@ impl Sweep {
             .map(|e| parse_event(e))
             .collect::<Result<Vec<_>, _>>()
             .map_err(|e| e.to_string())?;
-        crate::road::Events::new(events).map_err(|e| format!("run.events: {e}"))?;
+        crate::road::Events::new(events.clone()).map_err(|e| format!("run.events: {e}"))?;
         let controllers = if r.controllers.is_empty() {
             vec![serde_json::to_value(vehicle.controller.kind)
                 .ok()
@@ -249,6 +250,7 @@ impl Sweep {
         Ok(Self {
             spec,
             bases,
+            events,
             design,
             runs,
             vehicle,
@@ -336,7 +338,7 @@ impl Sweep {
             charge_pressure_pa: [f64::NAN; 2],
             metrics: vec![f64::NAN; self.metrics.len()],
         };
-        if let Err(e) = self.fill(&mut row) {
+        if let Err(e) = self.fill(&mut row, rd) {
             row.error = Some(e);
         }
         row
@@ -354,7 +356,8 @@ impl Sweep {
         }
     }
 
-    fn fill(&self, row: &mut SweepRow) -> Result<(), String> {
+    /// Runs `row` on road `rd` of the spec.
+    fn fill(&self, row: &mut SweepRow, rd: usize) -> Result<(), String> {
         let (mut v, mut s) = (self.vehicle, self.strut.clone());
         let (mut total, mut split) = (None, None);
         for (f, &x) in self.spec.factors.iter().zip(&row.factors) {
@@ -409,13 +412,6 @@ impl Sweep {
             row.charge_pressure_pa[k] = *p;
         }
         let (car, _) = l.into_car(v.run.dt_s);
-        let rd = self
-            .spec
-            .run
-            .roads
-            .iter()
-            .position(|r| *r == row.road)
-            .unwrap_or(0);
         let base = match &self.bases[rd] {
             Base::Iso { class, .. } => Base::Iso {
                 class: *class,
@@ -423,19 +419,11 @@ impl Sweep {
             },
             other => other.clone(),
         };
-        let events = self
-            .spec
-            .run
-            .events
-            .iter()
-            .map(|e| parse_event(e))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(|e| e.to_string())?;
         let r = &self.spec.run;
         let speed = row.speed_kmh / 3.6;
         let drive = build(
             &base,
-            &events,
+            &self.events,
             speed,
             r.duration_s,
             v.run.dt_s,
