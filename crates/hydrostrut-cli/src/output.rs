@@ -20,26 +20,18 @@ use std::sync::Mutex;
 /// Temporary files being written, removed by the signal handler.
 static TEMPORARIES: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
 
-fn register(temp: &Path) {
+/// Marks `temp` for removal by the signal handler until [`unregister`].
+pub fn register(temp: &Path) {
     if let Ok(mut t) = TEMPORARIES.lock() {
         t.push(temp.to_path_buf());
     }
 }
 
-fn unregister(temp: &Path) {
+/// Ends [`register`].
+pub fn unregister(temp: &Path) {
     if let Ok(mut t) = TEMPORARIES.lock() {
         t.retain(|p| p != temp);
     }
-}
-
-/// Marks `temp` for removal by the signal handler until [`unregister_temporary`].
-pub fn register_temporary(temp: &Path) {
-    register(temp);
-}
-
-/// Ends [`register_temporary`].
-pub fn unregister_temporary(temp: &Path) {
-    unregister(temp);
 }
 
 /// Folders made for an output, removed by the signal handler when they are still empty.
@@ -156,14 +148,9 @@ pub fn clean_stale(dir: &Path) {
     }
 }
 
-/// A temporary name beside `real` for this process: `.tmp-PID-NAME`.
-pub fn temp_name_beside(real: &Path) -> Result<PathBuf> {
-    temp_beside(real)
-}
-
 /// A temporary file name beside `real` that keeps its extension (plot backends choose the
 /// format by it); stale ones of dead processes there are removed first.
-fn temp_beside(real: &Path) -> Result<PathBuf> {
+pub fn temp_beside(real: &Path) -> Result<PathBuf> {
     let name = real
         .file_name()
         .with_context(|| format!("{}: not a file name", real.display()))?;

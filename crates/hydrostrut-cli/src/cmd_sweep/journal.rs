@@ -129,12 +129,12 @@ impl Journal {
         }
         if fresh {
             // the header beside, then renamed into place: never a journal without it
-            let tmp = crate::output::temp_name_beside(path)?;
-            crate::output::register_temporary(&tmp);
+            let tmp = crate::output::temp_beside(path)?;
+            crate::output::register(&tmp);
             let written =
                 std::fs::write(&tmp, head.as_bytes()).and_then(|_| std::fs::rename(&tmp, path));
             let _ = std::fs::remove_file(&tmp);
-            crate::output::unregister_temporary(&tmp);
+            crate::output::unregister(&tmp);
             written.with_context(|| format!("{name}: cannot create the journal"))?;
         }
         let file = OpenOptions::new()

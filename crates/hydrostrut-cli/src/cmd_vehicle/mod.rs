@@ -69,14 +69,19 @@ pub struct Input {
 /// The input `path` of `role`, its content hashed.
 pub fn input(role: &str, path: &Path) -> Result<Input> {
     let bytes = std::fs::read(path).with_context(|| format!("{}: cannot read", path.display()))?;
-    Ok(Input {
+    Ok(input_read(role, path, &bytes))
+}
+
+/// The input `path` of `role` whose `bytes` were read already.
+pub fn input_read(role: &str, path: &Path, bytes: &[u8]) -> Input {
+    Input {
         role: role.into(),
         path: path.display().to_string(),
         fnv1a_64: format!(
             "{:016x}",
-            hydrostrut_vehicle::sweep::load::fnv1a_bytes(&bytes)
+            hydrostrut_vehicle::sweep::load::fnv1a_bytes(bytes)
         ),
-    })
+    }
 }
 
 /// The data files a strut configuration names (every `*_file` that is not `embedded`).

@@ -84,11 +84,12 @@ pub fn run(a: RunArgs) -> Result<()> {
     let speed = a.speed_kmh / 3.6;
     let (base, profile) = hydrostrut_vehicle::road::profile_file::base(&a.road, Path::new("."))
         .map_err(anyhow::Error::msg)?;
-    if profile.is_some() {
+    // hashed from the bytes the profile was read from (not read again)
+    if let Some(bytes) = &profile {
         let file = a
             .road
             .trim_start_matches(hydrostrut_vehicle::road::profile_file::PREFIX);
-        inputs.push(super::input("road profile", Path::new(file))?);
+        inputs.push(super::input_read("road profile", Path::new(file), bytes));
     }
     let events = a
         .events
