@@ -41,7 +41,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
         run_bench(&s, &inp[..inp.len().min(20_001)])?;
         let r = run_bench(&s, &inp)?;
         if !a.json {
-            println!("{model:<6} {method:<5} {:>9.1} ns/step {:>12.0} steps/s  max equilibrium error {:.2e} Pa", r.ns_per_step, 1e9 / r.ns_per_step, r.max_equilibrium_error_pa);
+            say!("{model:<6} {method:<5} {:>9.1} ns/step {:>12.0} steps/s  max equilibrium error {:.2e} Pa", r.ns_per_step, 1e9 / r.ns_per_step, r.max_equilibrium_error_pa);
         }
         results.push(serde_json::json!({
             "model": model,
@@ -91,7 +91,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
         "run_loop_times_the_strut": v.run_ns / v.strut_ns,
     });
     if a.json {
-        println!(
+        say!(
             "{}",
             serde_json::to_string_pretty(&serde_json::json!({
                 "scenarios": results,
@@ -100,11 +100,11 @@ pub fn run(a: BenchArgs) -> Result<()> {
             }))?
         );
     } else {
-        println!(
+        say!(
             "single end to end (CSV in, CSV out) {ns_per_row:>9.1} ns/row: {:.1} times the step",
             ns_per_row / single
         );
-        println!(
+        say!(
             "quarter car (full strut, class C at 72 km/h) {:>9.1} ns/step: {:.2} times the strut's own step on the same inputs ({:.1} ns); the run loop with metrics {:.1} ns ({:.2} times)",
             v.car_ns,
             v.car_ns / v.strut_ns,
@@ -112,7 +112,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
             v.run_ns,
             v.run_ns / v.strut_ns
         );
-        println!("the paper's MATLAB model: about 27 ms per step (27e6 ns)");
+        say!("the paper's MATLAB model: about 27 ms per step (27e6 ns)");
     }
     Ok(())
 }

@@ -151,7 +151,7 @@ pub fn write_spring(
         "force (N)",
         &series,
     )?;
-    println!("{:<24} {:>34}", "characteristic", "rate");
+    say!("{:<24} {:>34}", "characteristic", "rate");
     for (k, c) in curves.iter().enumerate() {
         let rate = match characterise::spring_rate(c, -0.01, -0.02) {
             Some(r) => format!("{:.1} N/mm at -10..-20 mm", r / 1000.0),
@@ -166,7 +166,7 @@ pub fn write_spring(
                 }
             }
         };
-        println!("{k}: {:<21} {rate:>34}", c.paths.label(accumulators));
+        say!("{k}: {:<21} {rate:>34}", c.paths.label(accumulators));
     }
     Ok(())
 }
@@ -262,7 +262,7 @@ pub fn write_damping(
         } else {
             String::new()
         };
-        println!("{l:<22} peak {peak:>9.0} N at up to {vmax:.3} m/s{note}");
+        say!("{l:<22} peak {peak:>9.0} N at up to {vmax:.3} m/s{note}");
     }
     Ok(())
 }
@@ -294,7 +294,7 @@ fn response(a: ResponseArgs) -> Result<()> {
                 a.column
             )
         })?;
-        println!(
+        say!(
             "{}: {} from {:.4e} to {:.4e}: response time (63 %) {:.1} ms{}",
             path.display(),
             a.column,
@@ -380,9 +380,13 @@ fn response(a: ResponseArgs) -> Result<()> {
         "fraction of the change",
         &series,
     )?;
-    println!(
+    say!(
         "{:<14} {:>8} {:>14} {:>14} {:>12}",
-        "step", "kind", "dp before (Pa)", "dp after (Pa)", "63 % (ms)"
+        "step",
+        "kind",
+        "dp before (Pa)",
+        "dp after (Pa)",
+        "63 % (ms)"
     );
     let mut unsettled = 0;
     for (t, l) in tests.iter().zip(&labels) {
@@ -394,7 +398,7 @@ fn response(a: ResponseArgs) -> Result<()> {
         match t.response {
             Some(r) => {
                 unsettled += usize::from(!r.settled);
-                println!(
+                say!(
                     "{l:<14} {kind:>8} {:>14.0} {:>14.0} {:>12.1}{}",
                     r.before,
                     r.after,
@@ -402,9 +406,11 @@ fn response(a: ResponseArgs) -> Result<()> {
                     if r.settled { "" } else { "  not settled" }
                 )
             }
-            None => println!(
+            None => say!(
                 "{l:<14} {kind:>8} {:>14} {:>14} {:>12}",
-                "-", "-", "no change"
+                "-",
+                "-",
+                "no change"
             ),
         }
     }

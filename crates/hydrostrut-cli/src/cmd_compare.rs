@@ -97,20 +97,24 @@ pub fn run(a: CompareArgs) -> Result<()> {
     )?;
     if a.json {
         let list: Vec<_> = c.metrics.iter().map(|m| serde_json::json!({"name": m.name, "rms": m.rms, "nrmse": m.nrmse, "correlation": m.correlation, "max_abs": m.max_abs})).collect();
-        println!(
+        say!(
             "{}",
             serde_json::to_string_pretty(
                 &serde_json::json!({ "samples": t.len(), "velocity": c.velocity.to_string(), "metrics": list })
             )?
         );
     } else {
-        println!("velocity: {}", c.velocity);
-        println!(
+        say!("velocity: {}", c.velocity);
+        say!(
             "{:<16} {:>14} {:>10} {:>12} {:>14}",
-            "channel", "RMS error", "NRMSE", "correlation", "largest error"
+            "channel",
+            "RMS error",
+            "NRMSE",
+            "correlation",
+            "largest error"
         );
         for m in &c.metrics {
-            println!(
+            say!(
                 "{:<16} {:>14.4e} {:>9.3}% {:>12.5} {:>14.4e}",
                 m.name,
                 m.rms,
@@ -119,7 +123,7 @@ pub fn run(a: CompareArgs) -> Result<()> {
                 m.max_abs
             );
         }
-        println!("plots in {}", a.out.display());
+        say!("plots in {}", a.out.display());
     }
     Ok(())
 }

@@ -41,9 +41,14 @@ pub fn run(a: DemoArgs) -> Result<()> {
             signal::triangle(0.04, 0.6, 3.0, 0.001, 0.6, None)?,
         ),
     ];
-    println!(
+    say!(
         "{:<22} {:>8} {:>12} {:>12} {:>12} {:>12}",
-        "scenario", "steps", "F min (N)", "F max (N)", "T max (K)", "p max (MPa)"
+        "scenario",
+        "steps",
+        "F min (N)",
+        "F max (N)",
+        "T max (K)",
+        "p max (MPa)"
     );
     let p_atm = crate::config_file::load(a.config.as_deref())?
         .0
@@ -72,7 +77,7 @@ pub fn run(a: DemoArgs) -> Result<()> {
             .iter()
             .map(|o| o.p_strut_pa)
             .fold(f64::NEG_INFINITY, f64::max);
-        println!(
+        say!(
             "{name:<22} {:>8} {fmin:>12.1} {fmax:>12.1} {tmax:>12.2} {:>12.3}",
             rows.len(),
             pmax / 1e6
@@ -83,7 +88,7 @@ pub fn run(a: DemoArgs) -> Result<()> {
         print_balance(name, b);
     }
     full_layout(&a)?;
-    println!("wrote CSVs and plots to {}", a.out.display());
+    say!("wrote CSVs and plots to {}", a.out.display());
     Ok(())
 }
 
@@ -157,7 +162,7 @@ fn full_layout(a: &DemoArgs) -> Result<()> {
         .iter()
         .map(|o| o.equilibrium_error_pa)
         .fold(0.0, f64::max);
-    println!(
+    say!(
         "{name}: accumulator pressure difference {:.0} Pa just after the stop, {:.2} Pa 1.5 s later; largest equilibrium error {worst:.1e} Pa",
         stop.p_gas_1_pa - stop.p_gas_2_pa,
         end.p_gas_1_pa - end.p_gas_2_pa
@@ -166,7 +171,7 @@ fn full_layout(a: &DemoArgs) -> Result<()> {
         name,
         &hydrostrut_lab::energy::balance(&rows, cfg.strut.atmospheric_pressure_pa),
     );
-    println!("full layout spring characteristics:");
+    say!("full layout spring characteristics:");
     let n = strut.accumulators();
     write_spring(
         &a.out,
@@ -174,7 +179,7 @@ fn full_layout(a: &DemoArgs) -> Result<()> {
         n,
         "1 mm/s, +-40 mm",
     )?;
-    println!("full layout damping characteristics:");
+    say!("full layout damping characteristics:");
     write_damping(
         &a.out,
         &characterise::damping(&strut, 0.05, 1.5, &[0.0, 0.3, 0.6, 0.9, 1.2], 0.001)?,
@@ -186,7 +191,7 @@ fn full_layout(a: &DemoArgs) -> Result<()> {
 
 /// One line of a scenario's first-law balance.
 fn print_balance(name: &str, b: &hydrostrut_lab::energy::EnergyBalance) {
-    println!(
+    say!(
         "{name}: energy: work {:.3} J = dissipated {:.3} J + heat {:.3} J + stored {:.3} J (gap {:.1e} of the work done)",
         b.work_j,
         b.dissipated_j,

@@ -68,7 +68,7 @@ fn response(a: ResponseArgs) -> Result<()> {
             .iter()
             .map(|s| serde_json::json!({"recording": s.source, "from_a": s.from_a, "to_a": s.to_a, "step_time_s": s.step_time_s, "measured_s": s.measured_s, "model_s": s.model_s}))
             .collect();
-        println!(
+        say!(
             "{}",
             serde_json::to_string_pretty(&serde_json::json!({
                 "closing_time_constant_s": fit.closing_time_constant_s,
@@ -79,20 +79,23 @@ fn response(a: ResponseArgs) -> Result<()> {
     } else {
         let show =
             |t: Option<f64>| t.map_or("(no steps)".to_string(), |t| format!("{:.2} ms", 1e3 * t));
-        println!(
+        say!(
             "closing_time_constant_s  {}",
             show(fit.closing_time_constant_s)
         );
-        println!(
+        say!(
             "opening_time_constant_s  {}",
             show(fit.opening_time_constant_s)
         );
-        println!(
+        say!(
             "{:<40} {:>14} {:>12} {:>12}",
-            "recording", "step", "63 % (ms)", "model (ms)"
+            "recording",
+            "step",
+            "63 % (ms)",
+            "model (ms)"
         );
         for s in &fit.steps {
-            println!(
+            say!(
                 "{:<40} {:>14} {:>12.1} {:>12.1}",
                 s.source,
                 format!("{} -> {} A", s.from_a, s.to_a),
@@ -178,22 +181,23 @@ fn spring(a: SpringArgs) -> Result<()> {
             );
         }
         m.insert("rms_error_n".into(), serde_json::json!(fit.rms_n));
-        println!(
+        say!(
             "{}",
             serde_json::to_string_pretty(&serde_json::Value::Object(m))?
         );
     } else {
         for f in &fit.parameters {
-            println!(
+            say!(
                 "{:<26} {:>14.6e} +- {:.2e}",
                 f.parameter.field(),
                 f.value,
                 f.sigma
             );
         }
-        println!(
+        say!(
             "remaining RMS force error {:.3} N after {} iterations",
-            fit.rms_n, fit.iterations
+            fit.rms_n,
+            fit.iterations
         );
     }
     if let Some(out) = &a.output {
@@ -297,7 +301,7 @@ pub fn run(c: FitCommand) -> Result<()> {
         } else {
             ""
         };
-        println!(
+        say!(
             "wrote {} points at currents {:?} A to {name}{mono}",
             pts.len(),
             currents
@@ -321,7 +325,7 @@ pub fn run(c: FitCommand) -> Result<()> {
         }
         hydrostrut::io::friction_from_csv(&text, &name)
             .with_context(|| format!("{name}: the fitted points do not make a friction table"))?;
-        println!("wrote {} points to {name}", pts.len());
+        say!("wrote {} points to {name}", pts.len());
         text
     };
     let mut file = OutputFile::create(&a.output)?;

@@ -41,19 +41,19 @@ pub fn run(a: GasArgs) -> Result<()> {
             "dp_dt_pa_k": g.dp_dt_pa_k,
             "dp_dv_pa_kg_m3": g.dp_dv_pa_kg_m3,
         });
-        println!("{}", serde_json::to_string_pretty(&j)?);
+        say!("{}", serde_json::to_string_pretty(&j)?);
     } else {
-        println!(
+        say!(
             "nitrogen (BWR, Cooper & Goldfrank) at T = {} K, v = {:.6e} m3/kg ({:.4} kg/m3):",
             a.temperature,
             v,
             1.0 / v
         );
-        println!("  pressure      P         = {:.6e} Pa", g.pressure_pa);
-        println!("  heat capacity c_v       = {:.4} J/(kg K)", g.cv_j_kg_k);
-        println!("  ideal-gas     c_v0      = {:.4} J/(kg K)", g.cv0_j_kg_k);
-        println!("  (dP/dT)_v               = {:.6e} Pa/K", g.dp_dt_pa_k);
-        println!(
+        say!("  pressure      P         = {:.6e} Pa", g.pressure_pa);
+        say!("  heat capacity c_v       = {:.4} J/(kg K)", g.cv_j_kg_k);
+        say!("  ideal-gas     c_v0      = {:.4} J/(kg K)", g.cv0_j_kg_k);
+        say!("  (dP/dT)_v               = {:.6e} Pa/K", g.dp_dt_pa_k);
+        say!(
             "  (dP/dv)_T               = {:.6e} Pa kg/m3",
             g.dp_dv_pa_kg_m3
         );

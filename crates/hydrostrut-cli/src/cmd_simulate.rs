@@ -25,7 +25,7 @@ pub struct ConfigArgs {
 
 pub fn config(a: ConfigArgs) -> Result<()> {
     let layout = Layout::parse(&a.layout)?;
-    print!(
+    say_part!(
         "{}",
         config_file::render(&StrutConfig::default_for(layout))?
     );

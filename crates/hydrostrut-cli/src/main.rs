@@ -3,6 +3,8 @@
 //! The binary only parses arguments and wires the `hydrostrut` library together; it holds no
 //! physics.
 
+#[macro_use]
+mod say;
 mod cmd_bench;
 mod cmd_characterise;
 mod cmd_compare;

@@ -205,6 +205,39 @@ fn a_reader_that_stops_early_ends_the_run_quietly() {
 }
 
 #[test]
+fn a_closed_standard_output_does_not_stop_a_run_writing_its_files() {
+    use std::io::BufRead;
+    // `hydrostrut vehicle run ... | head -1`: before, the second message panicked ("failed
+    // printing to stdout: Broken pipe") and the outputs were never moved into place
+    let d = Dir::new();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
+        .args(["vehicle", "run", "--duration", "1", "--plots", "none"])
+        .args(["--set", "controller.kind=skyhook", "--out", "run"])
+        .current_dir(d.path())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = String::new();
+    std::io::BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut first)
+        .unwrap();
+    assert!(first.starts_with("controller skyhook: c_sky"), "{first}");
+    let out = child.wait_with_output().unwrap();
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        out.status.success() && !e.contains("panicked"),
+        "{:?}: {e}",
+        out.status
+    );
+    let names: Vec<String> = files(&d.path().join("run"))
+        .into_iter()
+        .map(|f| f.0)
+        .collect();
+    assert_eq!(names, ["history.csv", "metrics.json"]);
+}
+
+#[test]
 fn an_interrupted_vehicle_run_leaves_the_previous_runs_outputs_whole() {
     // before: a signal after history.csv was moved into place left it beside the previous
     // run's metrics.json; an interrupted run into a new folder left the folder behind

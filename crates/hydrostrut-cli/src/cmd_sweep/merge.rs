@@ -82,7 +82,7 @@ pub fn run(a: MergeArgs) -> Result<()> {
         );
     }
     out.commit()?;
-    println!(
+    say!(
         "{} runs from {} shards: {}",
         header.runs,
         a.shards.len(),

@@ -186,7 +186,7 @@ fn sweep(a: RunArgs) -> Result<()> {
     if out.as_os_str() == "-" {
         eprintln!("{summary}");
     } else {
-        println!("{summary}");
+        say!("{summary}");
     }
     if !a.no_pareto && n == 1 {
         if regular {
@@ -240,7 +240,7 @@ fn bench(b: BenchArgs) -> Result<()> {
         b.threads
     };
     let steps = (sweep.len() * sweep.steps_per_run()) as f64;
-    println!(
+    say!(
         "{} runs of {} s (full strut, class C at 72 km/h, 1 kHz) on {threads} threads in {s:.2} s: {:.2} runs/s, {:.3e} steps/s ({:.3e} per thread); 10 000 such runs would take {:.1} min{}",
         sweep.len(),
         b.duration,

@@ -285,7 +285,7 @@ where
             writeln!(w, ",{},{},{}", p.0, p.1, g.runs)?;
         }
         f.commit()?;
-        println!(
+        say!(
             "{} non-dominated of {} designs (comfort against {short}): {}",
             order.len(),
             keys.len() - excluded,

@@ -196,7 +196,7 @@ pub fn describe_level(r: &LevelReport) -> String {
 pub fn run(c: VehicleCommand) -> Result<()> {
     match c {
         VehicleCommand::Config => {
-            print!("{}", vconfig::render(&VehicleConfig::default())?);
+            say_part!("{}", vconfig::render(&VehicleConfig::default())?);
             Ok(())
         }
         VehicleCommand::Run(a) => run::run(a),

@@ -122,7 +122,7 @@ pub fn run(a: SweepArgs) -> Result<()> {
         .iter()
         .max_by(|x, y| x.body_gain.total_cmp(&y.body_gain))
         .context("no frequencies")?;
-    println!(
+    say!(
         "body peak {:.2} at {:.2} Hz ({} mm road amplitude)",
         peak.body_gain,
         peak.frequency_hz,
@@ -172,6 +172,6 @@ pub fn run(a: SweepArgs) -> Result<()> {
             &series,
         )?;
     }
-    println!("wrote {}", a.out.display());
+    say!("wrote {}", a.out.display());
     Ok(())
 }
