@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// Commands not run here, by their start, and why.
-const NOT_RUN: [(&str, &str); 8] = [
+const NOT_RUN: [(&str, &str); 9] = [
     ("hydrostrut fit ", "needs the user's bench recordings (bench/); the fits are tested on generated recordings in tests/fit.rs"),
     ("hydrostrut characterise response --measured bench/", "needs the user's recording; tested on a generated one in tests/characterise.rs"),
     ("hydrostrut compare --config fitted.toml", "needs the user's recording and fitted.toml; tested in tests/compare.rs"),
@@ -16,6 +16,7 @@ const NOT_RUN: [(&str, &str); 8] = [
     ("hydrostrut sweep --spec study.toml --out \"shard_", "a Slurm job array's line (its variables); shards are tested in tests/sweep.rs"),
     ("hydrostrut sweep merge --out results.parquet shard_", "merges the job array's shards; tested in tests/sweep.rs"),
     ("hydrostrut fmu ", "packaged and driven by FMPy in crates/hydrostrut-fmu/tests"),
+    ("hydrostrut sweep summary --results study/results.csv", "needs the study's results: run on them, and its table compared with the README's, in the_accumulator_study_table_is_what_the_sweep_gives"),
 ];
 
 fn root() -> PathBuf {
@@ -168,4 +169,186 @@ fn the_readmes_quoted_figures_are_what_the_commands_print() {
         );
     }
     assert!(out.contains("8.09 N/um") && readme.contains("and 8 N/um for the blocked strut"));
+}
+
+/// The rows of the README's table whose header line starts with `head`, as cells.
+fn table(readme: &str, head: &str) -> Vec<Vec<String>> {
+    let at = readme
+        .find(head)
+        .unwrap_or_else(|| panic!("no table `{head}`"));
+    readme[at..]
+        .lines()
+        .skip(2)
+        .take_while(|l| l.starts_with('|'))
+        .map(|l| {
+            l.trim_matches('|')
+                .split('|')
+                .map(|c| c.trim().to_string())
+                .collect()
+        })
+        .collect()
+}
+
+/// The first number of a cell and the half unit of its last digit (what the cell claims).
+fn quoted(cell: &str) -> (f64, f64) {
+    let w = cell
+        .split([' ', ';', '('])
+        .find(|w| w.parse::<f64>().is_ok())
+        .unwrap_or_else(|| panic!("no number in `{cell}`"));
+    let decimals = w.split('.').nth(1).map_or(0, |d| d.len()) as i32;
+    (w.parse().unwrap(), 0.5 * 10f64.powi(-decimals) + 1e-12)
+}
+
+/// Runs `hydrostrut` with `args` in `dir`; its metrics.json in `out`.
+fn metrics(dir: &Path, args: &str, out: &str) -> serde_json::Value {
+    let o = Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
+        .args(args.split_whitespace())
+        .args(["--plots", "none", "--out", out])
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "{args}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    serde_json::from_str(&std::fs::read_to_string(dir.join(out).join("metrics.json")).unwrap())
+        .unwrap()
+}
+
+/// Each row of `rows` whose label is a key of `keys` against column `col` of `m`.
+fn check_rows(rows: &[Vec<String>], keys: &[(&str, &str)], col: usize, m: &serde_json::Value) {
+    for (label, key) in keys {
+        let row = rows
+            .iter()
+            .find(|r| r[0].starts_with(label))
+            .unwrap_or_else(|| panic!("no row `{label}`"));
+        let (q, tol) = quoted(&row[col]);
+        let v = m["metrics"][key].as_f64().unwrap();
+        assert!(
+            (q - v).abs() <= tol,
+            "README `{label}` column {col}: {q}, the run gives {v}"
+        );
+    }
+}
+
+#[test]
+fn the_vehicle_tables_are_what_the_runs_give() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let d = tempfile::tempdir().unwrap();
+    copy_dir(&root().join("examples"), &d.path().join("examples"));
+    // the worked example: class D at 40 km/h, passive and skyhook
+    let rows = table(&readme, "| metric | passive, 0 A | skyhook |");
+    let keys = [
+        ("W_k-weighted RMS", "weighted_rms_m_s2"),
+        ("vibration dose value", "vdv_m_s1_75"),
+        ("dynamic tyre load", "dynamic_tyre_load_ratio"),
+        ("time off the ground", "time_off_ground_s"),
+        ("time on the rebound stop", "time_on_rebound_stop_s"),
+    ];
+    let base = "vehicle run --road iso:D:7 --speed-kmh 40 --duration 30";
+    let passive = metrics(d.path(), base, "passive");
+    let sky = metrics(d.path(), &format!("{base} --controller skyhook"), "skyhook");
+    check_rows(&rows, &keys, 1, &passive);
+    check_rows(&rows, &keys, 2, &sky);
+    let hard = metrics(
+        d.path(),
+        &format!("{base} --controller skyhook --set controller.sky_n_s_m=4000"),
+        "hard",
+    );
+    let w = hard["metrics"]["weighted_rms_m_s2"].as_f64().unwrap();
+    assert!(readme.contains(&format!("gives {w:.3} m/s2 here")), "{w}");
+    assert!(readme.contains(&format!(
+        "c_sky {:.0} N s/m (0.100 of the body mode's critical",
+        sky["run"]["controller_gains"]["sky_n_s_m"]
+            .as_f64()
+            .unwrap()
+    )));
+
+    // your own car on the recorded profile: skyhook with its default gain at least as good
+    // as passive at 0 A in W_k (issue 19), and the table as quoted
+    let rows = table(
+        &readme,
+        "| this car, recorded profile, 50 km/h, 60 s | passive, 0 A |",
+    );
+    let keys = [
+        ("W_k-weighted RMS", "weighted_rms_m_s2"),
+        ("vibration dose value", "vdv_m_s1_75"),
+        ("dynamic tyre load", "dynamic_tyre_load_ratio"),
+    ];
+    let car = "vehicle run --road profile:examples/roads/class_c_with_bump.csv --speed-kmh 50 \
+        --duration 60 --set corner.sprung_mass_kg=400 --set corner.unsprung_mass_kg=50 \
+        --set tyre.stiffness_n_m=200e3";
+    let passive = metrics(d.path(), car, "mine_passive");
+    let sky = metrics(
+        d.path(),
+        &format!("{car} --controller skyhook"),
+        "mine_skyhook",
+    );
+    let hard = metrics(
+        d.path(),
+        &format!("{car} --controller skyhook --set controller.sky_n_s_m=4000"),
+        "mine_hard",
+    );
+    check_rows(&rows, &keys, 1, &passive);
+    check_rows(&rows, &keys, 2, &sky);
+    check_rows(&rows, &keys, 3, &hard);
+    let wk = |m: &serde_json::Value| m["metrics"]["weighted_rms_m_s2"].as_f64().unwrap();
+    assert!(wk(&sky) <= wk(&passive), "{} > {}", wk(&sky), wk(&passive));
+    let c = sky["run"]["controller_gains"]["sky_n_s_m"]
+        .as_f64()
+        .unwrap();
+    assert!(
+        readme.contains(&format!("skyhook (default: c_sky {c:.0} N s/m)")),
+        "{c}"
+    );
+}
+
+#[test]
+fn the_accumulator_study_table_is_what_the_sweep_gives() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let d = tempfile::tempdir().unwrap();
+    copy_dir(&root().join("examples"), &d.path().join("examples"));
+    let run = |args: &[&str]| {
+        let o = Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
+            .args(args)
+            .current_dir(d.path())
+            .output()
+            .unwrap();
+        assert!(
+            o.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        String::from_utf8(o.stdout).unwrap()
+    };
+    run(&[
+        "sweep",
+        "--spec",
+        "examples/accumulator_volume_study.toml",
+        "--out",
+        "study/results.csv",
+        "--no-pareto",
+    ]);
+    let printed = run(&[
+        "sweep",
+        "summary",
+        "--results",
+        "study/results.csv",
+        "--by",
+        "accumulators.total_volume_m3,controller,controller.low_current_a",
+        "--metrics",
+        "weighted_rms_m_s2,dynamic_tyre_load_ratio,travel_m.rms,charge_pressure_1_pa",
+    ]);
+    let head = printed.lines().next().unwrap();
+    let rows = table(&readme, head);
+    let lines: Vec<&str> = printed.lines().skip(2).collect();
+    assert_eq!(rows.len(), lines.len(), "{printed}");
+    for (r, l) in rows.iter().zip(&lines) {
+        assert_eq!(
+            format!("| {} |", r.join(" | ")),
+            *l,
+            "README against the study"
+        );
+    }
 }

@@ -167,6 +167,10 @@ fn vehicle_run<'py>(
         pythonize::pythonize(py, &summary.energy).map_err(err)?,
     )?;
     metrics.set_item("energy_relative_gap", summary.energy.relative_gap())?;
+    metrics.set_item(
+        "controller_gains",
+        pythonize::pythonize(py, &summary.gains).map_err(err)?,
+    )?;
     metrics.set_item("static", report)?;
     Ok((history, metrics.into_any().unbind()))
 }

@@ -82,7 +82,14 @@ pub fn start(s: &Scenario) -> Result<(CarState<StrutState>, Controller, [f64; 2]
             ..Default::default()
         },
     );
-    let (state, _) = s.car.start(open_currents(&s.car.element), first, 0.5)?;
+    let open = open_currents(&s.car.element);
+    c.use_gains(&crate::control::Gains::scaled(
+        c.params(),
+        &s.car,
+        open,
+        first,
+    )?);
+    let (state, _) = s.car.start(open, first, 0.5)?;
     Ok((state, c, first))
 }
 

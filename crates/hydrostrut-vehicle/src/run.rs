@@ -1,7 +1,7 @@
 //! A run: the quarter car driven over a road for a duration under a controller, streaming each
 //! step to a sink and accumulating metrics and the energy balance in constant memory.
 
-use crate::control::{ControlParams, Controller, Measurement, SpringState};
+use crate::control::{ControlParams, Controller, Gains, Measurement, SpringState};
 use crate::energy::{EnergyAccount, EnergyBalance};
 use crate::error::VehicleError;
 use crate::metrics::{Metrics, MetricsAccount};
@@ -89,6 +89,8 @@ pub struct Summary {
     pub steps: usize,
     /// Whether the sink stopped the run early.
     pub stopped: bool,
+    /// The reference-damper gains the controller used.
+    pub gains: Gains,
 }
 
 /// Runs `car` over `road` (height and rate of the road under the tyre against time) under
@@ -136,6 +138,8 @@ pub fn run<S: Suspension>(
         c
     };
     let first = controller.first(&car.element, &measure(0.0, [0.0; 2], 0.0, 0.0));
+    let gains = Gains::scaled(controller.params(), car, open, first)?;
+    controller.use_gains(&gains);
     let (mut state, out0) = car.start(open, first, opt.settle_s)?;
     let mut metrics = MetricsAccount::new(dt, out0.tyre.force_n, opt.metrics_from_s);
     let mut energy = EnergyAccount::new(&out0);
@@ -178,5 +182,6 @@ pub fn run<S: Suspension>(
         energy: energy.balance(),
         steps: taken,
         stopped,
+        gains,
     })
 }

@@ -122,6 +122,41 @@ impl VelocityDependent for Viscous {
     }
 }
 
+/// The element's dynamic spring rate at displacement `x_m`, N/m (strut coordinate, positive):
+/// started at rest with the physical currents `open_a`, held 0.5 s under `current_a`, then
+/// moved by `dx = 0.1 mm` in 10 ms and held 10 ms, in steps of 1 ms,
+///
+/// ```text
+/// k = (F_spring(x + dx) - F_spring(x)) / dx
+/// ```
+///
+/// with `F_spring` the strut's spring force (its gas, near adiabatic over the ramp, as in a
+/// ride frequency's motion) or a linear element's force at rest.
+pub fn dynamic_rate<S: Suspension>(
+    element: &S,
+    x_m: f64,
+    open_a: [f64; 2],
+    current_a: [f64; 2],
+) -> Result<f64, StepError> {
+    let (mut s, mut o) = element.start(0.0, x_m, open_a)?;
+    for _ in 0..500 {
+        o = element.step(&mut s, 1e-3, x_m, 0.0, current_a)?;
+    }
+    let (dx, ramp, hold, dt) = (1e-4, 10, 10, 1e-3);
+    let v = dx / (ramp as f64 * dt);
+    let mut o1 = o;
+    for k in 1..=ramp + hold {
+        let (x, vk) = if k <= ramp {
+            (x_m + dx * k as f64 / ramp as f64, v)
+        } else {
+            (x_m + dx, 0.0)
+        };
+        o1 = element.step(&mut s, dt, x, vk, current_a)?;
+    }
+    let spring = |o: &ElementOutput| o.strut.map_or(o.force_n, |s| s.spring_force_n);
+    Ok((spring(&o1) - spring(&o)) / dx)
+}
+
 /// The strut's stored energy as the first-law balance counts it (`hydrostrut_lab::energy`):
 /// gas internal energy, the atmosphere's share `p_atm V_gas`, the accumulator oil.
 fn strut_output(o: StepOutput, p_atm: f64) -> ElementOutput {

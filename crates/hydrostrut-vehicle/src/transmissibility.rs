@@ -156,24 +156,7 @@ pub fn linearise(
 ) -> Result<(f64, f64), VehicleError> {
     let e = |error| VehicleError::Step { time_s: 0.0, error };
     let open_a = crate::level::open_currents(strut);
-    let (mut s, mut o) = Suspension::start(strut, 0.0, x_m, open_a).map_err(e)?;
-    for _ in 0..500 {
-        o = Suspension::step(strut, &mut s, 1e-3, x_m, 0.0, current_a).map_err(e)?;
-    }
-    let (dx, ramp, hold, dt) = (1e-4, 10, 10, 1e-3);
-    let v = dx / (ramp as f64 * dt);
-    let mut o1 = o;
-    for k in 1..=ramp + hold {
-        let (x, vk) = if k <= ramp {
-            (x_m + dx * k as f64 / ramp as f64, v)
-        } else {
-            (x_m + dx, 0.0)
-        };
-        o1 = Suspension::step(strut, &mut s, dt, x, vk, current_a).map_err(e)?;
-    }
-    let spring =
-        |o: &crate::suspension::ElementOutput| o.strut.map_or(o.force_n, |s| s.spring_force_n);
-    let k = (spring(&o1) - spring(&o)) / dx;
+    let k = crate::suspension::dynamic_rate(strut, x_m, open_a, current_a).map_err(e)?;
     let n = (0..strut.accumulators())
         .filter(|&k| open[k])
         .count()

@@ -137,3 +137,43 @@ fn class_c_road_rms_responses_equal_the_spectral_integral_within_3_percent() {
         0.0
     );
 }
+
+#[test]
+fn scaled_gains_are_damping_ratios_of_the_corners_modes() {
+    use hydrostrut_vehicle::control::{ControllerKind, Gains};
+    let mut car = car(1e-3);
+    car.data.corner.motion_ratio = 0.8;
+    let (r, m_s, m_u, k_t) = (
+        0.8,
+        car.data.corner.sprung_mass_kg,
+        car.data.corner.unsprung_mass_kg,
+        car.data.tyre.stiffness_n_m,
+    );
+    let k_s = r * r * K;
+    let mut p = ControlParams {
+        kind: ControllerKind::Hybrid,
+        sky_zeta: 0.3,
+        ground_zeta: 0.15,
+        ..Default::default()
+    };
+    let g = Gains::scaled(&p, &car, [0.0; 2], [0.0; 2]).unwrap();
+    let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-9;
+    assert!(close(g.suspension_rate_n_m.unwrap(), k_s), "{g:?}");
+    assert!(close(g.sky_n_s_m, 0.3 * 2.0 * (k_s * m_s).sqrt()), "{g:?}");
+    assert!(
+        close(g.ground_n_s_m, 0.15 * 2.0 * ((k_s + k_t) * m_u).sqrt()),
+        "{g:?}"
+    );
+    // a gain given in N s/m is used as it is; a law without reference dampers measures nothing
+    p.sky_n_s_m = 1234.0;
+    let g = Gains::scaled(&p, &car, [0.0; 2], [0.0; 2]).unwrap();
+    assert_eq!(g.sky_n_s_m, 1234.0);
+    assert!(close(
+        g.ground_n_s_m,
+        0.15 * 2.0 * ((k_s + k_t) * m_u).sqrt()
+    ));
+    p.kind = ControllerKind::SkyhookOnOff;
+    let g = Gains::scaled(&p, &car, [0.0; 2], [0.0; 2]).unwrap();
+    assert_eq!(g.suspension_rate_n_m, None);
+    assert_eq!(g.describe(p.kind), None);
+}

@@ -9,6 +9,7 @@ mod pareto;
 mod parquet;
 mod records;
 mod results;
+mod summary;
 mod table;
 
 use anyhow::{bail, Result};
@@ -32,6 +33,8 @@ enum SweepCommand {
     Merge(merge::MergeArgs),
     /// The non-dominated designs of a results file: plots and a table.
     Pareto(pareto::ParetoArgs),
+    /// Means of the metrics by groups of runs (`--by controller,road`): a Markdown table.
+    Summary(summary::SummaryArgs),
     /// Runs per second of the quarter car on the full strut on every core.
     Bench(BenchArgs),
 }
@@ -103,6 +106,7 @@ pub fn run(a: SweepArgs) -> Result<()> {
     match a.command {
         Some(SweepCommand::Merge(m)) => merge::run(m),
         Some(SweepCommand::Pareto(p)) => pareto::run(p),
+        Some(SweepCommand::Summary(s)) => summary::run(s),
         Some(SweepCommand::Bench(b)) => bench(b),
         None => sweep(a.run),
     }

@@ -198,13 +198,18 @@ pub fn run(a: RunArgs) -> Result<()> {
             "dt_s": dt,
             "steps": summary.steps,
             "controller": p.vehicle.controller,
+            "controller_gains": summary.gains,
         },
     });
     let mut f = OutputFile::create(&stage.path("metrics.json"))?;
     writeln!(f.writer(), "{}", serde_json::to_string_pretty(&json)?)?;
     f.commit()?;
 
-    println!(
+    if let Some(g) = summary.gains.describe(p.vehicle.controller.kind) {
+        let law = serde_json::to_value(p.vehicle.controller.kind)?;
+        say!("controller {}: {g}", law.as_str().unwrap_or("?"));
+    }
+    say!(
         "ISO 2631-1 W_k weighted RMS {:.3} m/s2 ({} by Annex C), VDV {:.3} m/s1.75, crest factor {:.2}, MTVV {:.3} m/s2",
         m.weighted_rms_m_s2,
         hydrostrut_vehicle::comfort::reaction(m.weighted_rms_m_s2),
@@ -212,11 +217,14 @@ pub fn run(a: RunArgs) -> Result<()> {
         m.crest_factor,
         m.running_rms_max_m_s2
     );
-    println!(
+    say!(
         "dynamic tyre load {:.3} of {:.0} N static, least {:.0} N, {:.3} s off the ground",
-        m.dynamic_tyre_load_ratio, m.static_tyre_load_n, m.min_tyre_load_n, m.time_off_ground_s
+        m.dynamic_tyre_load_ratio,
+        m.static_tyre_load_n,
+        m.min_tyre_load_n,
+        m.time_off_ground_s
     );
-    println!(
+    say!(
         "travel RMS {:.1} mm ({:.1} to {:.1} mm), {:.3} s on the bump stop, {:.3} s on the rebound stop",
         m.travel_m.rms * 1e3,
         m.travel_m.min * 1e3,
@@ -224,7 +232,7 @@ pub fn run(a: RunArgs) -> Result<()> {
         m.time_on_bump_stop_s,
         m.time_on_rebound_stop_s
     );
-    println!(
+    say!(
         "dissipated: strut {:.0} J, tyre {:.0} J, stops {:.0} J; peak gas {:.1} K; energy balance gap {:.1e} of the energy turnover",
         m.strut_dissipated_j,
         m.tyre_dissipated_j,
@@ -232,7 +240,7 @@ pub fn run(a: RunArgs) -> Result<()> {
         m.peak_gas_temperature_k,
         summary.energy.relative_gap()
     );
-    println!(
+    say!(
         "cavitation: {:.3} s with the oil column separated, largest cavity {:.2} ml",
         m.cavitating_s,
         m.largest_cavity_m3 * 1e6
@@ -241,7 +249,7 @@ pub fn run(a: RunArgs) -> Result<()> {
         plots(&a, &stage.path(""), &p.car.element, &kept, &welch)?;
     }
     stage.commit()?;
-    println!("wrote {}", a.out.display());
+    say!("wrote {}", a.out.display());
     Ok(())
 }
 

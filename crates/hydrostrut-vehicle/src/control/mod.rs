@@ -2,16 +2,19 @@
 //! its command reaches the valves after a delay, and the valves' lag and map do the rest.
 //!
 //! - [`params`](ControlParams): the law, its gains, rate, delay, spring state and currents;
+//! - [`gains`](Gains): reference-damper gains given as damping ratios, scaled to the corner;
 //! - [`laws`]: what each law demands from a measurement (damping currents or a damping force);
 //! - [`tracking`]: a demanded damping force turned into currents by inverting the valve map
 //!   along its current axis at the measured velocity;
 //! - [`Controller`]: the sampling, the delay line and the spring state, giving each step's
 //!   physical currents.
 
+mod gains;
 pub mod laws;
 mod params;
 pub mod tracking;
 
+pub use gains::Gains;
 pub use laws::{Demand, Measurement};
 pub use params::{ControlKeys, ControlParams, ControllerKind, SpringState};
 
@@ -69,6 +72,11 @@ impl Controller {
     /// The parameters.
     pub fn params(&self) -> &ControlParams {
         &self.params
+    }
+
+    /// Uses the reference-damper gains `g` (in N s/m) from now on.
+    pub fn use_gains(&mut self, g: &Gains) {
+        self.params = g.apply(self.params);
     }
 
     /// The spring state of the last sample.

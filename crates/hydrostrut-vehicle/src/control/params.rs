@@ -123,14 +123,23 @@ hydrostrut::parameters! {
         high_current_a: f64 = 1.2, "A", Bound::Within(0.0, 100.0),
             "high damping current of the on-off laws and the switch's handling mode; the most the tracking laws command (at most the map's highest current)",
             "1.2 A: the highest characterised current of the default map";
-        /// Skyhook reference damping `c_sky`.
-        sky_n_s_m: f64 = 4000.0, "N s/m", Bound::Within(0.0, 1e7),
-            "skyhook damping on the body's absolute velocity (at the wheel)",
-            "assumption: about critical damping of 570 kg on its 1.2 Hz spring is 8.6 kN s/m; half of it";
-        /// Groundhook reference damping `c_gnd`.
-        ground_n_s_m: f64 = 2000.0, "N s/m", Bound::Within(0.0, 1e7),
-            "groundhook damping on the wheel's absolute velocity (at the wheel)",
-            "assumption";
+        /// Skyhook damping as a ratio `zeta_sky` of the body mode's critical damping.
+        sky_zeta: f64 = 0.1, "-", Bound::Within(0.0, 100.0),
+            "skyhook damping as a ratio of the body mode's critical damping: c_sky = 2 sky_zeta sqrt(k_s M), k_s the suspension's rate at the wheel at ride height (used when sky_n_s_m is 0)",
+            "tuned on the default corner and a 400 kg / 50 kg / 200 kN/m car (class C, 50 km/h): 0.1 beats passive 0 A on W_k on both; the 0 A floor already damps the body mode by about 0.2";
+        /// Skyhook reference damping `c_sky` at the wheel, overriding `sky_zeta` when above 0.
+        sky_n_s_m: f64 = 0.0, "N s/m", Bound::Within(0.0, 1e7),
+            "skyhook damping on the body's absolute velocity (at the wheel); 0: from sky_zeta",
+            "0: scaled with the corner by sky_zeta";
+        /// Groundhook damping as a ratio `zeta_gnd` of the wheel mode's critical damping.
+        ground_zeta: f64 = 0.2, "-", Bound::Within(0.0, 100.0),
+            "groundhook damping as a ratio of the wheel mode's critical damping: c_gnd = 2 ground_zeta sqrt((k_s + k_t) m), k_t the tyre's rate, m the unsprung mass (used when ground_n_s_m is 0)",
+            "assumption: 0.2, about the 2 kN s/m of the earlier absolute default on the default corner";
+        /// Groundhook reference damping `c_gnd` at the wheel, overriding `ground_zeta` when
+        /// above 0.
+        ground_n_s_m: f64 = 0.0, "N s/m", Bound::Within(0.0, 1e7),
+            "groundhook damping on the wheel's absolute velocity (at the wheel); 0: from ground_zeta",
+            "0: scaled with the corner by ground_zeta";
         /// Hybrid weight `alpha` of skyhook against groundhook.
         hybrid_alpha: f64 = 0.5, "-", Bound::Within(0.0, 1.0),
             "weight of skyhook in the hybrid law (1: skyhook, 0: groundhook)",
