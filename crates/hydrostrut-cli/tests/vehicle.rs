@@ -148,7 +148,12 @@ fn transmissibility_writes_its_table_beside_the_linearised_response() {
 #[test]
 fn bad_input_is_named_with_a_non_zero_exit() {
     let d = Dir::new();
-    let cases: [(&[&str], &str); 6] = [
+    // a recorded profile with one absurd point (before: ran, exit 0, W_k 6.84 m/s2)
+    d.write(
+        "absurd.csv",
+        "distance_m,elevation_m\n0,0\n50,1e308\n100,0\n",
+    );
+    let cases: [(&[&str], &str); 7] = [
         (&["--road", "iso:Z"], "A to H"),
         (
             &["--set", "corner.sprung_mass_kg=-5"],
@@ -158,6 +163,10 @@ fn bad_input_is_named_with_a_non_zero_exit() {
         (&["--road", "profile:missing.csv"], "missing.csv"),
         (&["--controller", "magic"], "magic"),
         (&["--speed-kmh", "-3"], "speed"),
+        (
+            &["--road", "profile:absurd.csv"],
+            "absurd.csv: point 2 elevation_m = 1e308",
+        ),
     ];
     for (args, needle) in cases {
         let mut all = vec![

@@ -31,7 +31,7 @@ pub use recorded::RecordedRoad;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RoadError {
     /// A parameter is out of range.
-    #[error("road: {name} = {value} {reason}")]
+    #[error("road: {name} = {} {reason}", short(*.value))]
     Invalid {
         /// What is wrong.
         name: String,
@@ -150,5 +150,14 @@ pub(crate) fn positive(name: &str, value: f64) -> Result<f64, RoadError> {
             value,
             reason: "must be finite and positive".into(),
         })
+    }
+}
+
+/// `x` as a message shows it: in exponent form when very large or small.
+fn short(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-4..1e6).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
     }
 }
