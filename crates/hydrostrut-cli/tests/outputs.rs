@@ -16,6 +16,24 @@ fn leftovers(d: &Dir) -> Vec<String> {
         .collect()
 }
 
+/// Runs `hydrostrut args` in `d` as `... | head -1` does: the first line of its standard
+/// output read, the pipe closed, and how it ended.
+fn first_line_then_close(d: &Dir, args: &[&str]) -> (String, std::process::Output) {
+    use std::io::BufRead;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
+        .args(args)
+        .current_dir(d.path())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = String::new();
+    std::io::BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut first)
+        .unwrap();
+    (first, child.wait_with_output().unwrap())
+}
+
 fn triangle(d: &Dir) {
     d.ok(&[
         "input",
@@ -168,7 +186,6 @@ fn an_interrupted_run_leaves_no_temporary_file() {
 
 #[test]
 fn a_reader_that_stops_early_ends_the_run_quietly() {
-    use std::io::BufRead;
     let d = Dir::new();
     d.ok(&[
         "input",
@@ -183,19 +200,9 @@ fn a_reader_that_stops_early_ends_the_run_quietly() {
         "in.csv",
     ]);
     // `hydrostrut simulate --output - | head -1`: the reader goes after one line
-    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
-        .args(["simulate", "--input", "in.csv", "--output", "-"])
-        .current_dir(d.path())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut first = String::new();
-    std::io::BufReader::new(child.stdout.take().unwrap())
-        .read_line(&mut first)
-        .unwrap();
+    let (first, out) =
+        first_line_then_close(&d, &["simulate", "--input", "in.csv", "--output", "-"]);
     assert!(first.starts_with("time_s,"), "{first}");
-    let out = child.wait_with_output().unwrap();
     let e = String::from_utf8_lossy(&out.stderr);
     assert!(
         out.status.success() && !e.contains("error"),
@@ -206,24 +213,25 @@ fn a_reader_that_stops_early_ends_the_run_quietly() {
 
 #[test]
 fn a_closed_standard_output_does_not_stop_a_run_writing_its_files() {
-    use std::io::BufRead;
     // `hydrostrut vehicle run ... | head -1`: before, the second message panicked ("failed
     // printing to stdout: Broken pipe") and the outputs were never moved into place
     let d = Dir::new();
-    let mut child = Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
-        .args(["vehicle", "run", "--duration", "1", "--plots", "none"])
-        .args(["--set", "controller.kind=skyhook", "--out", "run"])
-        .current_dir(d.path())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut first = String::new();
-    std::io::BufReader::new(child.stdout.take().unwrap())
-        .read_line(&mut first)
-        .unwrap();
+    let (first, out) = first_line_then_close(
+        &d,
+        &[
+            "vehicle",
+            "run",
+            "--duration",
+            "1",
+            "--plots",
+            "none",
+            "--set",
+            "controller.kind=skyhook",
+            "--out",
+            "run",
+        ],
+    );
     assert!(first.starts_with("controller skyhook: c_sky"), "{first}");
-    let out = child.wait_with_output().unwrap();
     let e = String::from_utf8_lossy(&out.stderr);
     assert!(
         out.status.success() && !e.contains("panicked"),

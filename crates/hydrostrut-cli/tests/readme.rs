@@ -125,15 +125,7 @@ fn every_readme_command_runs_as_written_or_says_why_not() {
 fn the_readmes_quoted_figures_are_what_the_commands_print() {
     let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
     let d = tempfile::tempdir().unwrap();
-    let run = |args: &[&str]| {
-        let o = Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
-            .args(args)
-            .current_dir(d.path())
-            .output()
-            .unwrap();
-        assert!(o.status.success(), "{args:?}");
-        String::from_utf8(o.stdout).unwrap()
-    };
+    let run = |args: &[&str]| hydrostrut(d.path(), args);
     // the version
     let v = run(&["--version"]);
     assert_eq!(
@@ -199,19 +191,26 @@ fn quoted(cell: &str) -> (f64, f64) {
     (w.parse().unwrap(), 0.5 * 10f64.powi(-decimals) + 1e-12)
 }
 
-/// Runs `hydrostrut` with `args` in `dir`; its metrics.json in `out`.
-fn metrics(dir: &Path, args: &str, out: &str) -> serde_json::Value {
+/// Runs `hydrostrut args` in `dir`, requires success, and gives its standard output.
+fn hydrostrut(dir: &Path, args: &[&str]) -> String {
     let o = Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
-        .args(args.split_whitespace())
-        .args(["--plots", "none", "--out", out])
+        .args(args)
         .current_dir(dir)
         .output()
         .unwrap();
     assert!(
         o.status.success(),
-        "{args}: {}",
+        "{args:?}: {}",
         String::from_utf8_lossy(&o.stderr)
     );
+    String::from_utf8(o.stdout).unwrap()
+}
+
+/// Runs `hydrostrut` with `args` in `dir`; its metrics.json in `out`.
+fn metrics(dir: &Path, args: &str, out: &str) -> serde_json::Value {
+    let mut all: Vec<&str> = args.split_whitespace().collect();
+    all.extend(["--plots", "none", "--out", out]);
+    hydrostrut(dir, &all);
     serde_json::from_str(&std::fs::read_to_string(dir.join(out).join("metrics.json")).unwrap())
         .unwrap()
 }
@@ -309,19 +308,7 @@ fn the_accumulator_study_table_is_what_the_sweep_gives() {
     let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
     let d = tempfile::tempdir().unwrap();
     copy_dir(&root().join("examples"), &d.path().join("examples"));
-    let run = |args: &[&str]| {
-        let o = Command::new(env!("CARGO_BIN_EXE_hydrostrut"))
-            .args(args)
-            .current_dir(d.path())
-            .output()
-            .unwrap();
-        assert!(
-            o.status.success(),
-            "{args:?}: {}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        String::from_utf8(o.stdout).unwrap()
-    };
+    let run = |args: &[&str]| hydrostrut(d.path(), args);
     run(&[
         "sweep",
         "--spec",
