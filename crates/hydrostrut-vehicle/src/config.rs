@@ -17,7 +17,7 @@ pub const TYRE: &str = "tyre";
 /// Section of ride height and stops.
 pub const STROKE: &str = "stroke";
 /// Section of the controller.
-pub const CONTROLLER: &str = "controller";
+pub const CONTROLLER: &str = crate::control::SECTION;
 /// Section of the run.
 pub const RUN: &str = "run";
 

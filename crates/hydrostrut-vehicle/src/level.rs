@@ -58,11 +58,7 @@ pub struct Leveled {
 
 /// The physical currents that open every valve at its softest.
 pub fn open_currents(strut: &Strut) -> [f64; 2] {
-    let mut c = [0.0; 2];
-    for (k, ck) in c.iter_mut().enumerate().take(strut.accumulators()) {
-        *ck = strut.valve(k).physical_current(0.0);
-    }
-    c
+    crate::valves::Valves::open_at(strut, 0.0)
 }
 
 /// The strut's outputs at rest at `x_m` with every valve open.

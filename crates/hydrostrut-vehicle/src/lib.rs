@@ -16,7 +16,8 @@
 //! 4. [`quarter_car`]: the two masses and the coupling scheme;
 //! 5. [`road`]: ISO 8608 random roads, events, recorded profiles, tyre enveloping;
 //! 6. [`control`]: passive, skyhook, groundhook, hybrid, acceleration-driven damper and the
-//!    4S4 ride/handling switch, through force tracking on the valve map;
+//!    4S4 ride/handling switch, through force tracking on the valve map; [`valves`]: what a
+//!    controller needs of an element's valves, apart from its mechanics;
 //! 7. [`run`]: the loop; [`metrics`] (with [`weighting`], the ISO 2631-1 `W_k` filter),
 //!    [`energy`] and [`psd`] accumulated in constant memory; [`history`]: the columns of a
 //!    time history;
@@ -65,6 +66,7 @@ pub mod suspension;
 pub mod sweep;
 pub mod transmissibility;
 pub mod tyre;
+pub mod valves;
 pub mod weighting;
 
 pub use error::VehicleError;

@@ -7,6 +7,7 @@ use crate::error::VehicleError;
 use crate::metrics::{Metrics, MetricsAccount};
 use crate::quarter_car::{CarOutput, QuarterCar};
 use crate::suspension::Suspension;
+use crate::valves::Valves;
 use serde::Serialize;
 
 /// A signal in time (the switch's handling indicator), linearly interpolated and held
@@ -95,7 +96,7 @@ pub struct Summary {
 
 /// Runs `car` over `road` (height and rate of the road under the tyre against time) under
 /// `control`; `sink` receives every step (the start first) and returns `false` to stop.
-pub fn run<S: Suspension>(
+pub fn run<S: Suspension + Valves>(
     car: &QuarterCar<S>,
     road: impl Fn(f64) -> (f64, f64),
     control: ControlParams,
@@ -130,13 +131,7 @@ pub fn run<S: Suspension>(
         motion_ratio: r,
         handling: signal(time_s),
     };
-    let open = {
-        let mut c = [0.0; 2];
-        for (k, ck) in c.iter_mut().enumerate().take(car.element.valves()) {
-            *ck = car.element.command(k, 0.0);
-        }
-        c
-    };
+    let open = car.element.open_at(0.0);
     let first = controller.first(&car.element, &measure(0.0, [0.0; 2], 0.0, 0.0));
     let gains = Gains::scaled(controller.params(), car, open, first)?;
     controller.use_gains(&gains);

@@ -36,9 +36,6 @@ pub trait Suspension {
     where
         Self: 'a;
 
-    /// Number of valves the commands address (0 for a linear element).
-    fn valves(&self) -> usize;
-
     /// The state at time `time_s`, at rest at displacement `x_m` with the physical currents
     /// `current_a` settled.
     fn start(
@@ -47,34 +44,6 @@ pub trait Suspension {
         x_m: f64,
         current_a: [f64; 2],
     ) -> Result<(Self::State, ElementOutput), StepError>;
-
-    /// The physical command of valve `k` (0-based) for the damping current `i_d` (A).
-    fn command(&self, _k: usize, _damping_current_a: f64) -> f64 {
-        0.0
-    }
-
-    /// The damping current at which valve `k` blocks, A.
-    fn blocking_current(&self, _k: usize) -> f64 {
-        0.0
-    }
-
-    /// The highest characterised damping current of valve `k`, A.
-    fn max_damping_current(&self, _k: usize) -> f64 {
-        0.0
-    }
-
-    /// The damping current of each open valve (`open[k]`) that makes the damping force
-    /// `force_n` at velocity `v_m_s`, within `[low, high]` (A); see [`crate::control::tracking`].
-    fn track(
-        &self,
-        _force_n: f64,
-        _v_m_s: f64,
-        _open: [bool; 2],
-        low: f64,
-        _high: f64,
-    ) -> [f64; 2] {
-        [low; 2]
-    }
 
     /// Advances by `dt` to displacement `x_m` and velocity `v_m_s`, the currents held.
     fn step(
@@ -179,10 +148,6 @@ impl Suspension for Strut {
     type State = StrutState;
     type VelocityForce<'a> = hydrostrut::strut::VelocityForce<'a>;
 
-    fn valves(&self) -> usize {
-        self.accumulators()
-    }
-
     fn start(
         &self,
         time_s: f64,
@@ -197,22 +162,6 @@ impl Suspension for Strut {
         };
         let (s, o) = StrutModel::start(self, time_s, &input)?;
         Ok((s, strut_output(o, self.atmospheric_pressure_pa())))
-    }
-
-    fn command(&self, k: usize, damping_current_a: f64) -> f64 {
-        self.valve(k).physical_current(damping_current_a)
-    }
-
-    fn blocking_current(&self, k: usize) -> f64 {
-        self.valve(k).params().max_current_a
-    }
-
-    fn max_damping_current(&self, k: usize) -> f64 {
-        self.valve(k).map().current_range().1
-    }
-
-    fn track(&self, force_n: f64, v_m_s: f64, open: [bool; 2], low: f64, high: f64) -> [f64; 2] {
-        crate::control::tracking::track(self, force_n, v_m_s, open, low, high)
     }
 
     #[inline]
@@ -274,10 +223,6 @@ impl LinearSuspension {
 impl Suspension for LinearSuspension {
     type State = ();
     type VelocityForce<'a> = Viscous;
-
-    fn valves(&self) -> usize {
-        0
-    }
 
     fn start(&self, _: f64, x_m: f64, _: [f64; 2]) -> Result<((), ElementOutput), StepError> {
         Ok(((), self.output(x_m, 0.0)))

@@ -12,6 +12,7 @@ use crate::error::VehicleError;
 use crate::quarter_car::QuarterCar;
 use crate::run::{run, RunOptions};
 use crate::suspension::Suspension;
+use crate::valves::Valves;
 use nalgebra::{Complex, Matrix3, Vector3};
 use serde::Serialize;
 use std::f64::consts::TAU;
@@ -77,7 +78,7 @@ fn fit(t: &[f64], x: &[f64], w: f64) -> Complex<f64> {
 }
 
 /// The transmissibility of `car` under `control`.
-pub fn sweep<S: Suspension>(
+pub fn sweep<S: Suspension + Valves>(
     car: &QuarterCar<S>,
     control: ControlParams,
     opt: &SweepOptions,

@@ -6,8 +6,8 @@ mod common;
 use hydrostrut_vehicle::config::VehicleConfig;
 use hydrostrut_vehicle::control::tracking::invert;
 use hydrostrut_vehicle::control::{ControllerKind, SpringState};
-use hydrostrut_vehicle::suspension::Suspension;
 use hydrostrut_vehicle::transmissibility::{linearise, log_frequencies, sweep, SweepOptions};
+use hydrostrut_vehicle::valves::Valves;
 
 /// Frequency (Hz) and gain of the body's resonance peak of a sweep, refined by a parabola
 /// through the three highest points in log frequency.
@@ -151,7 +151,8 @@ fn force_tracking_inverts_the_forward_map() {
     println!("worst relative drop error {worst:e}");
     // through the strut: the demanded damping force, F = -A dp at the velocity, comes back
     let f = -car.element.area_m2() * map.pressure_drop(-0.2, 0.7);
-    let i = car.element.track(f, -0.2, [true, false], lo, hi);
+    let i =
+        hydrostrut_vehicle::control::tracking::track(&car.element, f, -0.2, [true, false], lo, hi);
     assert!((i[0] - 0.7).abs() < 1e-4, "{i:?}");
 }
 

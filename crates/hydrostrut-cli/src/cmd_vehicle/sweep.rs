@@ -8,8 +8,8 @@ use crate::plot::{line_plot_log_x, Series};
 use anyhow::{Context, Result};
 use clap::Args;
 use hydrostrut_vehicle::linear::LinearCorner;
-use hydrostrut_vehicle::suspension::Suspension;
 use hydrostrut_vehicle::transmissibility::{linearise, log_frequencies, sweep, SweepOptions};
+use hydrostrut_vehicle::valves::Valves;
 use std::path::PathBuf;
 
 /// `hydrostrut vehicle transmissibility`.

@@ -61,9 +61,9 @@ impl Gains {
             if !(k_s.is_finite() && k_s > 0.0) {
                 return Err(VehicleError::Other(format!(
                     "the suspension's rate at ride height is {k_s:e} N/m: the controller's gains cannot be scaled by it (give {}.{} and {}.{} in N s/m)",
-                    crate::config::CONTROLLER,
+                    super::SECTION,
                     ControlParams::KEYS.sky_n_s_m,
-                    crate::config::CONTROLLER,
+                    super::SECTION,
                     ControlParams::KEYS.ground_n_s_m
                 )));
             }

@@ -16,9 +16,9 @@ pub mod tracking;
 
 pub use gains::Gains;
 pub use laws::{Demand, Measurement};
-pub use params::{ControlKeys, ControlParams, ControllerKind, SpringState};
+pub use params::{ControlKeys, ControlParams, ControllerKind, SpringState, SECTION};
 
-use crate::suspension::Suspension;
+use crate::valves::Valves;
 
 /// A law at its sample rate, with its delay line, giving physical valve currents each step.
 #[derive(Debug, Clone)]
@@ -35,14 +35,14 @@ impl Controller {
     /// A controller for steps of `dt` (its rate and delay rounded to whole steps).
     pub fn new(params: ControlParams, dt: f64) -> Result<Self, crate::VehicleError> {
         use hydrostrut::params::Parameters;
-        params.validate(crate::config::CONTROLLER)?;
+        params.validate(SECTION)?;
         if params.handling_off > params.handling_on {
             return Err(crate::VehicleError::Other(format!(
                 "{}.{} = {} must not exceed {}.{} = {} (the hysteresis band)",
-                crate::config::CONTROLLER,
+                SECTION,
                 ControlParams::KEYS.handling_off,
                 params.handling_off,
-                crate::config::CONTROLLER,
+                SECTION,
                 ControlParams::KEYS.handling_on,
                 params.handling_on
             )));
@@ -50,9 +50,9 @@ impl Controller {
         if params.low_current_a > params.high_current_a {
             return Err(crate::VehicleError::Other(format!(
                 "{}.{} must not exceed {}.{}",
-                crate::config::CONTROLLER,
+                SECTION,
                 ControlParams::KEYS.low_current_a,
-                crate::config::CONTROLLER,
+                SECTION,
                 ControlParams::KEYS.high_current_a
             )));
         }
@@ -90,7 +90,7 @@ impl Controller {
     }
 
     /// The physical currents of `element` for `demand` in spring state `spring`.
-    fn currents<S: Suspension>(
+    fn currents<S: Valves>(
         &self,
         element: &S,
         spring: SpringState,
@@ -109,7 +109,7 @@ impl Controller {
         let low = p.low_current_a.min(high);
         let id = match demand {
             Demand::Currents(i) => i,
-            Demand::Force(f) => element.track(f, v, open, low, high),
+            Demand::Force(f) => tracking::track(element, f, v, open, low, high),
         };
         let mut out = [0.0; 2];
         for k in 0..n {
@@ -123,7 +123,7 @@ impl Controller {
     }
 
     /// The first command, before the run (the controller's output at rest).
-    pub fn first<S: Suspension>(&mut self, element: &S, m: &Measurement) -> [f64; 2] {
+    pub fn first<S: Valves>(&mut self, element: &S, m: &Measurement) -> [f64; 2] {
         let (spring, demand) = laws::demand(&self.params, m, &mut self.handling);
         self.spring = spring;
         let c = self.currents(element, spring, demand, m.strut_m_s);
@@ -134,7 +134,7 @@ impl Controller {
 
     /// The physical currents for step `n` (from `t_n` to `t_n+1`), sampling `m` (the corner at
     /// `t_n`) when a sample is due.
-    pub fn command<S: Suspension>(&mut self, element: &S, n: usize, m: &Measurement) -> [f64; 2] {
+    pub fn command<S: Valves>(&mut self, element: &S, n: usize, m: &Measurement) -> [f64; 2] {
         if n % self.every == 0 {
             let (spring, demand) = laws::demand(&self.params, m, &mut self.handling);
             self.spring = spring;

@@ -6,6 +6,10 @@
 //! car turns them into each valve's physical command.
 
 use hydrostrut::params::Bound;
+
+/// The controller's section in a vehicle configuration (`[controller]`) and its keys' prefix in
+/// messages (`controller.delay_s`).
+pub const SECTION: &str = "controller";
 use serde::{Deserialize, Serialize};
 
 /// Which control law commands the valves.

@@ -9,8 +9,8 @@
 //! drop rises with the current at every velocity (the map is checked for it at load time), so
 //! Brent's method finds the one current.
 
+use crate::valves::Valves;
 use hydrostrut::solve::{brent, BrentOptions};
-use hydrostrut::strut::Strut;
 use hydrostrut::valve::ValveMap;
 
 /// The damping current in `[low, high]` at which `map` gives the drop `dp_pa` at velocity
@@ -43,24 +43,24 @@ pub fn invert(map: &ValveMap, v_m_s: f64, dp_pa: f64, low: f64, high: f64) -> f6
 
 /// The damping currents of the open valves of `strut` for the damping force `force_n` at
 /// strut velocity `v_m_s`, within `[low, high]`.
-pub fn track(
-    strut: &Strut,
+pub fn track<V: Valves + ?Sized>(
+    strut: &V,
     force_n: f64,
     v_m_s: f64,
     open: [bool; 2],
     low: f64,
     high: f64,
 ) -> [f64; 2] {
-    let n = (0..strut.accumulators()).filter(|&k| open[k]).count();
+    let n = (0..strut.valves()).filter(|&k| open[k]).count();
     let mut out = [low; 2];
     if n == 0 {
         return out;
     }
     let v_e = v_m_s / n as f64;
     let dp = -force_n / strut.area_m2();
-    for k in 0..strut.accumulators() {
+    for k in 0..strut.valves() {
         if open[k] {
-            out[k] = invert(strut.valve(k).map(), v_e, dp, low, high);
+            out[k] = invert(strut.map(k), v_e, dp, low, high);
         }
     }
     out
