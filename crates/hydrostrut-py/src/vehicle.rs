@@ -46,8 +46,8 @@ fn prepare(
 ) -> PyResult<(VehicleConfig, Car, Py<PyAny>)> {
     let mut v = vehicle_config(vehicle)?;
     if let Some(k) = controller {
-        v.controller.kind = pythonize::depythonize(&pyo3::types::PyString::new(py, k))
-            .map_err(|_| err(format!("controller `{k}`: expected passive, fail_safe, skyhook, skyhook_on_off, groundhook, hybrid, add or switch")))?;
+        v.controller.kind =
+            hydrostrut_vehicle::control::ControllerKind::from_name(k).map_err(err)?;
     }
     let (cfg, dir) = strut_config(strut, Layout::Full)?;
     let params = cfg.strut_params_from(&dir).map_err(err)?;

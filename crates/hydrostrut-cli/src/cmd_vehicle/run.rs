@@ -36,9 +36,8 @@ pub struct RunArgs {
     /// Simulated time, s.
     #[arg(long, default_value_t = 20.0)]
     duration: f64,
-    /// Controller (overrides [controller] kind): passive, fail_safe, skyhook, skyhook_on_off,
-    /// groundhook, hybrid, add, switch.
-    #[arg(long)]
+    /// Controller (overrides [controller] kind).
+    #[arg(long, value_parser = clap::builder::PossibleValuesParser::new(ControllerKind::names()))]
     controller: Option<String>,
     /// The switch's handling signal: CSV with columns time_s and the signal (lateral
     /// acceleration, say), named by --handling-column.
@@ -56,9 +55,7 @@ pub struct RunArgs {
 }
 
 fn controller_kind(name: &str) -> Result<ControllerKind> {
-    serde_json::from_value(serde_json::Value::String(name.to_string())).map_err(|_| {
-        anyhow::anyhow!("--controller {name}: expected passive, fail_safe, skyhook, skyhook_on_off, groundhook, hybrid, add or switch")
-    })
+    ControllerKind::from_name(name).map_err(|e| anyhow::anyhow!("--controller: {e}"))
 }
 
 fn read_table(path: &PathBuf, columns: &[&str]) -> Result<hydrostrut::table::Table> {
@@ -206,8 +203,7 @@ pub fn run(a: RunArgs) -> Result<()> {
     f.commit()?;
 
     if let Some(g) = summary.gains.describe(p.vehicle.controller.kind) {
-        let law = serde_json::to_value(p.vehicle.controller.kind)?;
-        say!("controller {}: {g}", law.as_str().unwrap_or("?"));
+        say!("controller {}: {g}", p.vehicle.controller.kind.name());
     }
     say!(
         "ISO 2631-1 W_k weighted RMS {:.3} m/s2 ({} by Annex C), VDV {:.3} m/s1.75, crest factor {:.2}, MTVV {:.3} m/s2",

@@ -48,6 +48,48 @@ hydrostrut::choice_parameter!(
     ]
 );
 
+impl ControllerKind {
+    /// Every law, in the order of the parameter table's list of names.
+    pub const ALL: [ControllerKind; 8] = [
+        ControllerKind::Passive,
+        ControllerKind::FailSafe,
+        ControllerKind::Skyhook,
+        ControllerKind::SkyhookOnOff,
+        ControllerKind::Groundhook,
+        ControllerKind::Hybrid,
+        ControllerKind::Add,
+        ControllerKind::Switch,
+    ];
+
+    /// Every law's name, as in configuration files: the parameter table's list.
+    pub fn names() -> &'static [&'static str] {
+        match <Self as hydrostrut::params::ParamField>::KIND {
+            hydrostrut::params::Kind::Choice(names) => names,
+            _ => &[],
+        }
+    }
+
+    /// The law's name, as in configuration files.
+    pub fn name(self) -> &'static str {
+        let k = Self::ALL.iter().position(|&c| c == self).unwrap_or(0);
+        Self::names()[k]
+    }
+
+    /// The law named `name`; the error names it and every law.
+    pub fn from_name(name: &str) -> Result<Self, String> {
+        Self::names()
+            .iter()
+            .position(|&n| n == name)
+            .map(|k| Self::ALL[k])
+            .ok_or_else(|| {
+                format!(
+                    "controller `{name}`: expected one of {}",
+                    Self::names().join(", ")
+                )
+            })
+    }
+}
+
 /// Which accumulators the strut uses: its four spring characteristics.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -160,5 +202,26 @@ hydrostrut::parameters! {
         handling_spring_state: SpringState = SpringState::Accumulator1, "-", Bound::Any,
             "switch: spring state in handling mode (ride mode uses spring_state)",
             "the 4S4: the small accumulator alone is the stiff handling spring";
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_list_of_names_for_every_law() {
+        assert_eq!(ControllerKind::names().len(), ControllerKind::ALL.len());
+        for k in ControllerKind::ALL {
+            // the name is what serde reads and writes
+            let serde = serde_json::to_value(k).unwrap();
+            assert_eq!(serde.as_str(), Some(k.name()));
+            assert_eq!(ControllerKind::from_name(k.name()), Ok(k));
+        }
+        let e = ControllerKind::from_name("magic").unwrap_err();
+        assert!(
+            e.contains("`magic`") && e.contains("skyhook_on_off, groundhook"),
+            "{e}"
+        );
     }
 }

@@ -225,8 +225,7 @@ impl Sweep {
             r.controllers.clone()
         };
         for c in &controllers {
-            serde_json::from_value::<ControllerKind>(serde_json::Value::String(c.clone()))
-                .map_err(|_| format!("controller {c}: not passive, fail_safe, skyhook, skyhook_on_off, groundhook, hybrid, add or switch"))?;
+            ControllerKind::from_name(c)?;
         }
         let runs = [
             design.len(),
