@@ -158,7 +158,11 @@ fn a_bad_spec_is_named() {
             "accumulator_9.charge_volume_m3",
         ),
         ("\"travel_m.rms\"", "\"comfort\"", "metric comfort"),
-        ("\"skyhook\"", "\"magic\"", "controller magic"),
+        (
+            "\"skyhook\"",
+            "\"magic\"",
+            "controller `magic`: expected one of",
+        ),
         ("iso:D", "iso:Q", "A to H"),
     ] {
         d.write("bad.toml", SPEC.replace(from, to));
