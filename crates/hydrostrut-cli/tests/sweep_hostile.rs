@@ -242,3 +242,36 @@ fn merge_checks_every_row_and_sizes_nothing_by_a_header() {
     d.ok(&["sweep", "merge", "--out", "back.csv", "m.parquet"]);
     assert_eq!(d.read("back.csv"), good);
 }
+
+#[test]
+fn a_results_file_cut_inside_its_header_is_refused_as_cut_short() {
+    // before: a header cut mid-line was read as a shorter header, and `summary` printed an
+    // empty table with exit 0
+    let d = Dir::new();
+    d.write("s.toml", BASE);
+    d.ok(&["sweep", "--spec", "s.toml", "--out", "r.csv", "--no-pareto"]);
+    let good = d.read("r.csv");
+    let first = good.find('\n').unwrap();
+    let second = first + 1 + good[first + 1..].find('\n').unwrap();
+    for (cut, line) in [(first / 2, 1), (first, 1), (first + 1, 2), (second - 3, 2)] {
+        d.write("torn.csv", &good[..cut]);
+        for args in [
+            vec!["sweep", "summary", "--results", "torn.csv", "--by", "seed"],
+            vec!["sweep", "merge", "--out", "m.csv", "torn.csv"],
+        ] {
+            let o = d.run(&args);
+            assert_eq!(o.status.code(), Some(1), "cut at {cut}: {}", stderr(&o));
+            let e = stderr(&o);
+            assert!(
+                e.contains("torn.csv")
+                    && e.contains(&format!("header line {line}"))
+                    && e.contains("cut short"),
+                "cut at {cut}: {e}"
+            );
+            assert!(!d.path().join("m.csv").exists());
+        }
+    }
+    // the whole file still reads
+    let o = d.ok(&["sweep", "summary", "--results", "r.csv", "--by", "seed"]);
+    assert_eq!(stdout(&o).lines().count(), 4, "{}", stdout(&o));
+}

@@ -28,12 +28,19 @@ pub struct Records {
 /// The longest header line read (a file whose first lines are longer is not a results file).
 const MAX_HEADER: u64 = 1 << 20;
 
-fn header_line(r: &mut BufReader<File>, source: &str) -> Result<String> {
+/// Header line `line` (1 or 2) of `source`: a line that ends without its newline is the end of
+/// a file cut short (a header read short would take the file for a smaller sweep's).
+fn header_line(r: &mut BufReader<File>, source: &str, line: usize) -> Result<String> {
     let mut buf = Vec::new();
     std::io::Read::take(&mut *r, MAX_HEADER).read_until(b'\n', &mut buf)?;
-    if buf.last() == Some(&b'\n') {
-        buf.pop();
+    if buf.last() != Some(&b'\n') {
+        anyhow::bail!(if buf.len() as u64 >= MAX_HEADER {
+            format!("{source}: header line {line} is longer than {MAX_HEADER} bytes: not a hydrostrut sweep file")
+        } else {
+            format!("{source}: header line {line} ends without its newline after {} bytes: the file was cut short (or is not a hydrostrut sweep file)", buf.len())
+        });
     }
+    buf.pop();
     if buf.last() == Some(&b'\r') {
         buf.pop();
     }
@@ -57,8 +64,8 @@ pub fn open(path: &Path) -> Result<Records> {
     }
     let file = File::open(path).with_context(|| format!("{source}: cannot read"))?;
     let mut r = BufReader::new(file);
-    let first = header_line(&mut r, &source)?;
-    let second = header_line(&mut r, &source)?;
+    let first = header_line(&mut r, &source, 1)?;
+    let second = header_line(&mut r, &source, 2)?;
     let header = Header::parse(&first, &second, &source)?;
     let reader = csv::ReaderBuilder::new()
         .has_headers(false)
