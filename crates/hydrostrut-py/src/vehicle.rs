@@ -5,11 +5,12 @@
 
 use crate::{array_arg, err, refuse_booleans, strut_config, warn_all};
 use hydrostrut::config::Layout;
+use hydrostrut::strut::StrutParams;
 use hydrostrut_vehicle::config::{self as vconfig, VehicleConfig};
 use hydrostrut_vehicle::history::{values, HISTORY_COLUMNS};
-use hydrostrut_vehicle::level::level;
-use hydrostrut_vehicle::road::spec::{build, parse_event, Base};
-use hydrostrut_vehicle::run::{run as run_car, RunOptions, Signal};
+use hydrostrut_vehicle::road::spec::{parse_event, Base};
+use hydrostrut_vehicle::run::Signal;
+use hydrostrut_vehicle::scenario::{Course, Scenario, Setup};
 use hydrostrut_vehicle::transmissibility::{sweep, SweepOptions};
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
@@ -36,14 +37,12 @@ fn vehicle_config(obj: Option<&Bound<'_, PyAny>>) -> PyResult<VehicleConfig> {
     Ok(cfg)
 }
 
-type Car = hydrostrut_vehicle::quarter_car::QuarterCar<hydrostrut::strut::Strut>;
-
+/// The vehicle and strut of a run (the controller named, if given) and the strut's parameters.
 fn prepare(
-    py: Python<'_>,
     vehicle: Option<&Bound<'_, PyAny>>,
     strut: Option<&Bound<'_, PyAny>>,
     controller: Option<&str>,
-) -> PyResult<(VehicleConfig, Car, Py<PyAny>)> {
+) -> PyResult<(Setup, StrutParams)> {
     let mut v = vehicle_config(vehicle)?;
     if let Some(k) = controller {
         v.controller.kind =
@@ -51,11 +50,13 @@ fn prepare(
     }
     let (cfg, dir) = strut_config(strut, Layout::Full)?;
     let params = cfg.strut_params_from(&dir).map_err(err)?;
-    let l = level(&params, v.corner_data(), v.run.leveling).map_err(err)?;
-    warn_all(py, l.strut.warnings())?;
-    let (car, report) = l.into_car(v.run.dt_s);
-    let report = pythonize::pythonize(py, &report).map_err(err)?.unbind();
-    Ok((v, car, report))
+    Ok((
+        Setup {
+            vehicle: v,
+            strut: cfg,
+        },
+        params,
+    ))
 }
 
 /// The default vehicle (a Land Rover Defender 110 corner) as a dict.
@@ -92,7 +93,7 @@ fn vehicle_run<'py>(
     profile: Option<(Bound<'py, PyAny>, Bound<'py, PyAny>)>,
     handling: Option<(Bound<'py, PyAny>, Bound<'py, PyAny>)>,
 ) -> PyResult<(Bound<'py, PyDict>, Py<PyAny>)> {
-    let (v, car, report) = prepare(py, vehicle, strut, controller)?;
+    let (setup, params) = prepare(vehicle, strut, controller)?;
     let base = match &profile {
         Some((s, z)) => Base::Recorded(
             array_arg("profile distance_m", s, None)?,
@@ -110,14 +111,7 @@ fn vehicle_run<'py>(
         .map(|e| parse_event(e))
         .collect::<Result<Vec<_>, _>>()
         .map_err(err)?;
-    let speed = speed_kmh / 3.6;
-    let contact = v.tyre.contact_length_m;
-    let drive = build(&base, &events, speed, duration_s, v.run.dt_s, contact).map_err(err)?;
-    warn_all(
-        py,
-        hydrostrut_vehicle::road::spec::warnings(&events, speed, v.run.dt_s, contact),
-    )?;
-    let signal = match &handling {
+    let handling = match &handling {
         Some((t, x)) => Some(
             Signal::new(
                 array_arg("handling time_s", t, None)?,
@@ -128,28 +122,31 @@ fn vehicle_run<'py>(
         ),
         None => None,
     };
-    let opt = RunOptions {
-        duration_s,
-        settle_s: v.run.settle_s,
-        metrics_from_s: v.run.metrics_from_s,
+    let scenario = Scenario {
+        setup,
+        course: Course {
+            base,
+            events,
+            speed_m_s: speed_kmh / 3.6,
+            duration_s,
+        },
+        handling,
     };
-    let steps = (duration_s / v.run.dt_s).round().clamp(0.0, 1e8) as usize + 1;
+    let built = scenario.build(&params).map_err(err)?;
+    warn_all(py, built.corner.warnings.clone())?;
+    let report = pythonize::pythonize(py, &built.corner.level)
+        .map_err(err)?
+        .unbind();
+    let steps = built.steps().min(100_000_000) + 1;
     let (columns, summary) = py
         .detach(|| {
             let mut columns: Vec<Vec<f64>> = vec![Vec::with_capacity(steps); HISTORY_COLUMNS.len()];
-            let s = run_car(
-                &car,
-                |t| drive.at(t),
-                v.controller,
-                signal.as_ref(),
-                opt,
-                |r| {
-                    for (c, x) in columns.iter_mut().zip(values(r)) {
-                        c.push(x);
-                    }
-                    true
-                },
-            )?;
+            let s = built.run(|r| {
+                for (c, x) in columns.iter_mut().zip(values(r)) {
+                    c.push(x);
+                }
+                true
+            })?;
             Ok::<_, hydrostrut_vehicle::VehicleError>((columns, s))
         })
         .map_err(err)?;
@@ -207,7 +204,11 @@ fn vehicle_transmissibility<'py>(
             "amplitude_m = {amplitude_m} m must be finite and positive"
         )));
     }
-    let (v, car, _) = prepare(py, vehicle, strut, controller)?;
+    let (setup, params) = prepare(vehicle, strut, controller)?;
+    setup.validate().map_err(err)?;
+    let corner = setup.corner(&params).map_err(err)?;
+    warn_all(py, corner.warnings.clone())?;
+    let (car, v) = (corner.car, setup.vehicle);
     let opt = SweepOptions {
         amplitude_m,
         frequencies_hz,

@@ -5,7 +5,6 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use hydrostrut::config::StrutConfig;
 use hydrostrut_vehicle::bench::{drive, scenario, start, StrutStep};
-use hydrostrut_vehicle::control::Measurement;
 use hydrostrut_vehicle::suspension::Suspension;
 
 fn quarter_car(c: &mut Criterion) {
@@ -16,26 +15,19 @@ fn quarter_car(c: &mut Criterion) {
     let s = scenario(&params, steps).unwrap();
     let mut inputs: Vec<StrutStep> = Vec::new();
     drive(&s, steps, Some(&mut inputs)).unwrap();
-    let (state0, control0, _) = start(&s).unwrap();
+    let sim0 = start(&s).unwrap();
+    let road = |t: f64| s.road.at(t);
     c.bench_function("quarter_car/step_full", |b| {
-        let (mut state, mut control, mut n) = (state0, control0.clone(), 0);
+        let (mut sim, mut n) = (sim0.clone(), 0);
         b.iter(|| {
             if n == steps {
-                (state, control, n) = (state0, control0.clone(), 0);
+                (sim, n) = (sim0.clone(), 0);
             }
-            let m = Measurement {
-                body_m_s: state.body_m_s,
-                body_m_s2: state.body_m_s2,
-                wheel_m_s: state.wheel_m_s,
-                motion_ratio: 1.0,
-                ..Default::default()
-            };
-            let cmd = control.command(&s.car.element, n, &m);
             n += 1;
-            let road = s.road.at(n as f64 * s.car.dt_s);
-            black_box(s.car.step(&mut state, road, cmd).unwrap())
+            black_box(sim.step(&road).unwrap())
         })
     });
+    let state0 = *sim0.state();
     c.bench_function("quarter_car/strut_alone_full", |b| {
         let (mut e, mut n) = (state0.element, 0);
         b.iter(|| {

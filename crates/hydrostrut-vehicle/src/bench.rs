@@ -5,14 +5,14 @@
 //! quarter car gave it).
 
 use crate::config::VehicleConfig;
-use crate::control::{ControlParams, Controller, Measurement};
+use crate::control::ControlParams;
 use crate::error::VehicleError;
-use crate::level::{level, open_currents};
-use crate::quarter_car::{CarState, QuarterCar};
+use crate::level::level;
+use crate::quarter_car::QuarterCar;
 use crate::road::{Drive, RandomRoad};
-use crate::run::{run, RunOptions};
+use crate::run::{run, RunOptions, Simulation};
 use crate::suspension::Suspension;
-use hydrostrut::strut::{Strut, StrutParams, StrutState};
+use hydrostrut::strut::{Strut, StrutParams};
 use std::time::Instant;
 
 /// Speed of the scenario, m/s (72 km/h).
@@ -72,55 +72,32 @@ pub struct VehicleBench {
     pub strut_ns: f64,
 }
 
-/// The car at rest and the controller after its first command.
-pub fn start(s: &Scenario) -> Result<(CarState<StrutState>, Controller, [f64; 2]), VehicleError> {
-    let mut c = Controller::new(s.control, s.car.dt_s)?;
-    let first = c.first(
-        &s.car.element,
-        &Measurement {
-            motion_ratio: 1.0,
-            ..Default::default()
-        },
-    );
-    let open = open_currents(&s.car.element);
-    c.use_gains(&crate::control::Gains::scaled(
-        c.params(),
-        &s.car,
-        open,
-        first,
-    )?);
-    let (state, _) = s.car.start(open, first, 0.5)?;
-    Ok((state, c, first))
+/// The car at rest under its controller, as [`run`] starts it.
+pub fn start(s: &Scenario) -> Result<Simulation<'_, Strut>, VehicleError> {
+    Ok(Simulation::start(&s.car, s.control, None, SETTLE_S)?.0)
 }
 
-/// Steps the car `steps` times, recording what the strut was given (untimed) or not.
+/// Time at rest before the timed steps, s.
+const SETTLE_S: f64 = 0.5;
+
+/// Steps the car `steps` times through [`run`]'s loop, recording what the strut was given
+/// (untimed) or not.
 pub fn drive(
     s: &Scenario,
     steps: usize,
     mut record: Option<&mut Vec<StrutStep>>,
 ) -> Result<f64, VehicleError> {
-    let (mut state, mut control, _) = start(s)?;
-    let r = s.car.data.corner.motion_ratio;
+    let mut sim = start(s)?;
+    let road = |t: f64| s.road.at(t);
     let mut sum = 0.0;
-    for n in 0..steps {
-        let m = Measurement {
-            time_s: state.time_s,
-            body_m_s: state.body_m_s,
-            body_m_s2: state.body_m_s2,
-            wheel_m_s: state.wheel_m_s,
-            strut_m_s: 0.0,
-            motion_ratio: r,
-            handling: 0.0,
-        };
-        let cmd = control.command(&s.car.element, n, &m);
-        let t1 = (n + 1) as f64 * s.car.dt_s;
-        let o = s.car.step(&mut state, s.road.at(t1), cmd)?;
+    for _ in 0..steps {
+        let o = sim.step(&road)?;
         sum += o.element.force_n;
         if let Some(rec) = record.as_deref_mut() {
             rec.push(StrutStep {
                 x_m: o.strut_displacement_m,
                 v_m_s: o.strut_velocity_m_s,
-                current_a: cmd,
+                current_a: sim.command_a(),
             });
         }
     }
@@ -138,7 +115,7 @@ pub fn measure(s: &Scenario, steps: usize) -> Result<VehicleBench, VehicleError>
     // the run loop
     let opt = RunOptions {
         duration_s: steps as f64 * s.car.dt_s,
-        settle_s: 0.5,
+        settle_s: SETTLE_S,
         metrics_from_s: 0.0,
     };
     let t = Instant::now();
@@ -152,8 +129,7 @@ pub fn measure(s: &Scenario, steps: usize) -> Result<VehicleBench, VehicleError>
     )?);
     let run_ns = t.elapsed().as_secs_f64() * 1e9 / steps as f64;
     // the strut alone on the same inputs from the same state
-    let (state, _, _) = start(s)?;
-    let mut e = state.element;
+    let mut e = start(s)?.state().element;
     let dt = s.car.dt_s;
     let t = Instant::now();
     let mut sum = 0.0;

@@ -56,14 +56,9 @@ pub struct Leveled {
     pub report: LevelReport,
 }
 
-/// The physical currents that open every valve at its softest.
-pub fn open_currents(strut: &Strut) -> [f64; 2] {
-    crate::valves::Valves::open_at(strut, 0.0)
-}
-
 /// The strut's outputs at rest at `x_m` with every valve open.
 pub fn at_rest(strut: &Strut, x_m: f64) -> Result<StepOutput, hydrostrut::StepError> {
-    let c = open_currents(strut);
+    let c = crate::valves::Valves::open_at(strut, 0.0);
     let input = StrutInput {
         displacement_m: x_m,
         velocity_m_s: 0.0,

@@ -23,7 +23,9 @@
 //!    time history;
 //! 8. [`linear`] and [`transmissibility`]: the analytic two-degree-of-freedom response and the
 //!    sine sweep;
-//! 9. [`mod@bench`]: the timed scenario of `hydrostrut bench`; [`sweep`]: design studies.
+//! 9. [`scenario`]: a run as data (settings, road, speed, duration), built once for every
+//!    front end;
+//! 10. [`mod@bench`]: the timed scenario of `hydrostrut bench`; [`sweep`]: design studies.
 //!
 //! ```
 //! use hydrostrut::config::StrutConfig;
@@ -61,6 +63,7 @@ pub mod psd;
 pub mod quarter_car;
 pub mod road;
 pub mod run;
+pub mod scenario;
 pub mod stops;
 pub mod suspension;
 pub mod sweep;

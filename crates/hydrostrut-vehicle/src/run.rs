@@ -5,7 +5,7 @@ use crate::control::{ControlParams, Controller, Gains, Measurement, SpringState}
 use crate::energy::{EnergyAccount, EnergyBalance};
 use crate::error::VehicleError;
 use crate::metrics::{Metrics, MetricsAccount};
-use crate::quarter_car::{CarOutput, QuarterCar};
+use crate::quarter_car::{CarOutput, CarState, QuarterCar};
 use crate::suspension::Suspension;
 use crate::valves::Valves;
 use serde::Serialize;
@@ -94,6 +94,104 @@ pub struct Summary {
     pub gains: Gains,
 }
 
+/// The quarter car under its controller, one step at a time: the loop [`run`] drives and the
+/// benchmark times (one loop: the controller measures what `run` gives it, the last strut
+/// velocity included).
+#[derive(Debug, Clone)]
+pub struct Simulation<'c, S: Suspension> {
+    car: &'c QuarterCar<S>,
+    controller: Controller,
+    handling: Option<&'c Signal>,
+    state: CarState<S::State>,
+    last_v: f64,
+    command_a: [f64; 2],
+    n: usize,
+    gains: Gains,
+}
+
+impl<'c, S: Suspension + Valves> Simulation<'c, S> {
+    /// `car` at rest at `t = 0` (settled for `settle_s` under the first command) under
+    /// `control`, its reference gains scaled to the car; with the outputs at rest.
+    pub fn start(
+        car: &'c QuarterCar<S>,
+        control: ControlParams,
+        handling: Option<&'c Signal>,
+        settle_s: f64,
+    ) -> Result<(Self, CarOutput), VehicleError> {
+        let mut controller = Controller::new(control, car.dt_s)?;
+        let open = car.element.open_at(0.0);
+        let at_rest = Measurement {
+            motion_ratio: car.data.corner.motion_ratio,
+            handling: handling.map_or(0.0, |s| s.at(0.0)),
+            ..Default::default()
+        };
+        let first = controller.first(&car.element, &at_rest);
+        let gains = Gains::scaled(controller.params(), car, open, first)?;
+        controller.use_gains(&gains);
+        let (state, out0) = car.start(open, first, settle_s)?;
+        let sim = Self {
+            car,
+            controller,
+            handling,
+            state,
+            last_v: 0.0,
+            command_a: first,
+            n: 0,
+            gains,
+        };
+        Ok((sim, out0))
+    }
+
+    /// The handling signal at `t_s` (0 without one).
+    pub fn handling(&self, t_s: f64) -> f64 {
+        self.handling.map_or(0.0, |s| s.at(t_s))
+    }
+
+    /// One step to `t = (n + 1) dt`: the controller measures the state, commands the
+    /// currents, the car steps over `road` (height and rate of the road under the tyre
+    /// against time).
+    pub fn step(&mut self, road: &impl Fn(f64) -> (f64, f64)) -> Result<CarOutput, VehicleError> {
+        let s = &self.state;
+        let m = Measurement {
+            time_s: s.time_s,
+            body_m_s: s.body_m_s,
+            body_m_s2: s.body_m_s2,
+            wheel_m_s: s.wheel_m_s,
+            strut_m_s: self.last_v,
+            motion_ratio: self.car.data.corner.motion_ratio,
+            handling: self.handling(s.time_s),
+        };
+        let cmd = self.controller.command(&self.car.element, self.n, &m);
+        let t1 = (self.n + 1) as f64 * self.car.dt_s;
+        let o = self.car.step(&mut self.state, road(t1), cmd)?;
+        self.state.time_s = t1;
+        self.last_v = o.strut_velocity_m_s;
+        self.command_a = cmd;
+        self.n += 1;
+        Ok(o)
+    }
+
+    /// The state now.
+    pub fn state(&self) -> &CarState<S::State> {
+        &self.state
+    }
+
+    /// The currents commanded last (the first command before any step), A.
+    pub fn command_a(&self) -> [f64; 2] {
+        self.command_a
+    }
+
+    /// The spring state commanded.
+    pub fn spring_state(&self) -> SpringState {
+        self.controller.spring_state()
+    }
+
+    /// The reference-damper gains the controller uses.
+    pub fn gains(&self) -> Gains {
+        self.gains
+    }
+}
+
 /// Runs `car` over `road` (height and rate of the road under the tyre against time) under
 /// `control`; `sink` receives every step (the start first) and returns `false` to stop.
 pub fn run<S: Suspension + Valves>(
@@ -119,57 +217,27 @@ pub fn run<S: Suspension + Valves>(
         )));
     }
     let steps = steps as usize;
-    let mut controller = Controller::new(control, dt)?;
-    let signal = |t: f64| handling.map_or(0.0, |s| s.at(t));
-    let r = car.data.corner.motion_ratio;
-    let measure = |time_s: f64, body: [f64; 2], wheel: f64, strut: f64| Measurement {
-        time_s,
-        body_m_s: body[0],
-        body_m_s2: body[1],
-        wheel_m_s: wheel,
-        strut_m_s: strut,
-        motion_ratio: r,
-        handling: signal(time_s),
-    };
-    let open = car.element.open_at(0.0);
-    let first = controller.first(&car.element, &measure(0.0, [0.0; 2], 0.0, 0.0));
-    let gains = Gains::scaled(controller.params(), car, open, first)?;
-    controller.use_gains(&gains);
-    let (mut state, out0) = car.start(open, first, opt.settle_s)?;
+    let (mut sim, out0) = Simulation::start(car, control, handling, opt.settle_s)?;
     let mut metrics = MetricsAccount::new(dt, out0.tyre.force_n, opt.metrics_from_s);
     let mut energy = EnergyAccount::new(&out0);
     metrics.push(&out0);
     let mut stopped = !sink(&Record {
         out: &out0,
         weighted_m_s2: metrics.weighted_m_s2(),
-        spring_state: controller.spring_state(),
-        handling: signal(0.0),
+        spring_state: sim.spring_state(),
+        handling: sim.handling(0.0),
     });
-    let mut last_v = 0.0;
     let mut taken = 0;
-    for n in 0..steps {
-        if stopped {
-            break;
-        }
-        let m = measure(
-            state.time_s,
-            [state.body_m_s, state.body_m_s2],
-            state.wheel_m_s,
-            last_v,
-        );
-        let cmd = controller.command(&car.element, n, &m);
-        let t1 = (n + 1) as f64 * dt;
-        let o = car.step(&mut state, road(t1), cmd)?;
-        state.time_s = t1;
-        last_v = o.strut_velocity_m_s;
+    while taken < steps && !stopped {
+        let o = sim.step(&road)?;
         metrics.push(&o);
         energy.push(&o);
         taken += 1;
         stopped = !sink(&Record {
             out: &o,
             weighted_m_s2: metrics.weighted_m_s2(),
-            spring_state: controller.spring_state(),
-            handling: signal(t1),
+            spring_state: sim.spring_state(),
+            handling: sim.handling(sim.state().time_s),
         });
     }
     Ok(Summary {
@@ -177,6 +245,6 @@ pub fn run<S: Suspension + Valves>(
         energy: energy.balance(),
         steps: taken,
         stopped,
-        gains,
+        gains: sim.gains(),
     })
 }

@@ -156,7 +156,7 @@ pub fn linearise(
     i_d: f64,
 ) -> Result<(f64, f64), VehicleError> {
     let e = |error| VehicleError::Step { time_s: 0.0, error };
-    let open_a = crate::level::open_currents(strut);
+    let open_a = crate::valves::Valves::open_at(strut, 0.0);
     let k = crate::suspension::dynamic_rate(strut, x_m, open_a, current_a).map_err(e)?;
     let n = (0..strut.accumulators())
         .filter(|&k| open[k])

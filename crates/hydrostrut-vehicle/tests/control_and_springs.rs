@@ -210,7 +210,7 @@ fn measured_rate(
 ) -> f64 {
     use hydrostrut_vehicle::suspension::Suspension;
     let x0 = car.offset_m + car.ride_height_m();
-    let open_a = hydrostrut_vehicle::level::open_currents(&car.element);
+    let open_a = hydrostrut_vehicle::valves::Valves::open_at(&car.element, 0.0);
     let (mut s, _) = car.element.start(0.0, x0, open_a).unwrap();
     for _ in 0..500 {
         car.element.step(&mut s, 1e-3, x0, 0.0, current_a).unwrap();

@@ -11,8 +11,8 @@ use clap::{Args, Subcommand};
 use hydrostrut::config::StrutConfig;
 use hydrostrut::strut::StrutParams;
 use hydrostrut_vehicle::config::{self as vconfig, VehicleConfig};
-use hydrostrut_vehicle::level::{level, LevelReport};
-use hydrostrut_vehicle::quarter_car::QuarterCar;
+use hydrostrut_vehicle::level::LevelReport;
+use hydrostrut_vehicle::scenario;
 use std::path::{Path, PathBuf};
 
 /// `hydrostrut vehicle ...`.
@@ -43,16 +43,26 @@ pub struct Setup {
     sets: Vec<String>,
 }
 
-/// A levelled quarter car and what went into it.
+/// The vehicle and strut of a run, settings applied, and what went into them.
 pub struct Prepared {
-    pub vehicle: VehicleConfig,
-    /// The strut's configuration, settings applied.
-    pub strut: StrutConfig,
+    /// The configurations, settings applied and validated.
+    pub setup: scenario::Setup,
+    /// The strut's parameters (its data files read).
+    pub params: StrutParams,
     /// Every file read (the vehicle and strut files, their data files), with its content's
     /// FNV-1a hash.
     pub inputs: Vec<Input>,
-    pub car: QuarterCar<hydrostrut::strut::Strut>,
-    pub level: LevelReport,
+}
+
+impl Prepared {
+    /// The levelled corner, its warnings printed.
+    pub fn corner(&self) -> Result<scenario::Corner> {
+        let c = self.setup.corner(&self.params)?;
+        for w in &c.warnings {
+            eprintln!("warning: {w}");
+        }
+        Ok(c)
+    }
 }
 
 /// A file a run read, named by its path, and its content's FNV-1a hash (64 bits, hex).
@@ -105,57 +115,39 @@ fn read(path: &Path) -> Result<String> {
 }
 
 impl Setup {
-    /// Reads the files, applies the settings, levels the corner.
+    /// Reads the files, applies the settings, reads the strut's data.
     pub fn prepare(&self) -> Result<Prepared> {
-        let mut vehicle = match &self.vehicle {
+        let vehicle = match &self.vehicle {
             Some(p) => vconfig::parse(&read(p)?, &p.display().to_string())?,
             None => VehicleConfig::default(),
         };
-        let (mut strut, dir) = match &self.strut {
+        let (strut, dir) = match &self.strut {
             Some(p) => crate::config_file::load(Some(p))?,
             None => (StrutConfig::full_layout(), PathBuf::from(".")),
         };
+        let mut setup = scenario::Setup { vehicle, strut };
         for s in &self.sets {
             let (name, value) = s
                 .split_once('=')
+                .filter(|(name, _)| name.contains('.'))
                 .with_context(|| format!("--set {s}: expected SECTION.KEY=VALUE"))?;
-            let (section, key) = name
-                .split_once('.')
-                .with_context(|| format!("--set {s}: expected SECTION.KEY=VALUE"))?;
-            let vehicle_section = vconfig::sections().iter().any(|(n, _)| *n == section);
-            let Ok(value) = value.trim().parse::<f64>() else {
-                // a word: a choice (a law, a spring state, a method) or a file, set through the
-                // configuration's TOML form so that the table's own reader checks it
-                let word = value.trim();
-                if vehicle_section {
-                    vehicle = set_word(&vehicle, section, key, word, s)?;
-                } else {
-                    strut = set_word(&strut, section, key, word, s)?;
-                }
-                continue;
-            };
-            if vehicle_section {
-                vehicle.set_f64(section, key, value)?;
-            } else {
-                strut
-                    .set_f64(section, key, value)
-                    .map_err(|e| anyhow::anyhow!("--set {s}: {e}"))?;
-            }
+            setup
+                .set(name, value)
+                .map_err(|e| anyhow::anyhow!("--set {s}: {e}"))?;
         }
-        vehicle.validate().context("the vehicle configuration")?;
-        strut.validate().context("the strut configuration")?;
+        setup
+            .vehicle
+            .validate()
+            .context("the vehicle configuration")?;
+        setup.strut.validate().context("the strut configuration")?;
         let params: StrutParams =
-            strut
+            setup
+                .strut
                 .strut_params_from(&dir)
                 .with_context(|| match &self.strut {
                     Some(p) => format!("{}: invalid configuration", p.display()),
                     None => "the default full-layout strut".into(),
                 })?;
-        let l = level(&params, vehicle.corner_data(), vehicle.run.leveling)?;
-        for w in l.strut.warnings() {
-            eprintln!("warning: {w}");
-        }
-        let (car, report) = l.into_car(vehicle.run.dt_s);
         let mut inputs = Vec::new();
         if let Some(p) = &self.vehicle {
             inputs.push(input("vehicle", p)?);
@@ -163,13 +155,11 @@ impl Setup {
         if let Some(p) = &self.strut {
             inputs.push(input("strut", p)?);
         }
-        inputs.extend(data_files(&strut, &dir)?);
+        inputs.extend(data_files(&setup.strut, &dir)?);
         Ok(Prepared {
-            vehicle,
-            strut,
+            setup,
+            params,
             inputs,
-            car,
-            level: report,
         })
     }
 }
@@ -202,29 +192,4 @@ pub fn run(c: VehicleCommand) -> Result<()> {
         VehicleCommand::Run(a) => run::run(a),
         VehicleCommand::Transmissibility(a) => sweep::run(a),
     }
-}
-
-/// `cfg` with `section.key` set to the word `word` through its TOML form (`--set` of a choice or
-/// a file name); an unknown parameter, or a word it does not take, is an error naming both.
-fn set_word<T: serde::Serialize + serde::de::DeserializeOwned>(
-    cfg: &T,
-    section: &str,
-    key: &str,
-    word: &str,
-    s: &str,
-) -> Result<T> {
-    let mut v = toml::Value::try_from(cfg).with_context(|| format!("--set {s}"))?;
-    let table = v
-        .get_mut(section)
-        .and_then(|t| t.as_table_mut())
-        .with_context(|| format!("--set {s}: no section [{section}]"))?;
-    if !table.contains_key(key) {
-        anyhow::bail!("--set {s}: no parameter `{key}` in [{section}]");
-    }
-    if table.get(key).is_some_and(|x| !x.is_str()) {
-        anyhow::bail!("--set {s}: `{word}` is not a number");
-    }
-    table.insert(key.to_string(), toml::Value::String(word.to_string()));
-    v.try_into()
-        .map_err(|e: toml::de::Error| anyhow::anyhow!("--set {s}: {}", e.to_string().trim_end()))
 }

@@ -12,8 +12,9 @@ use clap::Args;
 use hydrostrut_vehicle::control::ControllerKind;
 use hydrostrut_vehicle::history::{values, HISTORY_COLUMNS};
 use hydrostrut_vehicle::psd::StreamingWelch;
-use hydrostrut_vehicle::road::spec::{build, parse_event};
-use hydrostrut_vehicle::run::{run as run_car, RunOptions, Signal};
+use hydrostrut_vehicle::road::spec::parse_event;
+use hydrostrut_vehicle::run::Signal;
+use hydrostrut_vehicle::scenario::{Course, Scenario};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -76,7 +77,7 @@ pub fn run(a: RunArgs) -> Result<()> {
     let mut p = a.setup.prepare()?;
     let mut inputs = p.inputs.clone();
     if let Some(k) = &a.controller {
-        p.vehicle.controller.kind = controller_kind(k)?;
+        p.setup.vehicle.controller.kind = controller_kind(k)?;
     }
     let speed = a.speed_kmh / 3.6;
     let (base, profile) = hydrostrut_vehicle::road::profile_file::base(&a.road, Path::new("."))
@@ -93,12 +94,6 @@ pub fn run(a: RunArgs) -> Result<()> {
         .iter()
         .map(|e| parse_event(e))
         .collect::<Result<Vec<_>, _>>()?;
-    let dt = p.vehicle.run.dt_s;
-    let contact = p.vehicle.tyre.contact_length_m;
-    let road = build(&base, &events, speed, a.duration, dt, contact)?;
-    for w in hydrostrut_vehicle::road::spec::warnings(&events, speed, dt, contact) {
-        eprintln!("warning: {w}");
-    }
     let handling = match &a.handling {
         Some(path) => {
             let t = read_table(path, &["time_s", a.handling_column.as_str()])?;
@@ -111,9 +106,24 @@ pub fn run(a: RunArgs) -> Result<()> {
         }
         None => None,
     };
+    let scenario = Scenario {
+        setup: p.setup.clone(),
+        course: Course {
+            base,
+            events,
+            speed_m_s: speed,
+            duration_s: a.duration,
+        },
+        handling,
+    };
+    let built = scenario.build(&p.params)?;
+    for w in &built.corner.warnings {
+        eprintln!("warning: {w}");
+    }
+    let dt = p.setup.vehicle.run.dt_s;
     // every output staged, then moved into the folder together
     let stage = Staging::create(&a.out)?;
-    eprintln!("{}", describe_level(&p.level));
+    eprintln!("{}", describe_level(&built.corner.level));
 
     let mut csv = OutputFile::create(&stage.path("history.csv"))?;
     let header: Vec<&str> = HISTORY_COLUMNS.iter().map(|c| c.0).collect();
@@ -127,40 +137,29 @@ pub fn run(a: RunArgs) -> Result<()> {
     let mut failure: Option<std::io::Error> = None;
     let bar = crate::progress::bar(steps as u64, "steps");
     let mut n = 0usize;
-    let opt = RunOptions {
-        duration_s: a.duration,
-        settle_s: p.vehicle.run.settle_s,
-        metrics_from_s: p.vehicle.run.metrics_from_s,
-    };
-    let summary = run_car(
-        &p.car,
-        |t| road.at(t),
-        p.vehicle.controller,
-        handling.as_ref(),
-        opt,
-        |r| {
-            let v = values(r);
-            row.clear();
-            for x in v {
-                row.push(x);
-            }
-            if let Err(e) = csv.writer().write_all(row.line()) {
-                failure = Some(e);
-                return false;
-            }
-            if r.out.time_s >= opt.metrics_from_s {
-                welch.push(r.weighted_m_s2);
-            }
-            if n % every == 0 {
-                kept.push(v);
-            }
-            n += 1;
-            if n % 4096 == 0 {
-                bar.set_position(n as u64);
-            }
-            true
-        },
-    )?;
+    let metrics_from_s = built.options.metrics_from_s;
+    let summary = built.run(|r| {
+        let v = values(r);
+        row.clear();
+        for x in v {
+            row.push(x);
+        }
+        if let Err(e) = csv.writer().write_all(row.line()) {
+            failure = Some(e);
+            return false;
+        }
+        if r.out.time_s >= metrics_from_s {
+            welch.push(r.weighted_m_s2);
+        }
+        if n % every == 0 {
+            kept.push(v);
+        }
+        n += 1;
+        if n % 4096 == 0 {
+            bar.set_position(n as u64);
+        }
+        true
+    })?;
     bar.finish_and_clear();
     if let Some(e) = failure {
         return Err(e)
@@ -176,15 +175,15 @@ pub fn run(a: RunArgs) -> Result<()> {
             "gap_j": summary.energy.gap_j(),
             "relative_gap": summary.energy.relative_gap(),
         },
-        "static": p.level,
+        "static": built.corner.level,
         "iso2631_comfort": {
             "weighted_rms_m_s2": m.weighted_rms_m_s2,
             "annex_c_reaction": hydrostrut_vehicle::comfort::reaction(m.weighted_rms_m_s2),
         },
         "provenance": {
             "hydrostrut_version": env!("CARGO_PKG_VERSION"),
-            "vehicle": p.vehicle,
-            "strut": p.strut,
+            "vehicle": p.setup.vehicle,
+            "strut": p.setup.strut,
             "inputs": inputs,
         },
         "run": {
@@ -194,7 +193,7 @@ pub fn run(a: RunArgs) -> Result<()> {
             "duration_s": a.duration,
             "dt_s": dt,
             "steps": summary.steps,
-            "controller": p.vehicle.controller,
+            "controller": p.setup.vehicle.controller,
             "controller_gains": summary.gains,
         },
     });
@@ -202,8 +201,8 @@ pub fn run(a: RunArgs) -> Result<()> {
     writeln!(f.writer(), "{}", serde_json::to_string_pretty(&json)?)?;
     f.commit()?;
 
-    if let Some(g) = summary.gains.describe(p.vehicle.controller.kind) {
-        say!("controller {}: {g}", p.vehicle.controller.kind.name());
+    if let Some(g) = summary.gains.describe(p.setup.vehicle.controller.kind) {
+        say!("controller {}: {g}", p.setup.vehicle.controller.kind.name());
     }
     say!(
         "ISO 2631-1 W_k weighted RMS {:.3} m/s2 ({} by Annex C), VDV {:.3} m/s1.75, crest factor {:.2}, MTVV {:.3} m/s2",
@@ -242,7 +241,13 @@ pub fn run(a: RunArgs) -> Result<()> {
         m.largest_cavity_m3 * 1e6
     );
     if a.plots != "none" {
-        plots(&a, &stage.path(""), &p.car.element, &kept, &welch)?;
+        plots(
+            &a,
+            &stage.path(""),
+            &built.corner.car.element,
+            &kept,
+            &welch,
+        )?;
     }
     stage.commit()?;
     say!("wrote {}", a.out.display());

@@ -50,11 +50,12 @@ pub fn run(a: SweepArgs) -> Result<()> {
         );
     }
     let p = a.setup.prepare()?;
-    eprintln!("{}", describe_level(&p.level));
+    let corner = p.corner()?;
+    eprintln!("{}", describe_level(&corner.level));
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("{}: cannot create", a.out.display()))?;
-    let car = &p.car;
-    let control = p.vehicle.controller;
+    let car = &corner.car;
+    let control = p.setup.vehicle.controller;
     // the static rates at the first command's spring state and low current
     let spring = control.spring_state;
     let n = car.element.accumulators();

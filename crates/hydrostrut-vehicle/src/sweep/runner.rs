@@ -5,11 +5,10 @@
 
 use super::design::{design, Design};
 use super::spec::SweepSpec;
-use crate::config::{self as vconfig, VehicleConfig};
+use crate::config::VehicleConfig;
 use crate::control::ControllerKind;
-use crate::level::level;
-use crate::road::spec::{build, parse_event, Base};
-use crate::run::{run, RunOptions};
+use crate::road::spec::{parse_event, Base};
+use crate::scenario::{Course, Scenario, Setup};
 use hydrostrut::config::{StrutConfig, StrutData};
 use hydrostrut::valve::ValveParams;
 
@@ -152,7 +151,7 @@ impl Sweep {
             let (section, key) = name
                 .split_once('.')
                 .ok_or_else(|| format!("factor {name}: expected section.key"))?;
-            let known = if vconfig::sections().iter().any(|(s, _)| *s == section) {
+            let known = if crate::scenario::is_vehicle_section(section) {
                 vehicle.get_f64(section, key).is_some()
             } else {
                 strut.get_f64(section, key).is_some()
@@ -357,24 +356,20 @@ impl Sweep {
 
     /// Runs `row` on road `rd` of the spec.
     fn fill(&self, row: &mut SweepRow, rd: usize) -> Result<(), String> {
-        let (mut v, mut s) = (self.vehicle, self.strut.clone());
+        let mut setup = Setup {
+            vehicle: self.vehicle,
+            strut: self.strut.clone(),
+        };
         let (mut total, mut split) = (None, None);
         for (f, &x) in self.spec.factors.iter().zip(&row.factors) {
             match f.name.as_str() {
                 TOTAL_VOLUME => total = Some(x),
                 SPLIT_1 => split = Some(x),
-                name => {
-                    let (section, key) = name.split_once('.').unwrap_or(("", name));
-                    if vconfig::sections().iter().any(|(n, _)| *n == section) {
-                        v.set_f64(section, key, x).map_err(|e| e.to_string())?;
-                    } else {
-                        s.set_f64(section, key, x)
-                            .map_err(|e| format!("{name}: {e}"))?;
-                    }
-                }
+                name => setup.set_f64(name, x).map_err(|e| e.to_string())?,
             }
         }
         if total.is_some() || split.is_some() {
+            let s = &mut setup.strut;
             let a2 = s
                 .accumulator_2
                 .as_mut()
@@ -385,11 +380,9 @@ impl Sweep {
             s.accumulator_1.charge_volume_m3 = t * f1;
             a2.charge_volume_m3 = t * (1.0 - f1);
         }
-        v.controller.kind =
-            serde_json::from_value(serde_json::Value::String(row.controller.clone()))
-                .map_err(|e| e.to_string())?;
-        v.validate().map_err(|e| e.to_string())?;
-        s.validate().map_err(|e| e.to_string())?;
+        setup.vehicle.controller.kind =
+            ControllerKind::from_name(&row.controller).map_err(|e| e.to_string())?;
+        setup.validate().map_err(|e| e.to_string())?;
         let key = (self.instance, row.design);
         let cached = LEVELLED.with(|c| {
             c.borrow()
@@ -400,9 +393,11 @@ impl Sweep {
         let l = match cached {
             Some(l) => l,
             None => {
-                let params = s.strut_params(&self.data).map_err(|e| e.to_string())?;
-                let l =
-                    level(&params, v.corner_data(), v.run.leveling).map_err(|e| e.to_string())?;
+                let params = setup
+                    .strut
+                    .strut_params(&self.data)
+                    .map_err(|e| e.to_string())?;
+                let l = setup.level(&params).map_err(|e| e.to_string())?;
                 LEVELLED.with(|c| *c.borrow_mut() = Some((key.0, key.1, l.clone())));
                 l
             }
@@ -410,7 +405,6 @@ impl Sweep {
         for (k, p) in l.report.charge_pressure_pa.iter().enumerate().take(2) {
             row.charge_pressure_pa[k] = *p;
         }
-        let (car, _) = l.into_car(v.run.dt_s);
         let base = match &self.bases[rd] {
             Base::Iso { class, .. } => Base::Iso {
                 class: *class,
@@ -418,23 +412,19 @@ impl Sweep {
             },
             other => other.clone(),
         };
-        let r = &self.spec.run;
-        let speed = row.speed_kmh / 3.6;
-        let drive = build(
-            &base,
-            &self.events,
-            speed,
-            r.duration_s,
-            v.run.dt_s,
-            v.tyre.contact_length_m,
-        )
-        .map_err(|e| e.to_string())?;
-        let opt = RunOptions {
-            duration_s: r.duration_s,
-            settle_s: v.run.settle_s,
-            metrics_from_s: v.run.metrics_from_s,
+        let scenario = Scenario {
+            setup,
+            course: Course {
+                base,
+                events: self.events.clone(),
+                speed_m_s: row.speed_kmh / 3.6,
+                duration_s: self.spec.run.duration_s,
+            },
+            handling: None,
         };
-        let summary = run(&car, |t| drive.at(t), v.controller, None, opt, |_| true)
+        let summary = scenario
+            .build_on(l)
+            .and_then(|b| b.run(|_| true))
             .map_err(|e| e.to_string())?;
         let all = metric_values(&summary.metrics);
         for (k, name) in self.metrics.iter().enumerate() {
