@@ -25,7 +25,9 @@
 //!    sine sweep;
 //! 9. [`scenario`]: a run as data (settings, road, speed, duration), built once for every
 //!    front end;
-//! 10. [`mod@bench`]: the timed scenario of `hydrostrut bench`; [`sweep`]: design studies.
+//! 10. [`full`]: the full vehicle: the body on two beam axles, a strut at each corner, two
+//!     tracks; its modes;
+//! 11. [`mod@bench`]: the timed scenario of `hydrostrut bench`; [`sweep`]: design studies.
 //!
 //! ```
 //! use hydrostrut::config::StrutConfig;
@@ -54,6 +56,7 @@ pub mod config;
 pub mod control;
 pub mod energy;
 pub mod error;
+pub mod full;
 pub mod history;
 pub mod level;
 pub mod linear;

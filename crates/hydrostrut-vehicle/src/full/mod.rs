@@ -1,0 +1,26 @@
+//! The full vehicle: a rigid body on two beam axles (the Defender's live axles front and
+//! rear), an element at each corner (the 4S4CVD strut by default, or a linear spring and
+//! damper), a tyre under each wheel, driven over two tracks.
+//!
+//! - [`params`]: the body's and axles' parameter table (Defender 110 defaults, sources);
+//! - [`kinematics`]: the vehicle's data, the corners' geometry and the generalised forces;
+//! - [`model`]: the equations of motion and the coupled step (heave, pitch and roll of the
+//!   body; heave and roll of each axle);
+//! - [`energy`]: the first law over a run, per strut too;
+//! - [`level`](mod@level): each corner's strut levelled for its share of the body;
+//! - [`modes`]: the linearised vehicle's modes (frequency, damping ratio, shape).
+//!
+//! Handling (lateral and yaw motion, the Magic Formula tyres, steering and the driver) builds
+//! on this ride model.
+
+pub mod energy;
+pub mod kinematics;
+pub mod level;
+pub mod model;
+pub mod modes;
+mod newton;
+pub mod params;
+
+pub use kinematics::{FullData, CORNERS, DOF};
+pub use model::{CornerOutput, FullOutput, FullState, FullVehicle};
+pub use params::{AxleParams, BodyParams};

@@ -1,0 +1,447 @@
+//! The full vehicle's ride model: the body (heave `z`, pitch `theta`, roll `phi` about its
+//! centre of gravity) on two beam axles (heave `z_a`, roll `phi_a`), an element at each corner
+//! between body and axle, a tyre under each wheel. Axes after ISO 8855: `x` forward, `y` left,
+//! `z` up; roll positive when the left side rises, pitch positive nose down. Small angles.
+//!
+//! ```text
+//! q = [z, theta, phi, z_f, phi_f, z_r, phi_r],   M = diag(m_s, I_y, I_x, m_f, I_f, m_r, I_r)
+//! body point of corner k:  p_b = z - x_k theta + y_k phi     (x_k = a front, -b rear; y_k = +-s/2)
+//! axle point of corner k:  p_a = z_a + y_k phi_a
+//! strut travel:            u_k = r (p_b - p_a)                 (negative in compression)
+//! wheel j of axle i:       w_j = z_a + y_j phi_a,  d_j = z_r,j - w_j + d_0,j   (y_j = +-T/2)
+//! M q'' = Q_gravity - sum_k r F_k J_b,k + sum_k r F_k J_a,k + sum_j F_t,j J_t,j + Q_bar
+//! ```
+//!
+//! with `F_k` the element's force plus its stops' (negative in compression) and `F_t` the
+//! tyre's ([`crate::tyre`]); `J` the rows of the kinematics above (a force's generalised
+//! force is its row transposed times it). An anti-roll bar adds `K_arb (phi - phi_a)` to the
+//! axle's roll and takes it from the body's.
+//!
+//! ## The coupling
+//! The quarter car's scheme ([`crate::quarter_car`]) with four struts: velocity Verlet for the
+//! seven coordinates; in the second kick the steep velocity-dependent forces (each element's
+//! friction and valves, the stops' and tyres' damping, tyre lift-off) are implicit, the
+//! elements' remaining force extrapolated linearly in time. The four end-of-step strut
+//! velocities solve `R(v) = v - r (J_b u_b(F(v)) - J_a u_a(F(v))) = 0`, whose Jacobian
+//! `I + h r^2 G diag(dF/dv)` has `G = J_b M_b^-1 J_b^T + J_a A^-1 J_a^T` symmetric positive
+//! definite (`A` the axle's mass matrix with its tyres' implicit damping): damped Newton on
+//! four unknowns, allocation-free. Each axle's tyres touch or not as the quarter car's: in
+//! contact while `d > 0` and the tyre pushes at the implicit wheel velocity.
+
+use super::kinematics::{FullData, CORNERS, DOF};
+use super::newton::solve_newton;
+use crate::error::VehicleError;
+use crate::stops::{stops, StopState};
+use crate::suspension::{ElementOutput, Suspension, VelocityDependent};
+use crate::tyre::{tyre, TyreState};
+use nalgebra::{Matrix2, Matrix4, Vector2, Vector4};
+
+/// A full vehicle on four elements `S`.
+#[derive(Debug, Clone)]
+pub struct FullVehicle<S: Suspension> {
+    /// The elements, front left, front right, rear left, rear right.
+    pub elements: [S; 4],
+    /// The vehicle.
+    pub data: FullData,
+    /// Each element's displacement minus the vehicle's strut displacement (oil levelling), m.
+    pub offsets_m: [f64; 4],
+    /// Time step, s.
+    pub dt_s: f64,
+}
+
+/// State of the full vehicle: coordinates from rest, their rates and accelerations, the
+/// elements' states.
+#[derive(Debug, Clone, Copy)]
+pub struct FullState<St> {
+    /// Time, s.
+    pub time_s: f64,
+    /// Coordinates `q` from rest (m, rad).
+    pub q: [f64; DOF],
+    /// Rates `q'`.
+    pub qd: [f64; DOF],
+    /// Accelerations `q''`.
+    pub qdd: [f64; DOF],
+    /// The elements' states.
+    pub elements: [St; 4],
+    /// Static tyre deflections `d_0`, m.
+    pub tyre_deflection_0_m: [f64; 4],
+    f_rest: [f64; 4],
+    f_rest_prev: [f64; 4],
+}
+
+/// One corner of a step.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct CornerOutput {
+    /// Road height and rate under the tyre, m and m/s.
+    pub road: (f64, f64),
+    /// Strut travel from ride height, m (negative in compression).
+    pub travel_m: f64,
+    /// Strut displacement as the element sees it, m.
+    pub strut_displacement_m: f64,
+    /// Strut velocity, m/s.
+    pub strut_velocity_m_s: f64,
+    /// The element.
+    pub element: ElementOutput,
+    /// The stops.
+    pub stop: StopState,
+    /// The tyre.
+    pub tyre: TyreState,
+    /// Physical currents commanded over the step, A.
+    pub current_cmd_a: [f64; 2],
+}
+
+/// Everything of one step.
+#[derive(Debug, Clone, Copy)]
+pub struct FullOutput {
+    /// Time, s.
+    pub time_s: f64,
+    /// Coordinates, rates, accelerations.
+    pub q: [[f64; DOF]; 3],
+    /// The corners.
+    pub corners: [CornerOutput; 4],
+    /// Discrete kinetic energy `sum M_i (q_i'^2 - q_i''^2 dt^2 / 4) / 2`, gravity's potential
+    /// energy and the anti-roll bars' elastic energy, J.
+    pub mechanical_j: f64,
+}
+
+impl FullOutput {
+    /// Height of the body over corner `k`'s strut, m, from rest.
+    pub fn body_point_m(&self, data: &FullData, k: usize) -> f64 {
+        let j = data.body_row(k);
+        j[0] * self.q[0][0] + j[1] * self.q[0][1] + j[2] * self.q[0][2]
+    }
+}
+
+/// The end-of-step velocities of one axle and its tyres' contact, from the first kick's `w`
+/// and the forces on it.
+struct AxleSolve {
+    u: Vector2<f64>,
+    /// `A^-1`, A the axle's mass matrix with its touching tyres' implicit damping.
+    a_inv: Matrix2<f64>,
+}
+
+impl<S: Suspension> FullVehicle<S> {
+    fn ride_height_m(&self) -> f64 {
+        self.data.stroke.ride_height_m
+    }
+
+    fn mechanical(&self, s: &FullState<S::State>) -> f64 {
+        let m = self.data.masses();
+        let h = 0.5 * self.dt_s;
+        let g = self.data.body.gravity_m_s2;
+        let mut e = 0.0;
+        for i in 0..DOF {
+            e += 0.5 * m[i] * (s.qd[i] * s.qd[i] - h * h * s.qdd[i] * s.qdd[i]);
+        }
+        e += g * (m[0] * s.q[0] + m[3] * s.q[3] + m[5] * s.q[5]);
+        for i in 0..2 {
+            let t = s.q[2] - s.q[4 + 2 * i];
+            e += 0.5 * self.data.axles[i].anti_roll_n_m_rad * t * t;
+        }
+        e
+    }
+
+    /// The vehicle at rest at `t = 0`: each element started at ride height at `-settle_s` with
+    /// every valve open (`open_a`), then held at rest for `settle_s` under the first command
+    /// `current_a`; the tyres' static deflections carry what the elements then carry.
+    pub fn start(
+        &self,
+        open_a: [[f64; 2]; 4],
+        current_a: [[f64; 2]; 4],
+        settle_s: f64,
+    ) -> Result<(FullState<S::State>, FullOutput), VehicleError> {
+        let steps = (settle_s / self.dt_s).round() as usize;
+        let t0 = -(steps as f64) * self.dt_s;
+        let err = |time_s: f64| move |error| VehicleError::Step { time_s, error };
+        let mut states = Vec::with_capacity(4);
+        let mut outs = [ElementOutput::default(); 4];
+        let mut f_rest = [0.0; 4];
+        for k in 0..4 {
+            let x = self.offsets_m[k] + self.ride_height_m();
+            let e = &self.elements[k];
+            let (mut st, mut out) = e.start(t0, x, open_a[k]).map_err(err(t0))?;
+            for n in 0..steps {
+                out = e
+                    .step(&mut st, self.dt_s, x, 0.0, current_a[k])
+                    .map_err(err(t0 + (n + 1) as f64 * self.dt_s))?;
+            }
+            f_rest[k] = out.force_n
+                - e.velocity_force(&mut st, self.dt_s, current_a[k])
+                    .eval(0.0)
+                    .0;
+            outs[k] = out;
+            states.push(st);
+        }
+        let elements: [S::State; 4] = std::array::from_fn(|k| states[k]);
+        // the tyres' static loads: each axle's heave and roll balance
+        let (r, g) = (self.data.motion_ratio, self.data.body.gravity_m_s2);
+        let mut d0 = [0.0; 4];
+        for i in 0..2 {
+            let (l, rt) = (2 * i, 2 * i + 1);
+            let (fl, fr) = (outs[l].force_n, outs[rt].force_n);
+            let total = self.data.axles[i].mass_kg * g - r * (fl + fr);
+            let yw = self.data.wheel_y_m(l);
+            let ys = self.data.strut_y_m(l);
+            let diff = -r * ys * (fl - fr) / yw;
+            let loads = [0.5 * (total + diff), 0.5 * (total - diff)];
+            for (k, load) in [l, rt].into_iter().zip(loads) {
+                if load.is_nan() || load <= 0.0 {
+                    return Err(VehicleError::Level(format!(
+                        "{}: the struts leave the wheel a load of {load:.1} N: no static tyre load",
+                        CORNERS[k]
+                    )));
+                }
+                d0[k] = load / self.data.tyre.stiffness_n_m;
+            }
+        }
+        let q = [0.0; DOF];
+        let forces: [f64; 4] = std::array::from_fn(|k| outs[k].force_n);
+        let ft: [f64; 4] = std::array::from_fn(|k| d0[k] * self.data.tyre.stiffness_n_m);
+        let qdd = accelerations(&self.data, &self.data.generalised(&q, &forces, &ft));
+        let state = FullState {
+            time_s: 0.0,
+            q,
+            qd: [0.0; DOF],
+            qdd,
+            elements,
+            tyre_deflection_0_m: d0,
+            f_rest,
+            f_rest_prev: f_rest,
+        };
+        let corners = std::array::from_fn(|k| CornerOutput {
+            road: (0.0, 0.0),
+            travel_m: 0.0,
+            strut_displacement_m: self.offsets_m[k] + self.ride_height_m(),
+            strut_velocity_m_s: 0.0,
+            element: outs[k],
+            stop: stops(&self.data.stroke, 0.0, 0.0),
+            tyre: tyre(self.data.tyre.stiffness_n_m, 0.0, d0[k], 0.0),
+            current_cmd_a: current_a[k],
+        });
+        let out = FullOutput {
+            time_s: 0.0,
+            q: [q, [0.0; DOF], qdd],
+            corners,
+            mechanical_j: self.mechanical(&state),
+        };
+        Ok((state, out))
+    }
+
+    /// The end-of-step body velocities (heave, pitch, roll) under the strut forces `f`.
+    fn body_velocity(&self, w: &[f64; DOF], f: &[f64; 4]) -> [f64; 3] {
+        let (m, h, r) = (self.data.masses(), 0.5 * self.dt_s, self.data.motion_ratio);
+        let g = self.data.body.gravity_m_s2;
+        let mut q = [-m[0] * g, 0.0, 0.0];
+        for k in 0..4 {
+            let j = self.data.body_row(k);
+            for d in 0..3 {
+                q[d] -= r * f[k] * j[d];
+            }
+        }
+        std::array::from_fn(|d| w[d] + h * q[d] / m[d])
+    }
+
+    /// The end-of-step velocities of axle `i` under its struts' forces `f` (both sides), the
+    /// bar's moment `bar` (N m, on the axle), the tyres' deflections `d` and road rates `vr`,
+    /// each tyre implicit while it touches and pushes.
+    #[allow(clippy::too_many_arguments)]
+    fn axle_velocity(
+        &self,
+        i: usize,
+        w: &[f64; DOF],
+        f: [f64; 2],
+        bar: f64,
+        d: [f64; 2],
+        vr: [f64; 2],
+    ) -> AxleSolve {
+        let (h, r) = (0.5 * self.dt_s, self.data.motion_ratio);
+        let (kt, ct) = (self.data.tyre.stiffness_n_m, self.data.tyre.damping_n_s_m);
+        let ax = &self.data.axles[i];
+        let m = Matrix2::new(ax.mass_kg, 0.0, 0.0, ax.roll_inertia_kg_m2);
+        let (l, rt) = (2 * i, 2 * i + 1);
+        let ys = [self.data.strut_y_m(l), self.data.strut_y_m(rt)];
+        let yw = [self.data.wheel_y_m(l), self.data.wheel_y_m(rt)];
+        let g = self.data.body.gravity_m_s2;
+        let load = Vector2::new(
+            -ax.mass_kg * g + r * (f[0] + f[1]),
+            r * (f[0] * ys[0] + f[1] * ys[1]) + bar,
+        );
+        let wv = Vector2::new(w[3 + 2 * i], w[4 + 2 * i]);
+        let mut touch = [d[0] > 0.0, d[1] > 0.0];
+        loop {
+            let mut a = m;
+            let mut rhs = m * wv + h * load;
+            for j in 0..2 {
+                if touch[j] {
+                    let jt = Vector2::new(1.0, yw[j]);
+                    a += h * ct * jt * jt.transpose();
+                    rhs += h * (kt * d[j] + ct * vr[j]) * jt;
+                }
+            }
+            let a_inv = a.try_inverse().unwrap_or_else(Matrix2::zeros);
+            let u = a_inv * rhs;
+            let mut changed = false;
+            for j in 0..2 {
+                let uw = u[0] + yw[j] * u[1];
+                if touch[j] && kt * d[j] + ct * (vr[j] - uw) <= 0.0 {
+                    touch[j] = false;
+                    changed = true;
+                }
+            }
+            if !changed {
+                return AxleSolve { u, a_inv };
+            }
+        }
+    }
+
+    /// Advances one step to the roads `(z_r, z_r')` under the four tyres at `t + dt`, the
+    /// physical currents `current_a` of each corner held over the step.
+    pub fn step(
+        &self,
+        s: &mut FullState<S::State>,
+        road: [(f64, f64); 4],
+        current_a: [[f64; 2]; 4],
+    ) -> Result<FullOutput, VehicleError> {
+        let data = &self.data;
+        let (dt, r) = (self.dt_s, data.motion_ratio);
+        let h = 0.5 * dt;
+        let time_s = s.time_s + dt;
+        // 1. half kick and drift
+        let w: [f64; DOF] = std::array::from_fn(|i| s.qd[i] + h * s.qdd[i]);
+        let q1: [f64; DOF] = std::array::from_fn(|i| s.q[i] + dt * w[i]);
+        let travel = data.travel(&q1);
+        let wheel = data.wheel_height(&q1);
+        let d: [f64; 4] = std::array::from_fn(|k| road[k].0 - wheel[k] + s.tyre_deflection_0_m[k]);
+        let vr: [f64; 4] = std::array::from_fn(|k| road[k].1);
+        let bars: [f64; 2] =
+            std::array::from_fn(|i| data.axles[i].anti_roll_n_m_rad * (q1[2] - q1[4 + 2 * i]));
+        let f_hat: [f64; 4] = std::array::from_fn(|k| 2.0 * s.f_rest[k] - s.f_rest_prev[k]);
+        // 2. the strut velocities at t_n+1
+        let els = &self.elements;
+        let implicit: [S::VelocityForce<'_>; 4] = {
+            let st = &mut s.elements;
+            let mut k = 0;
+            [(); 4].map(|_| {
+                let v = els[k].velocity_force(&mut st[k], dt, current_a[k]);
+                k += 1;
+                v
+            })
+        };
+        let strut_forces = |v: &Vector4<f64>| -> ([f64; 4], [f64; 4]) {
+            let mut f = [0.0; 4];
+            let mut df = [0.0; 4];
+            for k in 0..4 {
+                let (fi, dfi) = implicit[k].eval(v[k]);
+                let st = stops(&data.stroke, travel[k], v[k]);
+                f[k] = f_hat[k] + fi + st.force_n;
+                df[k] = dfi + st.slope_n_s_m;
+            }
+            (f, df)
+        };
+        let velocities = |f: &[f64; 4]| -> ([f64; 3], [AxleSolve; 2]) {
+            let ub = self.body_velocity(&w, f);
+            let ua = [0, 1].map(|i| {
+                let (l, rt) = (2 * i, 2 * i + 1);
+                self.axle_velocity(
+                    i,
+                    &w,
+                    [f[l], f[rt]],
+                    bars[i],
+                    [d[l], d[rt]],
+                    [vr[l], vr[rt]],
+                )
+            });
+            (ub, ua)
+        };
+        let rates = |ub: &[f64; 3], ua: &[AxleSolve; 2]| -> Vector4<f64> {
+            Vector4::from_fn(|k, _| {
+                let jb = data.body_row(k);
+                let pb = jb[0] * ub[0] + jb[1] * ub[1] + jb[2] * ub[2];
+                let a = &ua[k / 2].u;
+                r * (pb - (a[0] + data.strut_y_m(k) * a[1]))
+            })
+        };
+        let m = data.masses();
+        let residual = |v: &Vector4<f64>| -> (Vector4<f64>, Matrix4<f64>) {
+            let (f, df) = strut_forces(v);
+            let (ub, ua) = velocities(&f);
+            let res = v - rates(&ub, &ua);
+            let jac = Matrix4::from_fn(|k, n| {
+                let (jk, jn) = (data.body_row(k), data.body_row(n));
+                let mut g = jk[0] * jn[0] / m[0] + jk[1] * jn[1] / m[1] + jk[2] * jn[2] / m[2];
+                if k / 2 == n / 2 {
+                    let a = &ua[k / 2].a_inv;
+                    let (yk, yn) = (data.strut_y_m(k), data.strut_y_m(n));
+                    g += a[(0, 0)] + a[(0, 1)] * yn + a[(1, 0)] * yk + a[(1, 1)] * yk * yn;
+                }
+                let i = if k == n { 1.0 } else { 0.0 };
+                i + h * r * r * g * df[n]
+            });
+            (res, jac)
+        };
+        let v0 = Vector4::from_fn(|k, _| {
+            let jb = data.body_row(k);
+            let i = 3 + 2 * (k / 2);
+            let next = |n: usize| w[n] + h * s.qdd[n];
+            let pb = jb[0] * next(0) + jb[1] * next(1) + jb[2] * next(2);
+            r * (pb - (next(i) + data.strut_y_m(k) * next(i + 1)))
+        });
+        let v = solve_newton(residual, v0).ok_or_else(|| {
+            VehicleError::Other(format!(
+                "t = {time_s} s: the four strut velocities did not converge"
+            ))
+        })?;
+        let f_velocity: [f64; 4] = std::array::from_fn(|k| implicit[k].eval(v[k]).0);
+        // 3. the elements' steps and the second kick with their forces
+        let mut corners = [CornerOutput::default(); 4];
+        let mut f = [0.0; 4];
+        for k in 0..4 {
+            let x = self.offsets_m[k] + self.ride_height_m() + travel[k];
+            let e = self.elements[k]
+                .step(&mut s.elements[k], dt, x, v[k], current_a[k])
+                .map_err(|error| VehicleError::Step { time_s, error })?;
+            let stop = stops(&data.stroke, travel[k], v[k]);
+            f[k] = e.force_n + stop.force_n;
+            corners[k] = CornerOutput {
+                road: road[k],
+                travel_m: travel[k],
+                strut_displacement_m: x,
+                strut_velocity_m_s: v[k],
+                element: e,
+                stop,
+                tyre: TyreState::default(),
+                current_cmd_a: current_a[k],
+            };
+        }
+        let (_, ua) = velocities(&f);
+        let (kt, ct) = (data.tyre.stiffness_n_m, data.tyre.damping_n_s_m);
+        let mut ft = [0.0; 4];
+        for k in 0..4 {
+            let a = &ua[k / 2].u;
+            let uw = a[0] + data.wheel_y_m(k) * a[1];
+            corners[k].tyre = tyre(kt, ct, d[k], vr[k] - uw);
+            ft[k] = corners[k].tyre.force_n;
+        }
+        let qdd = accelerations(data, &data.generalised(&q1, &f, &ft));
+        s.time_s = time_s;
+        s.q = q1;
+        s.qd = std::array::from_fn(|i| w[i] + h * qdd[i]);
+        s.qdd = qdd;
+        s.f_rest_prev = s.f_rest;
+        for k in 0..4 {
+            s.f_rest[k] = corners[k].element.force_n - f_velocity[k];
+        }
+        Ok(FullOutput {
+            time_s,
+            q: [s.q, s.qd, s.qdd],
+            corners,
+            mechanical_j: self.mechanical(s),
+        })
+    }
+}
+
+/// `M^-1 Q`.
+fn accelerations(data: &FullData, q: &[f64; DOF]) -> [f64; DOF] {
+    let m = data.masses();
+    std::array::from_fn(|i| q[i] / m[i])
+}

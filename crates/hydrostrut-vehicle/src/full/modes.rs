@@ -1,0 +1,135 @@
+//! The linearised full vehicle's modes: with each corner's element linearised to a spring rate
+//! `k` and a damping rate `c` (for the strut: [`crate::transmissibility::linearise`]) and
+//! linear tyres, the equations of [`super::model`] are
+//!
+//! ```text
+//! M q'' + C q' + K q = 0,   K = -dQ/dq,   C = -dQ/dq'
+//! ```
+//!
+//! `K` and `C` are taken from the model's own kinematics and generalised forces
+//! ([`FullData::generalised`], [`FullData::travel`], [`FullData::wheel_height`]) by central
+//! differences (exact to rounding: the kinematics are linear). The eigenvalues `lambda` of the
+//! first-order system give each mode's natural frequency `|lambda| / 2 pi` and damping ratio
+//! `-Re(lambda) / |lambda|`; its shape (by inverse iteration) names it by the coordinate that
+//! carries most of its kinetic energy: body heave, pitch, roll; axle hop (heave) and tramp
+//! (roll).
+
+use super::kinematics::{FullData, DOF};
+use nalgebra::{Complex, DMatrix, DVector};
+use serde::Serialize;
+
+/// The coordinates' names, in the model's order.
+pub const COORDINATES: [&str; DOF] = [
+    "body heave",
+    "body pitch",
+    "body roll",
+    "front axle hop",
+    "front axle tramp",
+    "rear axle hop",
+    "rear axle tramp",
+];
+
+/// One mode of the linearised vehicle.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Mode {
+    /// The coordinate carrying most of the mode's kinetic energy (see [`COORDINATES`]).
+    pub name: &'static str,
+    /// Undamped natural frequency `|lambda| / 2 pi`, Hz.
+    pub frequency_hz: f64,
+    /// Damping ratio `-Re(lambda) / |lambda|`.
+    pub damping_ratio: f64,
+    /// Share of the mode's kinetic energy in each coordinate (sums to 1).
+    pub energy_share: [f64; DOF],
+}
+
+/// The matrices `K` and `C` of the linearised vehicle with element rates `k` (N/m) and
+/// damping `c` (N s/m) per corner, row-major.
+pub fn stiffness_damping(
+    data: &FullData,
+    k: [f64; 4],
+    c: [f64; 4],
+) -> ([[f64; DOF]; DOF], [[f64; DOF]; DOF]) {
+    let (kt, ct) = (data.tyre.stiffness_n_m, data.tyre.damping_n_s_m);
+    // the forces' changes from rest: elements k u + c u', tyres -k_t w - c_t w' (rest's
+    // forces and gravity cancel in the differences)
+    let q_of = |q: &[f64; DOF], qd: &[f64; DOF]| {
+        let (u, ud) = (data.travel(q), data.travel(qd));
+        let (w, wd) = (data.wheel_height(q), data.wheel_height(qd));
+        let f: [f64; 4] = std::array::from_fn(|n| k[n] * u[n] + c[n] * ud[n]);
+        let ft: [f64; 4] = std::array::from_fn(|n| -kt * w[n] - ct * wd[n]);
+        data.generalised(q, &f, &ft)
+    };
+    let mut kk = [[0.0; DOF]; DOF];
+    let mut cc = [[0.0; DOF]; DOF];
+    let e = 1e-6;
+    for j in 0..DOF {
+        let mut p = [0.0; DOF];
+        p[j] = e;
+        let mut n = [0.0; DOF];
+        n[j] = -e;
+        let z = [0.0; DOF];
+        let (qp, qn) = (q_of(&p, &z), q_of(&n, &z));
+        let (vp, vn) = (q_of(&z, &p), q_of(&z, &n));
+        for i in 0..DOF {
+            kk[i][j] = -(qp[i] - qn[i]) / (2.0 * e);
+            cc[i][j] = -(vp[i] - vn[i]) / (2.0 * e);
+        }
+    }
+    (kk, cc)
+}
+
+/// The modes of the linearised vehicle, lowest frequency first (one per conjugate pair; an
+/// overdamped mode gives two real eigenvalues, each reported).
+pub fn modes(data: &FullData, k: [f64; 4], c: [f64; 4]) -> Vec<Mode> {
+    let (kk, cc) = stiffness_damping(data, k, c);
+    let m = data.masses();
+    let n = 2 * DOF;
+    let mut a = DMatrix::<f64>::zeros(n, n);
+    for i in 0..DOF {
+        a[(i, DOF + i)] = 1.0;
+        for j in 0..DOF {
+            a[(DOF + i, j)] = -kk[i][j] / m[i];
+            a[(DOF + i, DOF + j)] = -cc[i][j] / m[i];
+        }
+    }
+    let ac = a.map(|x| Complex::new(x, 0.0));
+    let mut out: Vec<Mode> = a
+        .complex_eigenvalues()
+        .iter()
+        .filter(|l| l.im >= 0.0)
+        .map(|&l| {
+            let shape = shape(&ac, l);
+            let ke: Vec<f64> = (0..DOF).map(|i| m[i] * shape[DOF + i].norm_sqr()).collect();
+            let total: f64 = ke.iter().sum();
+            let energy_share: [f64; DOF] = std::array::from_fn(|i| ke[i] / total);
+            let dominant = (0..DOF)
+                .max_by(|&x, &y| energy_share[x].total_cmp(&energy_share[y]))
+                .unwrap_or(0);
+            Mode {
+                name: COORDINATES[dominant],
+                frequency_hz: l.norm() / (2.0 * std::f64::consts::PI),
+                damping_ratio: -l.re / l.norm(),
+                energy_share,
+            }
+        })
+        .collect();
+    out.sort_by(|x, y| x.frequency_hz.total_cmp(&y.frequency_hz));
+    out
+}
+
+/// The eigenvector of `a` for the eigenvalue `l`, by inverse iteration.
+fn shape(a: &DMatrix<Complex<f64>>, l: Complex<f64>) -> DVector<Complex<f64>> {
+    let n = a.nrows();
+    let shift = l + Complex::new(1e-9 * (1.0 + l.norm()), 1e-9 * (1.0 + l.norm()));
+    let lu = (a - DMatrix::<Complex<f64>>::identity(n, n) * shift).lu();
+    let mut x = DVector::from_element(n, Complex::new(1.0, 0.0));
+    for _ in 0..4 {
+        if let Some(y) = lu.solve(&x) {
+            let s = y.norm();
+            if s > 0.0 && s.is_finite() {
+                x = y / Complex::new(s, 0.0);
+            }
+        }
+    }
+    x
+}

@@ -1,0 +1,76 @@
+//! The full vehicle's parameter table: the body and the two beam axles (name, unit, default,
+//! bound, meaning and source, declared once with the core's [`hydrostrut::parameters!`]).
+//!
+//! Defaults: a Land Rover Defender 110 (`../shared/paper/VEHICLE.md`): the wheelbase is stated;
+//! the sprung mass is the quarter car's 570 kg corner four times over; what no public source
+//! gives (inertias, the track's exact value, the strut spacing, the axles' roll inertia) is an
+//! assumption that names what it was taken from.
+
+use hydrostrut::params::Bound;
+use serde::{Deserialize, Serialize};
+
+hydrostrut::parameters! {
+    /// The sprung body: a rigid mass with heave, pitch and roll about its centre of gravity.
+    #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+    #[serde(deny_unknown_fields)]
+    pub struct BodyParams, keys BodyKeys {
+        /// Sprung mass `m_s`.
+        sprung_mass_kg: f64 = 2280.0, "kg", Bound::Within(1.0, 1e6),
+            "sprung mass of the body",
+            "assumption: four times the quarter car's 570 kg corner (the paper's 5.6 kN static strut force at a motion ratio of 1; VEHICLE.md); at the 3050 kg GVW less two 190 kg axles it would be 2670 kg";
+        /// Pitch moment of inertia `I_y` about the centre of gravity.
+        pitch_inertia_kg_m2: f64 = 4000.0, "kg m2", Bound::Within(1e-3, 1e8),
+            "pitch moment of inertia of the body about its centre of gravity",
+            "assumption: a dynamic index I_y / (m_s a b) of 0.9, typical of off-road vehicles, at a = b = 1.397 m";
+        /// Roll moment of inertia `I_x` about the centre of gravity.
+        roll_inertia_kg_m2: f64 = 1000.0, "kg m2", Bound::Within(1e-3, 1e8),
+            "roll moment of inertia of the body about its centre of gravity",
+            "assumption: a radius of gyration of 0.66 m (0.45 of the track), typical of a laden utility body";
+        /// Distance `a` from the centre of gravity forward to the front axle.
+        cg_to_front_axle_m: f64 = 1.397, "m", Bound::Within(1e-3, 100.0),
+            "distance from the body's centre of gravity forward to the front axle",
+            "assumption: the centre of gravity halfway along the wheelbase (a laden 110 is close to 50/50)";
+        /// Wheelbase `L`.
+        wheelbase_m: f64 = 2.794, "m", Bound::Within(1e-2, 100.0),
+            "distance from the front axle to the rear axle",
+            "stated: 110 in, Land Rover's naming convention (VEHICLE.md)";
+        /// Gravitational acceleration `g`.
+        gravity_m_s2: f64 = 9.80665, "m/s2", Bound::Within(0.0, 100.0),
+            "gravitational acceleration",
+            "standard gravity";
+    }
+}
+
+hydrostrut::parameters! {
+    /// A beam axle: a rigid mass with heave and roll, a wheel at each end, a strut on each
+    /// side; an optional anti-roll bar between it and the body.
+    #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+    #[serde(deny_unknown_fields)]
+    pub struct AxleParams, keys AxleKeys {
+        /// Mass `m_a`: the axle, its wheels and tyres, the struts' moving parts.
+        mass_kg: f64 = 190.0, "kg", Bound::Within(0.1, 1e5),
+            "mass of the beam axle with its wheels, tyres and the struts' rods",
+            "assumption: twice the quarter car's 95 kg unsprung corner (half of Project Chrono's 207 kg Jeep front axle plus the 4S4CVD strut's 10 kg; VEHICLE.md)";
+        /// Roll moment of inertia `I_a` about the axle's centre.
+        roll_inertia_kg_m2: f64 = 70.0, "kg m2", Bound::Within(1e-3, 1e6),
+            "roll moment of inertia of the axle with its wheels about its centre",
+            "assumption: two 45 kg wheels at 0.74 m (49 kg m2) and a 100 kg tube of 1.4 m (16 kg m2)";
+        /// Track `T`: lateral distance between the tyres' contact centres.
+        track_m: f64 = 1.486, "m", Bound::Within(1e-2, 10.0),
+            "lateral distance between the left and right tyres' contact centres",
+            "assumption: 1486 mm, Land Rover's published track of the Defender 110 (not in VEHICLE.md's sources)";
+        /// Strut spacing `s`: lateral distance between the left and right struts.
+        strut_spacing_m: f64 = 1.05, "m", Bound::Within(1e-2, 10.0),
+            "lateral distance between the left and right struts (the coil seats they replace)",
+            "assumption: the coil seats of a Defender axle sit about 0.2 m inboard of each wheel";
+        /// Roll stiffness `K_arb` of an anti-roll bar between axle and body; 0 for none.
+        anti_roll_n_m_rad: f64 = 0.0, "N m/rad", Bound::Within(0.0, 1e8),
+            "roll stiffness of an anti-roll bar between the axle and the body (0: none)",
+            "the 4S4 carries the vehicle's roll stiffness in its struts; a bar is an option";
+    }
+}
+
+/// The two axles' defaults.
+pub fn default_axles() -> [AxleParams; 2] {
+    [AxleParams::default(); 2]
+}
