@@ -73,6 +73,7 @@ pub mod sweep;
 pub mod transmissibility;
 pub mod tyre;
 pub mod valves;
+pub mod vibration;
 pub mod weighting;
 
 pub use error::VehicleError;

@@ -14,7 +14,7 @@
 //! steps.
 
 use crate::quarter_car::CarOutput;
-use crate::weighting::WkFilter;
+use crate::vibration::VibrationAccount;
 use serde::Serialize;
 
 /// Mean, RMS and extremes of a signal.
@@ -30,8 +30,9 @@ pub struct Stats {
     pub max: f64,
 }
 
+/// Running count, sum, sum of squares and extremes of a signal.
 #[derive(Debug, Clone, Copy)]
-struct Moments {
+pub(crate) struct Moments {
     n: usize,
     sum: f64,
     sum2: f64,
@@ -52,14 +53,14 @@ impl Default for Moments {
 }
 
 impl Moments {
-    fn push(&mut self, x: f64) {
+    pub(crate) fn push(&mut self, x: f64) {
         self.n += 1;
         self.sum += x;
         self.sum2 += x * x;
         self.min = self.min.min(x);
         self.max = self.max.max(x);
     }
-    fn stats(&self) -> Stats {
+    pub(crate) fn stats(&self) -> Stats {
         let n = self.n.max(1) as f64;
         Stats {
             mean: self.sum / n,
@@ -136,20 +137,9 @@ fn fraction(a: f64, b: f64) -> f64 {
 /// Accumulates [`Metrics`] from the outputs of a run.
 #[derive(Debug, Clone)]
 pub struct MetricsAccount {
-    dt: f64,
     from_s: f64,
     static_load: f64,
-    filter: WkFilter,
-    weighted: f64,
-    body: Moments,
-    aw: Moments,
-    aw4: f64,
-    aw_peak: f64,
-    window: Vec<f64>,
-    window_sum: f64,
-    window_at: usize,
-    window_full: bool,
-    running_max: f64,
+    body: VibrationAccount,
     tyre: Moments,
     min_tyre: f64,
     off_ground: f64,
@@ -170,22 +160,10 @@ impl MetricsAccount {
     /// An account for a run of step `dt` with static tyre load `static_load_n`, counting from
     /// `from_s` on.
     pub fn new(dt: f64, static_load_n: f64, from_s: f64) -> Self {
-        let n = ((1.0 / dt).round() as usize).max(1);
         Self {
-            dt,
             from_s,
             static_load: static_load_n,
-            filter: WkFilter::new(dt),
-            weighted: 0.0,
-            body: Moments::default(),
-            aw: Moments::default(),
-            aw4: 0.0,
-            aw_peak: 0.0,
-            window: vec![0.0; n],
-            window_sum: 0.0,
-            window_at: 0,
-            window_full: false,
-            running_max: 0.0,
+            body: VibrationAccount::new(dt),
             tyre: Moments::default(),
             min_tyre: f64::INFINITY,
             off_ground: 0.0,
@@ -205,36 +183,16 @@ impl MetricsAccount {
 
     /// The weighted acceleration of the last output pushed, m/s2.
     pub fn weighted_m_s2(&self) -> f64 {
-        self.weighted
+        self.body.weighted_m_s2()
     }
 
     /// Adds one output (the filter runs on every output; the statistics from `from_s` on).
     pub fn push(&mut self, o: &CarOutput) {
-        let a = o.body[2];
-        self.weighted = self.filter.step(a);
+        let counted = o.time_s >= self.from_s - 1e-12;
+        self.body.push(o.body[2], counted);
         let last = self.last.replace(*o);
-        if o.time_s < self.from_s - 1e-12 {
+        if !counted {
             return;
-        }
-        let aw = self.weighted;
-        self.body.push(a);
-        self.aw.push(aw);
-        self.aw4 += aw.powi(4) * self.dt;
-        self.aw_peak = self.aw_peak.max(aw.abs());
-        // running RMS over the last second
-        let old = self.window[self.window_at];
-        self.window[self.window_at] = aw * aw;
-        self.window_sum += aw * aw - old;
-        self.window_at += 1;
-        if self.window_at == self.window.len() {
-            self.window_at = 0;
-            self.window_full = true;
-            // renew the sum once a window against rounding drift
-            self.window_sum = self.window.iter().sum();
-        }
-        if self.window_full {
-            let ms = (self.window_sum / self.window.len() as f64).max(0.0);
-            self.running_max = self.running_max.max(ms.sqrt());
         }
         let ft = o.tyre.force_n;
         self.tyre.push(ft - self.static_load);
@@ -293,18 +251,18 @@ impl MetricsAccount {
 
     /// The metrics so far.
     pub fn metrics(&self) -> Metrics {
-        let aw = self.aw.stats();
+        let v = self.body.vibration();
         Metrics {
             duration_s: if self.first_s.is_nan() {
                 0.0
             } else {
                 self.last_s - self.first_s
             },
-            body_acceleration_rms_m_s2: self.body.stats().rms,
-            weighted_rms_m_s2: aw.rms,
-            vdv_m_s1_75: self.aw4.powf(0.25),
-            crest_factor: self.aw_peak / aw.rms,
-            running_rms_max_m_s2: self.running_max,
+            body_acceleration_rms_m_s2: v.acceleration_rms_m_s2,
+            weighted_rms_m_s2: v.weighted_rms_m_s2,
+            vdv_m_s1_75: v.vdv_m_s1_75,
+            crest_factor: v.crest_factor,
+            running_rms_max_m_s2: v.running_rms_max_m_s2,
             static_tyre_load_n: self.static_load,
             dynamic_tyre_load_ratio: self.tyre.stats().rms / self.static_load,
             min_tyre_load_n: self.min_tyre,

@@ -192,6 +192,23 @@ impl<'c, S: Suspension + Valves> Simulation<'c, S> {
     }
 }
 
+/// The steps of a run of `duration_s` at steps of `dt` (s): the duration finite and positive,
+/// at most 2e9 steps.
+pub fn step_count(duration_s: f64, dt: f64) -> Result<usize, VehicleError> {
+    if !(duration_s.is_finite() && duration_s > 0.0) {
+        return Err(VehicleError::Other(format!(
+            "duration {duration_s} s: must be finite and positive"
+        )));
+    }
+    let steps = (duration_s / dt).round();
+    if steps > 2e9 {
+        return Err(VehicleError::Other(format!(
+            "duration {duration_s} s at {dt} s steps is {steps:e} steps, at most 2e9"
+        )));
+    }
+    Ok(steps as usize)
+}
+
 /// Runs `car` over `road` (height and rate of the road under the tyre against time) under
 /// `control`; `sink` receives every step (the start first) and returns `false` to stop.
 pub fn run<S: Suspension + Valves>(
@@ -203,20 +220,7 @@ pub fn run<S: Suspension + Valves>(
     mut sink: impl FnMut(&Record) -> bool,
 ) -> Result<Summary, VehicleError> {
     let dt = car.dt_s;
-    if !(opt.duration_s.is_finite() && opt.duration_s > 0.0) {
-        return Err(VehicleError::Other(format!(
-            "duration {} s: must be finite and positive",
-            opt.duration_s
-        )));
-    }
-    let steps = (opt.duration_s / dt).round();
-    if steps > 2e9 {
-        return Err(VehicleError::Other(format!(
-            "duration {} s at {dt} s steps is {steps:e} steps, at most 2e9",
-            opt.duration_s
-        )));
-    }
-    let steps = steps as usize;
+    let steps = step_count(opt.duration_s, dt)?;
     let (mut sim, out0) = Simulation::start(car, control, handling, opt.settle_s)?;
     let mut metrics = MetricsAccount::new(dt, out0.tyre.force_n, opt.metrics_from_s);
     let mut energy = EnergyAccount::new(&out0);

@@ -365,3 +365,88 @@ fn the_first_law_closes_over_a_rough_two_track_run_and_halving_the_step_agrees()
     }
     assert!((roll_h / roll - 1.0).abs() < 0.01, "{roll_h} {roll}");
 }
+
+#[test]
+fn a_full_run_under_skyhook_gives_each_corner_the_quarter_cars_metrics_when_decoupled() {
+    use hydrostrut_vehicle::control::{ControlParams, ControllerKind};
+    use hydrostrut_vehicle::run::RunOptions;
+    let mut d = data();
+    d.axles = [AxleParams::default(); 2];
+    let b = &mut d.body;
+    b.cg_to_front_axle_m = 0.5 * b.wheelbase_m;
+    b.pitch_inertia_kg_m2 = b.sprung_mass_kg * b.cg_to_front_axle_m.powi(2);
+    // the driver sits over the front left strut
+    b.driver_x_m = b.cg_to_front_axle_m;
+    b.driver_y_m = 0.5 * d.axles[0].strut_spacing_m;
+    let params = StrutConfig::full_layout()
+        .strut_params_from(std::path::Path::new("."))
+        .unwrap();
+    let dt = 1e-3;
+    let (full, _) = level_struts(&params, d, Leveling::ChargePressure, dt).unwrap();
+    let corner =
+        hydrostrut_vehicle::level::level(&params, d.corner_data(0), Leveling::ChargePressure)
+            .unwrap();
+    let (car, _) = corner.into_car(dt);
+    let speed = 50.0 / 3.6;
+    let seconds = 8.0;
+    let road = Drive::new(Box::new(class_c(9, speed * seconds + 10.0, 0.01)), speed).unwrap();
+    let lag = d.body.wheelbase_m / speed;
+    let under = |t: f64| {
+        let f = road.at(t);
+        let r = if t >= lag {
+            road.at(t - lag)
+        } else {
+            (0.0, 0.0)
+        };
+        [f, f, r, r]
+    };
+    let control = ControlParams {
+        kind: ControllerKind::Skyhook,
+        ..ControlParams::default()
+    };
+    let opt = RunOptions {
+        duration_s: seconds,
+        settle_s: 0.5,
+        metrics_from_s: 1.0,
+    };
+    let f = hydrostrut_vehicle::full::run::run(&full, under, control, opt, |_| true).unwrap();
+    let q =
+        hydrostrut_vehicle::run::run(&car, |t| road.at(t), control, None, opt, |_| true).unwrap();
+    let (fm, qm) = (&f.corners[0], &q.metrics);
+    let pairs = [
+        (
+            "weighted_rms_m_s2",
+            fm.weighted_rms_m_s2,
+            qm.weighted_rms_m_s2,
+        ),
+        (
+            "driver seat W_k",
+            f.driver.weighted_rms_m_s2,
+            qm.weighted_rms_m_s2,
+        ),
+        ("vdv_m_s1_75", fm.vdv_m_s1_75, qm.vdv_m_s1_75),
+        (
+            "dynamic_tyre_load_ratio",
+            fm.dynamic_tyre_load_ratio,
+            qm.dynamic_tyre_load_ratio,
+        ),
+        ("travel_m.rms", fm.travel_m.rms, qm.travel_m.rms),
+        (
+            "strut_dissipated_j",
+            fm.strut_dissipated_j,
+            qm.strut_dissipated_j,
+        ),
+        (
+            "current_cmd_1_a.mean",
+            fm.current_cmd_1_a.mean,
+            qm.current_cmd_1_a.mean,
+        ),
+    ];
+    for (name, a, b) in pairs {
+        println!("{name}: full {a:.6}, quarter car {b:.6}");
+        assert!((a / b - 1.0).abs() < 0.01, "{name}: {a} against {b}");
+    }
+    assert_eq!(f.gains[0], q.gains);
+    assert!(f.roll_rad.max.abs() < 1e-9, "{:?}", f.roll_rad);
+    assert!(f.energy.relative_gap().abs() < 1e-3, "{:?}", f.energy);
+}

@@ -19,7 +19,7 @@ use crate::suspension::Suspension;
 use serde::Serialize;
 
 /// The reference-damper gains a run used, and what they were scaled by.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct Gains {
     /// Skyhook damping `c_sky` at the wheel, N s/m.
     pub sky_n_s_m: f64,

@@ -7,6 +7,8 @@
 //! - [`model`]: the equations of motion and the coupled step (heave, pitch and roll of the
 //!   body; heave and roll of each axle);
 //! - [`energy`]: the first law over a run, per strut too;
+//! - [`run`](mod@run): a run under the corner controllers, with each corner's metrics, ISO
+//!   2631-1 at the seats, roll and pitch;
 //! - [`level`](mod@level): each corner's strut levelled for its share of the body;
 //! - [`modes`]: the linearised vehicle's modes (frequency, damping ratio, shape).
 //!
@@ -20,6 +22,7 @@ pub mod model;
 pub mod modes;
 mod newton;
 pub mod params;
+pub mod run;
 
 pub use kinematics::{FullData, CORNERS, DOF};
 pub use model::{CornerOutput, FullOutput, FullState, FullVehicle};

@@ -38,6 +38,22 @@ hydrostrut::parameters! {
         gravity_m_s2: f64 = 9.80665, "m/s2", Bound::Within(0.0, 100.0),
             "gravitational acceleration",
             "standard gravity";
+        /// Driver's seat, forward of the centre of gravity.
+        driver_x_m: f64 = 0.45, "m", Bound::Within(-50.0, 50.0),
+            "the driver's seat's position forward of the body's centre of gravity (ISO 2631-1 measured there)",
+            "assumption: the front seats of a Defender 110 about 0.95 m behind the front axle";
+        /// Driver's seat, left of the centre of gravity.
+        driver_y_m: f64 = -0.37, "m", Bound::Within(-10.0, 10.0),
+            "the driver's seat's position left of the body's centre line (negative: right, a right-hand drive)",
+            "assumption: a right-hand-drive seat centre 0.37 m off the centre line";
+        /// Rear passenger's seat, forward of the centre of gravity.
+        passenger_x_m: f64 = -0.5, "m", Bound::Within(-50.0, 50.0),
+            "a rear passenger's seat's position forward of the body's centre of gravity",
+            "assumption: the second row about 1.9 m behind the front axle (the objective of the 4S4's optimisation combined driver and rear passenger; VEHICLE.md)";
+        /// Rear passenger's seat, left of the centre of gravity.
+        passenger_y_m: f64 = 0.37, "m", Bound::Within(-10.0, 10.0),
+            "a rear passenger's seat's position left of the body's centre line",
+            "assumption: the left outer seat of the second row";
     }
 }
 

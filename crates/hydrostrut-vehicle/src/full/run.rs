@@ -1,0 +1,219 @@
+//! A full-vehicle run: the vehicle over its four wheels' roads for a duration, the quarter
+//! car's controller at each corner (measuring the body over that corner's strut, the axle
+//! under it and the strut), streaming each step to a sink and accumulating in constant memory:
+//!
+//! - per corner, the quarter car's [`Metrics`] of that corner (its body point's `W_k`
+//!   acceleration, the tyre's dynamic load and lift-off, strut travel and stop contact, the
+//!   strut's dissipation, gas temperature and cavitation), from the corner's view of the step
+//!   ([`FullOutput::corner`]);
+//! - ISO 2631-1 vertical measures at the driver's and a rear passenger's seat positions
+//!   (`a = z'' - x theta'' + y phi''` at the seat's `x`, `y`);
+//! - the body's roll and pitch angles and rates;
+//! - the first law and each strut's dissipation ([`super::energy`]).
+
+use super::energy::FullEnergyAccount;
+use super::kinematics::DOF;
+use super::model::{FullOutput, FullVehicle};
+use crate::control::{ControlParams, Controller, Gains, Measurement};
+use crate::energy::EnergyBalance;
+use crate::error::VehicleError;
+use crate::metrics::{Metrics, MetricsAccount, Moments, Stats};
+use crate::quarter_car::{CarOutput, QuarterCar};
+use crate::run::RunOptions;
+use crate::suspension::Suspension;
+use crate::valves::Valves;
+use crate::vibration::{Vibration, VibrationAccount};
+use serde::Serialize;
+
+/// What a full-vehicle run gives.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FullSummary {
+    /// Each corner's metrics, front left, front right, rear left, rear right.
+    pub corners: [Metrics; 4],
+    /// Vertical comfort at the driver's seat.
+    pub driver: Vibration,
+    /// Vertical comfort at the rear passenger's seat.
+    pub passenger: Vibration,
+    /// Body roll angle, rad (positive: left side up).
+    pub roll_rad: Stats,
+    /// Body roll rate, rad/s.
+    pub roll_rate_rad_s: Stats,
+    /// Body pitch angle, rad (positive: nose down).
+    pub pitch_rad: Stats,
+    /// Body pitch rate, rad/s.
+    pub pitch_rate_rad_s: Stats,
+    /// The first-law balance.
+    pub energy: EnergyBalance,
+    /// Each strut's dissipation over the run, J.
+    pub strut_dissipated_j: [f64; 4],
+    /// The reference-damper gains of each corner's controller.
+    pub gains: [Gains; 4],
+    /// Steps taken.
+    pub steps: usize,
+    /// Whether the sink stopped the run early.
+    pub stopped: bool,
+}
+
+impl FullOutput {
+    /// Corner `k` of the step as a quarter car's output: the body point over its strut, the
+    /// axle point under it, its strut, stops and tyre (the masses' energy is the vehicle's,
+    /// left at 0 here).
+    pub fn corner(&self, data: &super::FullData, k: usize) -> CarOutput {
+        let body = |n: usize| {
+            let j = data.body_row(k);
+            j[0] * self.q[n][0] + j[1] * self.q[n][1] + j[2] * self.q[n][2]
+        };
+        let i = 3 + 2 * (k / 2);
+        let y = data.strut_y_m(k);
+        let axle = |n: usize| self.q[n][i] + y * self.q[n][i + 1];
+        let c = &self.corners[k];
+        CarOutput {
+            time_s: self.time_s,
+            road: c.road,
+            body: [body(0), body(1), body(2)],
+            wheel: [axle(0), axle(1), axle(2)],
+            travel_m: c.travel_m,
+            strut_displacement_m: c.strut_displacement_m,
+            strut_velocity_m_s: c.strut_velocity_m_s,
+            element: c.element,
+            stop: c.stop,
+            tyre: c.tyre,
+            current_cmd_a: c.current_cmd_a,
+            mechanical_j: 0.0,
+        }
+    }
+
+    /// Vertical acceleration of the body at `(x, y)` from its centre of gravity, m/s2.
+    pub fn body_acceleration_at(&self, x_m: f64, y_m: f64) -> f64 {
+        let a = &self.q[2];
+        a[0] - x_m * a[1] + y_m * a[2]
+    }
+}
+
+/// Runs `car` over `road` (height and rate of the road under each tyre against time, front
+/// left first) under `control` at every corner; `sink` receives every step (the start first)
+/// and returns `false` to stop.
+pub fn run<S: Suspension + Valves + Clone>(
+    car: &FullVehicle<S>,
+    road: impl Fn(f64) -> [(f64, f64); 4],
+    control: ControlParams,
+    opt: RunOptions,
+    mut sink: impl FnMut(&FullOutput) -> bool,
+) -> Result<FullSummary, VehicleError> {
+    let dt = car.dt_s;
+    let steps = crate::run::step_count(opt.duration_s, dt)?;
+    let data = &car.data;
+    let r = data.motion_ratio;
+    let mut controllers: Vec<Controller> = Vec::with_capacity(4);
+    let mut first = [[0.0; 2]; 4];
+    let mut open = [[0.0; 2]; 4];
+    let mut gains = [Gains::default(); 4];
+    for k in 0..4 {
+        let mut c = Controller::new(control, dt)?;
+        let e = &car.elements[k];
+        open[k] = e.open_at(0.0);
+        let at_rest = Measurement {
+            motion_ratio: r,
+            ..Default::default()
+        };
+        first[k] = c.first(e, &at_rest);
+        let corner = QuarterCar {
+            element: e.clone(),
+            data: data.corner_data(k),
+            offset_m: car.offsets_m[k],
+            dt_s: dt,
+        };
+        gains[k] = Gains::scaled(c.params(), &corner, open[k], first[k])?;
+        c.use_gains(&gains[k]);
+        controllers.push(c);
+    }
+    let (mut state, out0) = car.start(open, first, opt.settle_s)?;
+    let mut corners: Vec<MetricsAccount> = (0..4)
+        .map(|k| MetricsAccount::new(dt, out0.corners[k].tyre.force_n, opt.metrics_from_s))
+        .collect();
+    let b = &data.body;
+    let seats = [
+        (b.driver_x_m, b.driver_y_m),
+        (b.passenger_x_m, b.passenger_y_m),
+    ];
+    let mut seat = [VibrationAccount::new(dt), VibrationAccount::new(dt)];
+    let mut angles = [Moments::default(); 4];
+    let mut energy = FullEnergyAccount::new(&out0);
+    let mut push = |o: &FullOutput, corners: &mut Vec<MetricsAccount>| {
+        let counted = o.time_s >= opt.metrics_from_s - 1e-12;
+        for (k, m) in corners.iter_mut().enumerate() {
+            m.push(&o.corner(data, k));
+        }
+        for (acc, (x, y)) in seat.iter_mut().zip(seats) {
+            acc.push(o.body_acceleration_at(x, y), counted);
+        }
+        if counted {
+            for (m, v) in angles
+                .iter_mut()
+                .zip([o.q[0][2], o.q[1][2], o.q[0][1], o.q[1][1]])
+            {
+                m.push(v);
+            }
+        }
+    };
+    push(&out0, &mut corners);
+    let mut stopped = !sink(&out0);
+    let mut last_v = [0.0; 4];
+    let mut taken = 0;
+    while taken < steps && !stopped {
+        let mut cmd = [[0.0; 2]; 4];
+        for k in 0..4 {
+            let m = measure(car, &state.qd, &state.qdd, k, last_v[k], state.time_s);
+            cmd[k] = controllers[k].command(&car.elements[k], taken, &m);
+        }
+        let t1 = (taken + 1) as f64 * dt;
+        let o = car.step(&mut state, road(t1), cmd)?;
+        state.time_s = t1;
+        for k in 0..4 {
+            last_v[k] = o.corners[k].strut_velocity_m_s;
+        }
+        push(&o, &mut corners);
+        energy.push(&o);
+        taken += 1;
+        stopped = !sink(&o);
+    }
+    let stats = |k: usize| angles[k].stats();
+    Ok(FullSummary {
+        corners: std::array::from_fn(|k| corners[k].metrics()),
+        driver: seat[0].vibration(),
+        passenger: seat[1].vibration(),
+        roll_rad: stats(0),
+        roll_rate_rad_s: stats(1),
+        pitch_rad: stats(2),
+        pitch_rate_rad_s: stats(3),
+        energy: energy.balance(),
+        strut_dissipated_j: energy.per_strut_j(),
+        gains,
+        steps: taken,
+        stopped,
+    })
+}
+
+/// What corner `k`'s controller measures: the body over its strut, the axle under it.
+fn measure<S: Suspension>(
+    car: &FullVehicle<S>,
+    qd: &[f64; DOF],
+    qdd: &[f64; DOF],
+    k: usize,
+    strut_m_s: f64,
+    time_s: f64,
+) -> Measurement {
+    let d = &car.data;
+    let j = d.body_row(k);
+    let body = |x: &[f64; DOF]| j[0] * x[0] + j[1] * x[1] + j[2] * x[2];
+    let i = 3 + 2 * (k / 2);
+    Measurement {
+        time_s,
+        body_m_s: body(qd),
+        body_m_s2: body(qdd),
+        wheel_m_s: qd[i] + d.strut_y_m(k) * qd[i + 1],
+        strut_m_s,
+        motion_ratio: d.motion_ratio,
+        handling: 0.0,
+    }
+}
