@@ -304,3 +304,115 @@ fn metrics_record_what_ran_and_the_standards_comfort_band() {
     assert!(a_w < 1.0, "{a_w}");
     assert_eq!(band, expected, "{a_w}");
 }
+
+#[test]
+fn the_full_vehicle_prints_reads_back_runs_and_reports_its_modes() {
+    let d = Dir::new();
+    let text = String::from_utf8(d.ok(&["vehicle", "config", "--model", "full"]).stdout).unwrap();
+    for section in [
+        "[body]",
+        "[front_axle]",
+        "[rear_axle]",
+        "[tyre]",
+        "[controller]",
+    ] {
+        assert!(text.contains(section), "{section}");
+    }
+    d.write(
+        "f.toml",
+        text.replace("anti_roll_n_m_rad = 0.0", "anti_roll_n_m_rad = 30000.0"),
+    );
+    // the modes: seven, each named by its own coordinate
+    let o = d.ok(&["vehicle", "modes", "--vehicle", "f.toml"]);
+    let out = stdout(&o);
+    let names: Vec<&str> = out
+        .lines()
+        .filter(|l| l.contains(" Hz "))
+        .map(|l| l.split("  ").next().unwrap().trim())
+        .collect();
+    let mut unique = names.clone();
+    unique.sort();
+    unique.dedup();
+    assert_eq!((names.len(), unique.len()), (7, 7), "{out}");
+    assert_eq!(out.matches("static: 5590 N").count(), 4, "{out}");
+    // a run over a bump under both tracks
+    d.ok(&[
+        "vehicle",
+        "run",
+        "--model",
+        "full",
+        "--vehicle",
+        "f.toml",
+        "--road",
+        "iso:C",
+        "--event",
+        "bump:20,0.05,0.5",
+        "--speed-kmh",
+        "40",
+        "--duration",
+        "3",
+        "--plots",
+        "png",
+        "--controller",
+        "skyhook",
+        "--out",
+        "a",
+    ]);
+    let m = metrics(&d, "a");
+    let corners = m["metrics"]["corners"].as_array().unwrap();
+    assert_eq!(corners.len(), 4);
+    for c in corners {
+        assert!(c["weighted_rms_m_s2"].as_f64().unwrap() > 0.1, "{c}");
+        assert!(c["strut_dissipated_j"].as_f64().unwrap() > 0.0, "{c}");
+    }
+    assert!(
+        m["energy"]["relative_gap"].as_f64().unwrap().abs() < 1e-3,
+        "{m}"
+    );
+    assert!(
+        m["metrics"]["driver"]["weighted_rms_m_s2"]
+            .as_f64()
+            .unwrap()
+            > 0.1
+    );
+    assert_eq!(m["modes"].as_array().unwrap().len(), 7);
+    assert_eq!(
+        m["provenance"]["vehicle"]["front_axle"]["anti_roll_n_m_rad"],
+        30000.0
+    );
+    assert_eq!(m["provenance"]["inputs"][0]["role"], "vehicle");
+    let history = d.read("a/history.csv");
+    let header: Vec<&str> = history.lines().next().unwrap().split(',').collect();
+    assert!(header.contains(&"rear_right_tyre_force_n") && header.contains(&"body_roll_rad"));
+    assert_eq!(
+        history.lines().count(),
+        3002,
+        "a row per step and the start"
+    );
+    for plot in ["roll_pitch", "travel", "strut_force", "tyre_force"] {
+        assert!(d.path().join(format!("a/{plot}.png")).exists(), "{plot}");
+    }
+    // bad settings are named, nothing is written
+    for (args, needle) in [
+        (vec!["--set", "body.cg_to_front_axle_m=5"], "wheelbase"),
+        (vec!["--set", "front_axle.mass_kg=-1"], "front_axle.mass_kg"),
+        (vec!["--set", "body.no_such=1"], "no_such"),
+        (vec!["--handling", "h.csv"], "--handling"),
+    ] {
+        let mut all = vec![
+            "vehicle",
+            "run",
+            "--model",
+            "full",
+            "--duration",
+            "0.2",
+            "--out",
+            "b",
+        ];
+        all.extend(args);
+        let o = d.run(&all);
+        assert_eq!(o.status.code(), Some(1), "{needle}: {}", stderr(&o));
+        assert!(stderr(&o).contains(needle), "{needle}: {}", stderr(&o));
+        assert!(!d.path().join("b").exists());
+    }
+}

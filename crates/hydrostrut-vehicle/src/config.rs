@@ -110,14 +110,28 @@ pub fn parse(text: &str, source: &str) -> Result<VehicleConfig, ConfigError> {
 pub fn render(cfg: &VehicleConfig) -> Result<String, ConfigError> {
     let value = toml::Value::try_from(cfg)
         .map_err(|e| ConfigError::Other(format!("serialising the vehicle: {e}")))?;
-    let mut out = String::from(
+    render_sections(
         "# hydrostrut vehicle (quarter car) configuration. SI units.\n\
-         # Defaults: a Land Rover Defender 110 corner; sources below, assumptions marked as such.\n\
-         # Strut sign convention: compression (negative displacement) and the force resisting it are negative.\n",
+         # Defaults: a Land Rover Defender 110 corner; sources below, assumptions marked as such.\n",
+        &value,
+        &sections(),
+    )
+}
+
+/// `value`'s `sections` as TOML under `header`, each parameter with its comment (meaning,
+/// unit, source) from the parameter table, and the sign convention.
+pub fn render_sections(
+    header: &str,
+    value: &toml::Value,
+    sections: &[(&str, &[ParamSpec])],
+) -> Result<String, ConfigError> {
+    let mut out = String::from(header);
+    out.push_str(
+        "# Strut sign convention: compression (negative displacement) and the force resisting it are negative.\n",
     );
-    for (section, specs) in sections() {
+    for (section, specs) in sections {
         out.push_str(&format!("\n[{section}]\n"));
-        for spec in specs {
+        for spec in specs.iter() {
             let v = value
                 .get(section)
                 .and_then(|s| s.get(spec.key))

@@ -60,13 +60,12 @@ impl Setup {
             Ok(x) => self.set_f64(name, x),
             Err(_) => {
                 let (section, key) = split(name)?;
-                let word = value.trim();
                 if is_vehicle_section(section) {
-                    self.vehicle = set_word(&self.vehicle, section, key, word)?;
+                    self.vehicle = set_word(&self.vehicle, section, key, value.trim())?;
+                    Ok(())
                 } else {
-                    self.strut = set_word(&self.strut, section, key, word)?;
+                    set_strut(&mut self.strut, name, value)
                 }
-                Ok(())
             }
         }
     }
@@ -77,9 +76,7 @@ impl Setup {
         if is_vehicle_section(section) {
             Ok(self.vehicle.set_f64(section, key, value)?)
         } else {
-            self.strut
-                .set_f64(section, key, value)
-                .map_err(|e| VehicleError::Other(format!("{name}: {e}")))
+            set_strut(&mut self.strut, name, &value.to_string())
         }
     }
 
@@ -117,8 +114,23 @@ impl Setup {
     }
 }
 
+/// Sets the strut's `name` (`section.key`) to `value` as written (a number through the
+/// parameter table, a word through the TOML form).
+pub fn set_strut(strut: &mut StrutConfig, name: &str, value: &str) -> Result<(), VehicleError> {
+    let (section, key) = split(name)?;
+    match value.trim().parse::<f64>() {
+        Ok(x) => strut
+            .set_f64(section, key, x)
+            .map_err(|e| VehicleError::Other(format!("{name}: {e}"))),
+        Err(_) => {
+            *strut = set_word(strut, section, key, value.trim())?;
+            Ok(())
+        }
+    }
+}
+
 /// `section.key` split, or an error naming `name`.
-fn split(name: &str) -> Result<(&str, &str), VehicleError> {
+pub(crate) fn split(name: &str) -> Result<(&str, &str), VehicleError> {
     name.split_once('.')
         .ok_or_else(|| VehicleError::Other(format!("{name}: expected SECTION.KEY")))
 }
@@ -126,7 +138,7 @@ fn split(name: &str) -> Result<(&str, &str), VehicleError> {
 /// `cfg` with `section.key` set to the word `word` through its TOML form, so that the table's
 /// own reader checks it; an unknown parameter, or a word it does not take, is an error naming
 /// both.
-fn set_word<T: serde::Serialize + serde::de::DeserializeOwned>(
+pub(crate) fn set_word<T: serde::Serialize + serde::de::DeserializeOwned>(
     cfg: &T,
     section: &str,
     key: &str,

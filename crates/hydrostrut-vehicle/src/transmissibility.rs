@@ -177,3 +177,28 @@ pub fn linearise(
     c += (fr.force(v_ref) - fr.force(-v_ref)) / (2.0 * v_ref);
     Ok((k, c))
 }
+
+/// The strut's rates for the linearised response under `control`: [`linearise`] with the
+/// valves its first spring state opens at its low current `i_d` and the others blocked, at
+/// the reference velocity `v_ref` (m/s); the strut at displacement `x_m`. In N/m and N s/m.
+pub fn controller_rates(
+    strut: &hydrostrut::strut::Strut,
+    x_m: f64,
+    control: &crate::control::ControlParams,
+    v_ref: f64,
+) -> Result<(f64, f64), VehicleError> {
+    use crate::valves::Valves;
+    let spring = control.spring_state;
+    let n = strut.accumulators();
+    let open = [n > 0 && !spring.blocks(0), n > 1 && !spring.blocks(1)];
+    let i_d = control.low_current_a;
+    let mut cmd = [0.0; 2];
+    for k in 0..n {
+        cmd[k] = if open[k] {
+            strut.command(k, i_d)
+        } else {
+            strut.command(k, strut.blocking_current(k))
+        };
+    }
+    linearise(strut, x_m, cmd, open, v_ref, i_d)
+}

@@ -3,6 +3,7 @@
 //! `transmissibility` sweeps sines. The physics is in `hydrostrut-vehicle`; this parses the
 //! arguments, reads the files and writes the outputs.
 
+mod full;
 mod run;
 mod sweep;
 
@@ -18,13 +19,21 @@ use std::path::{Path, PathBuf};
 /// `hydrostrut vehicle ...`.
 #[derive(Subcommand, Debug)]
 pub enum VehicleCommand {
-    /// Print the default vehicle (a Defender 110 corner) as commented TOML.
-    Config,
+    /// Print the default vehicle (a Defender 110 corner, or with `--model full` the whole
+    /// Defender 110) as commented TOML.
+    Config {
+        /// `quarter` (one corner) or `full` (the body on two beam axles).
+        #[arg(long, default_value = "quarter", value_parser = ["quarter", "full"])]
+        model: String,
+    },
     /// Drive the quarter car over a road; write history.csv, metrics.json and plots.
     Run(run::RunArgs),
     /// Body and wheel transmissibility by a small-amplitude sine sweep, beside the linearised
     /// analytic response.
     Transmissibility(sweep::SweepArgs),
+    /// The full vehicle before any run: each corner's levelled static state and the
+    /// linearised vehicle's modes (body heave, pitch and roll; each axle's hop and tramp).
+    Modes(full::ModesArgs),
 }
 
 /// The vehicle and strut every vehicle command starts from.
@@ -32,15 +41,15 @@ pub enum VehicleCommand {
 pub struct Setup {
     /// Vehicle TOML (default: the Defender 110 corner; see `hydrostrut vehicle config`).
     #[arg(long)]
-    vehicle: Option<PathBuf>,
+    pub(crate) vehicle: Option<PathBuf>,
     /// Strut TOML (default: the embedded full layout, the 4S4CVD; see `hydrostrut config
     /// --layout full`).
     #[arg(long)]
-    strut: Option<PathBuf>,
+    pub(crate) strut: Option<PathBuf>,
     /// Set a parameter, `section.key=value`, of the vehicle (corner, tyre, stroke, controller,
     /// run) or the strut (accumulator_1, valve_2, ...); repeatable.
     #[arg(long = "set", value_name = "SECTION.KEY=VALUE")]
-    sets: Vec<String>,
+    pub(crate) sets: Vec<String>,
 }
 
 /// The vehicle and strut of a run, settings applied, and what went into them.
@@ -95,7 +104,7 @@ pub fn input_read(role: &str, path: &Path, bytes: &[u8]) -> Input {
 }
 
 /// The data files a strut configuration names (every `*_file` that is not `embedded`).
-fn data_files(strut: &StrutConfig, dir: &Path) -> Result<Vec<Input>> {
+pub(crate) fn data_files(strut: &StrutConfig, dir: &Path) -> Result<Vec<Input>> {
     let mut out = Vec::new();
     let v = toml::Value::try_from(strut).context("the strut configuration")?;
     for (section, t) in v.as_table().into_iter().flatten() {
@@ -185,11 +194,19 @@ pub fn describe_level(r: &LevelReport) -> String {
 
 pub fn run(c: VehicleCommand) -> Result<()> {
     match c {
-        VehicleCommand::Config => {
-            say_part!("{}", vconfig::render(&VehicleConfig::default())?);
+        VehicleCommand::Config { model } => {
+            if model == "full" {
+                say_part!(
+                    "{}",
+                    hydrostrut_vehicle::full::config::render(&Default::default())?
+                );
+            } else {
+                say_part!("{}", vconfig::render(&VehicleConfig::default())?);
+            }
             Ok(())
         }
         VehicleCommand::Run(a) => run::run(a),
         VehicleCommand::Transmissibility(a) => sweep::run(a),
+        VehicleCommand::Modes(a) => full::modes(a),
     }
 }

@@ -22,37 +22,42 @@ use std::path::{Path, PathBuf};
 #[derive(Args, Debug)]
 pub struct RunArgs {
     #[command(flatten)]
-    setup: Setup,
+    pub(crate) setup: Setup,
+    /// The vehicle model: `quarter` (one corner) or `full` (the body on two beam axles, a
+    /// strut at each corner, two tracks; `--vehicle` then names a full-vehicle TOML, see
+    /// `hydrostrut vehicle config --model full`).
+    #[arg(long, default_value = "quarter", value_parser = ["quarter", "full"])]
+    pub(crate) model: String,
     /// Road: `iso:CLASS[:SEED]` (ISO 8608, A-H), `flat`, or `profile:FILE.csv` (columns
     /// distance_m, elevation_m).
     #[arg(long, default_value = "iso:C")]
-    road: String,
+    pub(crate) road: String,
     /// An event on the road, `KIND:START,HEIGHT,LENGTH` in metres (KIND bump, pothole or step);
     /// repeatable.
     #[arg(long = "event")]
-    events: Vec<String>,
+    pub(crate) events: Vec<String>,
     /// Speed, km/h.
     #[arg(long, default_value_t = 72.0)]
-    speed_kmh: f64,
+    pub(crate) speed_kmh: f64,
     /// Simulated time, s.
     #[arg(long, default_value_t = 20.0)]
-    duration: f64,
+    pub(crate) duration: f64,
     /// Controller (overrides [controller] kind).
     #[arg(long, value_parser = clap::builder::PossibleValuesParser::new(ControllerKind::names()))]
-    controller: Option<String>,
+    pub(crate) controller: Option<String>,
     /// The switch's handling signal: CSV with columns time_s and the signal (lateral
     /// acceleration, say), named by --handling-column.
     #[arg(long)]
-    handling: Option<PathBuf>,
+    pub(crate) handling: Option<PathBuf>,
     /// Column of the handling CSV.
     #[arg(long, default_value = "lateral_acceleration_m_s2")]
-    handling_column: String,
+    pub(crate) handling_column: String,
     /// Output folder.
     #[arg(long, default_value = "hydrostrut-vehicle")]
-    out: PathBuf,
+    pub(crate) out: PathBuf,
     /// Plot format: png, svg, or none.
     #[arg(long, default_value = "png", value_parser = ["png", "svg", "none"])]
-    plots: String,
+    pub(crate) plots: String,
 }
 
 fn controller_kind(name: &str) -> Result<ControllerKind> {
@@ -71,9 +76,12 @@ fn read_table(path: &PathBuf, columns: &[&str]) -> Result<hydrostrut::table::Tab
 }
 
 /// At most this many points per plotted curve; longer runs keep every k-th step.
-const PLOT_POINTS: usize = 60_000;
+pub(crate) const PLOT_POINTS: usize = 60_000;
 
 pub fn run(a: RunArgs) -> Result<()> {
+    if a.model == "full" {
+        return super::full::run(a);
+    }
     let mut p = a.setup.prepare()?;
     let mut inputs = p.inputs.clone();
     if let Some(k) = &a.controller {

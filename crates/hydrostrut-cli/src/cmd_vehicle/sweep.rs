@@ -8,8 +8,9 @@ use crate::plot::{line_plot_log_x, Series};
 use anyhow::{Context, Result};
 use clap::Args;
 use hydrostrut_vehicle::linear::LinearCorner;
-use hydrostrut_vehicle::transmissibility::{linearise, log_frequencies, sweep, SweepOptions};
-use hydrostrut_vehicle::valves::Valves;
+use hydrostrut_vehicle::transmissibility::{
+    controller_rates, log_frequencies, sweep, SweepOptions,
+};
 use std::path::PathBuf;
 
 /// `hydrostrut vehicle transmissibility`.
@@ -57,20 +58,9 @@ pub fn run(a: SweepArgs) -> Result<()> {
     let car = &corner.car;
     let control = p.setup.vehicle.controller;
     // the static rates at the first command's spring state and low current
-    let spring = control.spring_state;
-    let n = car.element.accumulators();
-    let open = [n > 0 && !spring.blocks(0), n > 1 && !spring.blocks(1)];
     let i_d = control.low_current_a;
-    let mut cmd = [0.0; 2];
-    for k in 0..n {
-        cmd[k] = if open[k] {
-            car.element.command(k, i_d)
-        } else {
-            car.element.command(k, car.element.blocking_current(k))
-        };
-    }
     let x = car.offset_m + car.ride_height_m();
-    let (k, c) = linearise(&car.element, x, cmd, open, a.reference_velocity, i_d)?;
+    let (k, c) = controller_rates(&car.element, x, &control, a.reference_velocity)?;
     let lin = LinearCorner::new(&car.data, k, c);
     eprintln!(
         "linearised strut: rate {:.1} kN/m, damping {:.0} N s/m (at {} m/s, {i_d} A)",

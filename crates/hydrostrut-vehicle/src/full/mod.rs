@@ -15,7 +15,9 @@
 //! Handling (lateral and yaw motion, the Magic Formula tyres, steering and the driver) builds
 //! on this ride model.
 
+pub mod config;
 pub mod energy;
+pub mod history;
 pub mod kinematics;
 pub mod level;
 pub mod model;
@@ -23,6 +25,7 @@ pub mod modes;
 mod newton;
 pub mod params;
 pub mod run;
+pub mod scenario;
 
 pub use kinematics::{FullData, CORNERS, DOF};
 pub use model::{CornerOutput, FullOutput, FullState, FullVehicle};

@@ -32,7 +32,8 @@ pub const COORDINATES: [&str; DOF] = [
 /// One mode of the linearised vehicle.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Mode {
-    /// The coordinate carrying most of the mode's kinetic energy (see [`COORDINATES`]).
+    /// The coordinate carrying most of the mode's kinetic energy (see [`COORDINATES`]; each
+    /// coordinate names one mode).
     pub name: &'static str,
     /// Undamped natural frequency `|lambda| / 2 pi`, Hz.
     pub frequency_hz: f64,
@@ -101,20 +102,46 @@ pub fn modes(data: &FullData, k: [f64; 4], c: [f64; 4]) -> Vec<Mode> {
             let shape = shape(&ac, l);
             let ke: Vec<f64> = (0..DOF).map(|i| m[i] * shape[DOF + i].norm_sqr()).collect();
             let total: f64 = ke.iter().sum();
-            let energy_share: [f64; DOF] = std::array::from_fn(|i| ke[i] / total);
-            let dominant = (0..DOF)
-                .max_by(|&x, &y| energy_share[x].total_cmp(&energy_share[y]))
-                .unwrap_or(0);
             Mode {
-                name: COORDINATES[dominant],
+                name: "",
                 frequency_hz: l.norm() / (2.0 * std::f64::consts::PI),
                 damping_ratio: -l.re / l.norm(),
-                energy_share,
+                energy_share: std::array::from_fn(|i| ke[i] / total),
             }
         })
         .collect();
+    name_modes(&mut out);
     out.sort_by(|x, y| x.frequency_hz.total_cmp(&y.frequency_hz));
     out
+}
+
+/// Names each mode by a coordinate of its own: the largest energy share of all modes and
+/// coordinates not yet named first (so that two modes alike in shape, the front and rear axles'
+/// hop of equal axles, say, take one coordinate each). Modes beyond the coordinates (an
+/// overdamped pair) take their largest share's name.
+fn name_modes(modes: &mut [Mode]) {
+    let mut named = vec![false; modes.len()];
+    let mut taken = [false; DOF];
+    loop {
+        let mut best: Option<(usize, usize, f64)> = None;
+        for (k, m) in modes.iter().enumerate().filter(|(k, _)| !named[*k]) {
+            for i in (0..DOF).filter(|&i| !taken[i]) {
+                if best.map_or(true, |b| m.energy_share[i] > b.2) {
+                    best = Some((k, i, m.energy_share[i]));
+                }
+            }
+        }
+        let Some((k, i, _)) = best else { break };
+        modes[k].name = COORDINATES[i];
+        named[k] = true;
+        taken[i] = true;
+    }
+    for (_, m) in modes.iter_mut().enumerate().filter(|(k, _)| !named[*k]) {
+        let i = (0..DOF)
+            .max_by(|&x, &y| m.energy_share[x].total_cmp(&m.energy_share[y]))
+            .unwrap_or(0);
+        m.name = COORDINATES[i];
+    }
 }
 
 /// The eigenvector of `a` for the eigenvalue `l`, by inverse iteration.
@@ -132,4 +159,23 @@ fn shape(a: &DMatrix<Complex<f64>>, l: Complex<f64>) -> DVector<Complex<f64>> {
         }
     }
     x
+}
+
+/// Each corner's linearised strut: rate (N/m) and damping (N s/m), front left first.
+pub type CornerRates = [(f64, f64); 4];
+
+/// Each corner's linearised strut (rate N/m, damping N s/m) under `control` at `v_ref` (m/s,
+/// [`crate::transmissibility::controller_rates`]) and the modes of the vehicle on them.
+pub fn strut_modes(
+    car: &super::FullVehicle<hydrostrut::strut::Strut>,
+    control: &crate::control::ControlParams,
+    v_ref: f64,
+) -> Result<(Vec<Mode>, CornerRates), crate::VehicleError> {
+    let mut rates = [(0.0, 0.0); 4];
+    for (k, r) in rates.iter_mut().enumerate() {
+        let x = car.offsets_m[k] + car.data.stroke.ride_height_m;
+        *r = crate::transmissibility::controller_rates(&car.elements[k], x, control, v_ref)?;
+    }
+    let m = modes(&car.data, rates.map(|r| r.0), rates.map(|r| r.1));
+    Ok((m, rates))
 }

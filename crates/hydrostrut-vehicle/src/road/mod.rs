@@ -14,6 +14,7 @@
 //! - [`spec`]: a road in a few words (`iso:C`, `bump:10,0.05,0.5`), as the front ends take it;
 //! - `profile_file` (feature `io`): `profile:FILE.csv`, a recorded profile read from a file.
 
+pub mod coherence;
 mod envelope;
 mod events;
 #[cfg(feature = "io")]

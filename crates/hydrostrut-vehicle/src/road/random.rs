@@ -44,6 +44,28 @@ impl RandomRoad {
         })
     }
 
+    /// The left and right tracks, `track_m` apart, of an ISO 8608 road as [`RandomRoad::iso`]
+    /// makes it (the left track is that road), with the isotropic surface's coherence between
+    /// them ([`super::coherence::isotropic`]).
+    pub fn iso_tracks(
+        class: char,
+        waviness: f64,
+        length_m: f64,
+        dx_m: f64,
+        n_max: f64,
+        seed: u64,
+        track_m: f64,
+    ) -> Result<(Self, Self), RoadError> {
+        let gd = class_gd_n0(class).ok_or_else(|| RoadError::Malformed {
+            what: format!("class {class}"),
+            reason: "is not an ISO 8608 class (A to H)".into(),
+        })?;
+        let coherence = |n: f64| super::coherence::isotropic(n, track_m);
+        let (l, r) =
+            Road::generate_tracks(gd, waviness, length_m, dx_m, n_max, seed, Some(&coherence))?;
+        Ok((Self { road: l }, Self { road: r }))
+    }
+
     /// The generated grid profile.
     pub fn road(&self) -> &Road {
         &self.road

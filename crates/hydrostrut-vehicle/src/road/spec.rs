@@ -96,47 +96,111 @@ pub fn build(
     dt_s: f64,
     contact_length_m: f64,
 ) -> Result<Drive, RoadError> {
-    // before a road is generated for it
-    super::check_speed(speed_m_s)?;
-    super::positive("duration_s", duration_s)?;
-    let length = speed_m_s * duration_s + contact_length_m + 1.0;
-    let mut parts: Vec<Box<dyn Profile>> = Vec::new();
-    match base {
-        Base::Flat => {}
+    let c = Course::new(speed_m_s, duration_s, dt_s, contact_length_m)?;
+    c.finish(c.base(base)?, events)
+}
+
+/// The left and right tracks, `track_m` apart, for a run as [`build`] makes one: an ISO road's
+/// tracks are coherent as an isotropic surface's ([`super::coherence`]; the left track is the
+/// road [`build`] makes), a flat road or a recorded profile lies under both, and the events lie
+/// across both.
+#[allow(clippy::too_many_arguments)]
+pub fn build_tracks(
+    base: &Base,
+    events: &[Event],
+    speed_m_s: f64,
+    duration_s: f64,
+    dt_s: f64,
+    contact_length_m: f64,
+    track_m: f64,
+) -> Result<[Drive; 2], RoadError> {
+    let c = Course::new(speed_m_s, duration_s, dt_s, contact_length_m)?;
+    let (left, right): (Box<dyn Profile>, Box<dyn Profile>) = match base {
         Base::Iso { class, seed } => {
-            let dx = (speed_m_s * dt_s).min(0.02);
-            parts.push(Box::new(RandomRoad::iso(
-                *class, 2.0, length, dx, 2.83, *seed,
-            )?));
+            super::positive("track_m", track_m)?;
+            let (l, r) = RandomRoad::iso_tracks(*class, 2.0, c.length, c.dx, 2.83, *seed, track_m)?;
+            (Box::new(l), Box::new(r))
         }
-        Base::Recorded(s, z, source) => {
-            let r = RecordedRoad::new(s, z, source)?;
-            if r.length_m() < speed_m_s * duration_s + 0.5 * contact_length_m {
-                return Err(RoadError::Invalid {
-                    name: format!("{source}: the profile's length"),
-                    value: r.length_m(),
-                    reason: format!(
-                        "m is shorter than the {} m the run drives ({duration_s} s at {speed_m_s} m/s)",
-                        speed_m_s * duration_s
-                    ),
-                });
-            }
-            parts.push(Box::new(r));
-        }
-    }
-    parts.push(Box::new(Events::new(events.to_vec())?));
-    let mut profile: Box<dyn Profile> = Box::new(Sum(parts));
-    if contact_length_m > 0.0 {
-        // the enveloped road tabulated once over the distance driven (see `envelope`)
-        super::positive("tyre contact_length_m", contact_length_m)?;
-        let driven = speed_m_s * duration_s + 1.0;
-        profile = Box::new(Tabulated::enveloped(
-            profile.as_ref(),
+        other => (c.base(other)?, c.base(other)?),
+    };
+    Ok([c.finish(left, events)?, c.finish(right, events)?])
+}
+
+/// What every track of a run shares: its speed, length and grid.
+struct Course {
+    speed_m_s: f64,
+    duration_s: f64,
+    contact_length_m: f64,
+    length: f64,
+    dx: f64,
+}
+
+impl Course {
+    fn new(
+        speed_m_s: f64,
+        duration_s: f64,
+        dt_s: f64,
+        contact_length_m: f64,
+    ) -> Result<Self, RoadError> {
+        // before a road is generated for it
+        super::check_speed(speed_m_s)?;
+        super::positive("duration_s", duration_s)?;
+        Ok(Self {
+            speed_m_s,
+            duration_s,
             contact_length_m,
-            driven,
-        )?);
+            length: speed_m_s * duration_s + contact_length_m + 1.0,
+            dx: (speed_m_s * dt_s).min(0.02),
+        })
     }
-    Drive::new(profile, speed_m_s)
+
+    /// The base as one track.
+    fn base(&self, base: &Base) -> Result<Box<dyn Profile>, RoadError> {
+        let (speed_m_s, duration_s) = (self.speed_m_s, self.duration_s);
+        match base {
+            Base::Flat => Ok(Box::new(Sum(Vec::new()))),
+            Base::Iso { class, seed } => Ok(Box::new(RandomRoad::iso(
+                *class,
+                2.0,
+                self.length,
+                self.dx,
+                2.83,
+                *seed,
+            )?)),
+            Base::Recorded(s, z, source) => {
+                let r = RecordedRoad::new(s, z, source)?;
+                if r.length_m() < speed_m_s * duration_s + 0.5 * self.contact_length_m {
+                    return Err(RoadError::Invalid {
+                        name: format!("{source}: the profile's length"),
+                        value: r.length_m(),
+                        reason: format!(
+                            "m is shorter than the {} m the run drives ({duration_s} s at {speed_m_s} m/s)",
+                            speed_m_s * duration_s
+                        ),
+                    });
+                }
+                Ok(Box::new(r))
+            }
+        }
+    }
+
+    /// `base` with the events on it, enveloped, driven.
+    fn finish(&self, base: Box<dyn Profile>, events: &[Event]) -> Result<Drive, RoadError> {
+        let parts: Vec<Box<dyn Profile>> = vec![base, Box::new(Events::new(events.to_vec())?)];
+        let mut profile: Box<dyn Profile> = Box::new(Sum(parts));
+        let contact_length_m = self.contact_length_m;
+        if contact_length_m > 0.0 {
+            // the enveloped road tabulated once over the distance driven (see `envelope`)
+            super::positive("tyre contact_length_m", contact_length_m)?;
+            let driven = self.speed_m_s * self.duration_s + 1.0;
+            profile = Box::new(Tabulated::enveloped(
+                profile.as_ref(),
+                contact_length_m,
+                driven,
+            )?);
+        }
+        Drive::new(profile, self.speed_m_s)
+    }
 }
 
 /// What is doubtful about the events at this speed and step: a shape the tyre passes in fewer

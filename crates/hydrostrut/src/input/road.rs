@@ -87,6 +87,29 @@ impl Road {
         n_max: f64,
         seed: u64,
     ) -> Result<Self, RoadError> {
+        Ok(Self::generate_tracks(gd_n0, waviness, length_m, dx_m, n_max, seed, None)?.0)
+    }
+
+    /// Two parallel tracks of the road [`Road::generate`] makes: the left one is that road (the
+    /// same `seed`), the right one has the same spectral density and, at each spatial
+    /// frequency `n` (cycles/m), the coherence `gamma(n)` (the real cross-spectral density over
+    /// the auto spectral density) given by `coherence`:
+    ///
+    /// ```text
+    /// Z_R(n_k) = A_k (gamma(n_k) e^{i phi_k} + sqrt(1 - gamma(n_k)^2) e^{i psi_k})
+    /// ```
+    ///
+    /// with `psi_k` independent phases (so `E[Z_L Z_R*] = gamma A_k^2`, `E|Z_R|^2 = A_k^2`).
+    /// Without `coherence` only the left track is made (the right is empty).
+    pub fn generate_tracks(
+        gd_n0: f64,
+        waviness: f64,
+        length_m: f64,
+        dx_m: f64,
+        n_max: f64,
+        seed: u64,
+        coherence: Option<&dyn Fn(f64) -> f64>,
+    ) -> Result<(Self, Self), RoadError> {
         for (name, v) in [
             ("gd_n0", gd_n0),
             ("length", length_m),
@@ -143,26 +166,50 @@ impl Road {
         }
         let k_max = ((n_max / dn).floor() as usize).min(n / 2 - 1);
         let mut rng = SplitMix64::new(seed);
+        let mut other = SplitMix64::new(seed ^ 0x5851_f42d_4c95_7f2d);
+        let right = coherence.is_some();
         let mut spec = vec![Complex::new(0.0, 0.0); n];
-        let mut dspec = vec![Complex::new(0.0, 0.0); n];
+        let mut spec_r = vec![Complex::new(0.0, 0.0); if right { n } else { 0 }];
+        let tau = 2.0 * std::f64::consts::PI;
         for k in 1..=k_max {
             let nk = k as f64 * dn;
             let amp = (2.0 * gd_n0 * (nk / N0).powf(-waviness) * dn).sqrt();
-            let phi = 2.0 * std::f64::consts::PI * rng.next_f64();
+            let phi = tau * rng.next_f64();
             // amp cos(2 pi n x + phi) = Re(amp e^{i phi} e^{2 pi i n x})
             spec[k] = Complex::from_polar(amp, phi);
-            // derivative: amp 2 pi n (-sin) = Re(i 2 pi n amp e^{i phi} e^{...})
-            dspec[k] = spec[k] * Complex::new(0.0, 2.0 * std::f64::consts::PI * nk);
+            if let Some(g) = coherence {
+                let g = g(nk).clamp(-1.0, 1.0);
+                let psi = tau * other.next_f64();
+                spec_r[k] = spec[k] * g + Complex::from_polar(amp * (1.0 - g * g).sqrt(), psi);
+            }
         }
         let mut planner = FftPlanner::new();
         let ifft = planner.plan_fft_inverse(n);
-        ifft.process(&mut spec);
-        ifft.process(&mut dspec);
-        Ok(Self {
-            dx_m,
-            height_m: spec.iter().take(samples).map(|c| c.re).collect(),
-            slope: dspec.iter().take(samples).map(|c| c.re).collect(),
-        })
+        let track = |spec: &mut [Complex<f64>]| -> Self {
+            if spec.is_empty() {
+                return Self {
+                    dx_m,
+                    height_m: Vec::new(),
+                    slope: Vec::new(),
+                };
+            }
+            // derivative: amp 2 pi n (-sin) = Re(i 2 pi n amp e^{i phi} e^{...})
+            let mut dspec: Vec<Complex<f64>> = spec
+                .iter()
+                .enumerate()
+                .map(|(k, c)| c * Complex::new(0.0, tau * (k as f64 * dn)))
+                .collect();
+            ifft.process(spec);
+            ifft.process(&mut dspec);
+            Self {
+                dx_m,
+                height_m: spec.iter().take(samples).map(|c| c.re).collect(),
+                slope: dspec.iter().take(samples).map(|c| c.re).collect(),
+            }
+        };
+        let left = track(&mut spec);
+        let right = track(&mut spec_r);
+        Ok((left, right))
     }
 
     /// The profile driven at `speed_m_s`, sampled every `dt` (the road grid is `speed dt`), as

@@ -1,0 +1,376 @@
+//! `hydrostrut vehicle run --model full` and `hydrostrut vehicle modes`: the full vehicle (the
+//! body on two beam axles, a strut at each corner) over two tracks, and its linearised modes.
+//! The physics is in `hydrostrut_vehicle::full`; this reads the files, applies the settings
+//! and writes the outputs.
+
+use super::run::RunArgs;
+use super::{data_files, input, input_read, Input};
+use crate::number::Row;
+use crate::output::{OutputFile, Staging};
+use crate::plot::{line_plot, Series};
+use anyhow::{Context, Result};
+use clap::Args;
+use hydrostrut::config::StrutConfig;
+use hydrostrut::strut::StrutParams;
+use hydrostrut_vehicle::control::ControllerKind;
+use hydrostrut_vehicle::full::config::{self as fconfig, is_full_section, FullConfig};
+use hydrostrut_vehicle::full::history::{column_count, column_names, values_into};
+use hydrostrut_vehicle::full::modes::{strut_modes, Mode};
+use hydrostrut_vehicle::full::scenario::FullScenario;
+use hydrostrut_vehicle::full::CORNERS;
+use hydrostrut_vehicle::level::LevelReport;
+use hydrostrut_vehicle::road::spec::parse_event;
+use hydrostrut_vehicle::scenario::{set_strut, Course};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// The full vehicle and strut of a run, settings applied.
+pub struct FullPrepared {
+    /// The vehicle.
+    pub vehicle: FullConfig,
+    /// The strut at every corner.
+    pub strut: StrutConfig,
+    /// Its parameters.
+    pub params: StrutParams,
+    /// The files read.
+    pub inputs: Vec<Input>,
+}
+
+/// Reads the full vehicle (`vehicle`, or the default Defender 110), the strut and the
+/// `section.key=value` settings.
+pub fn prepare(
+    vehicle: Option<&Path>,
+    strut: Option<&Path>,
+    sets: &[String],
+) -> Result<FullPrepared> {
+    let mut v = match vehicle {
+        Some(p) => {
+            let text = std::fs::read_to_string(p)
+                .with_context(|| format!("{}: cannot read", p.display()))?;
+            fconfig::parse(&text, &p.display().to_string())?
+        }
+        None => FullConfig::default(),
+    };
+    let (mut s, dir) = match strut {
+        Some(p) => crate::config_file::load(Some(p))?,
+        None => (StrutConfig::full_layout(), PathBuf::from(".")),
+    };
+    for set in sets {
+        let (name, value) = set
+            .split_once('=')
+            .filter(|(name, _)| name.contains('.'))
+            .with_context(|| format!("--set {set}: expected SECTION.KEY=VALUE"))?;
+        let section = name.split('.').next().unwrap_or_default();
+        let r = if is_full_section(section) {
+            v.set(name, value)
+        } else {
+            set_strut(&mut s, name, value)
+        };
+        r.map_err(|e| anyhow::anyhow!("--set {set}: {e}"))?;
+    }
+    v.validate().context("the full-vehicle configuration")?;
+    s.validate().context("the strut configuration")?;
+    let params = s.strut_params_from(&dir).with_context(|| match strut {
+        Some(p) => format!("{}: invalid configuration", p.display()),
+        None => "the default full-layout strut".into(),
+    })?;
+    let mut inputs = Vec::new();
+    if let Some(p) = vehicle {
+        inputs.push(input("vehicle", p)?);
+    }
+    if let Some(p) = strut {
+        inputs.push(input("strut", p)?);
+    }
+    inputs.extend(data_files(&s, &dir)?);
+    Ok(FullPrepared {
+        vehicle: v,
+        strut: s,
+        params,
+        inputs,
+    })
+}
+
+/// One line per corner on how it rests.
+fn describe_corners(level: &[LevelReport; 4]) -> Vec<String> {
+    CORNERS
+        .iter()
+        .zip(level)
+        .map(|(name, r)| format!("{name:>11}: {}", super::describe_level(r)))
+        .collect()
+}
+
+/// The modes as a table.
+fn describe_modes(modes: &[Mode], rates: &[(f64, f64); 4]) -> Vec<String> {
+    let mut out = vec![format!(
+        "linearised struts (rate kN/m, damping N s/m): {}",
+        CORNERS
+            .iter()
+            .zip(rates)
+            .map(|(n, (k, c))| format!("{n} {:.1} / {c:.0}", k / 1e3))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )];
+    out.push(format!(
+        "{:<18} {:>10} {:>9}",
+        "mode", "frequency", "damping"
+    ));
+    for m in modes {
+        out.push(format!(
+            "{:<18} {:>7.3} Hz {:>9.3}",
+            m.name, m.frequency_hz, m.damping_ratio
+        ));
+    }
+    out
+}
+
+/// `hydrostrut vehicle modes`.
+#[derive(Args, Debug)]
+pub struct ModesArgs {
+    /// Full-vehicle TOML (default: the Defender 110; see `hydrostrut vehicle config --model
+    /// full`).
+    #[arg(long)]
+    vehicle: Option<PathBuf>,
+    /// Strut TOML (default: the embedded full layout, the 4S4CVD), at every corner.
+    #[arg(long)]
+    strut: Option<PathBuf>,
+    /// Set a parameter, `section.key=value`, of the vehicle (body, front_axle, rear_axle,
+    /// tyre, stroke, controller, run) or the strut; repeatable.
+    #[arg(long = "set", value_name = "SECTION.KEY=VALUE")]
+    sets: Vec<String>,
+    /// Velocity at which the struts' damping is linearised, m/s.
+    #[arg(long, default_value_t = 0.1)]
+    reference_velocity: f64,
+}
+
+/// Prints the levelled static state of every corner and the linearised vehicle's modes.
+pub fn modes(a: ModesArgs) -> Result<()> {
+    let p = prepare(a.vehicle.as_deref(), a.strut.as_deref(), &a.sets)?;
+    let v = &p.vehicle;
+    let (car, level) = hydrostrut_vehicle::full::level::level_struts(
+        &p.params,
+        v.data(),
+        v.run.leveling,
+        v.run.dt_s,
+    )?;
+    for l in describe_corners(&level) {
+        say!("{l}");
+    }
+    let (modes, rates) = strut_modes(&car, &v.controller, a.reference_velocity)?;
+    for l in describe_modes(&modes, &rates) {
+        say!("{l}");
+    }
+    Ok(())
+}
+
+/// `hydrostrut vehicle run --model full`.
+pub fn run(a: RunArgs) -> Result<()> {
+    let s = &a.setup;
+    let mut p = prepare(s.vehicle.as_deref(), s.strut.as_deref(), &s.sets)?;
+    let mut inputs = p.inputs.clone();
+    if let Some(k) = &a.controller {
+        p.vehicle.controller.kind =
+            ControllerKind::from_name(k).map_err(|e| anyhow::anyhow!("--controller: {e}"))?;
+    }
+    if a.handling.is_some() {
+        anyhow::bail!("--handling: the full vehicle's switch signal is not read from a file yet; run the quarter car (--model quarter) for it");
+    }
+    let (base, profile) = hydrostrut_vehicle::road::profile_file::base(&a.road, Path::new("."))
+        .map_err(anyhow::Error::msg)?;
+    if let Some(bytes) = &profile {
+        let file = a
+            .road
+            .trim_start_matches(hydrostrut_vehicle::road::profile_file::PREFIX);
+        inputs.push(input_read("road profile", Path::new(file), bytes));
+    }
+    let events = a
+        .events
+        .iter()
+        .map(|e| parse_event(e))
+        .collect::<Result<Vec<_>, _>>()?;
+    let scenario = FullScenario {
+        vehicle: p.vehicle,
+        strut: p.strut.clone(),
+        course: Course {
+            base,
+            events,
+            speed_m_s: a.speed_kmh / 3.6,
+            duration_s: a.duration,
+        },
+    };
+    let built = scenario.build(&p.params)?;
+    for w in &built.warnings {
+        eprintln!("warning: {w}");
+    }
+    for l in describe_corners(&built.level) {
+        eprintln!("{l}");
+    }
+    let stage = Staging::create(&a.out)?;
+    let mut csv = OutputFile::create(&stage.path("history.csv"))?;
+    writeln!(csv.writer(), "{}", column_names().join(","))?;
+    let steps = built.steps();
+    let every = steps.div_ceil(super::run::PLOT_POINTS).max(1);
+    let mut kept: Vec<Vec<f64>> = Vec::new();
+    let mut values = Vec::with_capacity(column_count());
+    let mut row = Row::new(column_count());
+    let mut failure: Option<std::io::Error> = None;
+    let bar = crate::progress::bar(steps as u64, "steps");
+    let mut n = 0usize;
+    let summary = built.run(|o| {
+        values_into(o, &mut values);
+        row.clear();
+        for &x in &values {
+            row.push(x);
+        }
+        if let Err(e) = csv.writer().write_all(row.line()) {
+            failure = Some(e);
+            return false;
+        }
+        if n % every == 0 {
+            kept.push(values.clone());
+        }
+        n += 1;
+        if n % 4096 == 0 {
+            bar.set_position(n as u64);
+        }
+        true
+    })?;
+    bar.finish_and_clear();
+    if let Some(e) = failure {
+        return Err(e)
+            .with_context(|| format!("{}: cannot write", a.out.join("history.csv").display()));
+    }
+    csv.commit()?;
+    let (modes, rates) = strut_modes(&built.car, &p.vehicle.controller, 0.1)?;
+    let json = serde_json::json!({
+        "metrics": summary,
+        "energy": {
+            "balance": summary.energy,
+            "gap_j": summary.energy.gap_j(),
+            "relative_gap": summary.energy.relative_gap(),
+        },
+        "static": built.level,
+        "modes": modes,
+        "linearised_struts": rates.map(|(k, c)| serde_json::json!({"rate_n_m": k, "damping_n_s_m": c})),
+        "iso2631_comfort": {
+            "driver_weighted_rms_m_s2": summary.driver.weighted_rms_m_s2,
+            "driver_annex_c_reaction": hydrostrut_vehicle::comfort::reaction(summary.driver.weighted_rms_m_s2),
+            "passenger_weighted_rms_m_s2": summary.passenger.weighted_rms_m_s2,
+            "passenger_annex_c_reaction": hydrostrut_vehicle::comfort::reaction(summary.passenger.weighted_rms_m_s2),
+        },
+        "provenance": {
+            "hydrostrut_version": env!("CARGO_PKG_VERSION"),
+            "model": "full",
+            "vehicle": p.vehicle,
+            "strut": p.strut,
+            "inputs": inputs,
+        },
+        "run": {
+            "road": a.road,
+            "events": a.events,
+            "speed_m_s": a.speed_kmh / 3.6,
+            "duration_s": a.duration,
+            "dt_s": p.vehicle.run.dt_s,
+            "steps": summary.steps,
+            "controller": p.vehicle.controller,
+        },
+    });
+    let mut f = OutputFile::create(&stage.path("metrics.json"))?;
+    writeln!(f.writer(), "{}", serde_json::to_string_pretty(&json)?)?;
+    f.commit()?;
+    for l in describe_modes(&modes, &rates) {
+        say!("{l}");
+    }
+    say!(
+        "ISO 2631-1 W_k weighted RMS: driver {:.3} m/s2 ({}), rear passenger {:.3} m/s2; VDV {:.3} / {:.3} m/s1.75",
+        summary.driver.weighted_rms_m_s2,
+        hydrostrut_vehicle::comfort::reaction(summary.driver.weighted_rms_m_s2),
+        summary.passenger.weighted_rms_m_s2,
+        summary.driver.vdv_m_s1_75,
+        summary.passenger.vdv_m_s1_75
+    );
+    say!(
+        "roll: largest {:.2} deg, RMS {:.2} deg, rate RMS {:.2} deg/s; pitch: largest {:.2} deg",
+        summary
+            .roll_rad
+            .max
+            .abs()
+            .max(summary.roll_rad.min.abs())
+            .to_degrees(),
+        summary.roll_rad.rms.to_degrees(),
+        summary.roll_rate_rad_s.rms.to_degrees(),
+        summary
+            .pitch_rad
+            .max
+            .abs()
+            .max(summary.pitch_rad.min.abs())
+            .to_degrees()
+    );
+    for (name, m) in CORNERS.iter().zip(&summary.corners) {
+        say!(
+            "{name:>11}: dynamic tyre load {:.3}, {:.3} s off the ground, travel RMS {:.1} mm, {:.3} s on the bump stop, strut dissipated {:.0} J",
+            m.dynamic_tyre_load_ratio,
+            m.time_off_ground_s,
+            m.travel_m.rms * 1e3,
+            m.time_on_bump_stop_s,
+            m.strut_dissipated_j
+        );
+    }
+    say!(
+        "energy balance gap {:.1e} of the energy turnover",
+        summary.energy.relative_gap()
+    );
+    if a.plots != "none" {
+        plots(&a, &stage.path(""), &kept)?;
+    }
+    stage.commit()?;
+    say!("wrote {}", a.out.display());
+    Ok(())
+}
+
+fn plots(a: &RunArgs, dir: &Path, kept: &[Vec<f64>]) -> Result<()> {
+    let names = column_names();
+    let col = |name: &str| {
+        names
+            .iter()
+            .position(|n| n == name)
+            .expect("a history column")
+    };
+    let ext = &a.plots;
+    let title = format!("{} at {} km/h", a.road, a.speed_kmh);
+    let t = col("time_s");
+    let curve = |label: &'static str, name: &str, scale: f64| Series {
+        label,
+        points: kept.iter().map(|r| (r[t], scale * r[col(name)])).collect(),
+        wide: false,
+    };
+    let deg = 180.0 / std::f64::consts::PI;
+    line_plot(
+        &dir.join(format!("roll_pitch.{ext}")),
+        &format!("body roll and pitch, {title}"),
+        "time, s",
+        "deg",
+        &[
+            curve("roll", "body_roll_rad", deg),
+            curve("pitch", "body_pitch_rad", deg),
+        ],
+    )?;
+    let labels = ["front left", "front right", "rear left", "rear right"];
+    let per_corner = |file: &str, what: &str, unit: &str, suffix: &str, scale: f64| {
+        let series: Vec<Series> = CORNERS
+            .iter()
+            .zip(labels)
+            .map(|(c, l)| curve(l, &format!("{c}_{suffix}"), scale))
+            .collect();
+        line_plot(
+            &dir.join(format!("{file}.{ext}")),
+            &format!("{what}, {title}"),
+            "time, s",
+            unit,
+            &series,
+        )
+    };
+    per_corner("travel", "strut travel", "mm", "travel_m", 1e3)?;
+    per_corner("strut_force", "strut force", "kN", "strut_force_n", 1e-3)?;
+    per_corner("tyre_force", "tyre force", "kN", "tyre_force_n", 1e-3)?;
+    Ok(())
+}

@@ -1,0 +1,122 @@
+//! A full-vehicle run as data, built once for every front end: the vehicle's and the strut's
+//! configurations, the course ([`crate::scenario::Course`]) on two tracks, levelled and built
+//! into a run.
+//!
+//! The tracks ([`crate::road::spec::build_tracks`]): an ISO 8608 road's left track is the
+//! quarter car's road of the same seed, its right track as coherent with it as an isotropic
+//! surface's tracks the mean track apart ([`crate::road::coherence`]); a flat road or a
+//! recorded profile lies under both; the events lie across both tracks.
+//! The rear wheels meet what the front wheels met a wheelbase earlier (`t - L / v`; the road
+//! is flat behind the start).
+
+use super::config::FullConfig;
+use super::level::level_struts;
+use super::model::FullVehicle;
+use super::run::{run, FullSummary};
+use super::FullOutput;
+use crate::error::VehicleError;
+use crate::level::LevelReport;
+use crate::road::spec::{build_tracks, warnings};
+use crate::road::Drive;
+use crate::run::RunOptions;
+use crate::scenario::Course;
+use hydrostrut::config::StrutConfig;
+use hydrostrut::strut::{Strut, StrutParams};
+
+/// A full-vehicle run as data.
+#[derive(Debug, Clone)]
+pub struct FullScenario {
+    /// The vehicle.
+    pub vehicle: FullConfig,
+    /// The strut at every corner.
+    pub strut: StrutConfig,
+    /// The road and the drive.
+    pub course: Course,
+}
+
+/// A full-vehicle run ready to drive.
+pub struct FullBuilt {
+    /// The levelled vehicle.
+    pub car: FullVehicle<Strut>,
+    /// Each corner's static state, front left first.
+    pub level: [LevelReport; 4],
+    /// The left and right tracks against time.
+    pub tracks: [Drive; 2],
+    /// What the configuration and the road made doubtful.
+    pub warnings: Vec<String>,
+    /// Duration, settling, metrics window.
+    pub options: RunOptions,
+    /// What it was built from.
+    pub scenario: FullScenario,
+}
+
+impl FullScenario {
+    /// The run on the strut of `params` at every corner: validated, levelled, its tracks built.
+    pub fn build(&self, params: &StrutParams) -> Result<FullBuilt, VehicleError> {
+        let v = &self.vehicle;
+        v.validate()?;
+        self.strut
+            .validate()
+            .map_err(|e| VehicleError::Other(format!("the strut configuration: {e}")))?;
+        let (car, level) = level_struts(params, v.data(), v.run.leveling, v.run.dt_s)?;
+        let c = &self.course;
+        let (dt, contact) = (v.run.dt_s, v.tyre.contact_length_m);
+        let track_m = 0.5 * (v.front_axle.track_m + v.rear_axle.track_m);
+        let tracks = build_tracks(
+            &c.base,
+            &c.events,
+            c.speed_m_s,
+            c.duration_s,
+            dt,
+            contact,
+            track_m,
+        )?;
+        let mut warn = car.elements[0].warnings();
+        warn.extend(warnings(&c.events, c.speed_m_s, dt, contact));
+        Ok(FullBuilt {
+            car,
+            level,
+            tracks,
+            warnings: warn,
+            options: RunOptions {
+                duration_s: c.duration_s,
+                settle_s: v.run.settle_s,
+                metrics_from_s: v.run.metrics_from_s,
+            },
+            scenario: self.clone(),
+        })
+    }
+}
+
+impl FullBuilt {
+    /// The road under each tyre at `t_s` (front left, front right, rear left, rear right).
+    pub fn roads(&self, t_s: f64) -> [(f64, f64); 4] {
+        let lag = self.car.data.body.wheelbase_m / self.scenario.course.speed_m_s;
+        let behind = |d: &Drive| {
+            if t_s >= lag {
+                d.at(t_s - lag)
+            } else {
+                (0.0, 0.0)
+            }
+        };
+        let [l, r] = &self.tracks;
+        [l.at(t_s), r.at(t_s), behind(l), behind(r)]
+    }
+
+    /// Steps of the run.
+    pub fn steps(&self) -> usize {
+        (self.options.duration_s / self.car.dt_s).round() as usize
+    }
+
+    /// Drives the run; `sink` receives every step (the start first) and returns `false` to
+    /// stop.
+    pub fn run(&self, sink: impl FnMut(&FullOutput) -> bool) -> Result<FullSummary, VehicleError> {
+        run(
+            &self.car,
+            |t| self.roads(t),
+            self.scenario.vehicle.controller,
+            self.options,
+            sink,
+        )
+    }
+}
