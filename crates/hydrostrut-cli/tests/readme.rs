@@ -223,12 +223,90 @@ fn check_rows(rows: &[Vec<String>], keys: &[(&str, &str)], col: usize, m: &serde
             .find(|r| r[0].starts_with(label))
             .unwrap_or_else(|| panic!("no row `{label}`"));
         let (q, tol) = quoted(&row[col]);
-        let v = m["metrics"][key].as_f64().unwrap();
+        // a key starting with `/` is a JSON pointer into the whole file
+        let v = if key.starts_with('/') {
+            m.pointer(key)
+        } else {
+            m["metrics"].get(key)
+        }
+        .and_then(|v| v.as_f64())
+        .unwrap_or_else(|| panic!("no number at {key}"));
         assert!(
             (q - v).abs() <= tol,
             "README `{label}` column {col}: {q}, the run gives {v}"
         );
     }
+}
+
+#[test]
+fn the_full_vehicle_tables_are_what_the_runs_give() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let d = tempfile::tempdir().unwrap();
+    // the modes, as `vehicle modes` prints them
+    let out = hydrostrut(d.path(), &["vehicle", "modes"]);
+    let rows = table(&readme, "| mode | frequency | damping ratio |");
+    assert_eq!(rows.len(), 7);
+    for r in &rows {
+        let line = out
+            .lines()
+            .find(|l| l.starts_with(&format!("{} ", r[0])))
+            .unwrap_or_else(|| panic!("no mode `{}` in {out}", r[0]));
+        assert!(
+            line.contains(&format!(" {} ", r[1])) && line.trim_end().ends_with(&r[2]),
+            "README {r:?}, printed `{line}`"
+        );
+    }
+    assert!(out.contains("33.5 / 1539") && readme.contains("33.5 kN/m\nand 1539 N s/m"));
+    let rows = table(&readme, "| full vehicle, class C, 50 km/h, 30 s |");
+    let keys = [
+        ("driver's seat W_k", "/metrics/driver/weighted_rms_m_s2"),
+        (
+            "rear passenger's seat W_k",
+            "/metrics/passenger/weighted_rms_m_s2",
+        ),
+        (
+            "driver's seat vibration dose",
+            "/metrics/driver/vdv_m_s1_75",
+        ),
+        ("body roll RMS", "/metrics/roll_rad/rms"),
+        ("body roll rate RMS", "/metrics/roll_rate_rad_s/rms"),
+        (
+            "front left dynamic tyre load",
+            "/metrics/corners/0/dynamic_tyre_load_ratio",
+        ),
+        (
+            "rear left strut travel RMS",
+            "/metrics/corners/2/travel_m/rms",
+        ),
+        (
+            "front left strut's dissipation",
+            "/metrics/strut_dissipated_j/0",
+        ),
+    ];
+    let base = "vehicle run --model full --road iso:C:1 --speed-kmh 50 --duration 30";
+    let soft = metrics(d.path(), base, "soft");
+    let stiff = metrics(
+        d.path(),
+        &format!(
+            "{base} --set controller.spring_state=accumulator1 --set controller.low_current_a=1.2"
+        ),
+        "stiff",
+    );
+    let sky = metrics(d.path(), &format!("{base} --controller skyhook"), "sky");
+    check_rows(&rows, &keys, 1, &soft);
+    check_rows(&rows, &keys, 2, &stiff);
+    check_rows(&rows, &keys, 3, &sky);
+    // the text's percentages
+    let at = |m: &serde_json::Value, p: &str| m.pointer(p).unwrap().as_f64().unwrap();
+    let less = |p: &str| (100.0 * (1.0 - at(&stiff, p) / at(&soft, p))).round();
+    assert!(readme.contains(&format!(
+        "takes {} % off the roll",
+        less("/metrics/roll_rad/rms")
+    )));
+    assert!(readme.contains(&format!(
+        "{} % off the front wheels' dynamic",
+        less("/metrics/corners/0/dynamic_tyre_load_ratio")
+    )));
 }
 
 #[test]
