@@ -15,6 +15,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::PathBuf;
 
+mod full;
 mod sweep;
 mod vehicle;
 
@@ -460,6 +461,7 @@ fn _hydrostrut(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(parameter_table, m)?)?;
     m.add_class::<Strut>()?;
     vehicle::register(m)?;
+    full::register(m)?;
     sweep::register(m)?;
     Ok(())
 }

@@ -109,3 +109,34 @@ def test_a_profile_file_is_a_road_string_as_on_the_command_line(tmp_path):
     assert by_file["metrics"]["weighted_rms_m_s2"] == by_arrays["metrics"]["weighted_rms_m_s2"]
     with pytest.raises(hydrostrut.HydrostrutError, match="no_such.csv"):
         hv.run(road="profile:no_such.csv", duration_s=1)
+
+
+def test_the_full_vehicle_runs_equal_to_the_cli_and_reports_its_modes(tmp_path):
+    history, m = hv.full_run(road="iso:C:2", events=["bump:10,0.05,0.5"], speed_kmh=40, duration_s=2,
+                             controller="skyhook")
+    assert len(history["time_s"]) == 2001 and history["rear_right_tyre_force_n"].dtype == np.float64
+    assert abs(m["energy_relative_gap"]) < 1e-3
+    assert len(m["metrics"]["corners"]) == 4 and len(m["static"]) == 4
+    subprocess.run(
+        [cli(), "vehicle", "run", "--model", "full", "--road", "iso:C:2", "--event", "bump:10,0.05,0.5",
+         "--speed-kmh", "40", "--duration", "2", "--controller", "skyhook", "--out", str(tmp_path), "--plots", "none"],
+        check=True, capture_output=True,
+    )
+    with open(tmp_path / "history.csv") as f:
+        rows = list(csv.DictReader(f))
+    for name in ["body_roll_rad", "front_left_travel_m", "rear_right_tyre_force_n"]:
+        assert np.array_equal(np.array([float(r[name]) for r in rows]), history[name]), name
+    cli_m = json.loads((tmp_path / "metrics.json").read_text())["metrics"]
+    assert cli_m["driver"]["weighted_rms_m_s2"] == m["metrics"]["driver"]["weighted_rms_m_s2"]
+    # a dict vehicle with a stiffer rear bar: the modes move, seven with seven names
+    v = hv.default_full_vehicle()
+    v["rear_axle"]["anti_roll_n_m_rad"] = 4e4
+    modes = hv.full_modes(v)["modes"]
+    assert len({x["name"] for x in modes}) == 7
+    base = {x["name"]: x["frequency_hz"] for x in hv.full_modes()["modes"]}
+    stiff = {x["name"]: x["frequency_hz"] for x in modes}
+    assert stiff["body roll"] > base["body roll"] * 1.05
+    assert stiff["body heave"] == pytest.approx(base["body heave"], rel=1e-3)
+    v["body"]["cg_to_front_axle_m"] = 9.0
+    with pytest.raises(hydrostrut.HydrostrutError, match="wheelbase"):
+        hv.full_run(v, duration_s=0.1)

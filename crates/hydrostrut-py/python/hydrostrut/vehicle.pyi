@@ -39,3 +39,30 @@ def transmissibility(
     controller: Optional[str] = None,
 ) -> Dict[str, npt.NDArray[np.float64]]:
     """Body and wheel gain and phase against frequency by a sine sweep."""
+
+def default_full_vehicle() -> Dict[str, Dict[str, Any]]:
+    """The default full vehicle (body, front_axle, rear_axle, tyre, stroke, controller, run)
+    as a dict."""
+
+def full_modes(
+    vehicle: Config = None,
+    strut: Config = None,
+    *,
+    reference_velocity: float = 0.1,
+) -> Dict[str, Any]:
+    """The levelled full vehicle's linearised modes: {"modes": [{"name", "frequency_hz",
+    "damping_ratio", "energy_share"}], "linearised_struts": [(rate_n_m, damping_n_s_m)] * 4,
+    "static": [corner level report] * 4}."""
+
+def full_run(
+    vehicle: Config = None,
+    strut: Config = None,
+    *,
+    road: str = "iso:C",
+    events: Sequence[str] = (),
+    speed_kmh: float = 50.0,
+    duration_s: float = 20.0,
+    controller: Optional[str] = None,
+) -> Tuple[Dict[str, npt.NDArray[np.float64]], Dict[str, Any]]:
+    """Drives the levelled full vehicle over two tracks: (history arrays, {"metrics" (corners,
+    driver, passenger, roll_rad, ..., energy), "energy_relative_gap", "static"})."""
