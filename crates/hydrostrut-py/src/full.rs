@@ -3,7 +3,7 @@
 //! 110); the strut a strut configuration as `hydrostrut.Strut` takes it (default: the full
 //! layout), at every corner. Runs release the GIL and return NumPy arrays and a metrics dict.
 
-use crate::{err, refuse_booleans, strut_config, warn_all};
+use crate::{err, strut_config, warn_all};
 use hydrostrut::config::Layout;
 use hydrostrut_vehicle::full::config::{self as fconfig, FullConfig};
 use hydrostrut_vehicle::full::history::{column_count, column_names, values_into};
@@ -14,24 +14,9 @@ use hydrostrut_vehicle::scenario::Course;
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use std::path::PathBuf;
 
 fn full_config(obj: Option<&Bound<'_, PyAny>>, controller: Option<&str>) -> PyResult<FullConfig> {
-    let mut cfg = match obj {
-        None => FullConfig::default(),
-        Some(o) if o.is_instance_of::<PyDict>() => {
-            refuse_booleans(o, "")?;
-            pythonize::depythonize::<FullConfig>(o).map_err(|e| err(format!("vehicle: {e}")))?
-        }
-        Some(o) => {
-            let path: PathBuf = o
-                .extract()
-                .map_err(|_| err("vehicle must be a dict, a path to a TOML file, or None"))?;
-            let text = std::fs::read_to_string(&path)
-                .map_err(|e| err(format!("{}: cannot read: {e}", path.display())))?;
-            fconfig::parse(&text, &path.display().to_string()).map_err(err)?
-        }
-    };
+    let mut cfg = crate::vehicle::config_arg(obj, fconfig::parse)?;
     if let Some(k) = controller {
         cfg.controller.kind =
             hydrostrut_vehicle::control::ControllerKind::from_name(k).map_err(err)?;

@@ -17,12 +17,20 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::PathBuf;
 
-fn vehicle_config(obj: Option<&Bound<'_, PyAny>>) -> PyResult<VehicleConfig> {
-    let cfg = match obj {
-        None => VehicleConfig::default(),
+/// A configuration from Python: `None` (the default), a dict (its fields checked by serde,
+/// booleans refused) or a path to a TOML file (read by `parse`).
+pub(crate) fn config_arg<T, E: std::fmt::Display>(
+    obj: Option<&Bound<'_, PyAny>>,
+    parse: fn(&str, &str) -> Result<T, E>,
+) -> PyResult<T>
+where
+    T: serde::de::DeserializeOwned + Default,
+{
+    match obj {
+        None => Ok(T::default()),
         Some(o) if o.is_instance_of::<PyDict>() => {
             refuse_booleans(o, "")?;
-            pythonize::depythonize::<VehicleConfig>(o).map_err(|e| err(format!("vehicle: {e}")))?
+            pythonize::depythonize::<T>(o).map_err(|e| err(format!("vehicle: {e}")))
         }
         Some(o) => {
             let path: PathBuf = o
@@ -30,9 +38,13 @@ fn vehicle_config(obj: Option<&Bound<'_, PyAny>>) -> PyResult<VehicleConfig> {
                 .map_err(|_| err("vehicle must be a dict, a path to a TOML file, or None"))?;
             let text = std::fs::read_to_string(&path)
                 .map_err(|e| err(format!("{}: cannot read: {e}", path.display())))?;
-            vconfig::parse(&text, &path.display().to_string()).map_err(err)?
+            parse(&text, &path.display().to_string()).map_err(err)
         }
-    };
+    }
+}
+
+fn vehicle_config(obj: Option<&Bound<'_, PyAny>>) -> PyResult<VehicleConfig> {
+    let cfg = config_arg(obj, vconfig::parse)?;
     cfg.validate().map_err(err)?;
     Ok(cfg)
 }

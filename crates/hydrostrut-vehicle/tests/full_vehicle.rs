@@ -219,13 +219,25 @@ fn class_c(seed: u64, length_m: f64, dx: f64) -> RandomRoad {
     RandomRoad::iso('C', 2.0, length_m, dx, 2.83, seed).unwrap()
 }
 
-#[test]
-fn each_corner_of_a_symmetric_decoupled_body_is_the_quarter_car() {
+/// The symmetric vehicle with its pitch decoupled (`a = b`, `I_y = m_s a b`, equal axles) on
+/// the default struts (as `adjust` leaves it), the quarter car of its front left corner, and a
+/// class C road of `seed` at 50 km/h for `seconds`.
+fn decoupled(
+    seed: u64,
+    seconds: f64,
+    adjust: impl Fn(&mut FullData),
+) -> (
+    FullData,
+    hydrostrut_vehicle::full::FullVehicle<hydrostrut::strut::Strut>,
+    hydrostrut_vehicle::quarter_car::QuarterCar<hydrostrut::strut::Strut>,
+    Drive,
+) {
     let mut d = data();
     d.axles = [AxleParams::default(); 2];
     let b = &mut d.body;
     b.cg_to_front_axle_m = 0.5 * b.wheelbase_m;
     b.pitch_inertia_kg_m2 = b.sprung_mass_kg * b.cg_to_front_axle_m.powi(2);
+    adjust(&mut d);
     let params = StrutConfig::full_layout()
         .strut_params_from(std::path::Path::new("."))
         .unwrap();
@@ -236,8 +248,15 @@ fn each_corner_of_a_symmetric_decoupled_body_is_the_quarter_car() {
             .unwrap();
     let (car, _) = corner.into_car(dt);
     let speed = 50.0 / 3.6;
+    let road = Drive::new(Box::new(class_c(seed, speed * seconds + 10.0, 0.01)), speed).unwrap();
+    (d, full, car, road)
+}
+
+#[test]
+fn each_corner_of_a_symmetric_decoupled_body_is_the_quarter_car() {
     let seconds = 6.0;
-    let road = Drive::new(Box::new(class_c(3, speed * seconds + 10.0, 0.01)), speed).unwrap();
+    let (d, full, car, road) = decoupled(3, seconds, |_| {});
+    let (speed, dt) = (road.speed_m_s(), full.dt_s);
     let lag = d.body.wheelbase_m / speed;
     let under = |t: f64| {
         let f = road.at(t);
@@ -370,26 +389,13 @@ fn the_first_law_closes_over_a_rough_two_track_run_and_halving_the_step_agrees()
 fn a_full_run_under_skyhook_gives_each_corner_the_quarter_cars_metrics_when_decoupled() {
     use hydrostrut_vehicle::control::{ControlParams, ControllerKind};
     use hydrostrut_vehicle::run::RunOptions;
-    let mut d = data();
-    d.axles = [AxleParams::default(); 2];
-    let b = &mut d.body;
-    b.cg_to_front_axle_m = 0.5 * b.wheelbase_m;
-    b.pitch_inertia_kg_m2 = b.sprung_mass_kg * b.cg_to_front_axle_m.powi(2);
-    // the driver sits over the front left strut
-    b.driver_x_m = b.cg_to_front_axle_m;
-    b.driver_y_m = 0.5 * d.axles[0].strut_spacing_m;
-    let params = StrutConfig::full_layout()
-        .strut_params_from(std::path::Path::new("."))
-        .unwrap();
-    let dt = 1e-3;
-    let (full, _) = level_struts(&params, d, Leveling::ChargePressure, dt).unwrap();
-    let corner =
-        hydrostrut_vehicle::level::level(&params, d.corner_data(0), Leveling::ChargePressure)
-            .unwrap();
-    let (car, _) = corner.into_car(dt);
-    let speed = 50.0 / 3.6;
     let seconds = 8.0;
-    let road = Drive::new(Box::new(class_c(9, speed * seconds + 10.0, 0.01)), speed).unwrap();
+    // the driver sits over the front left strut
+    let (d, full, car, road) = decoupled(9, seconds, |d| {
+        d.body.driver_x_m = d.body.cg_to_front_axle_m;
+        d.body.driver_y_m = 0.5 * d.axles[0].strut_spacing_m;
+    });
+    let speed = road.speed_m_s();
     let lag = d.body.wheelbase_m / speed;
     let under = |t: f64| {
         let f = road.at(t);
