@@ -67,6 +67,7 @@ pub mod quarter_car;
 pub mod road;
 pub mod run;
 pub mod scenario;
+pub mod stats;
 pub mod stops;
 pub mod suspension;
 pub mod sweep;

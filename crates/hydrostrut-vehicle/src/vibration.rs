@@ -7,7 +7,7 @@
 //! MTVV = max over t of the 1 s running RMS of a_w     (ISO 2631-1:1997, 6.3, 6.4, 6.3.3)
 //! ```
 
-use crate::metrics::{Moments, Stats};
+use crate::stats::{Moments, Stats};
 use crate::weighting::WkFilter;
 use serde::Serialize;
 

@@ -208,7 +208,7 @@ pub fn run(a: RunArgs) -> Result<()> {
     let mut csv = OutputFile::create(&stage.path("history.csv"))?;
     writeln!(csv.writer(), "{}", column_names().join(","))?;
     let steps = built.steps();
-    let every = steps.div_ceil(super::run::PLOT_POINTS).max(1);
+    let every = steps.div_ceil(super::PLOT_POINTS).max(1);
     let mut kept: Vec<Vec<f64>> = Vec::new();
     let mut values = Vec::with_capacity(column_count());
     let mut row = Row::new(column_count());

@@ -36,6 +36,9 @@ pub enum VehicleCommand {
     Modes(full::ModesArgs),
 }
 
+/// At most this many points per plotted curve; longer runs keep every k-th step.
+pub(crate) const PLOT_POINTS: usize = 60_000;
+
 /// The vehicle and strut every vehicle command starts from.
 #[derive(Args, Debug)]
 pub struct Setup {
@@ -205,6 +208,7 @@ pub fn run(c: VehicleCommand) -> Result<()> {
             }
             Ok(())
         }
+        VehicleCommand::Run(a) if a.model == "full" => full::run(a),
         VehicleCommand::Run(a) => run::run(a),
         VehicleCommand::Transmissibility(a) => sweep::run(a),
         VehicleCommand::Modes(a) => full::modes(a),

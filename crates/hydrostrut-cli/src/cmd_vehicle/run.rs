@@ -3,7 +3,7 @@
 //! travel, tyre force and currents against time, and the weighted acceleration's spectral
 //! density.
 
-use super::{describe_level, Setup};
+use super::{describe_level, Setup, PLOT_POINTS};
 use crate::number::Row;
 use crate::output::{OutputFile, Staging};
 use crate::plot::{line_plot, line_plot_log_x, Series};
@@ -75,13 +75,7 @@ fn read_table(path: &PathBuf, columns: &[&str]) -> Result<hydrostrut::table::Tab
     )?)
 }
 
-/// At most this many points per plotted curve; longer runs keep every k-th step.
-pub(crate) const PLOT_POINTS: usize = 60_000;
-
 pub fn run(a: RunArgs) -> Result<()> {
-    if a.model == "full" {
-        return super::full::run(a);
-    }
     let mut p = a.setup.prepare()?;
     let mut inputs = p.inputs.clone();
     if let Some(k) = &a.controller {
