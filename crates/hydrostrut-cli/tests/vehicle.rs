@@ -335,6 +335,17 @@ fn the_full_vehicle_prints_reads_back_runs_and_reports_its_modes() {
     unique.dedup();
     assert_eq!((names.len(), unique.len()), (7, 7), "{out}");
     assert_eq!(out.matches("static: 5590 N").count(), 4, "{out}");
+    // before: a reference velocity of 0 never returned (the eigenvalues of NaN rates)
+    for v in ["0", "-1", "nan", "1e308", "1e-300"] {
+        let o = d.run(&["vehicle", "modes", "--reference-velocity", v]);
+        let ok = v == "1e-300" && o.status.success();
+        assert!(ok || o.status.code() == Some(1), "{v}: {}", stderr(&o));
+        assert!(
+            ok || stderr(&o).contains("reference velocity"),
+            "{v}: {}",
+            stderr(&o)
+        );
+    }
     // a run over a bump under both tracks
     d.ok(&[
         "vehicle",

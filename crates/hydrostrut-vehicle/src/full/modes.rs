@@ -81,8 +81,14 @@ pub fn stiffness_damping(
 
 /// The modes of the linearised vehicle, lowest frequency first (one per conjugate pair; an
 /// overdamped mode gives two real eigenvalues, each reported).
+///
+/// Rates that are not finite give no modes (an empty list): the eigenvalue iteration would
+/// not end on them.
 pub fn modes(data: &FullData, k: [f64; 4], c: [f64; 4]) -> Vec<Mode> {
     let (kk, cc) = stiffness_damping(data, k, c);
+    if kk.iter().chain(&cc).flatten().any(|x| !x.is_finite()) {
+        return Vec::new();
+    }
     let m = data.masses();
     let n = 2 * DOF;
     let mut a = DMatrix::<f64>::zeros(n, n);
@@ -171,10 +177,23 @@ pub fn strut_modes(
     control: &crate::control::ControlParams,
     v_ref: f64,
 ) -> Result<(Vec<Mode>, CornerRates), crate::VehicleError> {
+    if !(v_ref.is_finite() && v_ref > 0.0 && v_ref <= 10.0) {
+        return Err(crate::VehicleError::Other(format!(
+            "reference velocity {v_ref} m/s: must be finite, positive and at most 10 m/s"
+        )));
+    }
     let mut rates = [(0.0, 0.0); 4];
     for (k, r) in rates.iter_mut().enumerate() {
         let x = car.offsets_m[k] + car.data.stroke.ride_height_m;
         *r = crate::transmissibility::controller_rates(&car.elements[k], x, control, v_ref)?;
+        if !(r.0.is_finite() && r.1.is_finite()) {
+            return Err(crate::VehicleError::Other(format!(
+                "{}: the linearised strut's rate {} N/m and damping {} N s/m are not finite",
+                super::CORNERS[k],
+                r.0,
+                r.1
+            )));
+        }
     }
     let m = modes(&car.data, rates.map(|r| r.0), rates.map(|r| r.1));
     Ok((m, rates))
