@@ -293,9 +293,15 @@ fn the_full_vehicle_tables_are_what_the_runs_give() {
         "stiff",
     );
     let sky = metrics(d.path(), &format!("{base} --controller skyhook"), "sky");
+    let modal = metrics(
+        d.path(),
+        &format!("{base} --controller modal_skyhook"),
+        "modal",
+    );
     check_rows(&rows, &keys, 1, &soft);
     check_rows(&rows, &keys, 2, &stiff);
     check_rows(&rows, &keys, 3, &sky);
+    check_rows(&rows, &keys, 4, &modal);
     // the text's percentages
     let at = |m: &serde_json::Value, p: &str| m.pointer(p).unwrap().as_f64().unwrap();
     let less = |p: &str| (100.0 * (1.0 - at(&stiff, p) / at(&soft, p))).round();
@@ -306,6 +312,17 @@ fn the_full_vehicle_tables_are_what_the_runs_give() {
     assert!(readme.contains(&format!(
         "{} % off the front wheels' dynamic",
         less("/metrics/corners/0/dynamic_tyre_load_ratio")
+    )));
+    let rate = "/metrics/roll_rate_rad_s/rms";
+    assert!(readme.contains(&format!(
+        "takes another {} % off the roll rate",
+        (100.0 * (1.0 - at(&modal, rate) / at(&sky, rate))).round()
+    )));
+    let gains = |p: &str| at(&modal, &format!("/metrics/modal_gains/{p}")) / 1e3;
+    assert!(readme.contains(&format!(
+        "{:.1} kN m s/rad in pitch, {:.1} kN m s/rad in roll",
+        gains("pitch_n_m_s_rad"),
+        gains("roll_n_m_s_rad")
     )));
 }
 
@@ -319,6 +336,11 @@ fn the_handling_tables_are_what_the_runs_give() {
         metrics(d.path(), dlc, "soft"),
         metrics(d.path(), &format!("{dlc} {stiff}"), "stiff"),
         metrics(d.path(), &format!("{dlc} --controller switch"), "switch"),
+        metrics(
+            d.path(),
+            &format!("{dlc} --controller modal_skyhook"),
+            "modal",
+        ),
     ];
     let at = |m: &serde_json::Value, p: &str| {
         m.pointer(p)

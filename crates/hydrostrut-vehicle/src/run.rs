@@ -160,6 +160,7 @@ impl<'c, S: Suspension + Valves> Simulation<'c, S> {
             strut_m_s: self.last_v,
             motion_ratio: self.car.data.corner.motion_ratio,
             handling: self.handling(s.time_s),
+            vehicle_force_n: None,
         };
         let cmd = self.controller.command(&self.car.element, self.n, &m);
         let t1 = (self.n + 1) as f64 * self.car.dt_s;

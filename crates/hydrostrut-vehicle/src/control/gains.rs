@@ -38,7 +38,10 @@ impl Gains {
     pub fn used_by(kind: ControllerKind) -> bool {
         matches!(
             kind,
-            ControllerKind::Skyhook | ControllerKind::Groundhook | ControllerKind::Hybrid
+            ControllerKind::Skyhook
+                | ControllerKind::Groundhook
+                | ControllerKind::Hybrid
+                | ControllerKind::ModalSkyhook
         )
     }
 
@@ -51,7 +54,9 @@ impl Gains {
         open_a: [f64; 2],
         current_a: [f64; 2],
     ) -> Result<Self, VehicleError> {
-        let ratio = Self::used_by(p.kind) && (p.sky_n_s_m == 0.0 || p.ground_n_s_m == 0.0);
+        let modal = p.kind == ControllerKind::ModalSkyhook
+            && (p.roll_sky_n_m_s_rad == 0.0 || p.pitch_sky_n_m_s_rad == 0.0);
+        let ratio = Self::used_by(p.kind) && (p.sky_n_s_m == 0.0 || p.ground_n_s_m == 0.0 || modal);
         let c = &car.data.corner;
         let k_s = if ratio {
             let x = car.offset_m + car.ride_height_m();
@@ -120,7 +125,7 @@ impl Gains {
             format!("; k_s {:.1} kN/m at ride height", k / 1e3)
         });
         Some(match kind {
-            ControllerKind::Skyhook => format!("{sky}{rate}"),
+            ControllerKind::Skyhook | ControllerKind::ModalSkyhook => format!("{sky}{rate}"),
             ControllerKind::Groundhook => format!("{gnd}{rate}"),
             _ => format!("{sky}, {gnd}{rate}"),
         })

@@ -12,7 +12,9 @@
 //! tracked through the valve map ([`super::tracking`]). The on-off laws choose between the low
 //! and high damping currents: skyhook on-off high when `z_s' (z_s' - z_u') > 0` (Karnopp
 //! 1974), the acceleration-driven damper high when `z_s'' (z_s' - z_u') > 0` (Savaresi et al.
-//! 2005). The 4S4 switch goes to handling mode (its spring state, the high current) when
+//! 2005). The modal skyhook tracks the body force its vehicle demands at the corner
+//! (`F = -f_k / r`, [`crate::full::modal_skyhook`]), the corner's skyhook on a quarter car.
+//! The 4S4 switch goes to handling mode (its spring state, the high current) when
 //! `|signal|` rises above `handling_on` and back to ride mode (the configured spring state,
 //! the low current) when it falls below `handling_off`.
 
@@ -35,6 +37,9 @@ pub struct Measurement {
     pub motion_ratio: f64,
     /// The handling signal (lateral acceleration, for example).
     pub handling: f64,
+    /// The body force a vehicle-level law demands at this corner, at the wheel, N (up
+    /// positive; `None` on a quarter car).
+    pub vehicle_force_n: Option<f64>,
 }
 
 /// What a law asks of the valves.
@@ -58,6 +63,10 @@ pub fn demand(p: &ControlParams, m: &Measurement, handling: &mut bool) -> (Sprin
     match p.kind {
         ControllerKind::Passive | ControllerKind::FailSafe => (spring, Demand::Currents([lo; 2])),
         ControllerKind::Skyhook => (spring, Demand::Force(sky)),
+        ControllerKind::ModalSkyhook => (
+            spring,
+            Demand::Force(m.vehicle_force_n.map_or(sky, |f| -f / r)),
+        ),
         ControllerKind::Groundhook => (spring, Demand::Force(ground)),
         ControllerKind::Hybrid => (
             spring,
@@ -101,6 +110,15 @@ mod tests {
             demand(&p, &m, &mut h).1,
             Demand::Force(p.sky_n_s_m * 0.2 / 0.8)
         );
+        p.sky_n_s_m = 3000.0;
+        p.kind = ControllerKind::ModalSkyhook; // a quarter car: the corner's skyhook
+        assert_eq!(demand(&p, &m, &mut h).1, Demand::Force(3000.0 * 0.2 / 0.8));
+        let asked = Measurement {
+            vehicle_force_n: Some(-400.0),
+            ..m
+        };
+        // the body pushed down by 400 N at the wheel: the strut pulls, 500 N in extension
+        assert_eq!(demand(&p, &asked, &mut h).1, Demand::Force(500.0));
         p.kind = ControllerKind::SkyhookOnOff;
         assert_eq!(
             demand(&p, &m, &mut h).1,

@@ -32,6 +32,10 @@ pub enum ControllerKind {
     Add,
     /// The 4S4 ride/handling switch on the handling signal, with hysteresis.
     Switch,
+    /// Skyhook on the body's heave, roll and pitch (Karnopp's skyhook per body mode): the
+    /// full vehicle's corner forces split from the demanded modal force and moments; on a
+    /// quarter car, whose body has heave alone, the corner's skyhook.
+    ModalSkyhook,
 }
 
 hydrostrut::choice_parameter!(
@@ -44,13 +48,14 @@ hydrostrut::choice_parameter!(
         "groundhook",
         "hybrid",
         "add",
-        "switch"
+        "switch",
+        "modal_skyhook"
     ]
 );
 
 impl ControllerKind {
     /// Every law, in the order of the parameter table's list of names.
-    pub const ALL: [ControllerKind; 8] = [
+    pub const ALL: [ControllerKind; 9] = [
         ControllerKind::Passive,
         ControllerKind::FailSafe,
         ControllerKind::Skyhook,
@@ -59,6 +64,7 @@ impl ControllerKind {
         ControllerKind::Hybrid,
         ControllerKind::Add,
         ControllerKind::Switch,
+        ControllerKind::ModalSkyhook,
     ];
 
     /// Every law's name, as in configuration files: the parameter table's list.
@@ -146,7 +152,7 @@ hydrostrut::parameters! {
     pub struct ControlParams, keys ControlKeys {
         /// The law.
         kind: ControllerKind = ControllerKind::Passive, "-", Bound::Any,
-            "control law: passive, fail_safe, skyhook, skyhook_on_off, groundhook, hybrid, add (acceleration-driven damper), switch (4S4 ride/handling)",
+            "control law: passive, fail_safe, skyhook, skyhook_on_off, groundhook, hybrid, add (acceleration-driven damper), switch (4S4 ride/handling), modal_skyhook (the body's heave, roll and pitch)",
             "passive: fixed currents";
         /// Sample rate of the controller.
         rate_hz: f64 = 500.0, "Hz", Bound::Within(0.01, 1e6),
@@ -190,6 +196,24 @@ hydrostrut::parameters! {
         hybrid_alpha: f64 = 0.5, "-", Bound::Within(0.0, 1.0),
             "weight of skyhook in the hybrid law (1: skyhook, 0: groundhook)",
             "Ahmadian's hybrid control, an even mix";
+        /// Roll skyhook damping as a ratio of the body's roll mode's critical damping
+        /// (`modal_skyhook` on the full vehicle).
+        roll_sky_zeta: f64 = 0.5, "-", Bound::Within(0.0, 100.0),
+            "modal_skyhook: roll skyhook as a ratio of the body roll mode's critical damping, c_phi = 2 roll_sky_zeta sqrt(K_phi I_phi), K_phi = sum k_s y^2 the struts' roll stiffness at ride height and I_phi the body's roll inertia about its roll axis (used when roll_sky_n_m_s_rad is 0)",
+            "assumption: 0.5, a well damped roll mode (the README handling section shows it in the lane change)";
+        /// Roll skyhook damping `c_phi`, overriding `roll_sky_zeta` when above 0.
+        roll_sky_n_m_s_rad: f64 = 0.0, "N m s/rad", Bound::Within(0.0, 1e8),
+            "modal_skyhook: roll skyhook damping on the body's absolute roll rate; 0: from roll_sky_zeta",
+            "0: scaled with the vehicle by roll_sky_zeta";
+        /// Pitch skyhook damping as a ratio of the body's pitch mode's critical damping
+        /// (`modal_skyhook` on the full vehicle).
+        pitch_sky_zeta: f64 = 0.2, "-", Bound::Within(0.0, 100.0),
+            "modal_skyhook: pitch skyhook as a ratio of the body pitch mode's critical damping, c_theta = 2 pitch_sky_zeta sqrt(K_theta I_y), K_theta = sum k_s x^2 (used when pitch_sky_n_m_s_rad is 0)",
+            "assumption: 0.2, twice the heave's sky_zeta: pitch is felt more at the seats";
+        /// Pitch skyhook damping `c_theta`, overriding `pitch_sky_zeta` when above 0.
+        pitch_sky_n_m_s_rad: f64 = 0.0, "N m s/rad", Bound::Within(0.0, 1e8),
+            "modal_skyhook: pitch skyhook damping on the body's absolute pitch rate; 0: from pitch_sky_zeta",
+            "0: scaled with the vehicle by pitch_sky_zeta";
         /// Handling indicator above which the switch goes to handling mode.
         handling_on: f64 = 3.0, "-", Bound::Within(-1e9, 1e9),
             "switch: handling mode when |signal| rises above this (lateral acceleration in m/s2, for example)",

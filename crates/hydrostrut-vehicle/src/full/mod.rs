@@ -21,6 +21,8 @@
 //! - [`manoeuvre`]: what steers it (the ISO 3888-1 lane change and its driver, ISO 7401,
 //!   ISO 4138, a recorded steer) and what each manoeuvre measures;
 //! - [`side_tyre`]: the tyres' side force law (Magic Formula or linear).
+//! - [`modal_skyhook`]: the vehicle-level law, skyhook on the body's heave, pitch and roll
+//!   through the four struts' valves.
 
 pub mod config;
 pub mod energy;
@@ -30,6 +32,7 @@ pub mod kinematics;
 pub mod lateral;
 pub mod level;
 pub mod manoeuvre;
+pub mod modal_skyhook;
 pub mod model;
 pub mod modes;
 mod newton;

@@ -17,9 +17,10 @@
 use super::energy::FullEnergyAccount;
 use super::handling::{HandlingAccount, HandlingSummary, VehicleSignal};
 use super::kinematics::DOF;
+use super::modal_skyhook::{ModalGains, ModalSkyhook};
 use super::model::{FullOutput, FullVehicle};
 use super::seat::{SeatAccount, SeatVibration};
-use crate::control::{ControlParams, Controller, Gains, Measurement};
+use crate::control::{ControlParams, Controller, ControllerKind, Gains, Measurement};
 use crate::energy::EnergyBalance;
 use crate::error::VehicleError;
 use crate::full::manoeuvre::measure::ManoeuvreResult;
@@ -63,6 +64,9 @@ pub struct FullSummary {
     pub strut_dissipated_j: [f64; 4],
     /// The reference-damper gains of each corner's controller.
     pub gains: [Gains; 4],
+    /// The modal skyhook's gains (when it is the law).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub modal_gains: Option<ModalGains>,
     /// Steps taken.
     pub steps: usize,
     /// Whether the sink stopped the run early.
@@ -145,6 +149,10 @@ pub fn run<S: Suspension + Valves + Clone>(
         c.use_gains(&gains[k]);
         controllers.push(c);
     }
+    let modal = match control.kind {
+        ControllerKind::ModalSkyhook => Some(ModalSkyhook::new(data, &control, &gains)?),
+        _ => None,
+    };
     let (mut state, out0) = car.start(open, first, opt.settle_s)?;
     let mut corners: Vec<MetricsAccount> = (0..4)
         .map(|k| MetricsAccount::new(dt, out0.corners[k].tyre.force_n, opt.metrics_from_s))
@@ -186,9 +194,11 @@ pub fn run<S: Suspension + Valves + Clone>(
     while taken < steps && !stopped {
         let switch_signal = signal.value(&last, steer_before, dt);
         let mut cmd = [[0.0; 2]; 4];
+        let asked = modal.map(|s| s.forces(&state.qd));
         for k in 0..4 {
             let mut m = measure(car, &state.qd, &state.qdd, k, last_v[k], state.time_s);
             m.handling = switch_signal;
+            m.vehicle_force_n = asked.map(|f| f[k]);
             cmd[k] = controllers[k].command(&car.elements[k], taken, &m);
         }
         let t1 = (taken + 1) as f64 * dt;
@@ -221,6 +231,7 @@ pub fn run<S: Suspension + Valves + Clone>(
         energy: energy.balance(),
         strut_dissipated_j: energy.per_strut_j(),
         gains,
+        modal_gains: modal.map(|s| s.gains),
         steps: taken,
         stopped,
     })
@@ -248,5 +259,6 @@ fn measure<S: Suspension>(
         strut_m_s,
         motion_ratio: d.motion_ratio,
         handling: 0.0,
+        vehicle_force_n: None,
     }
 }
