@@ -64,7 +64,7 @@ enum Command {
     /// The strut in a quarter car: configuration, road runs with metrics, transmissibility.
     #[command(subcommand)]
     Vehicle(cmd_vehicle::VehicleCommand),
-    /// A design study: many quarter-car runs over a design of parameters, on every core.
+    /// A design study: many quarter-car or full-vehicle runs over a design of parameters, on every core.
     Sweep(cmd_sweep::SweepArgs),
 }
 

@@ -320,3 +320,77 @@ fn a_recorded_profile_is_a_road_of_a_sweep_and_part_of_its_identity() {
         stderr(&o)
     );
 }
+
+#[test]
+fn the_example_study_sweeps_ride_and_handling_on_the_full_vehicle() {
+    let d = Dir::new();
+    let spec = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples/ride_and_handling_study.toml"),
+    )
+    .unwrap()
+    .replace("duration_s = 10.0", "duration_s = 6.0");
+    d.write("s.toml", &spec);
+    d.ok(&[
+        "sweep",
+        "--spec",
+        "s.toml",
+        "--out",
+        "r.csv",
+        "--threads",
+        "2",
+    ]);
+    let text = d.read("r.csv");
+    let rows: Vec<&str> = body(&text)
+        .into_iter()
+        .filter(|l| !l.starts_with('#'))
+        .collect();
+    let head: Vec<&str> = rows[0].split(',').collect();
+    let col = |c: &str| head.iter().position(|h| *h == c).unwrap();
+    // 3 currents x 2 manoeuvres x 3 controllers
+    assert_eq!(rows.len(), 1 + 18);
+    let (m, cones, ctl) = (
+        col("manoeuvre"),
+        col("manoeuvre.lane_change.cones_hit"),
+        col("controller"),
+    );
+    assert!(col("seed") + 1 == m && m + 1 == ctl);
+    for r in &rows[1..] {
+        let f: Vec<&str> = r.split(',').collect();
+        assert_eq!(f[col("status")], "ok", "{r}");
+        // a straight run has no cones: an empty cell, not a zero
+        assert_eq!(f[cones].is_empty(), f[m] == "none", "{r}");
+    }
+    // the ride-against-handling front: straight runs' comfort against the lane change's load
+    // transfer, one point per design and controller
+    let front = d.read("r_pareto_load_transfer.csv");
+    let fh: Vec<&str> = front.lines().next().unwrap().split(',').collect();
+    assert_eq!(
+        fh[fh.len() - 3..],
+        [
+            "mean_driver.weighted_rms_m_s2",
+            "mean_handling.load_transfer_ratio_max.0",
+            "runs"
+        ]
+    );
+    assert!(front.lines().count() >= 2);
+    assert!(d.path().join("r_pareto_load_transfer.png").exists());
+    // the summary by manoeuvre: the straight runs are runs, not failures, and their means
+    // leave out the lane change's cones
+    let o = d.ok(&[
+        "sweep",
+        "summary",
+        "--results",
+        "r.csv",
+        "--by",
+        "manoeuvre",
+    ]);
+    let table = common::stdout(&o);
+    let none = table
+        .lines()
+        .find(|l| l.starts_with("| none |"))
+        .unwrap_or_else(|| panic!("{table}"));
+    let cells: Vec<&str> = none.split('|').map(str::trim).collect();
+    assert_eq!((cells[2], cells[3]), ("9", "0"), "{none}");
+    assert_eq!(cells[cells.len() - 3], "", "{none}");
+}

@@ -15,23 +15,14 @@ struct SweepPlan {
 }
 
 fn row<'py>(py: Python<'py>, r: &SweepRow) -> PyResult<Bound<'py, pyo3::types::PyList>> {
+    use hydrostrut_vehicle::sweep::columns::Cell;
     let l = pyo3::types::PyList::empty(py);
-    l.append(r.run)?;
-    l.append(r.design)?;
-    for f in &r.factors {
-        l.append(*f)?;
-    }
-    l.append(&r.road)?;
-    l.append(r.speed_kmh)?;
-    l.append(r.seed)?;
-    l.append(&r.controller)?;
-    l.append(if r.error.is_some() { "failed" } else { "ok" })?;
-    l.append(r.error.clone().unwrap_or_default())?;
-    for p in r.charge_pressure_pa {
-        l.append(p)?;
-    }
-    for m in &r.metrics {
-        l.append(*m)?;
+    for c in r.cells() {
+        match c {
+            Cell::Integer(n) => l.append(n)?,
+            Cell::Number(x) => l.append(x)?,
+            Cell::Text(t) => l.append(t)?,
+        }
     }
     Ok(l)
 }

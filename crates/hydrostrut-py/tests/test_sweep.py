@@ -40,7 +40,7 @@ def cli_table(tmp_path, spec):
     df = pd.read_csv(out, comment="#", keep_default_na=False)
     # an empty cell is a value a failed run does not have (the texts keep theirs)
     for c in df.columns:
-        if c not in ("road", "controller", "status", "error"):
+        if c not in ("road", "manoeuvre", "controller", "status", "error"):
             df[c] = pd.to_numeric(df[c].replace("", np.nan))
     return df
 
@@ -68,6 +68,32 @@ def test_a_local_pool_gives_the_command_lines_rows(tmp_path):
     with ThreadPoolExecutor(2) as ex:
         part = hydrostrut.sweep(spec, executor=ex, indices=[5, 1, 3], batch=2)
     assert list(part["run"]) == [1, 3, 5]
+
+
+FULL_SPEC = """
+model = "full"
+metrics = ["driver.weighted_rms_m_s2", "roll_rad.max", "handling.load_transfer_ratio_max.0",
+           "manoeuvre.lane_change.cones_hit"]
+[run]
+duration_s = 4.0
+roads = ["iso:C"]
+speeds_kmh = [60.0]
+manoeuvres = ["none", "dlc"]
+controllers = ["passive", "modal_skyhook"]
+"""
+
+
+def test_a_full_vehicle_study_gives_the_command_lines_rows(tmp_path):
+    spec = tmp_path / "full.toml"
+    spec.write_text(FULL_SPEC)
+    ref = cli_table(tmp_path, spec)
+    df = hydrostrut.sweep(spec)
+    assert_same(df, ref)
+    assert list(df["manoeuvre"]) == ["none", "none", "dlc", "dlc"]
+    assert (df["status"] == "ok").all()
+    # a straight run has no lane change; the lane change rolls the body further
+    assert df["manoeuvre.lane_change.cones_hit"].isna().tolist() == [True, True, False, False]
+    assert (df["roll_rad.max"][2:].to_numpy() > df["roll_rad.max"][:2].to_numpy()).all()
 
 
 def test_the_command_line_takes_pythons_tables_and_bad_items_are_named(tmp_path):

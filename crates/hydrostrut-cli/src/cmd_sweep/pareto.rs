@@ -1,8 +1,11 @@
 //! The non-dominated designs of a sweep's results: each design (with its controller) is judged
 //! by its metrics averaged over the roads, speeds and seeds it ran on (a design with a failed
 //! run is left out and counted); W_k-weighted RMS against the dynamic tyre load and against the
-//! travel RMS, both minimised. Plots of every design with the front drawn through the
-//! non-dominated ones, and a table of them.
+//! travel RMS, both minimised. A full-vehicle sweep's objectives are the driver's seat's W_k RMS
+//! and the front left wheel's dynamic tyre load over its straight runs (manoeuvre `none`; every
+//! run if it has none) against each other and against the front axle's largest lateral load
+//! transfer ratio in its lane changes (`dlc`): ride against handling. Plots of every design
+//! with the front drawn through the non-dominated ones, and a table of them.
 
 use super::records::open;
 use super::table::{csv_line, status_column, Header};
@@ -60,18 +63,68 @@ pub fn stem(results: &Path) -> String {
 struct Group {
     x: f64,
     y: f64,
-    runs: usize,
+    runs_x: usize,
+    runs_y: usize,
     all_ok: bool,
 }
 
-const COMFORT: &str = "weighted_rms_m_s2";
-const OTHERS: [(&str, &str, &str); 2] = [
-    (
+/// An objective: a column, averaged over a design's runs of one manoeuvre (or every run).
+struct Objective {
+    column: &'static str,
+    manoeuvre: Option<&'static str>,
+    short: &'static str,
+    label: &'static str,
+}
+
+const fn objective(
+    column: &'static str,
+    manoeuvre: Option<&'static str>,
+    short: &'static str,
+    label: &'static str,
+) -> Objective {
+    Objective {
+        column,
+        manoeuvre,
+        short,
+        label,
+    }
+}
+
+const QUARTER: [Objective; 3] = [
+    objective(
+        "weighted_rms_m_s2",
+        None,
+        "comfort",
+        "W_k-weighted RMS body acceleration, m/s2 (mean over roads, speeds, seeds)",
+    ),
+    objective(
         "dynamic_tyre_load_ratio",
+        None,
         "tyre",
         "dynamic tyre load RMS / static load",
     ),
-    ("travel_m.rms", "travel", "travel RMS, m"),
+    objective("travel_m.rms", None, "travel", "travel RMS, m"),
+];
+
+const FULL: [Objective; 3] = [
+    objective(
+        "driver.weighted_rms_m_s2",
+        Some("none"),
+        "comfort",
+        "driver's seat W_k-weighted RMS, m/s2 (mean over the straight runs)",
+    ),
+    objective(
+        "corners.0.dynamic_tyre_load_ratio",
+        Some("none"),
+        "tyre",
+        "front left dynamic tyre load RMS / static load (straight runs)",
+    ),
+    objective(
+        "handling.load_transfer_ratio_max.0",
+        Some("dlc"),
+        "load_transfer",
+        "front axle's largest lateral load transfer ratio in the lane change",
+    ),
 ];
 
 fn write(results: &Path, dir: &Path) -> Result<()> {
@@ -100,8 +153,18 @@ where
 {
     let cols = &header.columns;
     let col = |name: &str| cols.iter().position(|c| c == name);
-    let Some(cx) = col(COMFORT) else {
-        bail!("{source}: no column {COMFORT}: keep it among the spec's metrics for a Pareto front");
+    let objectives = if col(FULL[0].column).is_some() {
+        &FULL
+    } else {
+        &QUARTER
+    };
+    let comfort = &objectives[0];
+    let Some(cx) = col(comfort.column) else {
+        bail!(
+            "{source}: no column {} (quarter car) or {} (full vehicle): keep it among the spec's metrics for a Pareto front",
+            QUARTER[0].column,
+            FULL[0].column
+        );
     };
     // the columns a sweep writes, each required by name (a table of another shape is named,
     // not indexed out of range)
@@ -113,12 +176,41 @@ where
             )
         })
     };
+    // which manoeuvres the table drove: an objective of one it did not drive is left out (the
+    // straight runs' objectives then take every run)
+    let manoeuvre = col("manoeuvre");
+    let mut driven: Vec<String> = Vec::new();
+    if let Some(m) = manoeuvre {
+        for r in pass()? {
+            let r = r?;
+            if !driven.contains(&r[m]) {
+                driven.push(r[m].clone());
+            }
+        }
+    }
+    let filter = |o: &Objective| -> Option<Option<&'static str>> {
+        match (manoeuvre, o.manoeuvre) {
+            (Some(_), Some(m)) if driven.iter().any(|d| d == m) => Some(Some(m)),
+            (Some(_), Some("none")) => Some(None),
+            (Some(_), Some(_)) => None,
+            _ => Some(None),
+        }
+    };
+    let takes = |f: Option<&str>, r: &[String]| match (f, manoeuvre) {
+        (Some(m), Some(c)) => r[c] == m,
+        _ => true,
+    };
+    let Some(xf) = filter(comfort) else {
+        return Ok(());
+    };
     let status = need("status")?;
     debug_assert_eq!(status, status_column(cols));
     let (design, controller, road) = (need("design")?, need("controller")?, need("road")?);
     let factors: Vec<usize> = (2..road).collect();
-    for (name, short, label) in OTHERS {
+    for other in &objectives[1..] {
+        let (name, short, label) = (other.column, other.short, other.label);
         let Some(cy) = col(name) else { continue };
+        let Some(yf) = filter(other) else { continue };
         // mean of both objectives per design and controller over its runs
         let mut controllers: Vec<String> = Vec::new();
         // in the order the runs come (a design's runs follow each other): the group of a
@@ -155,7 +247,8 @@ where
                             Group {
                                 x: 0.0,
                                 y: 0.0,
-                                runs: 0,
+                                runs_x: 0,
+                                runs_y: 0,
                                 all_ok: true,
                             },
                         ));
@@ -164,16 +257,22 @@ where
                 },
             };
             let e = &mut groups[at].1;
-            let (x, y) = (
-                r[cx].parse::<f64>().unwrap_or(f64::NAN),
-                r[cy].parse::<f64>().unwrap_or(f64::NAN),
-            );
-            if r[status] != "ok" || !x.is_finite() || !y.is_finite() {
+            if r[status] != "ok" {
                 e.all_ok = false;
-            } else {
-                e.x += x;
-                e.y += y;
-                e.runs += 1;
+            }
+            for (take, c, sum, n) in [
+                (takes(xf, &r), cx, &mut e.x, &mut e.runs_x),
+                (takes(yf, &r), cy, &mut e.y, &mut e.runs_y),
+            ] {
+                if take {
+                    let v = r[c].parse::<f64>().unwrap_or(f64::NAN);
+                    if v.is_finite() {
+                        *sum += v;
+                        *n += 1;
+                    } else {
+                        e.all_ok = false;
+                    }
+                }
             }
         }
         groups.sort_by_key(|(k, _)| *k);
@@ -181,8 +280,8 @@ where
         let pts: Vec<(f64, f64)> = groups
             .iter()
             .map(|(_, g)| {
-                if g.all_ok && g.runs > 0 {
-                    (g.x / g.runs as f64, g.y / g.runs as f64)
+                if g.all_ok && g.runs_x > 0 && g.runs_y > 0 {
+                    (g.x / g.runs_x as f64, g.y / g.runs_y as f64)
                 } else {
                     (f64::NAN, f64::NAN)
                 }
@@ -232,7 +331,7 @@ where
                     String::new()
                 }
             ),
-            "W_k-weighted RMS body acceleration, m/s2 (mean over roads, speeds, seeds)",
+            comfort.label,
             label,
             &series,
         )?;
@@ -240,7 +339,7 @@ where
         let mut header: Vec<String> = vec!["design".into(), "controller".into()];
         header.extend(factors.iter().map(|&k| cols[k].clone()));
         header.extend([
-            format!("mean_{COMFORT}"),
+            format!("mean_{}", comfort.column),
             format!("mean_{name}"),
             "runs".into(),
         ]);
@@ -282,7 +381,7 @@ where
                 }
             }
             let (p, g) = (pts[i], &groups[i].1);
-            writeln!(w, ",{},{},{}", p.0, p.1, g.runs)?;
+            writeln!(w, ",{},{},{}", p.0, p.1, g.runs_x.max(g.runs_y))?;
         }
         f.commit()?;
         say!(

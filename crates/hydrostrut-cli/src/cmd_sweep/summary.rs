@@ -1,6 +1,7 @@
 //! Means of a sweep's results by groups: the runs that share the values of the `--by` columns
 //! (factors, road, speed, seed, controller) are one group, and each metric is averaged over
-//! the group's successful runs (failed runs are counted, not averaged). Groups in ascending
+//! the group's successful runs that have it (failed runs are counted, not averaged; a metric a
+//! run does not have, the lane change's cones on a straight run, is left out of its mean). Groups in ascending
 //! order of their values (numbers by value, text by name), printed as a Markdown table with
 //! the file's SI units in the column names.
 
@@ -67,6 +68,7 @@ impl std::fmt::Display for Key {
 /// The sums of a group.
 struct Group {
     sums: Vec<f64>,
+    counts: Vec<usize>,
     ok: usize,
     failed: usize,
 }
@@ -98,7 +100,7 @@ pub fn run(a: SummaryArgs) -> Result<()> {
     let by = a.by.iter().map(|b| col(b)).collect::<Result<Vec<_>>>()?;
     if let Some(&b) = by.iter().find(|&&b| b == status || b == error || b == 0) {
         bail!(
-            "--by {}: group by factors, road, speed_kmh, seed, controller or design",
+            "--by {}: group by factors, road, speed_kmh, seed, manoeuvre, controller or design",
             cols[b]
         );
     }
@@ -125,6 +127,7 @@ pub fn run(a: SummaryArgs) -> Result<()> {
         }
         let g = groups.entry(key).or_insert_with(|| Group {
             sums: vec![0.0; metrics.len()],
+            counts: vec![0; metrics.len()],
             ok: 0,
             failed: 0,
         });
@@ -132,13 +135,12 @@ pub fn run(a: SummaryArgs) -> Result<()> {
             g.failed += 1;
             continue;
         }
-        let values: Option<Vec<f64>> = metrics.iter().map(|&m| rec[m].parse().ok()).collect();
-        match values {
-            Some(v) => {
-                g.ok += 1;
-                g.sums.iter_mut().zip(v).for_each(|(s, x)| *s += x);
+        g.ok += 1;
+        for (k, &m) in metrics.iter().enumerate() {
+            if let Ok(x) = rec[m].parse::<f64>() {
+                g.sums[k] += x;
+                g.counts[k] += 1;
             }
-            None => g.failed += 1,
         }
     }
     let mut head: Vec<&str> = by.iter().map(|&b| cols[b].as_str()).collect();
@@ -151,11 +153,11 @@ pub fn run(a: SummaryArgs) -> Result<()> {
         let mut cells: Vec<String> = key.iter().map(Key::to_string).collect();
         cells.push(g.ok.to_string());
         cells.push(g.failed.to_string());
-        for s in &g.sums {
-            cells.push(if g.ok == 0 {
+        for (s, &n) in g.sums.iter().zip(&g.counts) {
+            cells.push(if n == 0 {
                 String::new()
             } else {
-                four(s / g.ok as f64)
+                four(s / n as f64)
             });
         }
         say!("| {} |", cells.join(" | "));

@@ -8,9 +8,9 @@ use anyhow::{bail, Result};
 use hydrostrut_vehicle::sweep::{runner::MAX_RUNS, Sweep, SweepRow};
 
 /// The columns holding text.
-pub const TEXT: [&str; 4] = ["road", "controller", "status", "error"];
+pub const TEXT: [&str; 5] = hydrostrut_vehicle::sweep::columns::TEXT_COLUMNS;
 /// The columns holding whole numbers.
-pub const INTEGER: [&str; 3] = ["run", "design", "seed"];
+pub const INTEGER: [&str; 3] = hydrostrut_vehicle::sweep::columns::INTEGER_COLUMNS;
 
 /// What a column holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -181,22 +181,15 @@ pub fn num(v: f64) -> String {
 
 /// One run as text fields (an error's line breaks as spaces: one record, one line).
 pub fn record(r: &SweepRow) -> Vec<String> {
-    let mut f = vec![r.run.to_string(), r.design.to_string()];
-    f.extend(r.factors.iter().map(|&x| num(x)));
-    f.push(r.road.clone());
-    f.push(num(r.speed_kmh));
-    f.push(r.seed.to_string());
-    f.push(r.controller.clone());
-    f.push(if r.error.is_some() { "failed" } else { "ok" }.into());
-    f.push(
-        r.error
-            .as_deref()
-            .unwrap_or_default()
-            .replace(['\n', '\r'], " "),
-    );
-    f.extend(r.charge_pressure_pa.iter().map(|&x| num(x)));
-    f.extend(r.metrics.iter().map(|&x| num(x)));
-    f
+    use hydrostrut_vehicle::sweep::columns::Cell;
+    r.cells()
+        .into_iter()
+        .map(|c| match c {
+            Cell::Integer(n) => n.to_string(),
+            Cell::Number(x) => num(x),
+            Cell::Text(t) => t.replace(['\n', '\r'], " "),
+        })
+        .collect()
 }
 
 /// The status column of records with `factors` factors.

@@ -130,7 +130,7 @@ def _batch(batch):
     return k
 
 
-_TEXT = ("road", "controller", "status", "error")
+_TEXT = ("road", "manoeuvre", "controller", "status", "error")
 _INTEGER = ("run", "design", "seed")
 
 

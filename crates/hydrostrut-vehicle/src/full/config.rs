@@ -126,6 +126,24 @@ impl FullConfig {
         Ok(())
     }
 
+    /// The number `section.key`, if the tables have it.
+    pub fn get_f64(&self, section: &str, key: &str) -> Option<f64> {
+        match section {
+            BODY => self.body.get_f64(key),
+            FRONT_AXLE => self.front_axle.get_f64(key),
+            REAR_AXLE => self.rear_axle.get_f64(key),
+            TYRE => self.tyre.get_f64(key),
+            MAGIC_FORMULA => self.magic_formula.get_f64(key),
+            STEERING => self.steering.get_f64(key),
+            DRIVER => self.driver.get_f64(key),
+            STROKE => self.stroke.get_f64(key),
+            CONTROLLER => self.controller.get_f64(key),
+            SWITCH => self.switch.get_f64(key),
+            RUN => self.run.get_f64(key),
+            _ => None,
+        }
+    }
+
     /// Sets the number `section.key` (unchecked: [`FullConfig::validate`]).
     pub fn set_f64(&mut self, section: &str, key: &str, value: f64) -> Result<(), ConfigError> {
         let r = match section {

@@ -73,6 +73,39 @@ pub struct FullSummary {
     pub stopped: bool,
 }
 
+impl FullSummary {
+    /// A summary with every part present (zeros, NaN where a run's part may be absent): what
+    /// a study's metric columns are named after, with the parts of the manoeuvres `names`.
+    pub fn template(names: &[&str]) -> Self {
+        let metrics = MetricsAccount::new(1e-3, 1.0, 0.0).metrics();
+        let seat = SeatAccount::new([0.0; 3], 1e-3).vibration();
+        let stats = Moments::default().stats();
+        Self {
+            corners: [metrics; 4],
+            driver: seat.vertical,
+            passenger: seat.vertical,
+            driver_seat: seat,
+            passenger_seat: seat,
+            roll_rad: stats,
+            roll_rate_rad_s: stats,
+            pitch_rad: stats,
+            pitch_rate_rad_s: stats,
+            handling: HandlingAccount::default().summary(),
+            manoeuvre: ManoeuvreResult::template(names),
+            energy: EnergyBalance {
+                side_work_j: f64::NAN,
+                link_dissipated_j: f64::NAN,
+                ..Default::default()
+            },
+            strut_dissipated_j: [0.0; 4],
+            gains: [Gains::default(); 4],
+            modal_gains: Some(ModalGains::default()),
+            steps: 0,
+            stopped: false,
+        }
+    }
+}
+
 impl FullOutput {
     /// Corner `k` of the step as a quarter car's output: the body point over its strut, the
     /// axle point under it, its strut, stops and tyre (the masses' energy is the vehicle's,

@@ -5,8 +5,10 @@
 //! or one before and after an edit of its data, are never mixed. The one loader of the
 //! command line and the Python package (behind the default `io` feature).
 
-use super::{spec, Sweep};
+use super::spec::ModelKind;
+use super::{spec, Sweep, SweepVehicle};
 use crate::config::{self as vconfig, VehicleConfig};
+use crate::full::config::{self as full_config, FullConfig};
 use hydrostrut::config::StrutConfig;
 use std::path::{Path, PathBuf};
 
@@ -44,16 +46,21 @@ pub fn load(path: &Path) -> Result<(Sweep, u64), String> {
         .parent()
         .filter(|d| !d.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
-    let (vehicle, vtext) = match &s.vehicle {
+    let (vehicle, vtext): (SweepVehicle, String) = match &s.vehicle {
         Some(f) => {
             let p = dir.join(f);
             let t = read(&p)?;
-            (
-                vconfig::parse(&t, &p.display().to_string()).map_err(|e| e.to_string())?,
-                t,
-            )
+            let source = p.display().to_string();
+            let v = match s.model {
+                ModelKind::Quarter => vconfig::parse(&t, &source).map(SweepVehicle::from),
+                ModelKind::Full => full_config::parse(&t, &source).map(SweepVehicle::from),
+            };
+            (v.map_err(|e| e.to_string())?, t)
         }
-        None => (VehicleConfig::default(), String::new()),
+        None => match s.model {
+            ModelKind::Quarter => (VehicleConfig::default().into(), String::new()),
+            ModelKind::Full => (FullConfig::default().into(), String::new()),
+        },
     };
     let (strut, sdir, stext) = match &s.strut {
         Some(f) => {

@@ -1,20 +1,26 @@
-//! Design studies: many quarter-car runs over a design of the configuration's parameters.
+//! Design studies: many quarter-car or full-vehicle runs over a design of the configuration's
+//! parameters.
 //!
 //! - [`spec`]: the sweep specification (TOML);
+//! - [`vehicle`]: what a sweep runs, the quarter car or the full vehicle (and its manoeuvre);
+//! - [`columns`]: the metrics by name and a row's cells in column order;
 //! - [`design`]: its points, a full grid or a Latin hypercube;
 //! - [`runner`]: [`Sweep`], run `i` from its index alone, failures recorded as rows;
 //! - [`execute`]: runs on every core (rayon), rows to a callback as they finish;
 //! - [`pareto`]: the non-dominated designs of two objectives;
 //! - `load` (feature `io`): a sweep from its files, and its identity.
 
+pub mod columns;
 pub mod design;
 #[cfg(feature = "io")]
 pub mod load;
 pub mod pareto;
 pub mod runner;
 pub mod spec;
+pub mod vehicle;
 
 pub use runner::{Sweep, SweepRow};
+pub use vehicle::SweepVehicle;
 
 use rayon::prelude::*;
 

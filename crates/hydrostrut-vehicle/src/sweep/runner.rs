@@ -3,11 +3,14 @@
 //! alone, so that any worker, thread or shard runs any subset and gets the same row. A run that
 //! fails (bottoming, cavitation, a configuration out of range) gives a row with its reason.
 
+use super::columns::metric_names;
+pub use super::columns::metric_values;
 use super::design::{design, Design};
-use super::spec::SweepSpec;
-use crate::config::VehicleConfig;
+use super::spec::{ModelKind, SweepSpec};
+use super::vehicle::{manoeuvres, scale_accumulators, FullRun, SweepVehicle};
 use crate::control::ControllerKind;
-use crate::road::spec::{parse_event, Base};
+use crate::full::manoeuvre::steer::ManoeuvreSpec;
+use crate::road::spec::{parse_event, split_track_events, Base};
 use crate::scenario::{Course, Scenario, Setup};
 use hydrostrut::config::{StrutConfig, StrutData};
 use hydrostrut::valve::ValveParams;
@@ -32,11 +35,14 @@ pub struct SweepRow {
     pub speed_kmh: f64,
     /// Road seed.
     pub seed: u64,
+    /// The manoeuvre (the full vehicle's runs; `None` for the quarter car's).
+    pub manoeuvre: Option<String>,
     /// Controller.
     pub controller: String,
     /// `None` when the run succeeded, else why it failed.
     pub error: Option<String>,
-    /// Levelled charge pressures of accumulators 1 and 2, Pa (NaN when absent or failed).
+    /// Levelled charge pressures of accumulators 1 and 2, Pa (NaN when absent or failed; the
+    /// full vehicle's front left strut).
     pub charge_pressure_pa: [f64; 2],
     /// The metrics kept, in the order of [`Sweep::metric_names`].
     pub metrics: Vec<f64>,
@@ -54,12 +60,14 @@ pub struct Sweep {
     spec: SweepSpec,
     bases: Vec<Base>,
     events: Vec<crate::road::Event>,
+    track_events: [Vec<crate::road::Event>; 2],
     design: Design,
     runs: usize,
-    vehicle: VehicleConfig,
+    vehicle: SweepVehicle,
     strut: StrutConfig,
     data: StrutData,
     metrics: Vec<String>,
+    manoeuvres: Vec<String>,
     controllers: Vec<String>,
     instance: u64,
 }
@@ -74,39 +82,12 @@ thread_local! {
         const { std::cell::RefCell::new(None) };
 }
 
-/// Every scalar metric of a run by its name (nested with a dot), in `metrics.json` order.
-pub fn metric_values(m: &crate::metrics::Metrics) -> Vec<(String, f64)> {
-    fn walk(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, f64)>) {
-        match v {
-            serde_json::Value::Object(map) => {
-                for (k, x) in map {
-                    let name = if prefix.is_empty() {
-                        k.clone()
-                    } else {
-                        format!("{prefix}.{k}")
-                    };
-                    walk(&name, x, out);
-                }
-            }
-            other => out.push((prefix.to_string(), other.as_f64().unwrap_or(f64::NAN))),
-        }
-    }
-    let mut out = Vec::new();
-    walk("", &serde_json::to_value(m).unwrap_or_default(), &mut out);
-    out
-}
-
-fn all_metric_names() -> Vec<String> {
-    let m = crate::metrics::MetricsAccount::new(1e-3, 1.0, 0.0).metrics();
-    metric_values(&m).into_iter().map(|(k, _)| k).collect()
-}
-
 impl Sweep {
     /// The sweep of `spec` on the base configurations and the strut's data files (read by the
     /// front end); every name in the spec is checked here.
     pub fn new(
         spec: SweepSpec,
-        vehicle: VehicleConfig,
+        vehicle: impl Into<SweepVehicle>,
         strut: StrutConfig,
         data: StrutData,
     ) -> Result<Self, String> {
@@ -130,10 +111,18 @@ impl Sweep {
     pub fn with_roads(
         spec: SweepSpec,
         bases: Vec<Base>,
-        vehicle: VehicleConfig,
+        vehicle: impl Into<SweepVehicle>,
         strut: StrutConfig,
         data: StrutData,
     ) -> Result<Self, String> {
+        let vehicle: SweepVehicle = vehicle.into();
+        let model = vehicle.model();
+        if spec.model != model {
+            return Err(format!(
+                "the spec's model is {:?} but the vehicle given is the {:?} model's",
+                spec.model, model
+            ));
+        }
         if bases.len() != spec.run.roads.len() {
             return Err(format!(
                 "{} roads given for the {} of the spec",
@@ -151,7 +140,7 @@ impl Sweep {
             let (section, key) = name
                 .split_once('.')
                 .ok_or_else(|| format!("factor {name}: expected section.key"))?;
-            let known = if crate::scenario::is_vehicle_section(section) {
+            let known = if vehicle.is_vehicle_section(section) {
                 vehicle.get_f64(section, key).is_some()
             } else {
                 strut.get_f64(section, key).is_some()
@@ -166,7 +155,10 @@ impl Sweep {
                 return Err(format!("factor {name}: it changes how the valve map is built, which a sweep does not redo per run"));
             }
         }
-        let known = all_metric_names();
+        let r = &spec.run;
+        let manoeuvres = manoeuvres(model, &r.manoeuvres)?;
+        let names: Vec<&str> = manoeuvres.iter().map(String::as_str).collect();
+        let known = metric_names(model, &names);
         let metrics = if spec.metrics.is_empty() {
             known.clone()
         } else {
@@ -175,7 +167,6 @@ impl Sweep {
         if let Some(m) = metrics.iter().find(|m| !known.contains(m)) {
             return Err(format!("metric {m}: not one of {}", known.join(", ")));
         }
-        let r = &spec.run;
         if r.roads.is_empty() || r.speeds_kmh.is_empty() || r.seeds.is_empty() {
             return Err("run: roads, speeds_kmh and seeds need one value at least".into());
         }
@@ -184,7 +175,7 @@ impl Sweep {
             .validate()
             .map_err(|e| format!("the vehicle: {e}"))?;
         strut.validate().map_err(|e| format!("the strut: {e}"))?;
-        let dt = vehicle.run.dt_s;
+        let dt = vehicle.dt_s();
         if !(r.duration_s.is_finite() && r.duration_s >= dt && r.duration_s <= MAX_DURATION_S) {
             return Err(format!(
                 "run.duration_s = {:?}: must be from one time step ({dt} s) to {MAX_DURATION_S} s",
@@ -207,19 +198,33 @@ impl Sweep {
                     crate::road::MAX_SAMPLES
                 ));
             }
+            if let SweepVehicle::Full(f) = &vehicle {
+                for m in &manoeuvres {
+                    let spec = ManoeuvreSpec {
+                        name: m.clone(),
+                        ..Default::default()
+                    };
+                    spec.build(f.body.width_m, v / 3.6)
+                        .map_err(|e| format!("run.manoeuvres: {m} at {v} km/h: {e}"))?;
+                }
+            }
         }
-        let events = r
-            .events
-            .iter()
-            .map(|e| parse_event(e))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(|e| e.to_string())?;
-        crate::road::Events::new(events.clone()).map_err(|e| format!("run.events: {e}"))?;
+        let (events, track_events) = match model {
+            ModelKind::Quarter => (
+                r.events
+                    .iter()
+                    .map(|e| parse_event(e))
+                    .collect::<Result<Vec<_>, _>>()
+                    .map_err(|e| e.to_string())?,
+                Default::default(),
+            ),
+            ModelKind::Full => split_track_events(&r.events).map_err(|e| e.to_string())?,
+        };
+        for list in std::iter::once(&events).chain(&track_events) {
+            crate::road::Events::new(list.clone()).map_err(|e| format!("run.events: {e}"))?;
+        }
         let controllers = if r.controllers.is_empty() {
-            vec![serde_json::to_value(vehicle.controller.kind)
-                .ok()
-                .and_then(|v| v.as_str().map(String::from))
-                .unwrap_or_else(|| "passive".into())]
+            vec![vehicle.controller().name().to_string()]
         } else {
             r.controllers.clone()
         };
@@ -231,17 +236,19 @@ impl Sweep {
             r.roads.len(),
             r.speeds_kmh.len(),
             r.seeds.len(),
+            manoeuvres.len(),
             controllers.len(),
         ]
         .into_iter()
         .try_fold(1usize, |t, n| t.checked_mul(n).filter(|&t| t <= MAX_RUNS))
         .ok_or_else(|| {
             format!(
-                "the sweep has more than {MAX_RUNS} runs ({} designs x {} roads x {} speeds x {} seeds x {} controllers)",
+                "the sweep has more than {MAX_RUNS} runs ({} designs x {} roads x {} speeds x {} seeds x {} manoeuvres x {} controllers)",
                 design.len(),
                 r.roads.len(),
                 r.speeds_kmh.len(),
                 r.seeds.len(),
+                manoeuvres.len(),
                 controllers.len()
             )
         })?;
@@ -249,12 +256,14 @@ impl Sweep {
             spec,
             bases,
             events,
+            track_events,
             design,
             runs,
             vehicle,
             strut,
             data,
             metrics,
+            manoeuvres,
             controllers,
             instance: INSTANCES.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
         })
@@ -272,7 +281,7 @@ impl Sweep {
 
     /// Steps of one run.
     pub fn steps_per_run(&self) -> usize {
-        (self.spec.run.duration_s / self.vehicle.run.dt_s).round() as usize
+        (self.spec.run.duration_s / self.vehicle.dt_s()).round() as usize
     }
 
     /// The spec.
@@ -285,16 +294,18 @@ impl Sweep {
         self.spec.factors.iter().map(|f| f.name.clone()).collect()
     }
 
-    /// Every column of a row, in order: run, design, the factors, road, speed_kmh, seed,
-    /// controller, status (`ok` or `failed`), error, the levelled charge pressures, the metrics.
+    /// Every column of a row, in order: run, design, the factors, road, speed_kmh, seed, the
+    /// manoeuvre (the full vehicle's sweeps only), controller, status (`ok` or `failed`),
+    /// error, the levelled charge pressures, the metrics.
     pub fn columns(&self) -> Vec<String> {
         let mut c: Vec<String> = vec!["run".into(), "design".into()];
         c.extend(self.factor_names());
+        c.extend(["road", "speed_kmh", "seed"].map(String::from));
+        if self.vehicle.model() == ModelKind::Full {
+            c.push("manoeuvre".into());
+        }
         c.extend(
             [
-                "road",
-                "speed_kmh",
-                "seed",
                 "controller",
                 "status",
                 "error",
@@ -318,6 +329,8 @@ impl Sweep {
         let mut k = i;
         let c = k % self.controllers.len();
         k /= self.controllers.len();
+        let m = k % self.manoeuvres.len();
+        k /= self.manoeuvres.len();
         let e = k % r.seeds.len();
         k /= r.seeds.len();
         let s = k % r.speeds_kmh.len();
@@ -331,6 +344,8 @@ impl Sweep {
             road: r.roads[rd].clone(),
             speed_kmh: r.speeds_kmh[s],
             seed: r.seeds[e],
+            manoeuvre: (self.vehicle.model() == ModelKind::Full)
+                .then(|| self.manoeuvres[m].clone()),
             controller: self.controllers[c].clone(),
             error: None,
             charge_pressure_pa: [f64::NAN; 2],
@@ -354,34 +369,88 @@ impl Sweep {
         }
     }
 
-    /// Runs `row` on road `rd` of the spec.
-    fn fill(&self, row: &mut SweepRow, rd: usize) -> Result<(), String> {
-        let mut setup = Setup {
-            vehicle: self.vehicle,
-            strut: self.strut.clone(),
-        };
+    /// The vehicle and the strut of design point `factors`.
+    fn configured(&self, factors: &[f64]) -> Result<(SweepVehicle, StrutConfig), String> {
+        let (mut vehicle, mut strut) = (self.vehicle.clone(), self.strut.clone());
         let (mut total, mut split) = (None, None);
-        for (f, &x) in self.spec.factors.iter().zip(&row.factors) {
+        for (f, &x) in self.spec.factors.iter().zip(factors) {
             match f.name.as_str() {
                 TOTAL_VOLUME => total = Some(x),
                 SPLIT_1 => split = Some(x),
-                name => setup.set_f64(name, x).map_err(|e| e.to_string())?,
+                name => {
+                    let (section, key) = crate::scenario::split(name).map_err(|e| e.to_string())?;
+                    let theirs = vehicle.is_vehicle_section(section);
+                    let r = match &mut vehicle {
+                        _ if !theirs => {
+                            crate::scenario::set_strut(&mut strut, name, &x.to_string())
+                        }
+                        SweepVehicle::Quarter(v) => v.set_f64(section, key, x).map_err(Into::into),
+                        SweepVehicle::Full(v) => v.set_f64(section, key, x).map_err(Into::into),
+                    };
+                    r.map_err(|e| e.to_string())?;
+                }
             }
         }
         if total.is_some() || split.is_some() {
-            let s = &mut setup.strut;
-            let a2 = s
-                .accumulator_2
-                .as_mut()
-                .ok_or("accumulators.*: the strut has one accumulator")?;
-            let (v1, v2) = (s.accumulator_1.charge_volume_m3, a2.charge_volume_m3);
-            let t = total.unwrap_or(v1 + v2);
-            let f1 = split.unwrap_or(v1 / (v1 + v2));
-            s.accumulator_1.charge_volume_m3 = t * f1;
-            a2.charge_volume_m3 = t * (1.0 - f1);
+            scale_accumulators(&mut strut, total, split)?;
         }
-        setup.vehicle.controller.kind =
-            ControllerKind::from_name(&row.controller).map_err(|e| e.to_string())?;
+        Ok((vehicle, strut))
+    }
+
+    /// Runs `row` on road `rd` of the spec.
+    fn fill(&self, row: &mut SweepRow, rd: usize) -> Result<(), String> {
+        let (vehicle, strut) = self.configured(&row.factors)?;
+        let kind = ControllerKind::from_name(&row.controller).map_err(|e| e.to_string())?;
+        let base = match &self.bases[rd] {
+            Base::Iso { class, .. } => Base::Iso {
+                class: *class,
+                seed: row.seed,
+            },
+            other => other.clone(),
+        };
+        let course = Course {
+            base,
+            events: self.events.clone(),
+            speed_m_s: row.speed_kmh / 3.6,
+            duration_s: self.spec.run.duration_s,
+        };
+        let all = match vehicle {
+            SweepVehicle::Quarter(mut v) => {
+                v.controller.kind = kind;
+                self.quarter(Setup { vehicle: *v, strut }, course, row)?
+            }
+            SweepVehicle::Full(mut v) => {
+                v.controller.kind = kind;
+                let (summary, charge) = FullRun {
+                    vehicle: *v,
+                    strut,
+                    data: &self.data,
+                    course,
+                    track_events: self.track_events.clone(),
+                    manoeuvre: row.manoeuvre.as_deref().unwrap_or("none"),
+                }
+                .run()?;
+                row.charge_pressure_pa = charge;
+                super::columns::values(&serde_json::to_value(&summary).unwrap_or_default())
+            }
+        };
+        for (k, name) in self.metrics.iter().enumerate() {
+            row.metrics[k] = all
+                .iter()
+                .find(|(n, _)| n == name)
+                .map_or(f64::NAN, |x| x.1);
+        }
+        Ok(())
+    }
+
+    /// The quarter car's run of `setup` on `course` (its corner levelled once per design and
+    /// thread), with its levelled charge pressures in `row`: its metrics by name.
+    fn quarter(
+        &self,
+        setup: Setup,
+        course: Course,
+        row: &mut SweepRow,
+    ) -> Result<Vec<(String, f64)>, String> {
         setup.validate().map_err(|e| e.to_string())?;
         let key = (self.instance, row.design);
         let cached = LEVELLED.with(|c| {
@@ -405,34 +474,15 @@ impl Sweep {
         for (k, p) in l.report.charge_pressure_pa.iter().enumerate().take(2) {
             row.charge_pressure_pa[k] = *p;
         }
-        let base = match &self.bases[rd] {
-            Base::Iso { class, .. } => Base::Iso {
-                class: *class,
-                seed: row.seed,
-            },
-            other => other.clone(),
-        };
         let scenario = Scenario {
             setup,
-            course: Course {
-                base,
-                events: self.events.clone(),
-                speed_m_s: row.speed_kmh / 3.6,
-                duration_s: self.spec.run.duration_s,
-            },
+            course,
             handling: None,
         };
         let summary = scenario
             .build_on(l)
             .and_then(|b| b.run(|_| true))
             .map_err(|e| e.to_string())?;
-        let all = metric_values(&summary.metrics);
-        for (k, name) in self.metrics.iter().enumerate() {
-            row.metrics[k] = all
-                .iter()
-                .find(|(n, _)| n == name)
-                .map_or(f64::NAN, |x| x.1);
-        }
-        Ok(())
+        Ok(metric_values(&summary.metrics))
     }
 }

@@ -4,7 +4,9 @@
 //! metrics to keep.
 //!
 //! ```toml
-//! vehicle = "defender.toml"      # optional, relative to the spec (default: the Defender corner)
+//! model = "quarter"              # or "full": the whole vehicle, ride and handling in one study
+//! vehicle = "defender.toml"      # optional, relative to the spec (default: the Defender corner,
+//!                                # or the whole Defender 110 with `model = "full"`)
 //! strut = "4s4cvd.toml"          # optional (default: the full layout)
 //! metrics = ["weighted_rms_m_s2", "dynamic_tyre_load_ratio", "travel_m.rms"]   # default: all
 //!
@@ -14,6 +16,7 @@
 //! speeds_kmh = [20.0, 40.0, 60.0]
 //! seeds = [1, 2, 3]
 //! controllers = ["passive", "skyhook"]    # default: the vehicle's
+//! manoeuvres = ["none"]          # the full vehicle: also "dlc", "step-steer", "circle"
 //!
 //! [design]
 //! kind = "grid"                  # or "lhs" with points = N and seed = S
@@ -31,6 +34,14 @@
 //! Factor names are `section.key` of the vehicle's or the strut's parameter table, or the two
 //! derived ones `accumulators.total_volume_m3` (both charge volumes scaled to this total, their
 //! ratio kept) and `accumulators.split_1` (the share of the total in accumulator 1).
+//!
+//! With `model = "full"` the vehicle file is a full-vehicle configuration (`hydrostrut vehicle
+//! config --model full`), every factor is one of its sections' or the strut's (the strut at
+//! every corner), each run also drives one of `run.manoeuvres` (with their default options:
+//! the ISO 3888-1 lane change, a 60 deg ISO 7401 step steer, the ISO 4138 ramp at 5 deg/s), and
+//! the metrics are the full summary's (`corners.0.weighted_rms_m_s2`, `driver_seat.vector_sum_m_s2`,
+//! `roll_rad.max`, `manoeuvre.lane_change.cones_hit`, ...), so that one study sweeps ride and
+//! handling together.
 
 use serde::Deserialize;
 
@@ -81,6 +92,17 @@ pub struct Factor {
     pub log: bool,
 }
 
+/// Which vehicle a sweep runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ModelKind {
+    /// The quarter car (one corner).
+    #[default]
+    Quarter,
+    /// The full vehicle (a strut at each corner, two tracks, steered).
+    Full,
+}
+
 /// What every design point is run on.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -97,9 +119,17 @@ pub struct RunSection {
     /// Controllers (empty: the vehicle's).
     #[serde(default)]
     pub controllers: Vec<String>,
-    /// Events on every road (`bump:START,HEIGHT,LENGTH`).
+    /// Events on every road (`bump:START,HEIGHT,LENGTH`; the full vehicle: `left:` or
+    /// `right:` before it puts it under one side's wheels only).
     #[serde(default)]
     pub events: Vec<String>,
+    /// Manoeuvres of the full vehicle (`none`, `dlc`, `step-steer`, `circle`).
+    #[serde(default = "no_manoeuvre")]
+    pub manoeuvres: Vec<String>,
+}
+
+fn no_manoeuvre() -> Vec<String> {
+    vec!["none".into()]
 }
 
 fn one_seed() -> Vec<u64> {
@@ -110,6 +140,9 @@ fn one_seed() -> Vec<u64> {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SweepSpec {
+    /// The vehicle model.
+    #[serde(default)]
+    pub model: ModelKind,
     /// Vehicle TOML, relative to the spec (read by the front end).
     #[serde(default)]
     pub vehicle: Option<String>,

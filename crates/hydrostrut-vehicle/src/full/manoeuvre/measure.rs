@@ -15,7 +15,7 @@ use crate::full::FullOutput;
 use serde::Serialize;
 
 /// The lane change's result.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct LaneChangeResult {
     /// Cones the body's outline covered at least once.
     pub cones_hit: usize,
@@ -103,7 +103,7 @@ impl LaneChangeAccount {
 }
 
 /// The step steer's result (ISO 7401).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct StepResult {
     /// Steady yaw rate (mean over the last second), rad/s.
     pub yaw_rate_steady_rad_s: f64,
@@ -203,7 +203,7 @@ impl StepAccount {
 }
 
 /// The steer ramp's result (ISO 4138, constant speed).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct RampResult {
     /// Understeer gradient `d delta / d a_y - L / u^2`, rad per m/s2 (positive: understeer).
     pub understeer_gradient_rad_m_s2: f64,
@@ -263,6 +263,20 @@ impl RampAccount {
             steering_wheel_gradient_rad_m_s2: slope(2),
             samples: self.n as usize,
         })
+    }
+}
+
+impl ManoeuvreResult {
+    /// Every part of the manoeuvres `names` present (zeros): what a study's columns are
+    /// named after.
+    pub fn template(names: &[&str]) -> Self {
+        let has = |n: &str| names.contains(&n);
+        Self {
+            name: "",
+            lane_change: has("dlc").then(LaneChangeResult::default),
+            step_steer: has("step-steer").then(StepResult::default),
+            circle: has("circle").then(RampResult::default),
+        }
     }
 }
 
