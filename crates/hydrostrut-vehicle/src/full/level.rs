@@ -18,10 +18,18 @@ pub fn level_struts(
     mode: Leveling,
     dt_s: f64,
 ) -> Result<(FullVehicle<Strut>, [LevelReport; 4]), VehicleError> {
-    let mut corners = Vec::with_capacity(4);
+    let mut corners: Vec<crate::level::Leveled> = Vec::with_capacity(4);
     for k in 0..4 {
-        let l = level(params, data.corner_data(k), mode)
-            .map_err(|e| VehicleError::Level(format!("{}: {e}", super::kinematics::CORNERS[k])))?;
+        let corner = data.corner_data(k);
+        // a corner that carries what an earlier one carries (the left and right of an axle)
+        // is levelled as that one is
+        let same = (0..k).find(|&j| data.corner_data(j) == corner);
+        let l = match same {
+            Some(j) => corners[j].clone(),
+            None => level(params, corner, mode).map_err(|e| {
+                VehicleError::Level(format!("{}: {e}", super::kinematics::CORNERS[k]))
+            })?,
+        };
         corners.push(l);
     }
     let reports = std::array::from_fn(|k| corners[k].report.clone());
