@@ -121,14 +121,83 @@ pub struct StepResult {
     pub yaw_rate_gain_1_s: f64,
 }
 
-/// Accumulates the step steer: the time history of what ISO 7401 reads, one sample per step.
+/// The most record highs (or lows) a step steer keeps: past it every other one is dropped and
+/// then only every other one kept (the highest always), so the response time is then known to
+/// the spacing of those kept.
+pub const STEP_RECORDS: usize = 4096;
+
+/// The yaw rate's record highs on one side of zero, `(t, r)` with `r` above every earlier
+/// sample: the first time the yaw rate reaches a level is the first record at or above it.
+#[derive(Debug, Clone)]
+struct Records {
+    // every `stride`-th record, and the highest
+    kept: Vec<(f64, f64)>,
+    highest: Option<(f64, f64)>,
+    seen: usize,
+    stride: usize,
+}
+
+impl Default for Records {
+    fn default() -> Self {
+        Self {
+            kept: Vec::new(),
+            highest: None,
+            seen: 0,
+            stride: 1,
+        }
+    }
+}
+
+impl Records {
+    fn push(&mut self, t: f64, r: f64) {
+        let higher = self.highest.map_or(r > 0.0, |x| r > x.1);
+        if !higher {
+            return;
+        }
+        self.highest = Some((t, r));
+        if self.seen % self.stride == 0 {
+            if self.kept.len() == STEP_RECORDS {
+                // every other one dropped, and from now on every other one kept
+                let mut k = 0;
+                self.kept.retain(|_| {
+                    k += 1;
+                    k % 2 == 1
+                });
+                self.stride *= 2;
+            }
+            if self.seen % self.stride == 0 {
+                self.kept.push((t, r));
+            }
+        }
+        self.seen += 1;
+    }
+
+    /// The time of the first record at or above `level` (NaN if none).
+    fn first_at(&self, level: f64) -> f64 {
+        self.kept
+            .iter()
+            .chain(self.highest.as_ref())
+            .find(|x| x.1 >= level)
+            .map_or(f64::NAN, |x| x.0)
+    }
+
+    /// The highest sample and its time.
+    fn peak(&self) -> Option<(f64, f64)> {
+        self.highest
+    }
+}
+
+/// Accumulates the step steer in constant memory: the yaw rate's record highs and lows after
+/// the steering wheel's half-way point (one sample per millisecond at most), and the last
+/// second's sums for the steady state.
 #[derive(Debug, Clone)]
 pub struct StepAccount {
     angle_rad: f64,
     end_s: f64,
     half_s: Option<f64>,
-    // (time, yaw rate) for the response times; the last second's sums for the steady state
-    samples: Vec<(f64, f64)>,
+    last_sample_s: Option<f64>,
+    // records of r (left turns) and of -r (right turns)
+    highs: [Records; 2],
     tail: (f64, f64, usize),
 }
 
@@ -139,7 +208,8 @@ impl StepAccount {
             angle_rad,
             end_s,
             half_s: None,
-            samples: Vec::new(),
+            last_sample_s: None,
+            highs: Default::default(),
             tail: (0.0, 0.0, 0),
         }
     }
@@ -152,13 +222,12 @@ impl StepAccount {
         }
         let r = o.lateral.r_rad_s;
         if self.half_s.is_some() {
-            // one sample per millisecond at most keeps a long run bounded
-            let due = match self.samples.last() {
-                Some(s) => t - s.0 >= 1e-3 - 1e-12,
-                None => true,
-            };
+            // one sample per millisecond at most
+            let due = self.last_sample_s.map_or(true, |s| t - s >= 1e-3 - 1e-12);
             if due {
-                self.samples.push((t, r));
+                self.last_sample_s = Some(t);
+                self.highs[0].push(t, r);
+                self.highs[1].push(t, -r);
             }
         }
         if t >= self.end_s - 1.0 - 1e-12 {
@@ -174,18 +243,9 @@ impl StepAccount {
         let n = self.tail.2.max(1) as f64;
         let steady = self.tail.0 / n;
         let sign = steady.signum();
-        let (mut peak, mut t_peak) = (0.0f64, half);
-        let mut t90 = f64::NAN;
-        for &(t, r) in &self.samples {
-            let r = r * sign;
-            if t90.is_nan() && r >= 0.9 * steady.abs() {
-                t90 = t;
-            }
-            if r > peak {
-                peak = r;
-                t_peak = t;
-            }
-        }
+        let side = &self.highs[usize::from(sign < 0.0)];
+        let (peak, t_peak) = side.peak().map_or((0.0, half), |x| (x.1, x.0));
+        let t90 = side.first_at(0.9 * steady.abs());
         Some(StepResult {
             yaw_rate_steady_rad_s: steady,
             yaw_rate_peak_rad_s: peak * sign,
@@ -294,4 +354,66 @@ pub struct ManoeuvreResult {
     /// The steer ramp's gradients.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub circle: Option<RampResult>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The first time a history reaches `level`, by brute force.
+    fn first(history: &[(f64, f64)], level: f64) -> f64 {
+        history
+            .iter()
+            .find(|x| x.1 >= level)
+            .map_or(f64::NAN, |x| x.0)
+    }
+
+    #[test]
+    fn the_records_give_the_first_passage_of_every_level_as_the_history_does() {
+        // a second-order yaw response with overshoot and a little noise, 20 s at 1 kHz
+        let mut rng = hydrostrut::input::road::SplitMix64::new(7);
+        let history: Vec<(f64, f64)> = (0..20_000)
+            .map(|k| {
+                let t = k as f64 * 1e-3;
+                let (w, z) = (8.0, 0.4);
+                let wd = w * (1.0f64 - z * z).sqrt();
+                let r = 0.3
+                    * (1.0 - (-z * w * t).exp() * ((wd * t).cos() + z * w / wd * (wd * t).sin()));
+                (t, r + 1e-4 * (rng.next_f64() - 0.5))
+            })
+            .collect();
+        let mut rec = Records::default();
+        for &(t, r) in &history {
+            rec.push(t, r);
+        }
+        assert!(rec.kept.len() < 1000, "{} records", rec.kept.len());
+        for level in [0.01, 0.15, 0.27, 0.3, 0.33, 0.36] {
+            assert_eq!(
+                rec.first_at(level).to_bits(),
+                first(&history, level).to_bits(),
+                "{level}"
+            );
+        }
+        let peak = history.iter().fold(0.0f64, |m, x| m.max(x.1));
+        assert_eq!(rec.peak().unwrap().1, peak);
+    }
+
+    #[test]
+    fn a_yaw_rate_that_rises_for_ever_is_kept_in_bounded_memory() {
+        // every sample a new high: the records thin, the first and the highest stay, and the
+        // first passage is known to the spacing of those kept
+        let mut rec = Records::default();
+        let n = 200_000;
+        for k in 1..=n {
+            rec.push(k as f64 * 1e-3, k as f64);
+        }
+        assert!(rec.kept.len() <= STEP_RECORDS, "{}", rec.kept.len());
+        assert_eq!(rec.kept[0], (1e-3, 1.0));
+        assert_eq!(rec.peak(), Some((n as f64 * 1e-3, n as f64)));
+        let spacing = 2.0 * n as f64 * 1e-3 / STEP_RECORDS as f64;
+        for level in [10.0, 5e4, 1.5e5] {
+            let err = rec.first_at(level) - level * 1e-3;
+            assert!((0.0..=spacing).contains(&err), "{level}: {err}");
+        }
+    }
 }
