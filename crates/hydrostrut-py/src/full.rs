@@ -92,10 +92,7 @@ fn full_vehicle_run<'py>(
 ) -> PyResult<(Bound<'py, PyDict>, Py<PyAny>)> {
     let mut v = full_config(vehicle, controller)?;
     if let Some(path) = &tir {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| err(format!("{}: cannot read: {e}", path.display())))?;
-        let t = hydrostrut_vehicle::magic_formula::parse_tir(&text, &path.display().to_string())
-            .map_err(err)?;
+        let (t, _) = hydrostrut_vehicle::magic_formula::read_tir(path).map_err(err)?;
         warn_all(py, t.warnings.clone())?;
         v.magic_formula = t.params;
     }

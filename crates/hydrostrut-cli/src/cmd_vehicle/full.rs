@@ -21,7 +21,7 @@ use hydrostrut_vehicle::full::modes::{strut_modes, Mode};
 use hydrostrut_vehicle::full::scenario::FullScenario;
 use hydrostrut_vehicle::full::CORNERS;
 use hydrostrut_vehicle::level::LevelReport;
-use hydrostrut_vehicle::magic_formula::parse_tir;
+use hydrostrut_vehicle::magic_formula::read_tir;
 use hydrostrut_vehicle::road::spec::split_track_events;
 use hydrostrut_vehicle::scenario::{set_strut, Course};
 use std::io::Write;
@@ -219,10 +219,7 @@ pub fn run(a: RunArgs) -> Result<()> {
     }
     let (events, track_events) = split_track_events(&a.events)?;
     if let Some(path) = &a.tir {
-        let bytes =
-            std::fs::read(path).with_context(|| format!("{}: cannot read", path.display()))?;
-        let text = String::from_utf8_lossy(&bytes);
-        let tir = parse_tir(&text, &path.display().to_string())?;
+        let (tir, bytes) = read_tir(path).map_err(anyhow::Error::msg)?;
         for w in &tir.warnings {
             eprintln!("warning: {w}");
         }

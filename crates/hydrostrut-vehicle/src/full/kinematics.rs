@@ -105,15 +105,23 @@ impl FullData {
         [1.0, -self.axle_x_m(k / 2), self.strut_y_m(k)]
     }
 
+    /// The body point over corner `k`'s strut, `p_b = z - x_k theta + y_k phi`, of the
+    /// coordinates (or their rates) `x` (the body's three first).
+    pub fn body_point(&self, k: usize, x: &[f64]) -> f64 {
+        let jb = self.body_row(k);
+        jb[0] * x[0] + jb[1] * x[1] + jb[2] * x[2]
+    }
+
+    /// The axle point under corner `k`'s strut, `p_a = z_a + y_k phi_a`, of the coordinates
+    /// (or their rates) `x` (all seven).
+    pub fn axle_point(&self, k: usize, x: &[f64]) -> f64 {
+        let i = 3 + 2 * (k / 2);
+        x[i] + self.strut_y_m(k) * x[i + 1]
+    }
+
     /// Strut travel of every corner at coordinates `q` from rest, m (negative in compression).
     pub fn travel(&self, q: &[f64; DOF]) -> [f64; 4] {
-        std::array::from_fn(|k| {
-            let jb = self.body_row(k);
-            let pb = jb[0] * q[0] + jb[1] * q[1] + jb[2] * q[2];
-            let i = 3 + 2 * (k / 2);
-            let pa = q[i] + self.strut_y_m(k) * q[i + 1];
-            self.motion_ratio * (pb - pa)
-        })
+        std::array::from_fn(|k| self.motion_ratio * (self.body_point(k, q) - self.axle_point(k, q)))
     }
 
     /// Height of every wheel at coordinates `q` from rest, m.

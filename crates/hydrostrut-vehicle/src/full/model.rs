@@ -132,8 +132,7 @@ pub struct FullOutput {
 impl FullOutput {
     /// Height of the body over corner `k`'s strut, m, from rest.
     pub fn body_point_m(&self, data: &FullData, k: usize) -> f64 {
-        let j = data.body_row(k);
-        j[0] * self.q[0][0] + j[1] * self.q[0][1] + j[2] * self.q[0][2]
+        data.body_point(k, &self.q[0])
     }
 }
 
@@ -312,10 +311,8 @@ impl<S: Suspension> FullVehicle<S> {
         };
         let rates = |ub: &[f64; 3], ua: &[AxleSolve; 2]| -> Vector4<f64> {
             Vector4::from_fn(|k, _| {
-                let jb = data.body_row(k);
-                let pb = jb[0] * ub[0] + jb[1] * ub[1] + jb[2] * ub[2];
                 let a = &ua[k / 2].u;
-                r * (pb - (a[0] + data.strut_y_m(k) * a[1]))
+                r * (data.body_point(k, ub) - (a[0] + data.strut_y_m(k) * a[1]))
             })
         };
         let m = data.masses();
@@ -336,13 +333,9 @@ impl<S: Suspension> FullVehicle<S> {
             });
             (res, jac)
         };
-        let v0 = Vector4::from_fn(|k, _| {
-            let jb = data.body_row(k);
-            let i = 3 + 2 * (k / 2);
-            let next = |n: usize| w[n] + h * s.qdd[n];
-            let pb = jb[0] * next(0) + jb[1] * next(1) + jb[2] * next(2);
-            r * (pb - (next(i) + data.strut_y_m(k) * next(i + 1)))
-        });
+        let next: [f64; DOF] = std::array::from_fn(|n| w[n] + h * s.qdd[n]);
+        let v0 =
+            Vector4::from_fn(|k, _| r * (data.body_point(k, &next) - data.axle_point(k, &next)));
         let v = solve_newton(residual, v0).ok_or_else(|| {
             VehicleError::Other(format!(
                 "t = {time_s} s: the four strut velocities did not converge"

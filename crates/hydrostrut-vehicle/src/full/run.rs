@@ -111,13 +111,8 @@ impl FullOutput {
     /// axle point under it, its strut, stops and tyre (the masses' energy is the vehicle's,
     /// left at 0 here).
     pub fn corner(&self, data: &super::FullData, k: usize) -> CarOutput {
-        let body = |n: usize| {
-            let j = data.body_row(k);
-            j[0] * self.q[n][0] + j[1] * self.q[n][1] + j[2] * self.q[n][2]
-        };
-        let i = 3 + 2 * (k / 2);
-        let y = data.strut_y_m(k);
-        let axle = |n: usize| self.q[n][i] + y * self.q[n][i + 1];
+        let body = |n: usize| data.body_point(k, &self.q[n]);
+        let axle = |n: usize| data.axle_point(k, &self.q[n]);
         let c = &self.corners[k];
         CarOutput {
             time_s: self.time_s,
@@ -281,14 +276,11 @@ fn measure<S: Suspension>(
     time_s: f64,
 ) -> Measurement {
     let d = &car.data;
-    let j = d.body_row(k);
-    let body = |x: &[f64; DOF]| j[0] * x[0] + j[1] * x[1] + j[2] * x[2];
-    let i = 3 + 2 * (k / 2);
     Measurement {
         time_s,
-        body_m_s: body(qd),
-        body_m_s2: body(qdd),
-        wheel_m_s: qd[i] + d.strut_y_m(k) * qd[i + 1],
+        body_m_s: d.body_point(k, qd),
+        body_m_s2: d.body_point(k, qdd),
+        wheel_m_s: d.axle_point(k, qd),
         strut_m_s,
         motion_ratio: d.motion_ratio,
         handling: 0.0,

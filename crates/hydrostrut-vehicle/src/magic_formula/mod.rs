@@ -13,4 +13,6 @@ pub mod tir;
 
 pub use coefficients::MfParams;
 pub use forces::TyreForces;
+#[cfg(feature = "io")]
+pub use tir::read_tir;
 pub use tir::{parse_tir, TirError, TirFile};

@@ -107,6 +107,17 @@ fn unquote(v: &str) -> String {
         .to_ascii_lowercase()
 }
 
+/// Reads and parses the TNO property file at `path` (bytes that are not UTF-8, in a comment
+/// say, read as replacement characters), the one reader of the command line and Python: the
+/// coefficients and the file's bytes (a run's provenance hashes them).
+#[cfg(feature = "io")]
+pub fn read_tir(path: &std::path::Path) -> Result<(TirFile, Vec<u8>), String> {
+    let bytes = std::fs::read(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    let text = String::from_utf8_lossy(&bytes);
+    let tir = parse_tir(&text, &path.display().to_string()).map_err(|e| e.to_string())?;
+    Ok((tir, bytes))
+}
+
 /// Reads the text of a `.tir` file; `source_name` labels the messages.
 pub fn parse_tir(text: &str, source_name: &str) -> Result<TirFile, TirError> {
     let err = |line: usize, message: String| TirError {
