@@ -158,6 +158,7 @@ fn full_vehicle_run<'py>(
     }
     let metrics = PyDict::new(py);
     metrics.set_item("metrics", pythonize::pythonize(py, &summary).map_err(err)?)?;
+    warn_all(py, summary.energy.warning(v.run.dt_s).into_iter().collect())?;
     metrics.set_item("energy_relative_gap", summary.energy.relative_gap())?;
     metrics.set_item(
         "static",

@@ -175,6 +175,14 @@ fn vehicle_run<'py>(
         "energy",
         pythonize::pythonize(py, &summary.energy).map_err(err)?,
     )?;
+    warn_all(
+        py,
+        summary
+            .energy
+            .warning(built.corner.car.dt_s)
+            .into_iter()
+            .collect(),
+    )?;
     metrics.set_item("energy_relative_gap", summary.energy.relative_gap())?;
     metrics.set_item(
         "controller_gains",

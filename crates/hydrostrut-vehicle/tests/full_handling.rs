@@ -520,6 +520,8 @@ fn the_extremes_keep_the_first_law_and_agree_at_half_the_step() {
             gb < 5e-3 && (ga < 1e-3 || gb < ga / 4.0),
             "{setting}: gap {ga} -> {gb}"
         );
+        // and a run that does not close is warned about, with the step to halve
+        assert_eq!(a.energy.warning(1e-3).is_some(), ga > 1e-3, "{setting}");
         assert!(rel(peak(&a), peak(&b)) < 0.03, "{setting}: roll rate");
         assert!(rel(force(&a), force(&b)) < 0.03, "{setting}: tyre load");
         assert!(!a.handling.beyond_small_angles);

@@ -264,6 +264,9 @@ pub fn run(a: RunArgs) -> Result<()> {
         m.peak_gas_temperature_k,
         summary.energy.relative_gap()
     );
+    if let Some(w) = summary.energy.warning(p.setup.vehicle.run.dt_s) {
+        eprintln!("warning: {w}");
+    }
     say!(
         "cavitation: {:.3} s with the oil column separated, largest cavity {:.2} ml",
         m.cavitating_s,
