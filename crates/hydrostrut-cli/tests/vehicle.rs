@@ -400,7 +400,13 @@ fn the_full_vehicle_prints_reads_back_runs_and_reports_its_modes() {
         3002,
         "a row per step and the start"
     );
-    for plot in ["roll_pitch", "travel", "strut_force", "tyre_force"] {
+    for plot in [
+        "roll_pitch",
+        "travel",
+        "strut_force",
+        "tyre_force",
+        "seat_psd",
+    ] {
         assert!(d.path().join(format!("a/{plot}.png")).exists(), "{plot}");
     }
     // bad settings are named, nothing is written

@@ -22,8 +22,10 @@ use hydrostrut_vehicle::full::scenario::FullScenario;
 use hydrostrut_vehicle::full::CORNERS;
 use hydrostrut_vehicle::level::LevelReport;
 use hydrostrut_vehicle::magic_formula::read_tir;
+use hydrostrut_vehicle::psd::StreamingWelch;
 use hydrostrut_vehicle::road::spec::split_track_events;
 use hydrostrut_vehicle::scenario::{set_strut, Course};
+use hydrostrut_vehicle::weighting::WkFilter;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -257,7 +259,29 @@ pub fn run(a: RunArgs) -> Result<()> {
     let mut failure: Option<std::io::Error> = None;
     let bar = crate::progress::bar(steps as u64, "steps");
     let mut n = 0usize;
+    // the W_k-weighted vertical acceleration at both seats, for their spectral densities
+    let dt = built.car.dt_s;
+    let b = &p.vehicle.body;
+    let seats = [
+        (b.driver_x_m, b.driver_y_m),
+        (b.passenger_x_m, b.passenger_y_m),
+    ];
+    let mut wk = seats.map(|_| WkFilter::new(dt));
+    // 4 s segments (0.25 Hz resolution), shorter for a short run: two segments at least
+    let counted = (built.options.duration_s - built.options.metrics_from_s).max(0.0) / dt;
+    let mut segment = ((4.0 / dt) as usize).next_power_of_two().min(1 << 16);
+    while segment > 16 && segment as f64 > 0.5 * counted {
+        segment /= 2;
+    }
+    let mut welch = seats.map(|_| StreamingWelch::new(segment, dt));
+    let from_s = built.options.metrics_from_s;
     let summary = built.run(|o| {
+        for ((f, w), (x, y)) in wk.iter_mut().zip(welch.iter_mut()).zip(seats) {
+            let a = f.step(o.body_acceleration_at(x, y));
+            if o.time_s >= from_s {
+                w.push(a);
+            }
+        }
         values_into(o, &mut values);
         row.clear();
         for &x in &values {
@@ -413,8 +437,12 @@ pub fn run(a: RunArgs) -> Result<()> {
         "energy balance gap {:.1e} of the energy turnover",
         summary.energy.relative_gap()
     );
+    if let Some(w) = summary.energy.warning(built.car.dt_s) {
+        eprintln!("warning: {w}");
+    }
     if a.plots != "none" {
         full_plots::plots(&a, &stage.path(""), &kept)?;
+        full_plots::seat_psd_plot(&a, &stage.path(""), &welch)?;
         if let Manoeuvre::LaneChange(lc) = &built.scenario.manoeuvre {
             full_plots::plan_plot(&a, &stage.path(""), &kept, lc, &p.vehicle)?;
         }

@@ -1,12 +1,14 @@
 //! The full vehicle's plots: roll and pitch, lateral acceleration and yaw rate, each corner's
-//! travel, strut and tyre force against time, and the lane change seen from above.
+//! travel, strut and tyre force against time, the ride's spectral densities at the seats, and
+//! the lane change seen from above.
 
 use super::run::RunArgs;
-use crate::plot::{line_plot, Series};
+use crate::plot::{line_plot, line_plot_log_x, Series};
 use anyhow::Result;
 use hydrostrut_vehicle::full::config::FullConfig;
 use hydrostrut_vehicle::full::history::column_names;
 use hydrostrut_vehicle::full::CORNERS;
+use hydrostrut_vehicle::psd::StreamingWelch;
 use std::path::Path;
 
 /// The index of the history column `name` (the plots ask only for columns the table has).
@@ -75,6 +77,41 @@ pub(super) fn plots(a: &RunArgs, dir: &Path, kept: &[Vec<f64>]) -> Result<()> {
         ],
     )?;
     Ok(())
+}
+
+/// The ride's spectral densities: the W_k-weighted vertical acceleration at the driver's and
+/// the rear passenger's seat (Welch, Hann, 4 s segments), `seat_psd`.
+pub(super) fn seat_psd_plot(a: &RunArgs, dir: &Path, welch: &[StreamingWelch; 2]) -> Result<()> {
+    let series: Vec<Series> = welch
+        .iter()
+        .zip(["driver's seat", "rear passenger's seat"])
+        .filter_map(|(w, label)| {
+            let (f, g) = w.spectrum();
+            (!f.is_empty()).then(|| Series {
+                label,
+                points: f
+                    .iter()
+                    .zip(&g)
+                    .filter(|(f, _)| **f >= 0.2 && **f <= 80.0)
+                    .map(|(f, g)| (*f, *g))
+                    .collect(),
+                wide: false,
+            })
+        })
+        .collect();
+    if series.is_empty() {
+        return Ok(());
+    }
+    line_plot_log_x(
+        &dir.join(format!("seat_psd.{}", a.plots)),
+        &format!(
+            "W_k-weighted vertical acceleration at the seats, {} at {} km/h",
+            a.road, a.speed_kmh
+        ),
+        "frequency, Hz (logarithmic)",
+        "PSD, (m/s2)2/Hz",
+        &series,
+    )
 }
 
 /// The lane change seen from above: the cones, the path the driver was given, the path of
