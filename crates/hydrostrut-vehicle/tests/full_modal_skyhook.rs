@@ -196,7 +196,10 @@ fn over_a_bump_under_both_front_wheels_it_damps_the_pitch() {
         peak(&a.pitch_rad).to_degrees()
     );
     assert!(pitch(&a) < 0.9 * pitch(&passive));
-    assert!(rel(pitch(&a), pitch(&b)) < 0.01);
+    // the tracked force switches between the current limits wherever the demand and the
+    // strut's velocity disagree in sign, so a run moves with perturbations of its switching
+    // instants (1e-10 in the Newton solve's end point moved this RMS by 1 %): 2 %
+    assert!(rel(pitch(&a), pitch(&b)) < 0.02);
     // a symmetric bump does not roll the body, whatever the law
     assert!(peak(&a.roll_rad) < 1e-6, "{:?}", a.roll_rad);
 }

@@ -283,16 +283,19 @@ impl<S: Suspension> FullVehicle<S> {
                 v
             })
         };
-        let strut_forces = |v: &Vector4<f64>| -> ([f64; 4], [f64; 4]) {
+        // the strut forces at velocities `v`, their slopes, and the velocity-dependent parts
+        let strut_forces = |v: &Vector4<f64>| -> ([f64; 4], [f64; 4], [f64; 4]) {
             let mut f = [0.0; 4];
             let mut df = [0.0; 4];
+            let mut fv = [0.0; 4];
             for k in 0..4 {
                 let (fi, dfi) = implicit[k].eval(v[k]);
                 let st = stops(&data.stroke, travel[k], v[k]);
                 f[k] = f_hat[k] + fi + st.force_n;
                 df[k] = dfi + st.slope_n_s_m;
+                fv[k] = fi;
             }
-            (f, df)
+            (f, df, fv)
         };
         let velocities = |f: &[f64; 4]| -> ([f64; 3], [AxleSolve; 2]) {
             let ub = self.body_velocity(&w, f, body_roll);
@@ -316,8 +319,8 @@ impl<S: Suspension> FullVehicle<S> {
             })
         };
         let m = data.masses();
-        let residual = |v: &Vector4<f64>| -> (Vector4<f64>, Matrix4<f64>) {
-            let (f, df) = strut_forces(v);
+        let residual = |v: &Vector4<f64>| -> (Vector4<f64>, Matrix4<f64>, [f64; 4]) {
+            let (f, df, fv) = strut_forces(v);
             let (ub, ua) = velocities(&f);
             let res = v - rates(&ub, &ua);
             let jac = Matrix4::from_fn(|k, n| {
@@ -331,17 +334,16 @@ impl<S: Suspension> FullVehicle<S> {
                 let i = if k == n { 1.0 } else { 0.0 };
                 i + h * r * r * g * df[n]
             });
-            (res, jac)
+            (res, jac, fv)
         };
         let next: [f64; DOF] = std::array::from_fn(|n| w[n] + h * s.qdd[n]);
         let v0 =
             Vector4::from_fn(|k, _| r * (data.body_point(k, &next) - data.axle_point(k, &next)));
-        let v = solve_newton(residual, v0).ok_or_else(|| {
+        let (v, f_velocity) = solve_newton(residual, v0).ok_or_else(|| {
             VehicleError::Other(format!(
                 "t = {time_s} s: the four strut velocities did not converge"
             ))
         })?;
-        let f_velocity: [f64; 4] = std::array::from_fn(|k| implicit[k].eval(v[k]).0);
         // 3. the elements' steps and the second kick with their forces
         let mut corners = [CornerOutput::default(); 4];
         let mut f = [0.0; 4];

@@ -3,35 +3,36 @@
 use nalgebra::{Matrix4, Vector4};
 
 /// Damped Newton on `R(v) = 0` from `v0`: a step below 1e-10 (1 + |v|) m/s in every corner
-/// ends it; a larger one is taken whole while it lowers `|R|`, else halved (at most 40 times).
-/// `None` after 100 iterations.
-pub(crate) fn solve_newton(
-    mut g: impl FnMut(&Vector4<f64>) -> (Vector4<f64>, Matrix4<f64>),
+/// ends it at the point last evaluated (with what `g` gave there besides `R` and its Jacobian,
+/// the forces at that point, so that nothing is evaluated twice); a larger one is taken whole
+/// while it lowers `|R|`, else halved (at most 40 times). `None` after 100 iterations.
+pub(crate) fn solve_newton<A>(
+    mut g: impl FnMut(&Vector4<f64>) -> (Vector4<f64>, Matrix4<f64>, A),
     v0: Vector4<f64>,
-) -> Option<Vector4<f64>> {
+) -> Option<(Vector4<f64>, A)> {
     let mut v = v0;
-    let (mut res, mut jac) = g(&v);
+    let (mut res, mut jac, mut at) = g(&v);
     for _ in 0..100 {
         if res.amax() == 0.0 {
-            return Some(v);
+            return Some((v, at));
         }
         let step = jac.lu().solve(&res)?;
         if (0..4).all(|k| step[k].abs() <= 1e-10 * (1.0 + v[k].abs())) {
-            return Some(v - step);
+            return Some((v, at));
         }
         let norm = res.norm();
         let mut t = 1.0;
         let mut next = v - step;
-        let (mut r1, mut j1) = g(&next);
+        let (mut r1, mut j1, mut a1) = g(&next);
         let mut halvings = 0;
         while r1.norm().partial_cmp(&norm) != Some(std::cmp::Ordering::Less) && halvings < 40 {
             t *= 0.5;
             next = v - t * step;
-            (r1, j1) = g(&next);
+            (r1, j1, a1) = g(&next);
             halvings += 1;
         }
         v = next;
-        (res, jac) = (r1, j1);
+        (res, jac, at) = (r1, j1, a1);
     }
     None
 }

@@ -231,17 +231,18 @@ pub fn run<S: Suspension + Valves + Clone>(
         }
         let t1 = (taken + 1) as f64 * dt;
         let delta = steer(&last);
-        let o = car.step(&mut state, road(t1), cmd, delta)?;
+        steer_before = last.lateral.steer_rad;
+        // the step's output in place of the last one (the one copy a step)
+        last = car.step(&mut state, road(t1), cmd, delta)?;
+        let o = &last;
         state.time_s = t1;
         for k in 0..4 {
             last_v[k] = o.corners[k].strut_velocity_m_s;
         }
-        push(&o, &mut corners);
-        energy.push(&o);
+        push(o, &mut corners);
+        energy.push(o);
         taken += 1;
-        stopped = !sink(&o);
-        steer_before = last.lateral.steer_rad;
-        last = o;
+        stopped = !sink(o);
     }
     let stats = |k: usize| angles[k].stats();
     Ok(FullSummary {
