@@ -80,9 +80,10 @@ impl EnergyBalance {
     /// What a user should know when the first law closes worse than [`GAP_WARNING`] of the
     /// turnover on a run of steps `dt_s`: a stiff force the step under-resolves (measured: the
     /// hardest current's lock-up over a 100 mm step, 4.6e-2 at 1 ms and 2.5e-3 at 0.5 ms).
+    /// A gap below [`GAP_FLOOR_J`] is rounding (a car at rest turns over 1e-9 J) and is not.
     pub fn warning(&self, dt_s: f64) -> Option<String> {
         let gap = self.relative_gap();
-        (gap.abs() > GAP_WARNING).then(|| {
+        (gap.abs() > GAP_WARNING && self.gap_j().abs() > GAP_FLOOR_J).then(|| {
             format!(
                 "the first law closes only to {gap:.1e} of the energy turnover (within {GAP_WARNING:.0e} expected): a stiff force (a valve at lock-up, the hardest current, a stop) is under-resolved at run.dt_s = {dt_s} s; halve the step and compare the results"
             )
@@ -92,6 +93,10 @@ impl EnergyBalance {
 
 /// The energy gap, relative to the turnover, above which a run is warned about.
 pub const GAP_WARNING: f64 = 1e-3;
+
+/// The energy gap below which a run is not warned about whatever the turnover, J: a millijoule
+/// (a 50 kg wheel at 6 mm/s), far above the rounding of energies of 1e3-1e4 J.
+pub const GAP_FLOOR_J: f64 = 1e-3;
 
 /// Accumulates the balance step by step, in constant memory.
 #[derive(Debug, Clone)]
