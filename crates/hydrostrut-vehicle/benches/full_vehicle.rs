@@ -5,7 +5,6 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use hydrostrut::config::StrutConfig;
 use hydrostrut_vehicle::full::config::FullConfig;
-use hydrostrut_vehicle::full::manoeuvre::steer::ManoeuvreSpec;
 use hydrostrut_vehicle::full::scenario::FullScenario;
 use hydrostrut_vehicle::road::spec::Base;
 use hydrostrut_vehicle::scenario::Course;
@@ -15,23 +14,13 @@ fn full_vehicle(c: &mut Criterion) {
     let params = strut.strut_params_from(std::path::Path::new(".")).unwrap();
     let v = FullConfig::default();
     let u = 60.0 / 3.6;
-    let scenario = FullScenario {
-        vehicle: v,
-        strut,
-        course: Course {
-            base: Base::Flat,
-            events: Vec::new(),
-            speed_m_s: u,
-            duration_s: 10.0,
-        },
-        manoeuvre: ManoeuvreSpec {
-            name: "dlc".into(),
-            ..Default::default()
-        }
-        .build(v.body.width_m, u)
-        .unwrap(),
-        track_events: Default::default(),
+    let course = Course {
+        base: Base::Flat,
+        events: Vec::new(),
+        speed_m_s: u,
+        duration_s: 10.0,
     };
+    let scenario = FullScenario::driving(v, strut, course, Default::default(), "dlc").unwrap();
     let built = scenario.build(&params).unwrap();
     // the lane change's steer and currents, replayed into the bare step
     let mut steer = Vec::new();

@@ -14,7 +14,6 @@
 
 use hydrostrut::config::StrutConfig;
 use hydrostrut_vehicle::full::config::FullConfig;
-use hydrostrut_vehicle::full::manoeuvre::steer::ManoeuvreSpec;
 use hydrostrut_vehicle::full::scenario::FullScenario;
 use hydrostrut_vehicle::road::spec::Base;
 use hydrostrut_vehicle::scenario::Course;
@@ -42,26 +41,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "full" | "dlc" => {
             let v = FullConfig::default();
             let u = 60.0 / 3.6;
-            let scenario = FullScenario {
-                vehicle: v,
-                strut: StrutConfig::full_layout(),
-                course: Course {
-                    base: Base::Flat,
-                    events: Vec::new(),
-                    speed_m_s: u,
-                    duration_s: if model == "dlc" {
-                        n as f64 * 1e-3
-                    } else {
-                        10.0
-                    },
+            let course = Course {
+                base: Base::Flat,
+                events: Vec::new(),
+                speed_m_s: u,
+                duration_s: if model == "dlc" {
+                    n as f64 * 1e-3
+                } else {
+                    10.0
                 },
-                manoeuvre: ManoeuvreSpec {
-                    name: "dlc".into(),
-                    ..Default::default()
-                }
-                .build(v.body.width_m, u)?,
-                track_events: Default::default(),
             };
+            let scenario = FullScenario::driving(
+                v,
+                StrutConfig::full_layout(),
+                course,
+                Default::default(),
+                "dlc",
+            )?;
             let built = scenario.build(&params)?;
             if model == "dlc" {
                 let s = built.run(|_| true)?;

@@ -366,7 +366,6 @@ fn the_step_steer_gives_the_single_track_gain_and_its_response_times() {
 fn the_lane_change_rolls_the_soft_setting_more_and_closes_the_first_law() {
     use hydrostrut_vehicle::control::SpringState;
     use hydrostrut_vehicle::full::config::FullConfig;
-    use hydrostrut_vehicle::full::manoeuvre::steer::ManoeuvreSpec;
     use hydrostrut_vehicle::full::scenario::FullScenario;
     use hydrostrut_vehicle::road::spec::Base;
     use hydrostrut_vehicle::scenario::Course;
@@ -379,23 +378,14 @@ fn the_lane_change_rolls_the_soft_setting_more_and_closes_the_first_law() {
             v.controller.spring_state = SpringState::Accumulator1;
             v.controller.low_current_a = 1.2;
         }
-        let u = 60.0 / 3.6;
-        let spec = ManoeuvreSpec {
-            name: "dlc".into(),
-            ..Default::default()
+        let course = Course {
+            base: Base::Flat,
+            events: Vec::new(),
+            speed_m_s: 60.0 / 3.6,
+            duration_s: 9.0,
         };
-        let scenario = FullScenario {
-            vehicle: v,
-            strut: strut.clone(),
-            course: Course {
-                base: Base::Flat,
-                events: Vec::new(),
-                speed_m_s: u,
-                duration_s: 9.0,
-            },
-            manoeuvre: spec.build(v.body.width_m, u).unwrap(),
-            track_events: Default::default(),
-        };
+        let scenario =
+            FullScenario::driving(v, strut.clone(), course, Default::default(), "dlc").unwrap();
         let built = scenario.build(&params).unwrap();
         assert!(built.warnings.iter().all(|w| !w.contains("lane change")));
         built.run(|_| true).unwrap()
@@ -449,7 +439,6 @@ fn the_lane_change_rolls_the_soft_setting_more_and_closes_the_first_law() {
 fn the_extremes_keep_the_first_law_and_agree_at_half_the_step() {
     use hydrostrut_vehicle::control::SpringState;
     use hydrostrut_vehicle::full::config::FullConfig;
-    use hydrostrut_vehicle::full::manoeuvre::steer::ManoeuvreSpec;
     use hydrostrut_vehicle::full::run::FullSummary;
     use hydrostrut_vehicle::full::scenario::FullScenario;
     use hydrostrut_vehicle::road::spec::{split_track_events, Base};
@@ -467,24 +456,14 @@ fn the_extremes_keep_the_first_law_and_agree_at_half_the_step() {
             }
             _ => {}
         }
-        let u = 60.0 / 3.6;
-        let scenario = FullScenario {
-            vehicle: v,
-            strut: strut.clone(),
-            course: Course {
-                base: Base::Flat,
-                events: Vec::new(),
-                speed_m_s: u,
-                duration_s: 4.0,
-            },
-            manoeuvre: ManoeuvreSpec {
-                name: "dlc".into(),
-                ..Default::default()
-            }
-            .build(v.body.width_m, u)
-            .unwrap(),
-            track_events: split_track_events(&[event.to_string()]).unwrap().1,
+        let course = Course {
+            base: Base::Flat,
+            events: Vec::new(),
+            speed_m_s: 60.0 / 3.6,
+            duration_s: 4.0,
         };
+        let sides = split_track_events(&[event.to_string()]).unwrap().1;
+        let scenario = FullScenario::driving(v, strut.clone(), course, sides, "dlc").unwrap();
         scenario.build(&params).unwrap().run(|_| true).unwrap()
     };
     for (setting, event) in [

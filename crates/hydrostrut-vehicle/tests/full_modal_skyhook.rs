@@ -7,7 +7,6 @@
 
 use hydrostrut_vehicle::control::{ControllerKind, SpringState};
 use hydrostrut_vehicle::full::config::FullConfig;
-use hydrostrut_vehicle::full::manoeuvre::steer::ManoeuvreSpec;
 use hydrostrut_vehicle::full::run::FullSummary;
 use hydrostrut_vehicle::full::scenario::FullScenario;
 use hydrostrut_vehicle::road::spec::{parse_event, Base};
@@ -27,26 +26,17 @@ fn run(
     let mut v = FullConfig::default();
     v.run.dt_s = dt;
     set(&mut v);
-    let spec = ManoeuvreSpec {
-        name: manoeuvre.into(),
-        ..Default::default()
+    let course = Course {
+        base: Base::parse(road).unwrap(),
+        events: events
+            .split(';')
+            .filter(|e| !e.is_empty())
+            .map(|e| parse_event(e).unwrap())
+            .collect(),
+        speed_m_s,
+        duration_s,
     };
-    let scenario = FullScenario {
-        vehicle: v,
-        strut,
-        course: Course {
-            base: Base::parse(road).unwrap(),
-            events: events
-                .split(';')
-                .filter(|e| !e.is_empty())
-                .map(|e| parse_event(e).unwrap())
-                .collect(),
-            speed_m_s,
-            duration_s,
-        },
-        manoeuvre: spec.build(v.body.width_m, speed_m_s).unwrap(),
-        track_events: Default::default(),
-    };
+    let scenario = FullScenario::driving(v, strut, course, Default::default(), manoeuvre).unwrap();
     scenario.build(&params).unwrap().run(|_| true).unwrap()
 }
 

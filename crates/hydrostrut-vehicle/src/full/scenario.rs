@@ -60,6 +60,32 @@ pub struct FullBuilt {
 }
 
 impl FullScenario {
+    /// The run of `vehicle` on `strut` over `course` (and `track_events` under one side each)
+    /// steered by the manoeuvre `name` (one of [`MANOEUVRES`]) with its default options, built
+    /// for the vehicle's width and the course's speed.
+    ///
+    /// [`MANOEUVRES`]: crate::full::manoeuvre::steer::MANOEUVRES
+    pub fn driving(
+        vehicle: FullConfig,
+        strut: StrutConfig,
+        course: Course,
+        track_events: [Vec<Event>; 2],
+        name: &str,
+    ) -> Result<Self, VehicleError> {
+        let manoeuvre = crate::full::manoeuvre::steer::ManoeuvreSpec {
+            name: name.to_string(),
+            ..Default::default()
+        }
+        .build(vehicle.body.width_m, course.speed_m_s)?;
+        Ok(Self {
+            vehicle,
+            strut,
+            course,
+            manoeuvre,
+            track_events,
+        })
+    }
+
     /// The run on the strut of `params` at every corner: validated, levelled, its tracks built.
     pub fn build(&self, params: &StrutParams) -> Result<FullBuilt, VehicleError> {
         let v = &self.vehicle;

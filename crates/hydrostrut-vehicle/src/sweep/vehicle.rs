@@ -6,7 +6,7 @@ use super::spec::ModelKind;
 use crate::config::VehicleConfig;
 use crate::control::ControllerKind;
 use crate::full::config::FullConfig;
-use crate::full::manoeuvre::steer::{ManoeuvreSpec, MANOEUVRES};
+use crate::full::manoeuvre::steer::MANOEUVRES;
 use crate::full::run::FullSummary;
 use crate::full::scenario::FullScenario;
 use crate::road::Event;
@@ -108,20 +108,14 @@ impl FullRun<'_> {
             .strut
             .strut_params(self.data)
             .map_err(|e| e.to_string())?;
-        let spec = ManoeuvreSpec {
-            name: self.manoeuvre.to_string(),
-            ..Default::default()
-        };
-        let manoeuvre = spec
-            .build(self.vehicle.body.width_m, self.course.speed_m_s)
-            .map_err(|e| e.to_string())?;
-        let built = FullScenario {
-            vehicle: self.vehicle,
-            strut: self.strut,
-            course: self.course,
-            manoeuvre,
-            track_events: self.track_events,
-        }
+        let built = FullScenario::driving(
+            self.vehicle,
+            self.strut,
+            self.course,
+            self.track_events,
+            self.manoeuvre,
+        )
+        .map_err(|e| e.to_string())?
         .build(&params)
         .map_err(|e| e.to_string())?;
         let mut charge = [f64::NAN; 2];
