@@ -11,7 +11,7 @@ use hydrostrut::config::{Layout, StrutConfig};
 use hydrostrut::input::InputSeries;
 use hydrostrut::io::InputStream;
 use hydrostrut::simulate::simulate_samples;
-use hydrostrut::strut::{output_columns, StepOutput, Strut, StrutInput};
+use hydrostrut::strut::{output_columns, output_indices, StepOutput, Strut, StrutInput};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -117,12 +117,13 @@ fn write_rows<I>(
 where
     I: Iterator<Item = Result<(f64, StrutInput)>>,
 {
-    let n_columns = output_columns(strut.accumulators()).len();
-    let mut row = Row::new(n_columns);
+    let index = output_indices(strut.accumulators());
+    let mut row = Row::new(index.len());
     simulate_samples(strut, samples, |o: &StepOutput| -> Result<()> {
         row.clear();
-        for v in &o.values()[..n_columns] {
-            row.push(*v);
+        let values = o.values();
+        for k in index {
+            row.push(values[*k]);
         }
         out.write_all(row.line())?;
         each(o);

@@ -45,6 +45,29 @@ fn triangle_then_simulate_writes_every_column() {
     }
     assert_eq!(text.lines().count(), 402); // header + 0.4 s at 1 ms + 1
     assert!(d.path().join("f.svg").exists() && d.path().join("f_vs_displacement.svg").exists());
+    // the single layout's oil account is written too (chosen by branch, not by position), and
+    // it balances: displaced = received + stored + cavity
+    let names: Vec<&str> = header.split(',').collect();
+    assert!(!names.contains(&"p_gas_2_pa") && !names.contains(&"oil_received_2_m3"));
+    let col = |n: &str| names.iter().position(|h| *h == n).unwrap();
+    let (dis, rec, sto, cav) = (
+        col("oil_displaced_m3"),
+        col("oil_received_1_m3"),
+        col("oil_stored_m3"),
+        col("cavity_m3"),
+    );
+    let mut largest: f64 = 0.0;
+    for line in text.lines().skip(1) {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        largest = largest.max(v[dis].abs());
+        let gap = v[dis] - v[rec] - v[sto] - v[cav];
+        assert!(
+            gap.abs() <= 1e-9 * v[dis].abs().max(1e-9),
+            "oil gap {gap:e} at t = {} s",
+            v[0]
+        );
+    }
+    assert!(largest > 1e-5, "the piston displaced {largest:e} m3 of oil");
 }
 
 #[test]

@@ -101,13 +101,10 @@ pub fn variables(cfg: &StrutConfig) -> Vec<Variable> {
             max: None,
         });
     }
-    let n = if cfg.accumulator_2.is_some() {
-        OUTPUT_COLUMNS.len()
-    } else {
-        hydrostrut::strut::SINGLE_COLUMNS
-    };
-    for (k, (name, unit, desc)) in OUTPUT_COLUMNS.iter().enumerate().take(n) {
-        if NOT_OUTPUTS.contains(name) {
+    let n = if cfg.accumulator_2.is_some() { 2 } else { 1 };
+    for &k in hydrostrut::strut::output_indices(n) {
+        let (name, unit, desc) = OUTPUT_COLUMNS[k];
+        if NOT_OUTPUTS.contains(&name) {
             continue;
         }
         out.push(Variable {

@@ -5,7 +5,7 @@
 use hydrostrut::error::{ConfigError, DataError, StepError};
 use hydrostrut::input::{FilterError, InputSeries, VelocityFilter};
 use hydrostrut::simulate::simulate_collect;
-use hydrostrut::strut::{output_columns, StepOutput, Strut};
+use hydrostrut::strut::{output_columns, output_indices, StepOutput, Strut};
 
 /// Outputs a recording may hold for comparison (the model's column names).
 pub const COMPARED: [&str; 6] = [
@@ -159,6 +159,7 @@ pub fn compare(
     let mut metrics = Vec::new();
     for name in COMPARED {
         if let (Some(col), Some(k)) = (table.column(name), names.iter().position(|c| *c == name)) {
+            let k = output_indices(strut.accumulators())[k];
             let m: Vec<f64> = model.iter().map(|o| o.values()[k]).collect();
             metrics.push(metric(name, col, &m));
             measured.push((name.to_string(), col.to_vec()));

@@ -7,7 +7,9 @@ use hydrostrut::config::{Layout, StrutConfig};
 use hydrostrut::gas::{Nitrogen, Volume};
 use hydrostrut::input::InputSeries;
 use hydrostrut::simulate::simulate_collect;
-use hydrostrut::strut::{output_columns, StepOutput, StrutInput, StrutModel, StrutState};
+use hydrostrut::strut::{
+    output_columns, output_indices, StepOutput, StrutInput, StrutModel, StrutState,
+};
 use numpy::{AllowTypeChange, IntoPyArray, PyArrayLike1};
 use pyo3::create_exception;
 use pyo3::exceptions::PyException;
@@ -309,8 +311,9 @@ struct Strut {
 
 fn out_dict<'py>(py: Python<'py>, n: usize, o: &StepOutput) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    for ((name, _, _), v) in output_columns(n).iter().zip(o.values()) {
-        d.set_item(*name, v)?;
+    let values = o.values();
+    for ((name, _, _), k) in output_columns(n).iter().zip(output_indices(n)) {
+        d.set_item(*name, values[*k])?;
     }
     Ok(d)
 }
@@ -444,8 +447,9 @@ impl Strut {
             .map_err(err)?;
         let cols = output_columns(strut.accumulators());
         let d = PyDict::new(py);
-        for (c, (name, _, _)) in cols.iter().enumerate() {
-            let col: Vec<f64> = rows.iter().map(|o| o.values()[c]).collect();
+        let index = output_indices(strut.accumulators());
+        for ((name, _, _), k) in cols.iter().zip(index) {
+            let col: Vec<f64> = rows.iter().map(|o| o.values()[*k]).collect();
             d.set_item(*name, col.into_pyarray(py))?;
         }
         Ok(d)

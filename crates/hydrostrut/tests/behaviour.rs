@@ -12,7 +12,7 @@ mod harness;
 use hydrostrut::config::{Layout, StrutConfig};
 use hydrostrut::input::InputSeries;
 use hydrostrut::simulate::simulate_collect;
-use hydrostrut::strut::{output_columns, SplitMethod};
+use hydrostrut::strut::{output_columns, output_indices, SplitMethod};
 
 const RELATIVE: f64 = 1e-12;
 
@@ -31,10 +31,11 @@ fn check(scenario: &str, layout: Layout, method: SplitMethod) {
     let reference = harness::reference(&format!("behaviour/{scenario}_output.csv"), &names);
     let rows = simulate_collect(&strut, &series).unwrap();
     assert_eq!(rows.len(), reference.len(), "{scenario}: number of rows");
+    let index = output_indices(strut.accumulators());
     for (c, name) in names.iter().enumerate() {
         let want = reference.column(name).unwrap();
         for (k, row) in rows.iter().enumerate() {
-            let (got, want) = (row.values()[c], want[k]);
+            let (got, want) = (row.values()[index[c]], want[k]);
             assert!(
                 (got - want).abs() <= RELATIVE * want.abs(),
                 "{scenario}: row {k} (t = {} s), {name}: {got:e} against the reference {want:e}",

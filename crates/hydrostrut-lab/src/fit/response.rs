@@ -17,7 +17,7 @@ use hydrostrut::config::{StrutConfig, StrutData};
 use hydrostrut::input::InputSeries;
 use hydrostrut::simulate::simulate_collect;
 use hydrostrut::solve::{fminbnd, FminbndOptions};
-use hydrostrut::strut::output_columns;
+use hydrostrut::strut::{output_columns, output_indices};
 
 /// One recorded current step and its fit.
 #[derive(Debug, Clone, PartialEq)]
@@ -82,7 +82,11 @@ pub fn fit_response(
         .iter()
         .map(|c| c.0)
         .collect();
-    let Some(index) = names.iter().position(|n| *n == column) else {
+    let Some(index) = names
+        .iter()
+        .position(|n| *n == column)
+        .map(|k| output_indices(strut.accumulators())[k])
+    else {
         return Err(FitError::Refused(format!(
             "--column {column}: not an output of the model (one of {})",
             names.join(", ")

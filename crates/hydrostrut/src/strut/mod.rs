@@ -30,7 +30,9 @@ pub use crate::input::StrutInput;
 pub use branch::BranchState;
 pub use dual::{DualState, DualStrut};
 pub use flow_split::{SplitKeys, SplitMethod, SplitParams};
-pub use output::{output_columns, StepOutput, OUTPUT_COLUMNS, SINGLE_COLUMNS};
+pub use output::{
+    output_columns, output_indices, StepOutput, OUTPUT_BRANCH, OUTPUT_COLUMNS, SINGLE_COLUMNS,
+};
 pub use params::{BranchParams, CylinderKeys, CylinderParams, OilKeys, OilParams, StrutParams};
 pub use single::{SingleState, SingleStrut};
 pub use velocity_force::VelocityForce;
