@@ -561,6 +561,40 @@ fn the_full_vehicle_drives_the_manoeuvres_and_refuses_bad_steering() {
         .map(|i| i["role"].as_str().unwrap())
         .collect();
     assert!(roles.contains(&"steering-wheel angle"), "{roles:?}");
+    // a driven run follows a target speed, and the speed file is part of its identity
+    d.write("speed.csv", "time_s,speed_m_s\n0,15\n1,15\n2.5,10\n");
+    d.ok(&base(
+        "driven",
+        &[
+            "--speed-file",
+            "speed.csv",
+            "--speed-kmh",
+            "54",
+            "--duration",
+            "3",
+            "--plots",
+            "none",
+        ],
+    ));
+    let history = d.read("driven/history.csv");
+    let header: Vec<&str> = history.lines().next().unwrap().split(',').collect();
+    let col = header.iter().position(|c| *c == "speed_m_s").unwrap();
+    let last: f64 = history
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .nth(col)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!((last - 10.0).abs() < 0.3, "the speed at the end {last} m/s");
+    let dm = metrics(&d, "driven");
+    assert!(dm["provenance"]["inputs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|i| i["role"] == "target speed"));
     // a .tir file replaces the Magic Formula coefficients and says what it leaves out
     let tir = "[UNITS]\nLENGTH = 'meter'\nFORCE = 'newton'\nANGLE = 'radian'\n[MODEL]\nFITTYP = 61\n[LATERAL_COEFFICIENTS]\nPKY1 = -20\nPKY2 = 2.2\nPDY1 = 0.95\nPKY3 = 0.3\n";
     d.write("t.tir", tir);
@@ -586,6 +620,7 @@ fn the_full_vehicle_drives_the_manoeuvres_and_refuses_bad_steering() {
         "time_s,steering_wheel_rad\n0,0\n1,0.1\n0.5,0.2\n",
     );
     d.write("bad.tir", tir.replace("'meter'", "'inch'"));
+    d.write("reverse.csv", "time_s,speed_m_s\n0,10\n1,-5\n");
     refused_by_the_full_vehicle(
         &d,
         &[
@@ -608,6 +643,13 @@ fn the_full_vehicle_drives_the_manoeuvres_and_refuses_bad_steering() {
                 "steer_rate_deg_s",
             ),
             (vec!["--tir", "bad.tir"], "bad.tir, line 2"),
+            (vec!["--speed-file", "back.csv"], "speed_m_s"),
+            (vec!["--speed-file", "missing.csv"], "missing.csv"),
+            (vec!["--speed-file", "reverse.csv"], "reverse.csv"),
+            (
+                vec!["--set", "drive.front_brake_share=1.5"],
+                "drive.front_brake_share",
+            ),
             (vec!["--tir", "missing.tir"], "missing.tir"),
             (
                 vec!["--set", "driver.preview_time_s=0"],

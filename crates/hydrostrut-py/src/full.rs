@@ -71,9 +71,9 @@ fn full_vehicle_modes<'py>(
 
 /// `full_vehicle_run(vehicle=None, strut=None, *, road="iso:C", events=(), speed_kmh=50,
 /// duration_s=20, controller=None, manoeuvre="none", steer_deg=None, steer_rate_deg_s=None,
-/// steer=None, tir=None)` -> `(history, metrics)`.
+/// steer=None, tir=None, driven=False, speed=None)` -> `(history, metrics)`.
 #[pyfunction]
-#[pyo3(signature = (vehicle = None, strut = None, *, road = "iso:C", events = Vec::new(), speed_kmh = 50.0, duration_s = 20.0, controller = None, manoeuvre = "none", steer_deg = None, steer_rate_deg_s = None, steer = None, tir = None))]
+#[pyo3(signature = (vehicle = None, strut = None, *, road = "iso:C", events = Vec::new(), speed_kmh = 50.0, duration_s = 20.0, controller = None, manoeuvre = "none", steer_deg = None, steer_rate_deg_s = None, steer = None, tir = None, driven = false, speed = None))]
 #[allow(clippy::too_many_arguments)]
 fn full_vehicle_run<'py>(
     py: Python<'py>,
@@ -89,7 +89,24 @@ fn full_vehicle_run<'py>(
     steer_rate_deg_s: Option<f64>,
     steer: Option<(Vec<f64>, Vec<f64>)>,
     tir: Option<std::path::PathBuf>,
+    driven: bool,
+    speed: Option<(Vec<f64>, Vec<f64>)>,
 ) -> PyResult<(Bound<'py, PyDict>, Py<PyAny>)> {
+    use hydrostrut_vehicle::full::longitudinal::SpeedPlan;
+    let speed = match speed {
+        Some((t, u)) => {
+            if t.len() != u.len() {
+                return Err(err(format!(
+                    "speed: {} times and {} speeds",
+                    t.len(),
+                    u.len()
+                )));
+            }
+            Some(SpeedPlan::new(t.into_iter().zip(u).collect(), "speed").map_err(err)?)
+        }
+        None if driven => Some(SpeedPlan::constant(speed_kmh / 3.6).map_err(err)?),
+        None => None,
+    };
     let mut v = full_config(vehicle, controller)?;
     if let Some(path) = &tir {
         let (t, _) = hydrostrut_vehicle::magic_formula::read_tir(path).map_err(err)?;
@@ -134,6 +151,7 @@ fn full_vehicle_run<'py>(
         },
         manoeuvre,
         track_events,
+        speed,
     };
     let built = scenario.build(&params).map_err(err)?;
     warn_all(py, built.warnings.clone())?;

@@ -41,7 +41,10 @@ fn full_vehicle(c: &mut Criterion) {
                 (s, n) = (s0, 0);
             }
             n += 1;
-            black_box(car.step(&mut s, [(0.0, 0.0); 4], open, steer[n]).unwrap())
+            black_box(
+                car.step(&mut s, [(0.0, 0.0); 4], open, steer[n], None)
+                    .unwrap(),
+            )
         })
     });
     let mut group = c.benchmark_group("full_vehicle");

@@ -71,7 +71,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             for k in 0..n {
                 let t = k as f64 * car.dt_s;
                 let steer = 0.05 * (std::f64::consts::PI * t).sin();
-                sum += car.step(&mut s, [(0.0, 0.0); 4], open, steer)?.q[0][2];
+                sum += car.step(&mut s, [(0.0, 0.0); 4], open, steer, None)?.q[0][2];
             }
         }
         _ => return Err(format!("{model}: quarter, full or dlc").into()),

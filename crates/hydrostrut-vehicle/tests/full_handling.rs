@@ -52,6 +52,7 @@ fn data(tyre_stiffness: f64) -> FullData {
             cornering_stiffness_n_rad: C_TYRE,
             relaxation_length_m: 0.4,
         },
+        drive: Default::default(),
     }
 }
 
@@ -65,7 +66,7 @@ fn steady(d: FullData, u: f64, steer: f64, dt: f64) -> FullOutput {
         let t = (i as f64 + 0.5) * dt;
         let delta = steer * t.min(1.0);
         o = car
-            .step(&mut s, [(0.0, 0.0); 4], [[0.0; 2]; 4], delta)
+            .step(&mut s, [(0.0, 0.0); 4], [[0.0; 2]; 4], delta, None)
             .unwrap();
     }
     o
@@ -219,8 +220,8 @@ fn step_steer(dt: f64, steer: f64) -> (hydrostrut_vehicle::energy::EnergyBalance
     let (mut roll, mut ay, mut lift) = (0.0f64, 0.0f64, f64::INFINITY);
     let summary = hydrostrut_vehicle::full::run::run(
         &car,
-        |_| [(0.0, 0.0); 4],
-        |o: &FullOutput| if o.time_s >= 0.5 { steer } else { 0.0 },
+        |_, _, _| [(0.0, 0.0); 4],
+        |o: &FullOutput| (if o.time_s >= 0.5 { steer } else { 0.0 }, None),
         cfg.controller,
         cfg.signal(),
         opt,
@@ -290,7 +291,7 @@ fn the_steer_ramp_measures_the_understeer_and_roll_gradients() {
     while o.lateral_acceleration_m_s2 < 0.32 * g {
         let delta = steer.next(&o, dt);
         o = car
-            .step(&mut s, [(0.0, 0.0); 4], [[0.0; 2]; 4], delta)
+            .step(&mut s, [(0.0, 0.0); 4], [[0.0; 2]; 4], delta, None)
             .unwrap();
         ramp.push(&o, delta, steer.steering_wheel_rad(), g);
         assert!(o.time_s < 60.0, "the ramp never reached 0.3 g");
@@ -341,7 +342,7 @@ fn the_step_steer_gives_the_single_track_gain_and_its_response_times() {
     while o.time_s < end - 1e-9 {
         let delta = steer.next(&o, dt);
         o = car
-            .step(&mut s, [(0.0, 0.0); 4], [[0.0; 2]; 4], delta)
+            .step(&mut s, [(0.0, 0.0); 4], [[0.0; 2]; 4], delta, None)
             .unwrap();
         acc.push(&o, steer.steering_wheel_rad());
     }

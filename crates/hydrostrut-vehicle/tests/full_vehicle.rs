@@ -53,6 +53,7 @@ fn data() -> FullData {
             cornering_stiffness_n_rad: 0.0,
             relaxation_length_m: 0.0,
         },
+        drive: Default::default(),
     }
 }
 
@@ -180,7 +181,7 @@ fn free_response(d: &FullData, q0: [f64; 7], i: usize, seconds: f64, dt: f64) ->
     let mut out = Vec::new();
     let steps = (seconds / dt) as usize;
     for _ in 0..steps {
-        let o: FullOutput = car.step(&mut s, flat, [[0.0; 2]; 4], 0.0).unwrap();
+        let o: FullOutput = car.step(&mut s, flat, [[0.0; 2]; 4], 0.0, None).unwrap();
         out.push(o.q[0][i]);
     }
     out
@@ -291,7 +292,7 @@ fn each_corner_of_a_symmetric_decoupled_body_is_the_quarter_car() {
     let steps = (seconds / dt) as usize;
     for n in 0..steps {
         let t1 = (n + 1) as f64 * dt;
-        let o = full.step(&mut fs, under(t1), [i; 4], 0.0).unwrap();
+        let o = full.step(&mut fs, under(t1), [i; 4], 0.0, None).unwrap();
         let p = car.step(&mut qs, road.at(t1), i).unwrap();
         zf.push(o.body_point_m(&d, 0));
         zq.push(p.body[0]);
@@ -365,7 +366,7 @@ fn rough_run(dt: f64) -> (hydrostrut_vehicle::energy::EnergyBalance, [f64; 4], f
     let mut roll_max = 0.0f64;
     for n in 0..steps {
         let o = full
-            .step(&mut s, under((n + 1) as f64 * dt), i, 0.0)
+            .step(&mut s, under((n + 1) as f64 * dt), i, 0.0, None)
             .unwrap();
         account.push(&o);
         roll_max = roll_max.max(o.q[0][2].abs());
@@ -435,8 +436,8 @@ fn a_full_run_under_skyhook_gives_each_corner_the_quarter_cars_metrics_when_deco
     };
     let f = hydrostrut_vehicle::full::run::run(
         &full,
-        under,
-        |_: &FullOutput| 0.0,
+        |t, _, _| under(t),
+        |_: &FullOutput| (0.0, None),
         control,
         hydrostrut_vehicle::full::config::FullConfig::default().signal(),
         opt,

@@ -90,6 +90,7 @@ fn a_row_is_the_full_vehicles_own_run_of_the_same_settings() {
         },
         manoeuvre: spec.build(v.body.width_m, u).unwrap(),
         track_events: sides,
+        speed: None,
     }
     .build(&params)
     .unwrap()

@@ -15,6 +15,7 @@ use hydrostrut::strut::StrutParams;
 use hydrostrut_vehicle::control::ControllerKind;
 use hydrostrut_vehicle::full::config::{self as fconfig, is_full_section, FullConfig};
 use hydrostrut_vehicle::full::history::{column_count, column_names, values_into};
+use hydrostrut_vehicle::full::longitudinal::{SpeedPlan, SPEED_MAX_M_S};
 use hydrostrut_vehicle::full::manoeuvre::steer::ManoeuvreSpec;
 use hydrostrut_vehicle::full::manoeuvre::Manoeuvre;
 use hydrostrut_vehicle::full::modes::{strut_modes, Mode};
@@ -199,6 +200,33 @@ fn manoeuvre(a: &RunArgs, v: &FullConfig, inputs: &mut Vec<Input>) -> Result<Man
     Ok(spec.build(v.body.width_m, a.speed_kmh / 3.6)?)
 }
 
+/// A driven run's target speed: `--speed-file`'s rows, or `--speed-kmh` held by the driver
+/// (`--driven`); `None` holds the speed exactly.
+fn speed_plan(a: &RunArgs, inputs: &mut Vec<Input>) -> Result<Option<SpeedPlan>> {
+    let Some(path) = &a.speed_file else {
+        return Ok(if a.driven {
+            Some(SpeedPlan::constant(a.speed_kmh / 3.6)?)
+        } else {
+            None
+        });
+    };
+    let bytes = std::fs::read(path).with_context(|| format!("{}: cannot read", path.display()))?;
+    let name = path.display().to_string();
+    let t = hydrostrut::table::Table::read(&bytes[..], &name, &["time_s", "speed_m_s"], &[])?;
+    t.require_rows(1)?;
+    t.require_increasing("time_s")?;
+    t.require_range("speed_m_s", 0.0, SPEED_MAX_M_S, "m/s")?;
+    inputs.push(input_read("target speed", path, &bytes));
+    let (ts, u) = (
+        t.column("time_s").unwrap_or_default(),
+        t.column("speed_m_s").unwrap_or_default(),
+    );
+    Ok(Some(SpeedPlan::new(
+        ts.iter().copied().zip(u.iter().copied()).collect(),
+        &name,
+    )?))
+}
+
 /// `hydrostrut vehicle run --model full`.
 pub fn run(a: RunArgs) -> Result<()> {
     let s = &a.setup;
@@ -240,6 +268,7 @@ pub fn run(a: RunArgs) -> Result<()> {
         },
         manoeuvre,
         track_events,
+        speed: speed_plan(&a, &mut inputs)?,
     };
     let built = scenario.build(&p.params)?;
     for w in &built.warnings {

@@ -70,6 +70,15 @@ pub struct RunArgs {
     /// time_s and steering_wheel_rad.
     #[arg(long)]
     pub(crate) steer_file: Option<PathBuf>,
+    /// Drive the full vehicle: its forward speed follows from the tyres' longitudinal forces,
+    /// which the driver asks for to hold --speed-kmh (or the target of --speed-file); without
+    /// it the speed is held exactly.
+    #[arg(long)]
+    pub(crate) driven: bool,
+    /// Target speed against time of a driven run (implies --driven): CSV with columns time_s
+    /// and speed_m_s; the vehicle starts at the first row's speed.
+    #[arg(long)]
+    pub(crate) speed_file: Option<PathBuf>,
     /// The tyres' Magic Formula coefficients from a TNO .tir property file (replaces
     /// [magic_formula]).
     #[arg(long)]
@@ -101,6 +110,11 @@ pub fn run(a: RunArgs) -> Result<()> {
     if a.manoeuvre != "none" || a.steer_file.is_some() || a.tir.is_some() {
         anyhow::bail!(
             "--manoeuvre, --steer-file and --tir steer the full vehicle: add --model full (the quarter car has no lateral motion)"
+        );
+    }
+    if a.driven || a.speed_file.is_some() {
+        anyhow::bail!(
+            "--driven and --speed-file drive the full vehicle: add --model full (the quarter car's speed is the road's)"
         );
     }
     let mut p = a.setup.prepare()?;

@@ -4,6 +4,7 @@
 //! config --model full`). The struts stand on the axles (motion ratio 1).
 
 use super::kinematics::FullData;
+use super::longitudinal::DriveParams;
 use super::params::{AxleParams, BodyParams, SteeringParams, SwitchParams};
 use super::side_tyre::SideTyre;
 use crate::config::{render_sections, CONTROLLER, RUN, STROKE, TYRE};
@@ -28,6 +29,8 @@ pub const STEERING: &str = "steering";
 pub const SWITCH: &str = "switch";
 /// Section of the preview driver.
 pub const DRIVER: &str = "driver";
+/// Section of the drive and brakes of a driven run.
+pub const DRIVE: &str = "drive";
 /// Section of the tyres' Magic Formula coefficients.
 pub const MAGIC_FORMULA: &str = "magic_formula";
 
@@ -52,6 +55,9 @@ pub struct FullConfig {
     /// The path-following driver (the lane change).
     #[serde(default)]
     pub driver: DriverParams,
+    /// The drive and brakes, and the driver's speed loop, of a driven run.
+    #[serde(default)]
+    pub drive: DriveParams,
     /// Ride height and stops of every strut.
     pub stroke: StrokeParams,
     /// Every corner's controller.
@@ -64,7 +70,7 @@ pub struct FullConfig {
 }
 
 /// The sections in file order with their parameters.
-pub fn sections() -> [(&'static str, &'static [ParamSpec]); 11] {
+pub fn sections() -> [(&'static str, &'static [ParamSpec]); 12] {
     [
         (BODY, BodyParams::SPECS),
         (FRONT_AXLE, AxleParams::SPECS),
@@ -73,6 +79,7 @@ pub fn sections() -> [(&'static str, &'static [ParamSpec]); 11] {
         (MAGIC_FORMULA, MfParams::SPECS),
         (STEERING, SteeringParams::SPECS),
         (DRIVER, DriverParams::SPECS),
+        (DRIVE, DriveParams::SPECS),
         (STROKE, StrokeParams::SPECS),
         (CONTROLLER, ControlParams::SPECS),
         (SWITCH, SwitchParams::SPECS),
@@ -99,6 +106,7 @@ impl FullConfig {
             stroke: self.stroke,
             motion_ratio: 1.0,
             side_tyre: SideTyre::MagicFormula(self.magic_formula),
+            drive: self.drive,
         }
     }
 
@@ -112,6 +120,7 @@ impl FullConfig {
         self.magic_formula.validate(MAGIC_FORMULA)?;
         self.steering.validate(STEERING)?;
         self.driver.validate(DRIVER)?;
+        self.drive.validate(DRIVE)?;
         self.stroke.validate(STROKE)?;
         self.controller.validate(CONTROLLER)?;
         self.switch.validate(SWITCH)?;
@@ -136,6 +145,7 @@ impl FullConfig {
             MAGIC_FORMULA => self.magic_formula.get_f64(key),
             STEERING => self.steering.get_f64(key),
             DRIVER => self.driver.get_f64(key),
+            DRIVE => self.drive.get_f64(key),
             STROKE => self.stroke.get_f64(key),
             CONTROLLER => self.controller.get_f64(key),
             SWITCH => self.switch.get_f64(key),
@@ -154,6 +164,7 @@ impl FullConfig {
             MAGIC_FORMULA => self.magic_formula.set_f64(key, value),
             STEERING => self.steering.set_f64(key, value),
             DRIVER => self.driver.set_f64(key, value),
+            DRIVE => self.drive.set_f64(key, value),
             STROKE => self.stroke.set_f64(key, value),
             CONTROLLER => self.controller.set_f64(key, value),
             SWITCH => self.switch.set_f64(key, value),

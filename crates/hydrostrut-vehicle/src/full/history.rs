@@ -97,6 +97,18 @@ pub const BODY_COLUMNS: &[BodyColumn] = &[
         "front road wheels' steer over the step, left positive",
         |o| o.lateral.steer_rad,
     ),
+    (
+        "speed_m_s",
+        "m/s",
+        "forward speed (held, or driven by the tyres' longitudinal forces)",
+        |o| o.lateral.u_m_s,
+    ),
+    (
+        "longitudinal_acceleration_m_s2",
+        "m/s2",
+        "longitudinal acceleration of the centre of gravity in the body's axes, u' - v r, forward positive",
+        |o| o.lateral.ud_m_s2 - o.lateral.v_m_s * o.lateral.r_rad_s,
+    ),
 ];
 
 /// One corner's column: name suffix, unit, meaning, and its value.
@@ -142,6 +154,12 @@ pub const CORNER_COLUMNS: &[CornerColumn] = &[
         "N",
         "tyre side force across the wheel (ISO-W: left positive)",
         |c| c.side_force_n,
+    ),
+    (
+        "longitudinal_force_n",
+        "N",
+        "tyre longitudinal force along the wheel, driving positive (0 while the speed is held)",
+        |c| c.longitudinal_force_n,
     ),
     (
         "slip_angle_rad",

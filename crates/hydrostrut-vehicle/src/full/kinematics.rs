@@ -36,6 +36,8 @@ pub struct FullData {
     pub motion_ratio: f64,
     /// The tyres' side force law.
     pub side_tyre: SideTyre,
+    /// The drive and brakes of a driven run.
+    pub drive: super::longitudinal::DriveParams,
 }
 
 impl FullData {

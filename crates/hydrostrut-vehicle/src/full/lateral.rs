@@ -1,5 +1,6 @@
 //! The full vehicle's lateral and yaw motion, in the body's (non-rolling) frame moving forward
-//! at the held speed `u` with lateral velocity `v` and yaw rate `r` (ISO 8855 axes; the axles
+//! at the speed `u` (held, or driven: [`super::longitudinal`]) with lateral velocity `v` and
+//! yaw rate `r` (ISO 8855 axes; the axles
 //! yaw with the body, locked by their radius arms, and move sideways against it by `eta_i`
 //! only as far as their lateral links give):
 //!
@@ -15,8 +16,9 @@
 //! ```
 //!
 //! The tyre's side force `F_y,j` acts across its wheel: on the vehicle `F_y cos delta` sideways
-//! and `F_x,j = -F_y sin delta` backwards (the drive holding the speed takes the latter; its
-//! yaw moment acts). The roll centre is where the links act (`h_rc`), and `h'` is the centre of
+//! and `-F_y sin delta` backwards (a held speed's drive takes the latter; its yaw moment acts);
+//! a driven or braked wheel's longitudinal force `F_x,j` adds `F_x sin delta` sideways, `F_x
+//! cos delta` forwards and its yaw moment. The roll centre is where the links act (`h_rc`), and `h'` is the centre of
 //! gravity's height above the roll axis (the line through the two roll centres) where the
 //! centre of gravity is: the weight's moment `m_s g h' phi` about that axis turns the body
 //! further as it rolls (Gillespie 1992, ch. 8; Milliken & Milliken 1995, ch. 18). The side
@@ -54,6 +56,12 @@ pub struct Lateral {
     pub heading_rad: f64,
     /// Position of the centre of gravity on the ground, `X` forward and `Y` left at the start, m.
     pub position_m: [f64; 2],
+    /// Forward speed `u` at the step's end, m/s (the held speed, or the driven one).
+    pub u_m_s: f64,
+    /// Its rate `u'`, m/s2 (0 while held).
+    pub ud_m_s2: f64,
+    /// Distance travelled, m.
+    pub distance_m: f64,
 }
 
 /// What the lateral forces give the vertical coordinates and the lateral accelerations.
@@ -77,6 +85,10 @@ pub struct LateralForces {
     pub axle_side_n: [f64; 2],
     /// Yaw moment of the tyres' backward components, N m.
     pub yaw_n_m: f64,
+    /// The tyres' longitudinal forces along the wheels (driven or braked), N.
+    pub fx_n: [f64; 4],
+    /// The tyres' forward force on the vehicle `F_X` (vehicle axes), N.
+    pub long_n: f64,
 }
 
 impl FullData {
@@ -96,8 +108,9 @@ impl FullData {
     }
 
     /// The lateral forces at the vertical coordinates `q` and rates `qd`, the lateral state
-    /// `lat` (with its rates those of the drift), the held speed `u_m_s`, the steer
-    /// `steer_rad` and the tyres' loads `fz_n` over step `dt_s`.
+    /// `lat` (with its rates those of the drift), the speed `u_m_s`, the steer `steer_rad`,
+    /// the tyres' loads `fz_n` and, for a driven run, the longitudinal forces `fx_demand_n`
+    /// asked of each wheel (combined slip) over step `dt_s`.
     #[allow(clippy::too_many_arguments)]
     pub fn lateral_forces(
         &self,
@@ -107,6 +120,7 @@ impl FullData {
         u_m_s: f64,
         steer_rad: f64,
         fz_n: &[f64; 4],
+        fx_demand_n: Option<&[f64; 4]>,
         dt_s: f64,
     ) -> LateralForces {
         let mut out = LateralForces::default();
@@ -142,10 +156,15 @@ impl FullData {
                     alpha
                 };
                 out.alpha_rad[k] = lagged;
-                let fy = self.side_tyre.force_n(lagged, fz_n[k]);
+                let (fx, fy) = match fx_demand_n {
+                    Some(d) => self.side_tyre.deliver(d[k], lagged, fz_n[k]),
+                    None => (0.0, self.side_tyre.force_n(lagged, fz_n[k])),
+                };
                 out.fy_n[k] = fy;
-                out.axle_side_n[i] += fy * c;
-                out.yaw_n_m += self.wheel_y_m(k) * fy * s;
+                out.fx_n[k] = fx;
+                out.axle_side_n[i] += fy * c + fx * s;
+                out.yaw_n_m += self.wheel_y_m(k) * fy * s - self.wheel_y_m(k) * fx * c;
+                out.long_n += fx * c - fy * s;
             }
             out.axle_roll_n_m[i] += ax.wheel_centre_height_m * out.axle_side_n[i];
         }
@@ -193,32 +212,36 @@ impl FullData {
     }
 
     /// The external lateral loads of a step (the tyres' side forces, their yaw moment, the
-    /// yaw rate the frame's turning was taken at) for the work account.
-    pub fn side_loads(&self, f: &LateralForces, r_rad_s: f64) -> SideLoads {
+    /// yaw rate and speed the frame's turning was taken at, the longitudinal forces' pitch
+    /// moment `pitch_n_m` on the body) for the work account.
+    pub fn side_loads(
+        &self,
+        f: &LateralForces,
+        r_rad_s: f64,
+        u_m_s: f64,
+        pitch_n_m: f64,
+    ) -> SideLoads {
         SideLoads {
             axle_side_n: f.axle_side_n,
             yaw_n_m: f.yaw_n_m,
             r_rad_s,
+            u_m_s,
+            pitch_n_m,
         }
     }
 
-    /// The work over a step of the tyres' side forces and of the drive holding the speed
-    /// (the frame's turning, `-m u r`), J: the trapezoid of the loads `a` (step start) and `b`
-    /// (step end) over the step's displacements, velocity Verlet's own work, so that the
-    /// discrete energy balances it exactly. `w` holds the step's drift velocities: lateral
-    /// `v`, yaw `r`, each axle's `eta'` and roll rate.
-    pub fn side_work_j(
-        &self,
-        a: &SideLoads,
-        b: &SideLoads,
-        w: [f64; 6],
-        dt_s: f64,
-        u_m_s: f64,
-    ) -> f64 {
-        let [wv, wr, we0, we1, wp0, wp1] = w;
+    /// The work over a step of the tyres' side forces, of the drive holding the speed (the
+    /// frame's turning, `-m u r`) and of the longitudinal forces' pitch moment, J: the
+    /// trapezoid of the loads `a` (step start) and `b` (step end) over the step's
+    /// displacements, velocity Verlet's own work, so that the discrete energy balances it
+    /// exactly. `w` holds the step's drift velocities: lateral `v`, yaw `r`, each axle's
+    /// `eta'` and roll rate, the body's pitch rate.
+    pub fn side_work_j(&self, a: &SideLoads, b: &SideLoads, w: [f64; 7], dt_s: f64) -> f64 {
+        let [wv, wr, we0, we1, wp0, wp1, wt] = w;
         let (we, wp) = ([we0, we1], [wp0, wp1]);
         let mut work = 0.0;
         for l in [a, b] {
+            let u_m_s = l.u_m_s;
             let mut p = l.yaw_n_m * wr - self.body.sprung_mass_kg * u_m_s * l.r_rad_s * wv;
             for i in 0..2 {
                 let ax = &self.axles[i];
@@ -226,6 +249,7 @@ impl FullData {
                 p += (l.axle_side_n[i] - ax.mass_kg * u_m_s * l.r_rad_s) * va;
                 p += l.axle_side_n[i] * ax.wheel_centre_height_m * wp[i];
             }
+            p += l.pitch_n_m * wt;
             work += 0.5 * p * dt_s;
         }
         work
@@ -241,4 +265,8 @@ pub struct SideLoads {
     pub yaw_n_m: f64,
     /// The yaw rate of the frame's turning term, rad/s.
     pub r_rad_s: f64,
+    /// The forward speed of the frame's turning term, m/s.
+    pub u_m_s: f64,
+    /// The longitudinal forces' pitch moment on the body, N m.
+    pub pitch_n_m: f64,
 }

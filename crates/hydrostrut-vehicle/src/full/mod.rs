@@ -15,6 +15,8 @@
 //! - [`lateral`]: the lateral and yaw motion: the body sideways at the held speed, each axle
 //!   on its lateral links at the roll centre, the tyres' side forces (Magic Formula or
 //!   linear), the steered front wheels;
+//! - [`longitudinal`]: the driven run: the forward speed from the tyres' longitudinal forces
+//!   under a speed-holding driver, the braking and driving load transfer;
 //! - [`handling`]: lateral acceleration, yaw, load transfer, wheel lift over a run;
 //! - [`seat`]: ISO 2631-1 at a seat on every axis (`W_k`, `W_d`, `W_e`) and the vector sums.
 //!
@@ -28,9 +30,11 @@ pub mod config;
 pub mod energy;
 pub mod handling;
 pub mod history;
+mod kick;
 pub mod kinematics;
 pub mod lateral;
 pub mod level;
+pub mod longitudinal;
 pub mod manoeuvre;
 pub mod modal_skyhook;
 pub mod model;

@@ -28,6 +28,7 @@
 //! four unknowns, allocation-free. Each axle's tyres touch or not as the quarter car's: in
 //! contact while `d > 0` and the tyre pushes at the implicit wheel velocity.
 
+use super::kick::AxleSolve;
 use super::kinematics::{FullData, DOF};
 use super::lateral::{Lateral, LateralForces, SideLoads};
 use super::newton::solve_newton;
@@ -35,7 +36,7 @@ use crate::error::VehicleError;
 use crate::stops::{stops, StopState};
 use crate::suspension::{ElementOutput, Suspension, VelocityDependent};
 use crate::tyre::{tyre, TyreState};
-use nalgebra::{Matrix2, Matrix4, Vector2, Vector4};
+use nalgebra::{Matrix4, Vector4};
 
 /// A full vehicle on four elements `S`.
 #[derive(Debug, Clone)]
@@ -48,7 +49,7 @@ pub struct FullVehicle<S: Suspension> {
     pub offsets_m: [f64; 4],
     /// Time step, s.
     pub dt_s: f64,
-    /// Forward speed `u`, held, m/s.
+    /// Forward speed `u`, m/s: held, or the start of a driven run.
     pub speed_m_s: f64,
 }
 
@@ -100,6 +101,9 @@ pub struct CornerOutput {
     pub current_cmd_a: [f64; 2],
     /// The tyre's side force across its wheel over the step, N (ISO-W).
     pub side_force_n: f64,
+    /// The tyre's longitudinal force along its wheel over the step, N (positive: driving; 0
+    /// while the speed is held).
+    pub longitudinal_force_n: f64,
     /// The tyre's slip angle after its relaxation, rad (ISO-W).
     pub slip_angle_rad: f64,
 }
@@ -136,14 +140,6 @@ impl FullOutput {
     }
 }
 
-/// The end-of-step velocities of one axle and its tyres' contact, from the first kick's `w`
-/// and the forces on it.
-struct AxleSolve {
-    u: Vector2<f64>,
-    /// `A^-1`, A the axle's mass matrix with its touching tyres' implicit damping.
-    a_inv: Matrix2<f64>,
-}
-
 impl<S: Suspension> FullVehicle<S> {
     pub(super) fn ride_height_m(&self) -> f64 {
         self.data.stroke.ride_height_m
@@ -167,83 +163,18 @@ impl<S: Suspension> FullVehicle<S> {
         e
     }
 
-    /// The end-of-step body velocities (heave, pitch, roll) under the strut forces `f` and
-    /// the roll moment `roll` of the links and the weight.
-    fn body_velocity(&self, w: &[f64; DOF], f: &[f64; 4], roll: f64) -> [f64; 3] {
-        let (m, h, r) = (self.data.masses(), 0.5 * self.dt_s, self.data.motion_ratio);
-        let g = self.data.body.gravity_m_s2;
-        let mut q = [-m[0] * g, 0.0, roll];
-        for k in 0..4 {
-            let j = self.data.body_row(k);
-            for d in 0..3 {
-                q[d] -= r * f[k] * j[d];
-            }
-        }
-        std::array::from_fn(|d| w[d] + h * q[d] / m[d])
-    }
-
-    /// The end-of-step velocities of axle `i` under its struts' forces `f` (both sides), the
-    /// bar's moment `bar` (N m, on the axle), the tyres' deflections `d` and road rates `vr`,
-    /// each tyre implicit while it touches and pushes.
-    #[allow(clippy::too_many_arguments)]
-    fn axle_velocity(
-        &self,
-        i: usize,
-        w: &[f64; DOF],
-        f: [f64; 2],
-        bar: f64,
-        d: [f64; 2],
-        vr: [f64; 2],
-    ) -> AxleSolve {
-        let (h, r) = (0.5 * self.dt_s, self.data.motion_ratio);
-        let (kt, ct) = (self.data.tyre.stiffness_n_m, self.data.tyre.damping_n_s_m);
-        let ax = &self.data.axles[i];
-        let m = Matrix2::new(ax.mass_kg, 0.0, 0.0, ax.roll_inertia_kg_m2);
-        let (l, rt) = (2 * i, 2 * i + 1);
-        let ys = [self.data.strut_y_m(l), self.data.strut_y_m(rt)];
-        let yw = [self.data.wheel_y_m(l), self.data.wheel_y_m(rt)];
-        let g = self.data.body.gravity_m_s2;
-        let load = Vector2::new(
-            -ax.mass_kg * g + r * (f[0] + f[1]),
-            r * (f[0] * ys[0] + f[1] * ys[1]) + bar,
-        );
-        let wv = Vector2::new(w[3 + 2 * i], w[4 + 2 * i]);
-        let mut touch = [d[0] > 0.0, d[1] > 0.0];
-        loop {
-            let mut a = m;
-            let mut rhs = m * wv + h * load;
-            for j in 0..2 {
-                if touch[j] {
-                    let jt = Vector2::new(1.0, yw[j]);
-                    a += h * ct * jt * jt.transpose();
-                    rhs += h * (kt * d[j] + ct * vr[j]) * jt;
-                }
-            }
-            let a_inv = a.try_inverse().unwrap_or_else(Matrix2::zeros);
-            let u = a_inv * rhs;
-            let mut changed = false;
-            for j in 0..2 {
-                let uw = u[0] + yw[j] * u[1];
-                if touch[j] && kt * d[j] + ct * (vr[j] - uw) <= 0.0 {
-                    touch[j] = false;
-                    changed = true;
-                }
-            }
-            if !changed {
-                return AxleSolve { u, a_inv };
-            }
-        }
-    }
-
     /// Advances one step to the roads `(z_r, z_r')` under the four tyres at `t + dt`, the
     /// physical currents `current_a` of each corner and the front road wheels' steer
-    /// `steer_rad` (left positive) held over the step.
+    /// `steer_rad` (left positive) held over the step; `drive_n` is the sum of the
+    /// longitudinal forces a driven run asks of the wheels ([`super::longitudinal`]), `None`
+    /// holds the speed [`FullVehicle::speed_m_s`].
     pub fn step(
         &self,
         s: &mut FullState<S::State>,
         road: [(f64, f64); 4],
         current_a: [[f64; 2]; 4],
         steer_rad: f64,
+        drive_n: Option<f64>,
     ) -> Result<FullOutput, VehicleError> {
         let data = &self.data;
         let (dt, r) = (self.dt_s, data.motion_ratio);
@@ -257,7 +188,11 @@ impl<S: Suspension> FullVehicle<S> {
         let d: [f64; 4] = std::array::from_fn(|k| road[k].0 - wheel[k] + s.tyre_deflection_0_m[k]);
         let vr: [f64; 4] = std::array::from_fn(|k| road[k].1);
         // the lateral half kick and drift, the lateral forces at the drift
-        let u = self.speed_m_s;
+        let u = match drive_n {
+            None => self.speed_m_s,
+            Some(_) => s.lateral.u_m_s,
+        };
+        let demands = drive_n.map(|f| data.wheel_demands_n(f));
         let l0 = s.lateral;
         let mut lw = l0;
         lw.v_m_s += h * l0.vd_m_s2;
@@ -266,7 +201,24 @@ impl<S: Suspension> FullVehicle<S> {
             lw.eta_d_m_s[i] += h * l0.eta_dd_m_s2[i];
             lw.eta_m[i] += dt * lw.eta_d_m_s[i];
         }
-        let lf: LateralForces = data.lateral_forces(&q1, &w, &lw, u, steer_rad, &s.tyre_load_n, dt);
+        let lf: LateralForces = data.lateral_forces(
+            &q1,
+            &w,
+            &lw,
+            u,
+            steer_rad,
+            &s.tyre_load_n,
+            demands.as_ref(),
+            dt,
+        );
+        // the longitudinal forces' pitch moment (a driven run's load transfer)
+        let (ax, pitch) = match drive_n {
+            None => (0.0, 0.0),
+            Some(_) => {
+                let ax = lf.long_n / data.total_mass_kg();
+                (ax, -ax * data.mass_moment_kg_m())
+            }
+        };
         let body_roll = lf.body_roll_n_m + data.roll_weight_moment_n_m(q1[2]);
         let bars: [f64; 2] = std::array::from_fn(|i| {
             data.axles[i].anti_roll_n_m_rad * (q1[2] - q1[4 + 2 * i]) + lf.axle_roll_n_m[i]
@@ -298,7 +250,7 @@ impl<S: Suspension> FullVehicle<S> {
             (f, df, fv)
         };
         let velocities = |f: &[f64; 4]| -> ([f64; 3], [AxleSolve; 2]) {
-            let ub = self.body_velocity(&w, f, body_roll);
+            let ub = self.body_velocity(&w, f, pitch, body_roll);
             let ua = [0, 1].map(|i| {
                 let (l, rt) = (2 * i, 2 * i + 1);
                 self.axle_velocity(
@@ -364,6 +316,7 @@ impl<S: Suspension> FullVehicle<S> {
                 tyre: TyreState::default(),
                 current_cmd_a: current_a[k],
                 side_force_n: lf.fy_n[k],
+                longitudinal_force_n: lf.fx_n[k],
                 slip_angle_rad: lf.alpha_rad[k],
             };
         }
@@ -377,6 +330,7 @@ impl<S: Suspension> FullVehicle<S> {
             ft[k] = corners[k].tyre.force_n;
         }
         let mut gen = data.generalised(&q1, &f, &ft);
+        gen[1] += pitch;
         gen[2] += lf.body_roll_n_m;
         for i in 0..2 {
             gen[4 + 2 * i] += lf.axle_roll_n_m[i];
@@ -400,6 +354,15 @@ impl<S: Suspension> FullVehicle<S> {
         lat.heading_rad = l0.heading_rad + dt * lw.r_rad_s;
         lat.position_m[0] += dt * (u * cp - lw.v_m_s * sp);
         lat.position_m[1] += dt * (u * sp + lw.v_m_s * cp);
+        lat.distance_m += dt * u;
+        // the forward speed: held, or driven by the tyres' longitudinal forces
+        (lat.u_m_s, lat.ud_m_s2) = match drive_n {
+            None => (u, 0.0),
+            Some(_) => {
+                let ud = ax + lw.v_m_s * lw.r_rad_s;
+                ((u + dt * ud).max(0.0), ud)
+            }
+        };
         s.lateral = lat;
         s.tyre_load_n = ft;
         s.time_s = time_s;
@@ -410,7 +373,7 @@ impl<S: Suspension> FullVehicle<S> {
         for k in 0..4 {
             s.f_rest[k] = corners[k].element.force_n - f_velocity[k];
         }
-        let loads = data.side_loads(&lf, lw.r_rad_s);
+        let loads = data.side_loads(&lf, lw.r_rad_s, u, pitch);
         let drift = [
             lw.v_m_s,
             lw.r_rad_s,
@@ -418,8 +381,9 @@ impl<S: Suspension> FullVehicle<S> {
             lw.eta_d_m_s[1],
             w[4],
             w[6],
+            w[1],
         ];
-        let side_work_j = data.side_work_j(&s.side_prev, &loads, drift, dt, u);
+        let side_work_j = data.side_work_j(&s.side_prev, &loads, drift, dt);
         s.side_prev = loads;
         // the bushes' damping force over the deflection's change (trapezoid, as the step)
         let mut link_dissipated_j = 0.0;

@@ -137,14 +137,16 @@ impl FullOutput {
     }
 }
 
-/// Runs `car` over `road` (height and rate of the road under each tyre against time, front
-/// left first) with the front road wheels steered by `steer` (rad, left positive: from the last
-/// output, the angle over the next step) under `control` at every corner; `sink` receives
-/// every step (the start first) and returns `false` to stop.
+/// Runs `car` over `road` (height and rate of the road under each tyre, front left first, at
+/// the step's end time, distance travelled and speed) with the front road wheels steered and
+/// the wheels driven by `steer` (from the last output, the road wheels' angle over the next
+/// step, rad, left positive, and a driven run's longitudinal demand, N, or `None` to hold the
+/// speed) under `control` at every corner; `sink` receives every step (the start first) and
+/// returns `false` to stop.
 pub fn run<S: Suspension + Valves + Clone>(
     car: &FullVehicle<S>,
-    road: impl Fn(f64) -> [(f64, f64); 4],
-    mut steer: impl FnMut(&FullOutput) -> f64,
+    road: impl Fn(f64, f64, f64) -> [(f64, f64); 4],
+    mut steer: impl FnMut(&FullOutput) -> (f64, Option<f64>),
     control: ControlParams,
     signal: VehicleSignal,
     opt: RunOptions,
@@ -230,10 +232,12 @@ pub fn run<S: Suspension + Valves + Clone>(
             cmd[k] = controllers[k].command(&car.elements[k], taken, &m);
         }
         let t1 = (taken + 1) as f64 * dt;
-        let delta = steer(&last);
+        let (delta, drive) = steer(&last);
         steer_before = last.lateral.steer_rad;
+        let u = drive.map_or(car.speed_m_s, |_| last.lateral.u_m_s);
+        let roads = road(t1, last.lateral.distance_m + dt * u, u);
         // the step's output in place of the last one (the one copy a step)
-        last = car.step(&mut state, road(t1), cmd, delta)?;
+        last = car.step(&mut state, roads, cmd, delta, drive)?;
         let o = &last;
         state.time_s = t1;
         for k in 0..4 {

@@ -16,6 +16,7 @@ use super::model::FullVehicle;
 use super::run::{run, FullSummary};
 use super::FullOutput;
 use crate::error::VehicleError;
+use crate::full::longitudinal::SpeedPlan;
 use crate::full::manoeuvre::measure::{
     LaneChangeAccount, ManoeuvreResult, RampAccount, StepAccount,
 };
@@ -41,6 +42,10 @@ pub struct FullScenario {
     pub manoeuvre: Manoeuvre,
     /// Events under one side's wheels only, left and right (the course's lie across both).
     pub track_events: [Vec<Event>; 2],
+    /// A driven run's target speed (`None`: the course's speed held): the vehicle starts at
+    /// the target's first speed and its tyres' longitudinal forces move it
+    /// ([`crate::full::longitudinal`]).
+    pub speed: Option<SpeedPlan>,
 }
 
 /// A full-vehicle run ready to drive.
@@ -83,6 +88,7 @@ impl FullScenario {
             course,
             manoeuvre,
             track_events,
+            speed: None,
         })
     }
 
@@ -95,20 +101,42 @@ impl FullScenario {
             .map_err(|e| VehicleError::Other(format!("the strut configuration: {e}")))?;
         let (mut car, level) = level_struts(params, v.data(), v.run.leveling, v.run.dt_s)?;
         let c = &self.course;
-        car.speed_m_s = c.speed_m_s;
+        car.speed_m_s = match &self.speed {
+            None => c.speed_m_s,
+            Some(p) => p.target(0.0).0,
+        };
         let (dt, contact) = (v.run.dt_s, v.tyre.contact_length_m);
         let track_m = 0.5 * (v.front_axle.track_m + v.rear_axle.track_m);
+        // a driven run's tracks reach as far as its target goes, with a margin, when that is
+        // beyond the course (a longer road: another realisation of a random one)
+        let course_m = c.speed_m_s * c.duration_s;
+        let reach = self.speed.as_ref().map_or(1.0, |p| {
+            let far = p.distance_m(c.duration_s);
+            if far <= course_m * (1.0 + 1e-9) {
+                1.0
+            } else {
+                1.25 * far / course_m
+            }
+        });
         let tracks = build_tracks(
             &c.base,
             &c.events,
             &self.track_events,
             c.speed_m_s,
-            c.duration_s,
+            c.duration_s * reach,
             dt,
             contact,
             track_m,
         )?;
         let mut warn = car.elements[0].warnings();
+        if reach > 1.0 {
+            warn.push(format!(
+                "the target speed goes {:.0} m in {} s, beyond the course's {course_m:.0} m at {:.1} km/h: the road is made {reach:.2} times longer (a random road's realisation then differs from the course speed's)",
+                reach * course_m / 1.25,
+                c.duration_s,
+                c.speed_m_s * 3.6
+            ));
+        }
         warn.extend(warnings(&c.events, c.speed_m_s, dt, contact));
         for side in &self.track_events {
             warn.extend(warnings(side, c.speed_m_s, dt, contact));
@@ -139,6 +167,26 @@ impl FullScenario {
 }
 
 impl FullBuilt {
+    /// The road under each tyre of a driven run, its front axle `x_m` along the road at speed
+    /// `u_m_s` (front left, front right, rear left, rear right).
+    pub fn roads_at(&self, x_m: f64, u_m_s: f64) -> [(f64, f64); 4] {
+        let l = self.car.data.body.wheelbase_m;
+        let behind = |d: &Drive| {
+            if x_m >= l {
+                d.at_distance(x_m - l, u_m_s)
+            } else {
+                (0.0, 0.0)
+            }
+        };
+        let [lt, rt] = &self.tracks;
+        [
+            lt.at_distance(x_m, u_m_s),
+            rt.at_distance(x_m, u_m_s),
+            behind(lt),
+            behind(rt),
+        ]
+    }
+
     /// The road under each tyre at `t_s` (front left, front right, rear left, rear right).
     pub fn roads(&self, t_s: f64) -> [(f64, f64); 4] {
         let lag = self.car.data.body.wheelbase_m / self.scenario.course.speed_m_s;
@@ -169,7 +217,10 @@ impl FullBuilt {
         let l = v.body.wheelbase_m;
         let g = v.body.gravity_m_s2;
         let m = &self.scenario.manoeuvre;
-        let steerer = std::cell::RefCell::new(Steerer::new(m.clone(), v.steering, v.driver, l, u));
+        let mut steer = Steerer::new(m.clone(), v.steering, v.driver, l, u);
+        steer.speed = self.scenario.speed.clone();
+        let steerer = std::cell::RefCell::new(steer);
+        let data = self.car.data;
         let b = &v.body;
         let ahead = b.cg_to_front_axle_m + b.front_overhang_m - 0.5 * b.length_m;
         let mut lane = match m {
@@ -187,8 +238,14 @@ impl FullBuilt {
         let mut ramp = matches!(m, Manoeuvre::SteerRamp { .. }).then(RampAccount::default);
         let mut summary = run(
             &self.car,
-            |t| self.roads(t),
-            |o| steerer.borrow_mut().next(o, dt),
+            |t, x, u| match self.scenario.speed {
+                None => self.roads(t),
+                Some(_) => self.roads_at(x, u),
+            },
+            |o| {
+                let mut s = steerer.borrow_mut();
+                (s.next(o, dt), s.drive_n(&data, o, dt))
+            },
             v.controller,
             v.signal(),
             self.options,

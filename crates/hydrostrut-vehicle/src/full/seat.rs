@@ -4,7 +4,7 @@
 //! body tilts) and the body's rotational accelerations:
 //!
 //! ```text
-//! a_x = -v r - r' y_s - r^2 x_s + h_s theta'' - g theta        (W_d)
+//! a_x = u' - v r - r' y_s - r^2 x_s + h_s theta'' - g theta    (W_d; u' = 0 while held)
 //! a_y = (v' + u r) + r' x_s - r^2 y_s - h_s phi'' + g phi      (W_d)
 //! a_z = z'' - x_s theta'' + y_s phi''                          (W_k)
 //! roll phi'', pitch theta'', yaw r'                            (W_e, rad/s2)
@@ -73,7 +73,7 @@ impl SeatAccount {
         let l = &o.lateral;
         let (r, rd) = (l.r_rad_s, l.rd_rad_s2);
         [
-            -l.v_m_s * r - rd * y - r * r * x + h * a[1] - g * q[1],
+            l.ud_m_s2 - l.v_m_s * r - rd * y - r * r * x + h * a[1] - g * q[1],
             o.lateral_acceleration_m_s2 + rd * x - r * r * y - h * a[2] + g * q[2],
             o.body_acceleration_at(x, y),
             a[2],

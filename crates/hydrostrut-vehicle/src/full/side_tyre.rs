@@ -1,5 +1,5 @@
-//! The tyres' side force law: Pacejka's Magic Formula ([`crate::magic_formula`], pure side
-//! slip: the speed is held) or a linear tyre, `F_y = -C alpha` while it carries load, each with
+//! The tyres' side force law: Pacejka's Magic Formula ([`crate::magic_formula`]; pure side
+//! slip while the speed is held, combined slip while the wheels drive or brake) or a linear tyre, `F_y = -C alpha` while it carries load, each with
 //! its relaxation length (ISO-W signs: a positive slip angle gives a negative side force).
 
 use crate::magic_formula::MfParams;
@@ -9,7 +9,7 @@ use crate::magic_formula::MfParams;
 #[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SideTyre {
-    /// Pacejka's Magic Formula (pure side slip; the speed is held, so no longitudinal slip).
+    /// Pacejka's Magic Formula (pure side slip at a held speed; combined when driven).
     MagicFormula(MfParams),
     /// A linear tyre: `F_y = -C alpha` while it carries load, whatever the load.
     Linear {
@@ -39,6 +39,23 @@ impl SideTyre {
                 cornering_stiffness_n_rad,
                 ..
             } => -cornering_stiffness_n_rad * alpha_rad,
+        }
+    }
+
+    /// The longitudinal and side forces `(F_x, F_y)`, N, of a tyre at slip angle `alpha_rad`
+    /// and load `fz_n` asked for the longitudinal force `fx_demand_n` (a driven or braked
+    /// wheel): the Magic Formula's combined slip at the slip that delivers it, or at its peak
+    /// ([`MfParams::deliver`]); the linear tyre delivers any demand and keeps its side force.
+    pub fn deliver(&self, fx_demand_n: f64, alpha_rad: f64, fz_n: f64) -> (f64, f64) {
+        if fz_n <= 0.0 {
+            return (0.0, 0.0);
+        }
+        match self {
+            Self::MagicFormula(p) => {
+                let (_, t) = p.deliver(fx_demand_n, alpha_rad, fz_n);
+                (t.fx_n, t.fy_n)
+            }
+            Self::Linear { .. } => (fx_demand_n, self.force_n(alpha_rad, fz_n)),
         }
     }
 

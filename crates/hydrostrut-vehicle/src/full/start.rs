@@ -75,7 +75,10 @@ impl<S: Suspension> FullVehicle<S> {
             qdd,
             elements,
             tyre_deflection_0_m: d0,
-            lateral: Lateral::default(),
+            lateral: Lateral {
+                u_m_s: self.speed_m_s,
+                ..Lateral::default()
+            },
             tyre_load_n: ft,
             side_prev: SideLoads::default(),
             link_prev: [(0.0, 0.0); 2],
@@ -92,6 +95,7 @@ impl<S: Suspension> FullVehicle<S> {
             tyre: tyre(self.data.tyre.stiffness_n_m, 0.0, d0[k], 0.0),
             current_cmd_a: current_a[k],
             side_force_n: 0.0,
+            longitudinal_force_n: 0.0,
             slip_angle_rad: 0.0,
         });
         let out = FullOutput {

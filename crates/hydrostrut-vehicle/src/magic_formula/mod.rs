@@ -5,10 +5,12 @@
 //! - [`coefficients`]: the coefficients' table (TNO names; the 235/85R16 default set, marked
 //!   as assumptions);
 //! - [`forces`]: the formula;
+//! - [`slip`]: the longitudinal slip that delivers a demanded force (a driven or braked wheel);
 //! - [`tir`]: the reader of TNO `.tir` property files.
 
 pub mod coefficients;
 pub mod forces;
+pub mod slip;
 pub mod tir;
 
 pub use coefficients::MfParams;

@@ -130,6 +130,13 @@ impl Drive {
         let (z, slope) = self.profile.at(self.speed_m_s * t_s);
         (z - self.z0, self.speed_m_s * slope)
     }
+
+    /// Height (m, from the start's) and rate (m/s) of the road `x_m` along it, passed at
+    /// `u_m_s` (a driven run's varying speed).
+    pub fn at_distance(&self, x_m: f64, u_m_s: f64) -> (f64, f64) {
+        let (z, slope) = self.profile.at(x_m);
+        (z - self.z0, u_m_s * slope)
+    }
 }
 
 /// A speed must be finite, positive and at most 1000 km/h.

@@ -107,6 +107,8 @@ pub struct Steerer {
     pub wheelbase_m: f64,
     /// Held speed, m/s.
     pub speed_m_s: f64,
+    /// A driven run's target speed (`None`: held).
+    pub speed: Option<crate::full::longitudinal::SpeedPlan>,
     road_wheel_rad: f64,
     steering_wheel_rad: f64,
 }
@@ -126,6 +128,7 @@ impl Steerer {
             driver,
             wheelbase_m,
             speed_m_s,
+            speed: None,
             road_wheel_rad: 0.0,
             steering_wheel_rad: 0.0,
         }
@@ -139,7 +142,11 @@ impl Steerer {
             Manoeuvre::LaneChange(lc) => {
                 let lat = &o.lateral;
                 let [x, y] = lat.position_m;
-                let (u, tp) = (self.speed_m_s, self.driver.prediction_s);
+                let u = match self.speed {
+                    None => self.speed_m_s,
+                    Some(_) => lat.u_m_s,
+                };
+                let tp = self.driver.prediction_s;
                 let psi = lat.heading_rad;
                 let (s, c) = psi.sin_cos();
                 let (xp, yp) = (
@@ -165,6 +172,12 @@ impl Steerer {
             cmd
         };
         self.road_wheel_rad
+    }
+
+    /// A driven run's longitudinal demand over the step from the output `o`, N (`None`: the
+    /// speed is held).
+    pub fn drive_n(&self, data: &crate::full::FullData, o: &FullOutput, dt_s: f64) -> Option<f64> {
+        self.speed.as_ref().map(|p| p.demand_n(data, o, dt_s))
     }
 
     /// The steering wheel's angle over the last step, rad.

@@ -1,0 +1,93 @@
+//! The coupled step's kicks: the end-of-step velocities of the body and of each axle under
+//! given strut forces ([`super::model`]'s second kick), each axle's tyres implicit while they
+//! touch and push.
+
+use super::kinematics::DOF;
+use super::model::FullVehicle;
+use crate::suspension::Suspension;
+use nalgebra::{Matrix2, Vector2};
+
+/// The end-of-step velocities of one axle and its tyres' contact, from the first kick's `w`
+/// and the forces on it.
+pub(super) struct AxleSolve {
+    pub(super) u: Vector2<f64>,
+    /// `A^-1`, A the axle's mass matrix with its touching tyres' implicit damping.
+    pub(super) a_inv: Matrix2<f64>,
+}
+
+impl<S: Suspension> FullVehicle<S> {
+    /// The end-of-step body velocities (heave, pitch, roll) under the strut forces `f`, the
+    /// longitudinal forces' pitch moment `pitch` and the roll moment `roll` of the links and
+    /// the weight.
+    pub(super) fn body_velocity(
+        &self,
+        w: &[f64; DOF],
+        f: &[f64; 4],
+        pitch: f64,
+        roll: f64,
+    ) -> [f64; 3] {
+        let (m, h, r) = (self.data.masses(), 0.5 * self.dt_s, self.data.motion_ratio);
+        let g = self.data.body.gravity_m_s2;
+        let mut q = [-m[0] * g, pitch, roll];
+        for k in 0..4 {
+            let j = self.data.body_row(k);
+            for d in 0..3 {
+                q[d] -= r * f[k] * j[d];
+            }
+        }
+        std::array::from_fn(|d| w[d] + h * q[d] / m[d])
+    }
+
+    /// The end-of-step velocities of axle `i` under its struts' forces `f` (both sides), the
+    /// bar's moment `bar` (N m, on the axle), the tyres' deflections `d` and road rates `vr`,
+    /// each tyre implicit while it touches and pushes.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn axle_velocity(
+        &self,
+        i: usize,
+        w: &[f64; DOF],
+        f: [f64; 2],
+        bar: f64,
+        d: [f64; 2],
+        vr: [f64; 2],
+    ) -> AxleSolve {
+        let (h, r) = (0.5 * self.dt_s, self.data.motion_ratio);
+        let (kt, ct) = (self.data.tyre.stiffness_n_m, self.data.tyre.damping_n_s_m);
+        let ax = &self.data.axles[i];
+        let m = Matrix2::new(ax.mass_kg, 0.0, 0.0, ax.roll_inertia_kg_m2);
+        let (l, rt) = (2 * i, 2 * i + 1);
+        let ys = [self.data.strut_y_m(l), self.data.strut_y_m(rt)];
+        let yw = [self.data.wheel_y_m(l), self.data.wheel_y_m(rt)];
+        let g = self.data.body.gravity_m_s2;
+        let load = Vector2::new(
+            -ax.mass_kg * g + r * (f[0] + f[1]),
+            r * (f[0] * ys[0] + f[1] * ys[1]) + bar,
+        );
+        let wv = Vector2::new(w[3 + 2 * i], w[4 + 2 * i]);
+        let mut touch = [d[0] > 0.0, d[1] > 0.0];
+        loop {
+            let mut a = m;
+            let mut rhs = m * wv + h * load;
+            for j in 0..2 {
+                if touch[j] {
+                    let jt = Vector2::new(1.0, yw[j]);
+                    a += h * ct * jt * jt.transpose();
+                    rhs += h * (kt * d[j] + ct * vr[j]) * jt;
+                }
+            }
+            let a_inv = a.try_inverse().unwrap_or_else(Matrix2::zeros);
+            let u = a_inv * rhs;
+            let mut changed = false;
+            for j in 0..2 {
+                let uw = u[0] + yw[j] * u[1];
+                if touch[j] && kt * d[j] + ct * (vr[j] - uw) <= 0.0 {
+                    touch[j] = false;
+                    changed = true;
+                }
+            }
+            if !changed {
+                return AxleSolve { u, a_inv };
+            }
+        }
+    }
+}
