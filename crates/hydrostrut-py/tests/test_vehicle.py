@@ -176,3 +176,37 @@ def test_the_full_vehicle_drives_a_lane_change_and_a_recorded_steer_as_the_cli_d
     ]:
         with pytest.raises(hydrostrut.HydrostrutError, match=match):
             hv.full_run(road="flat", duration_s=0.1, **bad)
+
+
+def test_a_driven_full_vehicle_follows_a_speed_series_as_the_cli_does(tmp_path):
+    # what NumPy users pass: int arrays, float lists, a strided view
+    t = np.array([0, 1, 2, 3], dtype=np.int64)
+    u = [15.0, 15.0, 11.0, 11.0]
+    h, m = hv.full_run(road="flat", speed=(t, u), speed_kmh=54, duration_s=3)
+    assert abs(h["speed_m_s"][-1] - 11.0) < 0.3
+    assert min(h["longitudinal_acceleration_m_s2"]) < -3.0
+    assert min(h["front_left_longitudinal_force_n"]) < -1000.0  # the front brakes take 60 %
+    both = np.zeros((4, 2))
+    both[:, 0], both[:, 1] = t, u
+    h2, _ = hv.full_run(road="flat", speed=(both[:, 0], both[:, 1]), speed_kmh=54, duration_s=3)
+    assert np.array_equal(h["speed_m_s"], h2["speed_m_s"])
+    (tmp_path / "u.csv").write_text("time_s,speed_m_s\n0,15\n1,15\n2,11\n3,11\n")
+    subprocess.run(
+        [cli(), "vehicle", "run", "--model", "full", "--road", "flat", "--speed-file", str(tmp_path / "u.csv"),
+         "--speed-kmh", "54", "--duration", "3", "--out", str(tmp_path / "o"), "--plots", "none"],
+        check=True, capture_output=True,
+    )
+    cli_m = json.loads((tmp_path / "o" / "metrics.json").read_text())["metrics"]
+    assert cli_m["pitch_rad"] == m["metrics"]["pitch_rad"]
+    # held at the course's speed unless driven; driven at it, the same ride
+    held, _ = hv.full_run(road="flat", speed_kmh=54, duration_s=1)
+    driven, _ = hv.full_run(road="flat", speed_kmh=54, duration_s=1, driven=True)
+    assert np.all(held["speed_m_s"] == 15.0) and abs(driven["speed_m_s"][-1] - 15.0) < 1e-6
+    for bad, match in [
+        (dict(speed=([0, 1], [10])), "2 times and 1 speeds"),
+        (dict(speed=([0, 1], [10, -1])), "row 2"),
+        (dict(speed=([0, 0], [10, 10])), "row 2"),
+        (dict(speed=([], []), driven=True), "no rows"),
+    ]:
+        with pytest.raises(hydrostrut.HydrostrutError, match=match):
+            hv.full_run(road="flat", duration_s=0.1, **bad)
