@@ -492,14 +492,12 @@ fn the_extremes_keep_the_first_law_and_agree_at_half_the_step() {
             force(&a),
             force(&b)
         );
-        // lock-up through lift-off is where the step matters: the gap either closes already
-        // or shrinks at least fourfold when the step is halved (measured: 3.8e-2 -> 2.1e-3 at
-        // the hardest current)
+        // lock-up through lift-off is where the step matters: the stiff force re-solved with
+        // what the element gave keeps the first law within 1e-3 at 1 ms and better at half
+        // of it (measured at the hardest current: 1.7e-4 -> 1.8e-5; with the force only
+        // extrapolated it was 3.8e-2 -> 2.1e-3)
         let (ga, gb) = (a.energy.relative_gap().abs(), b.energy.relative_gap().abs());
-        assert!(
-            gb < 5e-3 && (ga < 1e-3 || gb < ga / 4.0),
-            "{setting}: gap {ga} -> {gb}"
-        );
+        assert!(ga < 1e-3 && gb < ga, "{setting}: gap {ga} -> {gb}");
         // and a run that does not close is warned about, with the step to halve
         assert_eq!(a.energy.warning(1e-3).is_some(), ga > 1e-3, "{setting}");
         assert!(rel(peak(&a), peak(&b)) < 0.03, "{setting}: roll rate");

@@ -3,9 +3,22 @@
 //! touch and push.
 
 use super::kinematics::DOF;
-use super::model::FullVehicle;
+use super::lateral::LateralForces;
+use super::model::{CornerOutput, FullState, FullVehicle};
+use crate::error::VehicleError;
+use crate::stops::stops;
 use crate::suspension::Suspension;
-use nalgebra::{Matrix2, Vector2};
+use crate::tyre::TyreState;
+use nalgebra::{Matrix2, Vector2, Vector4};
+
+/// Largest relative mismatch between an element's force without its velocity part and the
+/// extrapolation the step was solved with, before the step is solved again with the force it
+/// gave ([`FullVehicle::step`]).
+pub(super) const REST_TOLERANCE: f64 = 1e-3;
+/// Force below which the mismatch is measured absolutely (times [`REST_TOLERANCE`]), N.
+pub(super) const REST_FLOOR_N: f64 = 1e3;
+/// Most re-solves of one step.
+pub(super) const MAX_CORRECTIONS: usize = 8;
 
 /// The end-of-step velocities of one axle and its tyres' contact, from the first kick's `w`
 /// and the forces on it.
@@ -89,5 +102,45 @@ impl<S: Suspension> FullVehicle<S> {
                 return AxleSolve { u, a_inv };
             }
         }
+    }
+
+    /// Steps each element to its travel `travel` at velocity `v` under `current_a`: each
+    /// corner's output (its road, stops, side and longitudinal forces from `lf`; the tyre left
+    /// for the caller) and the element's force with its stops'.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn step_elements(
+        &self,
+        s: &mut FullState<S::State>,
+        travel: &[f64; 4],
+        v: &Vector4<f64>,
+        road: [(f64, f64); 4],
+        current_a: [[f64; 2]; 4],
+        lf: &LateralForces,
+        time_s: f64,
+    ) -> Result<([CornerOutput; 4], [f64; 4]), VehicleError> {
+        let mut corners = [CornerOutput::default(); 4];
+        let mut f = [0.0; 4];
+        for k in 0..4 {
+            let x = self.offsets_m[k] + self.ride_height_m() + travel[k];
+            let e = self.elements[k]
+                .step(&mut s.elements[k], self.dt_s, x, v[k], current_a[k])
+                .map_err(|error| VehicleError::Step { time_s, error })?;
+            let stop = stops(&self.data.stroke, travel[k], v[k]);
+            f[k] = e.force_n + stop.force_n;
+            corners[k] = CornerOutput {
+                road: road[k],
+                travel_m: travel[k],
+                strut_displacement_m: x,
+                strut_velocity_m_s: v[k],
+                element: e,
+                stop,
+                tyre: TyreState::default(),
+                current_cmd_a: current_a[k],
+                side_force_n: lf.fy_n[k],
+                longitudinal_force_n: lf.fx_n[k],
+                slip_angle_rad: lf.alpha_rad[k],
+            };
+        }
+        Ok((corners, f))
     }
 }

@@ -21,14 +21,18 @@
 //! The quarter car's scheme ([`crate::quarter_car`]) with four struts: velocity Verlet for the
 //! seven coordinates; in the second kick the steep velocity-dependent forces (each element's
 //! friction and valves, the stops' and tyres' damping, tyre lift-off) are implicit, the
-//! elements' remaining force extrapolated linearly in time. The four end-of-step strut
+//! elements' remaining force extrapolated linearly in time; where an element's step then
+//! gives a remaining force off that extrapolation by more than 1e-3 (a stiff spring: an oil
+//! column shut in, a valve at lock-up), the velocities are solved again from the states
+//! before the step with the force it gave (a fixed point, at most eight times), so that the
+//! force the body and axles feel is the force the element worked with. The four end-of-step strut
 //! velocities solve `R(v) = v - r (J_b u_b(F(v)) - J_a u_a(F(v))) = 0`, whose Jacobian
 //! `I + h r^2 G diag(dF/dv)` has `G = J_b M_b^-1 J_b^T + J_a A^-1 J_a^T` symmetric positive
 //! definite (`A` the axle's mass matrix with its tyres' implicit damping): damped Newton on
 //! four unknowns, allocation-free. Each axle's tyres touch or not as the quarter car's: in
 //! contact while `d > 0` and the tyre pushes at the implicit wheel velocity.
 
-use super::kick::AxleSolve;
+use super::kick::{AxleSolve, MAX_CORRECTIONS, REST_FLOOR_N, REST_TOLERANCE};
 use super::kinematics::{FullData, DOF};
 use super::lateral::{Lateral, LateralForces, SideLoads};
 use super::newton::solve_newton;
@@ -223,7 +227,9 @@ impl<S: Suspension> FullVehicle<S> {
         let bars: [f64; 2] = std::array::from_fn(|i| {
             data.axles[i].anti_roll_n_m_rad * (q1[2] - q1[4 + 2 * i]) + lf.axle_roll_n_m[i]
         });
-        let f_hat: [f64; 4] = std::array::from_fn(|k| 2.0 * s.f_rest[k] - s.f_rest_prev[k]);
+        let f_hat = std::cell::Cell::new(std::array::from_fn::<f64, 4, _>(|k| {
+            2.0 * s.f_rest[k] - s.f_rest_prev[k]
+        }));
         // 2. the strut velocities at t_n+1
         let els = &self.elements;
         let implicit: [S::VelocityForce<'_>; 4] = {
@@ -243,7 +249,7 @@ impl<S: Suspension> FullVehicle<S> {
             for k in 0..4 {
                 let (fi, dfi) = implicit[k].eval(v[k]);
                 let st = stops(&data.stroke, travel[k], v[k]);
-                f[k] = f_hat[k] + fi + st.force_n;
+                f[k] = f_hat.get()[k] + fi + st.force_n;
                 df[k] = dfi + st.slope_n_s_m;
                 fv[k] = fi;
             }
@@ -289,37 +295,33 @@ impl<S: Suspension> FullVehicle<S> {
             (res, jac, fv)
         };
         let next: [f64; DOF] = std::array::from_fn(|n| w[n] + h * s.qdd[n]);
-        let v0 =
+        let mut v0 =
             Vector4::from_fn(|k, _| r * (data.body_point(k, &next) - data.axle_point(k, &next)));
-        let (v, f_velocity) = solve_newton(residual, v0).ok_or_else(|| {
-            VehicleError::Other(format!(
-                "t = {time_s} s: the four strut velocities did not converge"
-            ))
-        })?;
-        // 3. the elements' steps and the second kick with their forces
-        let mut corners = [CornerOutput::default(); 4];
-        let mut f = [0.0; 4];
-        for k in 0..4 {
-            let x = self.offsets_m[k] + self.ride_height_m() + travel[k];
-            let e = self.elements[k]
-                .step(&mut s.elements[k], dt, x, v[k], current_a[k])
-                .map_err(|error| VehicleError::Step { time_s, error })?;
-            let stop = stops(&data.stroke, travel[k], v[k]);
-            f[k] = e.force_n + stop.force_n;
-            corners[k] = CornerOutput {
-                road: road[k],
-                travel_m: travel[k],
-                strut_displacement_m: x,
-                strut_velocity_m_s: v[k],
-                element: e,
-                stop,
-                tyre: TyreState::default(),
-                current_cmd_a: current_a[k],
-                side_force_n: lf.fy_n[k],
-                longitudinal_force_n: lf.fx_n[k],
-                slip_angle_rad: lf.alpha_rad[k],
-            };
-        }
+        // 3. the elements' steps; where an element's force without its velocity part came out
+        // off its extrapolation (a stiff spring: an oil column shut in, a valve at lock-up),
+        // the velocities are solved again with the force it gave, from the states before
+        let saved = s.elements;
+        let mut corrections = 0;
+        let (f_velocity, mut corners, f) = loop {
+            let (v, f_velocity) = solve_newton(&residual, v0).ok_or_else(|| {
+                VehicleError::Other(format!(
+                    "t = {time_s} s: the four strut velocities did not converge"
+                ))
+            })?;
+            let (corners, f) = self.step_elements(s, &travel, &v, road, current_a, &lf, time_s)?;
+            let rest: [f64; 4] =
+                std::array::from_fn(|k| corners[k].element.force_n - f_velocity[k]);
+            let off = (0..4).any(|k| {
+                (rest[k] - f_hat.get()[k]).abs() > REST_TOLERANCE * rest[k].abs().max(REST_FLOOR_N)
+            });
+            if !off || corrections == MAX_CORRECTIONS {
+                break (f_velocity, corners, f);
+            }
+            f_hat.set(rest);
+            s.elements = saved;
+            v0 = v;
+            corrections += 1;
+        };
         let (_, ua) = velocities(&f);
         let (kt, ct) = (data.tyre.stiffness_n_m, data.tyre.damping_n_s_m);
         let mut ft = [0.0; 4];
