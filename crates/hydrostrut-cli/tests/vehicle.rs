@@ -520,6 +520,27 @@ fn the_full_vehicle_drives_the_manoeuvres_and_refuses_bad_steering() {
         c["roll_gradient_deg_g"].as_f64().unwrap(),
     );
     assert!(k > -5.0 && k < 10.0 && roll > 1.0 && roll < 60.0, "{c}");
+    // the constant-radius method measures the same vehicle alike (a faster ramp: a shorter run)
+    d.ok(&base(
+        "radius",
+        &[
+            "--manoeuvre",
+            "circle-radius",
+            "--radius-m",
+            "40",
+            "--speed-ramp-m-s2",
+            "0.15",
+            "--speed-kmh",
+            "25",
+            "--duration",
+            "40",
+            "--plots",
+            "none",
+        ],
+    ));
+    let cr = &metrics(&d, "radius")["metrics"]["manoeuvre"]["circle"];
+    let roll_r = cr["roll_gradient_deg_g"].as_f64().unwrap();
+    assert!((roll_r - roll).abs() < 0.1 * roll, "{cr} against {c}");
     // a recorded steering-wheel angle: the road wheels follow it through the ratio
     d.write(
         "steer.csv",
@@ -646,6 +667,14 @@ fn the_full_vehicle_drives_the_manoeuvres_and_refuses_bad_steering() {
             (vec!["--speed-file", "back.csv"], "speed_m_s"),
             (vec!["--speed-file", "missing.csv"], "missing.csv"),
             (vec!["--speed-file", "reverse.csv"], "reverse.csv"),
+            (
+                vec!["--manoeuvre", "circle-radius", "--radius-m", "1"],
+                "radius_m",
+            ),
+            (
+                vec!["--manoeuvre", "circle-radius", "--speed-ramp-m-s2", "-1"],
+                "speed_ramp_m_s2",
+            ),
             (
                 vec!["--set", "drive.front_brake_share=1.5"],
                 "drive.front_brake_share",

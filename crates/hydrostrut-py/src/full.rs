@@ -71,9 +71,10 @@ fn full_vehicle_modes<'py>(
 
 /// `full_vehicle_run(vehicle=None, strut=None, *, road="iso:C", events=(), speed_kmh=50,
 /// duration_s=20, controller=None, manoeuvre="none", steer_deg=None, steer_rate_deg_s=None,
-/// steer=None, tir=None, driven=False, speed=None)` -> `(history, metrics)`.
+/// steer=None, tir=None, driven=False, speed=None, radius_m=None, speed_ramp_m_s2=None)` ->
+/// `(history, metrics)`.
 #[pyfunction]
-#[pyo3(signature = (vehicle = None, strut = None, *, road = "iso:C", events = Vec::new(), speed_kmh = 50.0, duration_s = 20.0, controller = None, manoeuvre = "none", steer_deg = None, steer_rate_deg_s = None, steer = None, tir = None, driven = false, speed = None))]
+#[pyo3(signature = (vehicle = None, strut = None, *, road = "iso:C", events = Vec::new(), speed_kmh = 50.0, duration_s = 20.0, controller = None, manoeuvre = "none", steer_deg = None, steer_rate_deg_s = None, steer = None, tir = None, driven = false, speed = None, radius_m = None, speed_ramp_m_s2 = None))]
 #[allow(clippy::too_many_arguments)]
 fn full_vehicle_run<'py>(
     py: Python<'py>,
@@ -91,6 +92,8 @@ fn full_vehicle_run<'py>(
     tir: Option<std::path::PathBuf>,
     driven: bool,
     speed: Option<(Vec<f64>, Vec<f64>)>,
+    radius_m: Option<f64>,
+    speed_ramp_m_s2: Option<f64>,
 ) -> PyResult<(Bound<'py, PyDict>, Py<PyAny>)> {
     use hydrostrut_vehicle::full::longitudinal::SpeedPlan;
     let speed = match speed {
@@ -130,6 +133,8 @@ fn full_vehicle_run<'py>(
         name: manoeuvre.to_string(),
         steer_deg,
         steer_rate_deg_s,
+        radius_m,
+        speed_ramp_m_s2,
         series,
         series_source: "steer".into(),
     };

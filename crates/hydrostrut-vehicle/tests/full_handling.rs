@@ -296,7 +296,7 @@ fn the_steer_ramp_measures_the_understeer_and_roll_gradients() {
         ramp.push(&o, delta, steer.steering_wheel_rad(), g);
         assert!(o.time_s < 60.0, "the ramp never reached 0.3 g");
     }
-    let r = ramp.result(d.body.wheelbase_m, u, g).unwrap();
+    let r = ramp.result(d.body.wheelbase_m, u, g, None).unwrap();
     let kphi = roll_stiffness(&d);
     let (m_s, hp) = (d.body.sprung_mass_kg, d.roll_arm_m());
     let roll = m_s * hp / (kphi[0] + kphi[1] - m_s * g * hp);
@@ -316,6 +316,73 @@ fn the_steer_ramp_measures_the_understeer_and_roll_gradients() {
             steering.ratio * (understeer(&d) + d.body.wheelbase_m / (u * u))
         ) < 0.03
     );
+}
+
+/// The ISO 4138 constant-radius method on the linear vehicle: the driver holds a 60 m circle
+/// while the driven speed rises at 0.02 m/s2; the steer's gradient over 0.1-0.3 g is the
+/// understeer gradient (the Ackermann angle `L / R` does not move), the same analysis as the
+/// constant-speed method, and the roll gradient with it. The gradient measured grows with the
+/// ramp (measured: +9 % at 0.1 m/s2, +19 % at 0.2, +4 % at 0.05): the method is quasi-steady
+/// only for a slow rise.
+#[test]
+fn the_constant_radius_method_measures_the_same_gradients() {
+    use hydrostrut_vehicle::full::manoeuvre::measure::RampAccount;
+    use hydrostrut_vehicle::full::manoeuvre::{DriverParams, Manoeuvre, Steerer};
+    use hydrostrut_vehicle::full::params::SteeringParams;
+    let d = data(2.0e7);
+    let (u0, g, dt, radius) = (8.0, 9.80665, 1e-3, 60.0);
+    let mut car = linear(d, [K_STRUT; 4], [4e3; 4], dt);
+    car.speed_m_s = u0;
+    let m = Manoeuvre::ConstantRadius {
+        radius_m: radius,
+        ramp_m_s2: 0.02,
+        start_s: 3.0,
+    };
+    let mut steer = Steerer::new(
+        m.clone(),
+        SteeringParams::default(),
+        DriverParams::default(),
+        d.body.wheelbase_m,
+        u0,
+    );
+    steer.speed = m.speed_plan(u0, 1000.0);
+    let (mut s, mut o) = car.start([[0.0; 2]; 4], [[0.0; 2]; 4], 0.0).unwrap();
+    let mut ramp = RampAccount::default();
+    let mut off_circle: f64 = 0.0;
+    while o.lateral_acceleration_m_s2 < 0.32 * g {
+        let delta = steer.next(&o, dt);
+        let drive = steer.drive_n(&car.data, &o, dt);
+        o = car
+            .step(&mut s, [(0.0, 0.0); 4], [[0.0; 2]; 4], delta, drive)
+            .unwrap();
+        if o.lateral_acceleration_m_s2 > 0.1 * g {
+            let [x, y] = o.lateral.position_m;
+            off_circle = off_circle.max(((x * x + (y - radius).powi(2)).sqrt() - radius).abs());
+        }
+        ramp.push(&o, delta, steer.steering_wheel_rad(), g);
+        assert!(o.time_s < 1000.0, "the ramp never reached 0.3 g");
+    }
+    let r = ramp
+        .result(d.body.wheelbase_m, o.lateral.u_m_s, g, Some(radius))
+        .unwrap();
+    let kphi = roll_stiffness(&d);
+    let (m_s, hp) = (d.body.sprung_mass_kg, d.roll_arm_m());
+    let roll = m_s * hp / (kphi[0] + kphi[1] - m_s * g * hp);
+    println!(
+        "constant radius {radius} m: {r:?}; analytic understeer {:.6e}, roll {roll:.6e}; off the circle by at most {off_circle:.3} m; {:.1} km/h at the end",
+        understeer(&d),
+        o.lateral.u_m_s * 3.6
+    );
+    assert!(r.samples > 1000);
+    assert!(
+        off_circle < 0.5,
+        "the driver left the circle by {off_circle} m"
+    );
+    assert!(
+        rel(r.understeer_gradient_rad_m_s2, understeer(&d)) < 0.03,
+        "{r:?}"
+    );
+    assert!(rel(r.roll_gradient_rad_m_s2, roll) < 0.03, "{r:?}");
 }
 
 /// The ISO 7401 step on the linear vehicle: the steady yaw-rate gain the single-track model

@@ -174,6 +174,8 @@ fn manoeuvre(a: &RunArgs, v: &FullConfig, inputs: &mut Vec<Input>) -> Result<Man
         name: a.manoeuvre.clone(),
         steer_deg: Some(a.steer_deg),
         steer_rate_deg_s: a.steer_rate_deg_s,
+        radius_m: a.radius_m,
+        speed_ramp_m_s2: a.speed_ramp_m_s2,
         ..Default::default()
     };
     if let Some(path) = &a.steer_file {
@@ -447,13 +449,18 @@ pub fn run(a: RunArgs) -> Result<()> {
         );
     }
     if let Some(r) = &summary.manoeuvre.circle {
+        let method = if summary.manoeuvre.name == "circle" {
+            "constant speed"
+        } else {
+            "constant radius"
+        };
         say!(
-            "steady-state circle (constant speed, 0.1-0.3 g): understeer gradient {:.2} deg/g, roll gradient {:.2} deg/g ({} samples)",
+            "steady-state circle ({method}, 0.1-0.3 g): understeer gradient {:.2} deg/g, roll gradient {:.2} deg/g ({} samples)",
             r.understeer_gradient_deg_g,
             r.roll_gradient_deg_g,
             r.samples
         );
-    } else if summary.manoeuvre.name == "circle" {
+    } else if summary.manoeuvre.name.starts_with("circle") {
         eprintln!("warning: the steer ramp never held 0.1-0.3 g for two steps: no gradients (a longer --duration or a faster --steer-rate-deg-s)");
     }
     if h.beyond_small_angles {

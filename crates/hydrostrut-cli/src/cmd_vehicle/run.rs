@@ -55,9 +55,11 @@ pub struct RunArgs {
     pub(crate) handling_column: String,
     /// The full vehicle's manoeuvre: `none` (straight ahead), `dlc` (ISO 3888-1 double lane
     /// change under the preview driver), `step-steer` (ISO 7401), `circle` (ISO 4138 at
-    /// constant speed: the steering wheel turned at a constant rate), `steer-file` (the
-    /// steering-wheel angle of --steer-file).
-    #[arg(long, default_value = "none", value_parser = ["none", "dlc", "step-steer", "circle", "steer-file"])]
+    /// constant speed: the steering wheel turned at a constant rate), `circle-radius` (ISO 4138
+    /// on a constant radius: the driver on a circle of --radius-m, the driven speed raised from
+    /// --speed-kmh at --speed-ramp-m-s2 from 3 s), `steer-file` (the steering-wheel angle of
+    /// --steer-file).
+    #[arg(long, default_value = "none", value_parser = ["none", "dlc", "step-steer", "circle", "circle-radius", "steer-file"])]
     pub(crate) manoeuvre: String,
     /// Steering-wheel angle of the step steer, degrees (left positive).
     #[arg(long, default_value_t = 60.0, allow_negative_numbers = true)]
@@ -66,6 +68,12 @@ pub struct RunArgs {
     /// (default: 400 for the step, 5 for the ramp).
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) steer_rate_deg_s: Option<f64>,
+    /// Radius of the circle of `--manoeuvre circle-radius`, m (default 40).
+    #[arg(long)]
+    pub(crate) radius_m: Option<f64>,
+    /// Rate at which `--manoeuvre circle-radius` raises the speed, m/s2 (default 0.05).
+    #[arg(long, allow_negative_numbers = true)]
+    pub(crate) speed_ramp_m_s2: Option<f64>,
     /// Steering-wheel angle against time for `--manoeuvre steer-file`: CSV with columns
     /// time_s and steering_wheel_rad.
     #[arg(long)]

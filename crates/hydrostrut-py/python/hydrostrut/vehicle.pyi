@@ -70,10 +70,13 @@ def full_run(
     tir: Optional[str] = None,
     driven: bool = False,
     speed: Optional[Tuple[npt.ArrayLike, npt.ArrayLike]] = None,
+    radius_m: Optional[float] = None,
+    speed_ramp_m_s2: Optional[float] = None,
 ) -> Tuple[Dict[str, npt.NDArray[np.float64]], Dict[str, Any]]:
     """Drives the levelled full vehicle over two tracks through a manoeuvre ("none", "dlc" the
     ISO 3888-1 double lane change, "step-steer" ISO 7401, "circle" ISO 4138 at constant speed,
-    "steer-file" with `steer=(time_s, steering_wheel_rad)`); `tir` a TNO .tir file for the
+    "circle-radius" ISO 4138 on a circle of `radius_m` (40) with the driven speed raised at
+    `speed_ramp_m_s2` (0.05) from 3 s, "steer-file" with `steer=(time_s, steering_wheel_rad)`); `tir` a TNO .tir file for the
     tyres' Magic Formula; `driven=True` moves the vehicle by its tyres' longitudinal forces
     with the driver holding `speed_kmh`, `speed=(time_s, speed_m_s)` a target speed against
     time (the run starts at its first speed): (history arrays, {"metrics" (corners, driver, passenger, roll_rad,

@@ -92,6 +92,15 @@ impl FullScenario {
         })
     }
 
+    /// The target speed of a driven run: the scenario's own, else the one its manoeuvre drives
+    /// itself with (the constant-radius ramp); `None` holds the course's speed.
+    pub fn speed_plan(&self) -> Option<SpeedPlan> {
+        self.speed.clone().or_else(|| {
+            self.manoeuvre
+                .speed_plan(self.course.speed_m_s, self.course.duration_s)
+        })
+    }
+
     /// The run on the strut of `params` at every corner: validated, levelled, its tracks built.
     pub fn build(&self, params: &StrutParams) -> Result<FullBuilt, VehicleError> {
         let v = &self.vehicle;
@@ -101,7 +110,8 @@ impl FullScenario {
             .map_err(|e| VehicleError::Other(format!("the strut configuration: {e}")))?;
         let (mut car, level) = level_struts(params, v.data(), v.run.leveling, v.run.dt_s)?;
         let c = &self.course;
-        car.speed_m_s = match &self.speed {
+        let plan = self.speed_plan();
+        car.speed_m_s = match &plan {
             None => c.speed_m_s,
             Some(p) => p.target(0.0).0,
         };
@@ -110,7 +120,7 @@ impl FullScenario {
         // a driven run's tracks reach as far as its target goes, with a margin, when that is
         // beyond the course (a longer road: another realisation of a random one)
         let course_m = c.speed_m_s * c.duration_s;
-        let reach = self.speed.as_ref().map_or(1.0, |p| {
+        let reach = plan.as_ref().map_or(1.0, |p| {
             let far = p.distance_m(c.duration_s);
             if far <= course_m * (1.0 + 1e-9) {
                 1.0
@@ -129,7 +139,7 @@ impl FullScenario {
             track_m,
         )?;
         let mut warn = car.elements[0].warnings();
-        if reach > 1.0 {
+        if reach > 1.0 && !matches!(c.base, crate::road::spec::Base::Flat) {
             warn.push(format!(
                 "the target speed goes {:.0} m in {} s, beyond the course's {course_m:.0} m at {:.1} km/h: the road is made {reach:.2} times longer (a random road's realisation then differs from the course speed's)",
                 reach * course_m / 1.25,
@@ -218,7 +228,9 @@ impl FullBuilt {
         let g = v.body.gravity_m_s2;
         let m = &self.scenario.manoeuvre;
         let mut steer = Steerer::new(m.clone(), v.steering, v.driver, l, u);
-        steer.speed = self.scenario.speed.clone();
+        let plan = self.scenario.speed_plan();
+        let driven = plan.is_some();
+        steer.speed = plan;
         let steerer = std::cell::RefCell::new(steer);
         let data = self.car.data;
         let b = &v.body;
@@ -235,12 +247,23 @@ impl FullBuilt {
             }
             _ => None,
         };
-        let mut ramp = matches!(m, Manoeuvre::SteerRamp { .. }).then(RampAccount::default);
+        let mut ramp = matches!(
+            m,
+            Manoeuvre::SteerRamp { .. } | Manoeuvre::ConstantRadius { .. }
+        )
+        .then(RampAccount::default);
+        let radius = match m {
+            Manoeuvre::ConstantRadius { radius_m, .. } => Some(*radius_m),
+            _ => None,
+        };
         let mut summary = run(
             &self.car,
-            |t, x, u| match self.scenario.speed {
-                None => self.roads(t),
-                Some(_) => self.roads_at(x, u),
+            |t, x, u| {
+                if driven {
+                    self.roads_at(x, u)
+                } else {
+                    self.roads(t)
+                }
             },
             |o| {
                 let mut s = steerer.borrow_mut();
@@ -268,7 +291,7 @@ impl FullBuilt {
             name: m.name(),
             lane_change: lane.map(|a| a.result()),
             step_steer: step.and_then(|a| a.result()),
-            circle: ramp.and_then(|a| a.result(l, u, g)),
+            circle: ramp.and_then(|a| a.result(l, u, g, radius)),
         };
         Ok(summary)
     }

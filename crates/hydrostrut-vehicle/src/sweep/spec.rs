@@ -16,7 +16,7 @@
 //! speeds_kmh = [20.0, 40.0, 60.0]
 //! seeds = [1, 2, 3]
 //! controllers = ["passive", "skyhook"]    # default: the vehicle's
-//! manoeuvres = ["none"]          # the full vehicle: also "dlc", "step-steer", "circle"
+//! manoeuvres = ["none"]          # the full vehicle: also "dlc", "step-steer", "circle", "circle-radius"
 //!
 //! [design]
 //! kind = "grid"                  # or "lhs" with points = N and seed = S

@@ -6,9 +6,11 @@
 //! - the step steer ([`StepAccount`], ISO 7401): the steady yaw rate and lateral acceleration
 //!   (the mean of the last second), the yaw rate's peak and overshoot, and the response times
 //!   from the steering wheel's 50 % to 90 % of the steady yaw rate and to its peak;
-//! - the constant-speed steer ramp ([`RampAccount`], ISO 4138): least-squares slopes over the
-//!   lateral accelerations of 0.1-0.3 g (quasi-steady): the understeer gradient `d delta /
-//!   d a_y - L / u^2` and the roll gradient `d phi / d a_y`.
+//! - the constant-speed steer ramp and the constant-radius method ([`RampAccount`], ISO 4138):
+//!   least-squares slopes over the lateral accelerations of 0.1-0.3 g (quasi-steady): the
+//!   understeer gradient `d delta / d a_y - L / u^2` at constant speed, `d delta / d a_y` on
+//!   a constant radius (the Ackermann angle `L / R` does not move), and the roll gradient
+//!   `d phi / d a_y`.
 
 use super::lane_change::{covers, outline, LaneChange};
 use crate::full::FullOutput;
@@ -306,14 +308,18 @@ impl RampAccount {
         }
     }
 
-    /// The gradients, at wheelbase `l` and speed `u` (`None` without two samples).
-    pub fn result(&self, l: f64, u: f64, g: f64) -> Option<RampResult> {
+    /// The gradients, at wheelbase `l` and speed `u` of the constant-speed method, or on the
+    /// constant radius `radius_m` (`None` without two samples).
+    pub fn result(&self, l: f64, u: f64, g: f64, radius_m: Option<f64>) -> Option<RampResult> {
         let det = self.n * self.saa - self.sa * self.sa;
         if self.n < 2.0 || det <= 0.0 {
             return None;
         }
         let slope = |i: usize| (self.n * self.sx[i] - self.sa * self.s[i]) / det;
-        let k = slope(0) - l / (u * u);
+        let k = match radius_m {
+            None => slope(0) - l / (u * u),
+            Some(_) => slope(0),
+        };
         let roll = slope(1);
         Some(RampResult {
             understeer_gradient_rad_m_s2: k,
@@ -335,7 +341,7 @@ impl ManoeuvreResult {
             name: "",
             lane_change: has("dlc").then(LaneChangeResult::default),
             step_steer: has("step-steer").then(StepResult::default),
-            circle: has("circle").then(RampResult::default),
+            circle: (has("circle") || has("circle-radius")).then(RampResult::default),
         }
     }
 }

@@ -9,7 +9,9 @@
 //! The manoeuvres: straight ahead; the ISO 3888-1 double lane change under the preview driver;
 //! the ISO 7401 step steer (the steering wheel turned at a rate to an angle, then held); the
 //! ISO 4138 constant-speed method (the steering wheel turned slowly at a constant rate, the
-//! vehicle passing through quasi-steady states); a recorded steering-wheel angle against time
+//! vehicle passing through quasi-steady states); the ISO 4138 constant-radius method (the
+//! preview driver on a circle of radius `R`, left from the start, the speed raised slowly:
+//! a driven run, [`crate::full::longitudinal`]); a recorded steering-wheel angle against time
 //! (linear between the samples, held after the last).
 
 use super::driver::{pursue, DriverParams};
@@ -42,6 +44,15 @@ pub enum Manoeuvre {
     },
     /// A recorded steering-wheel angle: `(t_s, angle_rad)` rising in time.
     Series(Vec<(f64, f64)>),
+    /// ISO 4138, constant-radius method: the driver on a circle, the speed raised.
+    ConstantRadius {
+        /// Radius `R` of the circle, m (turning left; the start lies on it, heading along it).
+        radius_m: f64,
+        /// Rate at which the target speed rises, m/s2.
+        ramp_m_s2: f64,
+        /// When it starts to rise, s.
+        start_s: f64,
+    },
 }
 
 impl Manoeuvre {
@@ -49,7 +60,7 @@ impl Manoeuvre {
     pub fn steering_wheel_rad(&self, t_s: f64) -> Option<f64> {
         Some(match self {
             Self::Straight => 0.0,
-            Self::LaneChange(_) => return None,
+            Self::LaneChange(_) | Self::ConstantRadius { .. } => return None,
             Self::StepSteer {
                 angle_rad,
                 start_s,
@@ -75,7 +86,31 @@ impl Manoeuvre {
             Self::StepSteer { .. } => "step-steer",
             Self::SteerRamp { .. } => "circle",
             Self::Series(_) => "steer-file",
+            Self::ConstantRadius { .. } => "circle-radius",
         }
+    }
+
+    /// The target speed a manoeuvre drives itself with, from `speed_m_s` over `duration_s`
+    /// (the constant-radius method's ramp; `None` for the others).
+    pub fn speed_plan(
+        &self,
+        speed_m_s: f64,
+        duration_s: f64,
+    ) -> Option<crate::full::longitudinal::SpeedPlan> {
+        let Self::ConstantRadius {
+            ramp_m_s2, start_s, ..
+        } = self
+        else {
+            return None;
+        };
+        let end = duration_s.max(*start_s + 1.0);
+        let top =
+            (speed_m_s + ramp_m_s2 * (end - start_s)).min(crate::full::longitudinal::SPEED_MAX_M_S);
+        crate::full::longitudinal::SpeedPlan::new(
+            vec![(0.0, speed_m_s), (*start_s, speed_m_s), (end, top)],
+            "the constant-radius ramp",
+        )
+        .ok()
     }
 }
 
@@ -159,6 +194,26 @@ impl Steerer {
                 self.steering_wheel_rad = delta * ratio;
                 delta
             }
+            Manoeuvre::ConstantRadius { radius_m, .. } => {
+                // the circle through the start, its centre (0, R): the predicted pose's arc
+                // position, the target a preview distance further along
+                let lat = &o.lateral;
+                let [x, y] = lat.position_m;
+                let (u, tp) = (lat.u_m_s, self.driver.prediction_s);
+                let psi = lat.heading_rad;
+                let (s, c) = psi.sin_cos();
+                let (xp, yp) = (
+                    x + tp * (u * c - lat.v_m_s * s),
+                    y + tp * (u * s + lat.v_m_s * c),
+                );
+                let psi_p = psi + tp * lat.r_rad_s;
+                let r = *radius_m;
+                let angle = xp.atan2(r - yp) + self.driver.preview_m(u) / r;
+                let target = (r * angle.sin(), r - r * angle.cos());
+                let delta = pursue(xp, yp, psi_p, target, self.wheelbase_m);
+                self.steering_wheel_rad = delta * ratio;
+                delta
+            }
             m => {
                 let sw = m.steering_wheel_rad(t).unwrap_or(0.0);
                 self.steering_wheel_rad = sw;
@@ -187,7 +242,14 @@ impl Steerer {
 }
 
 /// Names of the manoeuvres, as the command line and Python write them.
-pub const MANOEUVRES: [&str; 5] = ["none", "dlc", "step-steer", "circle", "steer-file"];
+pub const MANOEUVRES: [&str; 6] = [
+    "none",
+    "dlc",
+    "step-steer",
+    "circle",
+    "circle-radius",
+    "steer-file",
+];
 
 /// A manoeuvre as the front ends describe it: its name and options.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -198,6 +260,11 @@ pub struct ManoeuvreSpec {
     pub steer_deg: Option<f64>,
     /// The step's (default 400) or the ramp's (default 5) steering-wheel rate, degrees/s.
     pub steer_rate_deg_s: Option<f64>,
+    /// The constant-radius method's radius, m (default 40).
+    pub radius_m: Option<f64>,
+    /// The constant-radius method's speed ramp, m/s2 (default 0.05: quasi-steady within a few
+    /// per cent of the understeer gradient).
+    pub speed_ramp_m_s2: Option<f64>,
     /// A recorded steering-wheel angle, `(t_s, angle_rad)` (for `steer-file`).
     pub series: Option<Vec<(f64, f64)>>,
     /// What the series was read from (messages).
@@ -249,6 +316,25 @@ impl ManoeuvreSpec {
                 rate_rad_s: rate(5.0)?,
                 start_s: 1.0,
             },
+            "circle-radius" => {
+                let radius_m = self.radius_m.unwrap_or(40.0);
+                if !(radius_m.is_finite() && (5.0..=1e4).contains(&radius_m)) {
+                    return bad(format!(
+                        "radius_m = {radius_m}: expected a circle of 5 to 10000 m"
+                    ));
+                }
+                let ramp_m_s2 = self.speed_ramp_m_s2.unwrap_or(0.05);
+                if !(ramp_m_s2.is_finite() && ramp_m_s2 > 0.0 && ramp_m_s2 <= 5.0) {
+                    return bad(format!(
+                        "speed_ramp_m_s2 = {ramp_m_s2}: expected a rise above 0 and at most 5 m/s2"
+                    ));
+                }
+                Manoeuvre::ConstantRadius {
+                    radius_m,
+                    ramp_m_s2,
+                    start_s: 3.0,
+                }
+            }
             "steer-file" => {
                 let Some(s) = &self.series else {
                     return bad("the manoeuvre steer-file needs a steering-wheel series (time_s, steering_wheel_rad)".into());
