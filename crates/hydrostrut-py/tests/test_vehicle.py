@@ -206,7 +206,7 @@ def test_a_driven_full_vehicle_follows_a_speed_series_as_the_cli_does(tmp_path):
         (dict(speed=([0, 1], [10])), "2 times and 1 speeds"),
         (dict(speed=([0, 1], [10, -1])), "row 2"),
         (dict(speed=([0, 0], [10, 10])), "row 2"),
-        (dict(speed=([], []), driven=True), "no rows"),
+        (dict(speed=([], []), driven=True), "0 rows"),
         (dict(manoeuvre="circle-radius", radius_m=1.0), "radius_m"),
         (dict(manoeuvre="circle-radius", speed_ramp_m_s2=0.0), "speed_ramp_m_s2"),
     ]:

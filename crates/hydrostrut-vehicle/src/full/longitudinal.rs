@@ -69,32 +69,13 @@ impl SpeedPlan {
     /// A plan from `series`, every row checked (`source` names it in messages): at least one
     /// row, finite times rising, speeds within 0..=1000 km/h.
     pub fn new(series: Vec<(f64, f64)>, source: &str) -> Result<Self, VehicleError> {
-        let bad = |m: String| Err(VehicleError::Other(m));
-        if series.is_empty() {
-            return bad(format!(
-                "{source}: no rows; a speed series needs at least one"
-            ));
-        }
-        for (i, p) in series.iter().enumerate() {
-            if !p.0.is_finite() || !p.1.is_finite() || !(0.0..=SPEED_MAX_M_S).contains(&p.1) {
-                return bad(format!(
-                    "{source}, row {}: ({}, {}) is not a finite time and a speed within 0-{SPEED_MAX_M_S:.1} m/s",
-                    i + 1,
-                    p.0,
-                    p.1
-                ));
-            }
-        }
-        for (i, w) in series.windows(2).enumerate() {
-            if w[1].0 <= w[0].0 {
-                return bad(format!(
-                    "{source}, row {}: time_s = {} does not rise above {}",
-                    i + 2,
-                    w[1].0,
-                    w[0].0
-                ));
-            }
-        }
+        crate::full::manoeuvre::steer::check_series(
+            &series,
+            source,
+            1,
+            &format!("a speed within 0-{SPEED_MAX_M_S:.1} m/s"),
+            |u| (0.0..=SPEED_MAX_M_S).contains(&u),
+        )?;
         Ok(Self { series })
     }
 
@@ -194,7 +175,7 @@ mod tests {
         assert_eq!(p.target(9.0), (20.0, 0.0));
         assert_eq!(p.max_m_s(), 20.0);
         for (rows, needle) in [
-            (vec![], "no rows"),
+            (vec![], "0 rows"),
             (vec![(0.0, 1.0), (0.0, 2.0)], "row 2"),
             (vec![(0.0, -1.0)], "row 1"),
             (vec![(0.0, f64::NAN)], "row 1"),

@@ -49,6 +49,24 @@ pub fn pursue(x: f64, y: f64, psi: f64, target: (f64, f64), l: f64) -> f64 {
 }
 
 impl DriverParams {
+    /// The pose `(X, Y, psi)` the vehicle of lateral state `lat` reaches after the prediction
+    /// time at speed `u_m_s`, its lateral velocity and yaw rate held.
+    pub fn predicted_pose(
+        &self,
+        lat: &crate::full::lateral::Lateral,
+        u_m_s: f64,
+    ) -> (f64, f64, f64) {
+        let [x, y] = lat.position_m;
+        let (u, tp) = (u_m_s, self.prediction_s);
+        let psi = lat.heading_rad;
+        let (s, c) = psi.sin_cos();
+        (
+            x + tp * (u * c - lat.v_m_s * s),
+            y + tp * (u * s + lat.v_m_s * c),
+            psi + tp * lat.r_rad_s,
+        )
+    }
+
     /// The preview distance at speed `u_m_s`, m.
     pub fn preview_m(&self, u_m_s: f64) -> f64 {
         (self.preview_time_s * u_m_s.abs()).max(self.preview_min_m)

@@ -175,20 +175,11 @@ impl Steerer {
         let t = o.time_s + 0.5 * dt_s;
         let cmd = match &self.manoeuvre {
             Manoeuvre::LaneChange(lc) => {
-                let lat = &o.lateral;
-                let [x, y] = lat.position_m;
                 let u = match self.speed {
                     None => self.speed_m_s,
-                    Some(_) => lat.u_m_s,
+                    Some(_) => o.lateral.u_m_s,
                 };
-                let tp = self.driver.prediction_s;
-                let psi = lat.heading_rad;
-                let (s, c) = psi.sin_cos();
-                let (xp, yp) = (
-                    x + tp * (u * c - lat.v_m_s * s),
-                    y + tp * (u * s + lat.v_m_s * c),
-                );
-                let psi_p = psi + tp * lat.r_rad_s;
+                let (xp, yp, psi_p) = self.driver.predicted_pose(&o.lateral, u);
                 let xt = xp + self.driver.preview_m(u);
                 let delta = pursue(xp, yp, psi_p, (xt, lc.path_y_m(xt)), self.wheelbase_m);
                 self.steering_wheel_rad = delta * ratio;
@@ -197,16 +188,8 @@ impl Steerer {
             Manoeuvre::ConstantRadius { radius_m, .. } => {
                 // the circle through the start, its centre (0, R): the predicted pose's arc
                 // position, the target a preview distance further along
-                let lat = &o.lateral;
-                let [x, y] = lat.position_m;
-                let (u, tp) = (lat.u_m_s, self.driver.prediction_s);
-                let psi = lat.heading_rad;
-                let (s, c) = psi.sin_cos();
-                let (xp, yp) = (
-                    x + tp * (u * c - lat.v_m_s * s),
-                    y + tp * (u * s + lat.v_m_s * c),
-                );
-                let psi_p = psi + tp * lat.r_rad_s;
+                let u = o.lateral.u_m_s;
+                let (xp, yp, psi_p) = self.driver.predicted_pose(&o.lateral, u);
                 let r = *radius_m;
                 let angle = xp.atan2(r - yp) + self.driver.preview_m(u) / r;
                 let target = (r * angle.sin(), r - r * angle.cos());
@@ -339,33 +322,13 @@ impl ManoeuvreSpec {
                 let Some(s) = &self.series else {
                     return bad("the manoeuvre steer-file needs a steering-wheel series (time_s, steering_wheel_rad)".into());
                 };
-                let src = &self.series_source;
-                if s.len() < 2 {
-                    return bad(format!(
-                        "{src}: {} rows; a steering series needs at least 2",
-                        s.len()
-                    ));
-                }
-                for (i, p) in s.iter().enumerate() {
-                    if !p.0.is_finite() || !p.1.is_finite() || p.1.abs() > 100.0 {
-                        return bad(format!(
-                            "{src}, row {}: ({}, {}) is not a finite time and a steering-wheel angle within +-100 rad",
-                            i + 1,
-                            p.0,
-                            p.1
-                        ));
-                    }
-                }
-                for (i, w) in s.windows(2).enumerate() {
-                    if w[1].0 <= w[0].0 {
-                        return bad(format!(
-                            "{src}, row {}: time_s = {} does not rise above {}",
-                            i + 2,
-                            w[1].0,
-                            w[0].0
-                        ));
-                    }
-                }
+                check_series(
+                    s,
+                    &self.series_source,
+                    2,
+                    "a steering-wheel angle within +-100 rad",
+                    |a| a.abs() <= 100.0,
+                )?;
                 Manoeuvre::Series(s.clone())
             }
             other => {
@@ -376,4 +339,44 @@ impl ManoeuvreSpec {
             }
         })
     }
+}
+
+/// Checks a series `(t_s, value)` read from `source`: at least `least` rows, every time and
+/// value finite, each value `ok` (`what` it must be), the times rising; the first row that
+/// fails is named.
+pub fn check_series(
+    s: &[(f64, f64)],
+    source: &str,
+    least: usize,
+    what: &str,
+    ok: impl Fn(f64) -> bool,
+) -> Result<(), crate::error::VehicleError> {
+    let bad = |m: String| Err(crate::error::VehicleError::Other(m));
+    if s.len() < least {
+        return bad(format!(
+            "{source}: {} rows; the series needs at least {least}",
+            s.len()
+        ));
+    }
+    for (i, p) in s.iter().enumerate() {
+        if !p.0.is_finite() || !p.1.is_finite() || !ok(p.1) {
+            return bad(format!(
+                "{source}, row {}: ({}, {}) is not a finite time and {what}",
+                i + 1,
+                p.0,
+                p.1
+            ));
+        }
+    }
+    for (i, w) in s.windows(2).enumerate() {
+        if w[1].0 <= w[0].0 {
+            return bad(format!(
+                "{source}, row {}: time_s = {} does not rise above {}",
+                i + 2,
+                w[1].0,
+                w[0].0
+            ));
+        }
+    }
+    Ok(())
 }
