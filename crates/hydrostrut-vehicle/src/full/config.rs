@@ -4,8 +4,7 @@
 //! config --model full`). The struts stand on the axles (motion ratio 1).
 
 use super::kinematics::FullData;
-use super::longitudinal::DriveParams;
-use super::params::{AxleParams, BodyParams, SteeringParams, SwitchParams};
+use super::params::{AxleParams, BodyParams, DriveParams, SteeringParams, SwitchParams};
 use super::side_tyre::SideTyre;
 use crate::config::{render_sections, CONTROLLER, RUN, STROKE, TYRE};
 use crate::control::ControlParams;

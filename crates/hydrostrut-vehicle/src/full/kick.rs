@@ -4,7 +4,7 @@
 
 use super::kinematics::DOF;
 use super::lateral::LateralForces;
-use super::model::{CornerOutput, FullState, FullVehicle};
+use super::vehicle::{CornerOutput, FullState, FullVehicle};
 use crate::error::VehicleError;
 use crate::stops::stops;
 use crate::suspension::Suspension;

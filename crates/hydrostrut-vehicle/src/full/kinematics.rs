@@ -37,7 +37,7 @@ pub struct FullData {
     /// The tyres' side force law.
     pub side_tyre: SideTyre,
     /// The drive and brakes of a driven run.
-    pub drive: super::longitudinal::DriveParams,
+    pub drive: super::params::DriveParams,
 }
 
 impl FullData {

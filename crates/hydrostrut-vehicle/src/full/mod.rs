@@ -4,6 +4,8 @@
 //!
 //! - [`params`]: the body's and axles' parameter table (Defender 110 defaults, sources);
 //! - [`kinematics`]: the vehicle's data, the corners' geometry and the generalised forces;
+//! - [`vehicle`](mod@vehicle): the vehicle's types (the vehicle on its elements, its state, a
+//!   step's outputs);
 //! - [`model`]: the equations of motion and the coupled step (heave, pitch and roll of the
 //!   body; heave and roll of each axle; the lateral motion of [`lateral`]);
 //! - [`energy`]: the first law over a run, per strut too;
@@ -46,6 +48,7 @@ pub mod scenario;
 pub mod seat;
 pub mod side_tyre;
 mod start;
+pub mod vehicle;
 
 pub use kinematics::{FullData, CORNERS, DOF};
 pub use model::{CornerOutput, FullOutput, FullState, FullVehicle};

@@ -165,6 +165,34 @@ hydrostrut::parameters! {
     }
 }
 
+hydrostrut::parameters! {
+    /// The drive and brakes, and the driver's speed loop, of a driven run.
+    #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+    #[serde(deny_unknown_fields)]
+    pub struct DriveParams, keys DriveKeys {
+        /// Share `s_f` of the drive force at the front wheels.
+        front_drive_share: f64 = 0.5, "-", Bound::Within(0.0, 1.0),
+            "share of the drive force at the front wheels (the rest at the rear)",
+            "the Defender 110's permanent four-wheel drive: the LT230 transfer box's centre differential splits the torque 50:50";
+        /// Share of the brake force at the front wheels.
+        front_brake_share: f64 = 0.6, "-", Bound::Within(0.0, 1.0),
+            "share of the brake force at the front wheels (the rest at the rear)",
+            "assumption: a front bias of 60 %, typical of a light truck with a nearly even static load";
+        /// Time constant `tau_u` of the driver's speed loop.
+        speed_time_constant_s: f64 = 1.0, "s", Bound::Within(1e-3, 100.0),
+            "time constant with which the driver takes out a speed error",
+            "assumption: a driver holding a speed within a second";
+        /// Largest acceleration `a_drive` the driver asks of the drive.
+        max_drive_m_s2: f64 = 3.0, "m/s2", Bound::Within(0.0, 50.0),
+            "the largest forward acceleration the driver asks for (the drive train's limit)",
+            "assumption: a Defender 110's low-gear tractive limit is about 0.3 g";
+        /// Largest deceleration `a_brake` the driver asks of the brakes.
+        max_brake_m_s2: f64 = 9.0, "m/s2", Bound::Within(0.0, 100.0),
+            "the largest deceleration the driver asks for (the tyres limit what is delivered)",
+            "assumption: a full brake application asks for more than the tyres' 0.85 g";
+    }
+}
+
 /// The two axles' defaults.
 pub fn default_axles() -> [AxleParams; 2] {
     [AxleParams::default(); 2]

@@ -322,7 +322,7 @@ impl ManoeuvreSpec {
                 let Some(s) = &self.series else {
                     return bad("the manoeuvre steer-file needs a steering-wheel series (time_s, steering_wheel_rad)".into());
                 };
-                check_series(
+                super::series::check_series(
                     s,
                     &self.series_source,
                     2,
@@ -339,44 +339,4 @@ impl ManoeuvreSpec {
             }
         })
     }
-}
-
-/// Checks a series `(t_s, value)` read from `source`: at least `least` rows, every time and
-/// value finite, each value `ok` (`what` it must be), the times rising; the first row that
-/// fails is named.
-pub fn check_series(
-    s: &[(f64, f64)],
-    source: &str,
-    least: usize,
-    what: &str,
-    ok: impl Fn(f64) -> bool,
-) -> Result<(), crate::error::VehicleError> {
-    let bad = |m: String| Err(crate::error::VehicleError::Other(m));
-    if s.len() < least {
-        return bad(format!(
-            "{source}: {} rows; the series needs at least {least}",
-            s.len()
-        ));
-    }
-    for (i, p) in s.iter().enumerate() {
-        if !p.0.is_finite() || !p.1.is_finite() || !ok(p.1) {
-            return bad(format!(
-                "{source}, row {}: ({}, {}) is not a finite time and {what}",
-                i + 1,
-                p.0,
-                p.1
-            ));
-        }
-    }
-    for (i, w) in s.windows(2).enumerate() {
-        if w[1].0 <= w[0].0 {
-            return bad(format!(
-                "{source}, row {}: time_s = {} does not rise above {}",
-                i + 2,
-                w[1].0,
-                w[0].0
-            ));
-        }
-    }
-    Ok(())
 }
