@@ -9,6 +9,21 @@ fn metrics(d: &Dir, out: &str) -> serde_json::Value {
     serde_json::from_str(&d.read(&format!("{out}/metrics.json"))).unwrap()
 }
 
+/// The last row's value of `column` in the CSV `path`.
+fn last_value(d: &Dir, path: &str, column: &str) -> f64 {
+    let text = d.read(path);
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let col = header.iter().position(|c| *c == column).unwrap();
+    text.lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .nth(col)
+        .unwrap()
+        .parse()
+        .unwrap()
+}
+
 #[test]
 fn the_printed_vehicle_reads_back_and_runs_with_events_and_plots() {
     let d = Dir::new();
@@ -561,18 +576,7 @@ fn the_full_vehicle_drives_the_manoeuvres_and_refuses_bad_steering() {
             "none",
         ],
     ));
-    let history = d.read("file/history.csv");
-    let header: Vec<&str> = history.lines().next().unwrap().split(',').collect();
-    let col = header.iter().position(|c| *c == "steer_rad").unwrap();
-    let last: f64 = history
-        .lines()
-        .last()
-        .unwrap()
-        .split(',')
-        .nth(col)
-        .unwrap()
-        .parse()
-        .unwrap();
+    let last = last_value(&d, "file/history.csv", "steer_rad");
     assert!((last - 0.34 / 17.0).abs() < 1e-9, "{last}");
     let fm = metrics(&d, "file");
     let roles: Vec<&str> = fm["provenance"]["inputs"]
@@ -597,18 +601,7 @@ fn the_full_vehicle_drives_the_manoeuvres_and_refuses_bad_steering() {
             "none",
         ],
     ));
-    let history = d.read("driven/history.csv");
-    let header: Vec<&str> = history.lines().next().unwrap().split(',').collect();
-    let col = header.iter().position(|c| *c == "speed_m_s").unwrap();
-    let last: f64 = history
-        .lines()
-        .last()
-        .unwrap()
-        .split(',')
-        .nth(col)
-        .unwrap()
-        .parse()
-        .unwrap();
+    let last = last_value(&d, "driven/history.csv", "speed_m_s");
     assert!((last - 10.0).abs() < 0.3, "the speed at the end {last} m/s");
     let dm = metrics(&d, "driven");
     assert!(dm["provenance"]["inputs"]
