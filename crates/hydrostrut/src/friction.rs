@@ -59,6 +59,20 @@ impl FrictionCurve {
         self.pchip.eval(v)
     }
 
+    /// The same curve with every force multiplied by `factor` (> 0): another seal of the same
+    /// kind (a larger piston's longer seal, a lighter damper's), as an assumption states it.
+    pub fn scaled(&self, factor: f64) -> Result<Self, ConfigError> {
+        if !(factor.is_finite() && factor > 0.0) {
+            return Err(ConfigError::Other(format!(
+                "friction scale factor {factor} must be finite and positive"
+            )));
+        }
+        let f: Vec<f64> = self.pchip.values().iter().map(|f| f * factor).collect();
+        let pchip = Pchip::new(self.pchip.knots(), &f)
+            .map_err(|e| ConfigError::Other(format!("scaled friction: {e}")))?;
+        Ok(Self { pchip })
+    }
+
     /// The interpolant.
     pub fn pchip(&self) -> &Pchip {
         &self.pchip

@@ -18,6 +18,7 @@
 
 mod branch;
 mod cavity;
+pub mod circuit;
 mod cylinder;
 mod dual;
 pub mod flow_split;

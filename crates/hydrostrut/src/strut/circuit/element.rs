@@ -1,0 +1,482 @@
+//! A branch's restrictions built for stepping: each law with its drop `dp(Q)` and its flow
+//! `Q(dp)` (one of them closed-form, the other its inverse by a safeguarded Newton root), and
+//! the actuators of the controlled ones (see [`super::restriction`] for the laws).
+//!
+//! The actuators' states (a proportional valve's damping current, a solenoid's opening) are
+//! held in the strut's state, one slot each, so that a built circuit is immutable.
+
+use super::restriction::Restriction;
+use crate::error::ConfigError;
+use crate::solve::{increasing_root, MonotoneOptions};
+use crate::valve::{Valve, ValveMap};
+
+/// The most actuated elements a circuit may hold.
+pub const MAX_ACTUATORS: usize = 8;
+
+/// A flow scale for bracketing, m3/s.
+const FLOW_SCALE: f64 = 1e-5;
+/// A drop scale for bracketing, Pa.
+const DROP_SCALE: f64 = 1e4;
+
+/// An element built for stepping.
+#[derive(Debug, Clone)]
+pub(crate) enum Element {
+    /// `dp = k Q |Q| + r Q`.
+    Orifice { k: f64, r: f64 },
+    /// Piecewise linear through the table.
+    Pack { q: Vec<f64>, dp: Vec<f64> },
+    /// Flow-defined relief.
+    Relief { crack_in: f64, crack_out: f64, r: f64 },
+    /// `dp = p_s tanh(Q / Q_s)`.
+    Seal { p_s: f64, q_s: f64 },
+    /// Blocked while the slot is 0 (closed); no drop open.
+    ShutOff { slot: usize },
+    /// An orifice of area `y a`: `dp = (k Q |Q| + r Q) / y^2`.
+    Solenoid { slot: usize, k: f64 },
+    /// The strut's proportional valve at the slot's damping current.
+    Proportional { slot: usize, valve: Box<Valve> },
+    /// In series.
+    Series(Vec<Element>),
+    /// In parallel.
+    Parallel(Vec<Element>),
+}
+
+/// What drives an actuator slot.
+#[derive(Debug, Clone)]
+pub(crate) enum Actuator {
+    /// Open (1) below the pull-in current, closed (0) at or above it, instantly.
+    ShutOff { control: usize, pull_in_a: f64 },
+    /// The opening moves at `rate` per second towards its target.
+    Solenoid {
+        control: usize,
+        pull_in_a: f64,
+        rate: f64,
+        normally_open: bool,
+    },
+    /// The damping current with the valve's first-order response.
+    Proportional { control: usize, valve: Box<Valve> },
+}
+
+impl Actuator {
+    /// The command index (0-based) the actuator follows.
+    pub fn control(&self) -> usize {
+        match self {
+            Actuator::ShutOff { control, .. }
+            | Actuator::Solenoid { control, .. }
+            | Actuator::Proportional { control, .. } => control - 1,
+        }
+    }
+
+    /// The settled state under a command `i` (A).
+    pub fn settled(&self, i: f64) -> f64 {
+        match self {
+            Actuator::ShutOff { pull_in_a, .. } => f64::from(u8::from(i < *pull_in_a)),
+            Actuator::Solenoid {
+                pull_in_a,
+                normally_open,
+                ..
+            } => f64::from(u8::from((i < *pull_in_a) == *normally_open)),
+            Actuator::Proportional { valve, .. } => valve.damping_current(i),
+        }
+    }
+
+    /// The state after a step of `dt` (s) from `prev` under the command `i`.
+    pub fn advance(&self, prev: f64, i: f64, dt: f64) -> f64 {
+        let target = self.settled(i);
+        match self {
+            Actuator::ShutOff { .. } => target,
+            Actuator::Solenoid { rate, .. } => {
+                let reach = rate * dt;
+                if reach.is_infinite() || (target - prev).abs() <= reach {
+                    target
+                } else {
+                    prev + reach * (target - prev).signum()
+                }
+            }
+            Actuator::Proportional { valve, .. } => valve.response().advance(prev, target, dt),
+        }
+    }
+
+    /// The largest command, A (a proportional valve's blocking current; twice the pull-in
+    /// current of a switched valve).
+    pub fn max_current_a(&self) -> f64 {
+        match self {
+            Actuator::ShutOff { pull_in_a, .. } | Actuator::Solenoid { pull_in_a, .. } => {
+                2.0 * pull_in_a
+            }
+            Actuator::Proportional { valve, .. } => valve.params().max_current_a,
+        }
+    }
+}
+
+/// The orifice coefficient `k = rho / (2 C_d^2 a^2)`, Pa s2/m6.
+fn orifice_k(rho: f64, cd: f64, a: f64) -> f64 {
+    rho / (2.0 * cd * cd * a * a)
+}
+
+/// Builds `r` (in branch `branch`, `at` names it), assigning actuator slots in order.
+pub(crate) fn build(
+    r: &Restriction,
+    at: &str,
+    rho: f64,
+    area_m2: f64,
+    map: &ValveMap,
+    actuators: &mut Vec<Actuator>,
+) -> Result<Element, ConfigError> {
+    let slot = |a: Actuator, actuators: &mut Vec<Actuator>| -> Result<usize, ConfigError> {
+        if actuators.len() >= MAX_ACTUATORS {
+            return Err(ConfigError::Other(format!(
+                "{at}: a circuit holds at most {MAX_ACTUATORS} controlled valves"
+            )));
+        }
+        actuators.push(a);
+        Ok(actuators.len() - 1)
+    };
+    Ok(match r {
+        Restriction::Orifice {
+            area_m2: a,
+            discharge_coefficient,
+            laminar_pa_s_m3,
+        } => Element::Orifice {
+            k: orifice_k(rho, *discharge_coefficient, *a),
+            r: *laminar_pa_s_m3,
+        },
+        Restriction::Pack { flow_m3_s, drop_pa } => Element::Pack {
+            q: flow_m3_s.clone(),
+            dp: drop_pa.clone(),
+        },
+        Restriction::Relief {
+            crack_in_pa,
+            crack_out_pa,
+            resistance_pa_s_m3,
+        } => Element::Relief {
+            crack_in: *crack_in_pa,
+            crack_out: *crack_out_pa,
+            r: *resistance_pa_s_m3,
+        },
+        Restriction::Seal {
+            breakaway_pa,
+            smoothing_m3_s,
+        } => Element::Seal {
+            p_s: *breakaway_pa,
+            q_s: *smoothing_m3_s,
+        },
+        Restriction::ShutOff { control, pull_in_a } => Element::ShutOff {
+            slot: slot(
+                Actuator::ShutOff {
+                    control: *control,
+                    pull_in_a: *pull_in_a,
+                },
+                actuators,
+            )?,
+        },
+        Restriction::Solenoid {
+            control,
+            pull_in_a,
+            switching_time_s,
+            normally_open,
+            area_m2: a,
+            discharge_coefficient,
+        } => Element::Solenoid {
+            slot: slot(
+                Actuator::Solenoid {
+                    control: *control,
+                    pull_in_a: *pull_in_a,
+                    rate: 1.0 / switching_time_s,
+                    normally_open: *normally_open,
+                },
+                actuators,
+            )?,
+            k: orifice_k(rho, *discharge_coefficient, *a),
+        },
+        Restriction::Proportional { control, valve } => {
+            let valve = Box::new(Valve::new(map.clone(), valve.clone(), area_m2, at)?);
+            Element::Proportional {
+                slot: slot(
+                    Actuator::Proportional {
+                        control: *control,
+                        valve: valve.clone(),
+                    },
+                    actuators,
+                )?,
+                valve,
+            }
+        }
+        Restriction::Series(v) | Restriction::Parallel(v) => {
+            let mut built = Vec::with_capacity(v.len());
+            for (k, e) in v.iter().enumerate() {
+                built.push(build(e, &format!("{at}.{}", k + 1), rho, area_m2, map, actuators)?);
+            }
+            if matches!(r, Restriction::Series(_)) {
+                Element::Series(built)
+            } else {
+                Element::Parallel(built)
+            }
+        }
+    })
+}
+
+/// The tolerance of the inner inverses.
+fn inverse_options() -> MonotoneOptions {
+    MonotoneOptions {
+        xtol: 1e-300,
+        rtol: 1e-15,
+        ftol: 0.0,
+        max_evaluations: 200,
+    }
+}
+
+/// The larger of a slope and a tiny positive floor (an infinite conductance's stand-in).
+#[inline]
+fn floor_slope(s: f64) -> f64 {
+    s.max(1e-300)
+}
+
+impl Element {
+    /// Whether the element passes no flow with the actuators at `act`.
+    pub fn blocked(&self, act: &[f64]) -> bool {
+        match self {
+            Element::ShutOff { slot } | Element::Solenoid { slot, .. } => act[*slot] <= 0.0,
+            Element::Proportional { slot, valve } => valve.is_blocked(act[*slot]),
+            Element::Series(v) => v.iter().any(|e| e.blocked(act)),
+            Element::Parallel(v) => v.iter().all(|e| e.blocked(act)),
+            _ => false,
+        }
+    }
+
+    /// Pressure drop at flow `q`, Pa, and its slope `d dp / dQ`, Pa s/m3 (an open element).
+    pub fn drop(&self, q: f64, act: &[f64]) -> (f64, f64) {
+        match self {
+            Element::Orifice { k, r } => (k * q * q.abs() + r * q, 2.0 * k * q.abs() + r),
+            Element::Solenoid { slot, k } => {
+                let y2 = act[*slot] * act[*slot];
+                (k * q * q.abs() / y2, 2.0 * k * q.abs() / y2)
+            }
+            Element::Pack { q: qs, dp } => {
+                let n = qs.len();
+                let j = qs.partition_point(|&x| x <= q).clamp(1, n - 1);
+                let s = (dp[j] - dp[j - 1]) / (qs[j] - qs[j - 1]);
+                (dp[j - 1] + s * (q - qs[j - 1]), s)
+            }
+            Element::Relief { crack_in, crack_out, r } => {
+                if q > 0.0 {
+                    (crack_in + r * q, *r)
+                } else if q < 0.0 {
+                    (-crack_out + r * q, *r)
+                } else {
+                    (0.0, *r)
+                }
+            }
+            Element::Seal { p_s, q_s } => {
+                let t = (q / q_s).tanh();
+                (p_s * t, p_s / q_s * (1.0 - t * t))
+            }
+            Element::ShutOff { .. } => (0.0, 0.0),
+            Element::Proportional { slot, valve } => {
+                valve.at(act[*slot]).pressure_drop_with_slope(q)
+            }
+            Element::Series(v) => v.iter().fold((0.0, 0.0), |(d, s), e| {
+                let (de, se) = e.drop(q, act);
+                (d + de, s + se)
+            }),
+            Element::Parallel(_) => {
+                // the drop at which the open elements' flows add up to q
+                let r = increasing_root(
+                    |dp| {
+                        let (f, s) = self.flow(dp, act);
+                        (f - q, s)
+                    },
+                    0.0,
+                    DROP_SCALE,
+                    inverse_options(),
+                );
+                match r {
+                    Ok(r) => {
+                        let (_, s) = self.flow(r.x, act);
+                        (r.x, 1.0 / floor_slope(s))
+                    }
+                    Err(crate::solve::MonotoneError::MaxEvaluations(r)) => (r.x, f64::NAN),
+                    Err(_) => (f64::NAN, f64::NAN),
+                }
+            }
+        }
+    }
+
+    /// Flow at drop `dp`, m3/s, and its slope `dQ / d dp`, m3/(s Pa) (an open element).
+    pub fn flow(&self, dp: f64, act: &[f64]) -> (f64, f64) {
+        match self {
+            Element::Orifice { k, r } => orifice_flow(*k, *r, dp),
+            Element::Solenoid { slot, k } => {
+                let y = act[*slot];
+                orifice_flow(k / (y * y), 0.0, dp)
+            }
+            Element::Pack { q, dp: d } => {
+                let n = q.len();
+                let j = d.partition_point(|&x| x <= dp).clamp(1, n - 1);
+                let s = (q[j] - q[j - 1]) / (d[j] - d[j - 1]);
+                (q[j - 1] + s * (dp - d[j - 1]), s)
+            }
+            Element::Relief { crack_in, crack_out, r } => {
+                if dp > *crack_in {
+                    ((dp - crack_in) / r, 1.0 / r)
+                } else if dp < -crack_out {
+                    ((dp + crack_out) / r, 1.0 / r)
+                } else {
+                    (0.0, 0.0)
+                }
+            }
+            Element::Parallel(v) => v.iter().filter(|e| !e.blocked(act)).fold(
+                (0.0, 0.0),
+                |(f, s), e| {
+                    let (fe, se) = e.flow(dp, act);
+                    (f + fe, s + se)
+                },
+            ),
+            _ => {
+                // the flow at which the drop is dp
+                let r = increasing_root(
+                    |q| {
+                        let (d, s) = self.drop(q, act);
+                        (d - dp, s)
+                    },
+                    0.0,
+                    FLOW_SCALE,
+                    inverse_options(),
+                );
+                match r {
+                    Ok(r) | Err(crate::solve::MonotoneError::MaxEvaluations(r)) => {
+                        let (_, s) = self.drop(r.x, act);
+                        (r.x, 1.0 / floor_slope(s))
+                    }
+                    Err(_) => (f64::NAN, f64::NAN),
+                }
+            }
+        }
+    }
+}
+
+/// The orifice's flow at drop `dp`: the root of `k Q |Q| + r Q = dp`, with its slope.
+#[inline]
+fn orifice_flow(k: f64, r: f64, dp: f64) -> (f64, f64) {
+    let a = dp.abs();
+    let q = if k > 0.0 {
+        // the stable form of (-r + sqrt(r^2 + 4 k a)) / (2 k)
+        2.0 * a / (r + (r * r + 4.0 * k * a).sqrt())
+    } else {
+        a / r
+    };
+    let q = q.copysign(dp);
+    (q, 1.0 / floor_slope(2.0 * k * q.abs() + r))
+}
+
+#[cfg(all(test, feature = "io"))]
+mod tests {
+    use super::*;
+
+    fn act() -> [f64; MAX_ACTUATORS] {
+        [1.0; MAX_ACTUATORS]
+    }
+
+    #[test]
+    fn drop_and_flow_are_inverse_for_every_law() {
+        let map = crate::io::embedded_valve_map();
+        let area = std::f64::consts::PI * 0.032f64.powi(2) / 4.0;
+        let rho = 870.0;
+        let pack = Restriction::Pack {
+            flow_m3_s: vec![-4e-4, -1e-4, 0.0, 1e-4, 4e-4],
+            drop_pa: vec![-6e6, -1e6, 0.0, 0.8e6, 4e6],
+        };
+        let orifice = Restriction::Orifice {
+            area_m2: 3e-6,
+            discharge_coefficient: 0.7,
+            laminar_pa_s_m3: 1e8,
+        };
+        let cases = [
+            orifice.clone(),
+            pack.clone(),
+            Restriction::Seal {
+                breakaway_pa: 5e4,
+                smoothing_m3_s: 1e-6,
+            },
+            Restriction::shim_pack(2e-6, 1.5e6, 5e9),
+            Restriction::Series(vec![orifice.clone(), pack.clone()]),
+            Restriction::Parallel(vec![
+                Restriction::Series(vec![orifice.clone(), pack.clone()]),
+                Restriction::Solenoid {
+                    control: 1,
+                    pull_in_a: 0.5,
+                    switching_time_s: 0.02,
+                    normally_open: true,
+                    area_m2: 2e-5,
+                    discharge_coefficient: 0.6,
+                },
+            ]),
+            Restriction::Proportional {
+                control: 1,
+                valve: crate::valve::ValveParams::default(),
+            },
+        ];
+        for (n, r) in cases.iter().enumerate() {
+            r.validate("case").unwrap();
+            let mut a = Vec::new();
+            let e = build(r, "case", rho, area, &map, &mut a).unwrap();
+            let mut act = act();
+            if let Some(Actuator::Proportional { .. }) = a.first() {
+                act[0] = 0.6;
+            }
+            for &q in &[-3e-4, -2e-5, -1e-7, 0.0, 3e-8, 1e-5, 2.5e-4] {
+                let (dp, s) = e.drop(q, &act);
+                let (back, ds) = e.flow(dp, &act);
+                assert!(
+                    (back - q).abs() <= 1e-9 * q.abs() + 1e-14,
+                    "case {n}: q {q} -> dp {dp} -> q {back}"
+                );
+                // slopes reciprocal, and equal to a finite difference
+                if q != 0.0 {
+                    assert!((s * ds - 1.0).abs() < 1e-6, "case {n} at {q}: {s} {ds}");
+                    let h = 1e-6 * q.abs();
+                    let fd = (e.drop(q + h, &act).0 - e.drop(q - h, &act).0) / (2.0 * h);
+                    assert!((fd - s).abs() <= 1e-4 * s.abs() + 1e-3, "case {n} at {q}: {fd} {s}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_orifice_law_is_bernoulli() {
+        // Q = C_d a sqrt(2 dp / rho)
+        let (cd, a, rho, dp) = (0.62, 2e-6, 870.0, 3e6);
+        let (q, _) = orifice_flow(orifice_k(rho, cd, a), 0.0, dp);
+        assert!((q - cd * a * (2.0 * dp / rho).sqrt()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn blocking_follows_series_and_parallel() {
+        let map = crate::io::embedded_valve_map();
+        let shut = Restriction::ShutOff {
+            control: 2,
+            pull_in_a: 0.5,
+        };
+        let orifice = Restriction::Orifice {
+            area_m2: 3e-6,
+            discharge_coefficient: 0.7,
+            laminar_pa_s_m3: 0.0,
+        };
+        let mut a = Vec::new();
+        let s = build(
+            &Restriction::Series(vec![shut.clone(), orifice.clone()]),
+            "s",
+            870.0,
+            8e-4,
+            &map,
+            &mut a,
+        )
+        .unwrap();
+        let p = build(&Restriction::Parallel(vec![shut, orifice]), "p", 870.0, 8e-4, &map, &mut a)
+            .unwrap();
+        let closed = [a[0].settled(1.0), a[1].settled(1.0)];
+        let open = [a[0].settled(0.0), a[1].settled(0.0)];
+        assert!(s.blocked(&closed) && !s.blocked(&open));
+        assert!(!p.blocked(&closed) && !p.blocked(&open));
+    }
+}

@@ -1,0 +1,644 @@
+//! The circuit strut: built from a [`CircuitParams`], stepped as a [`StrutModel`].
+//!
+//! A step advances the actuators (each controlled valve towards its command), finds the open
+//! branches, and then, as the two-branch model does: with every branch blocked the strut-side
+//! oil is compressed (or separates, [`crate::strut::cavity`]); otherwise the [flow
+//! split](super::split) gives the strut pressure and each branch's flow, and the column
+//! separates at `p_c` where the accumulators would have to deliver more than the restrictions
+//! pass. The last open branch receives the rest of the displaced oil, so that
+//! `sum_i V_rec,i + V_stored - V_cavity = V_displaced` holds to rounding.
+
+use super::branch::{AtPressure, BuiltBranch, StepFrame};
+use super::element::{build, Actuator, MAX_ACTUATORS};
+use super::split::{at_pressure, solve_held, solve_step};
+use super::{CircuitParams, Coil, Restriction, MAX_BRANCHES};
+use crate::accumulator::{Accumulator, GasState};
+use crate::error::{ConfigError, StepError};
+use crate::params::Parameters;
+use crate::strut::cavity;
+use crate::strut::cylinder::{Cylinder, CylinderState};
+use crate::strut::flow_split::end_flow_weight;
+use crate::strut::{StepOutput, StrutInput, StrutModel};
+use crate::valve::ValveMap;
+
+/// A strut built from a circuit description.
+#[derive(Debug, Clone)]
+pub struct CircuitStrut {
+    pub(crate) name: String,
+    pub(crate) cylinder: Cylinder,
+    pub(crate) branches: Vec<BuiltBranch>,
+    pub(crate) actuators: Vec<Actuator>,
+    pub(crate) coil: Option<Coil>,
+    /// Largest command of each control, A.
+    max_command_a: [f64; 2],
+}
+
+/// One branch's state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CircuitBranchState {
+    /// The accumulator's gas.
+    pub gas: GasState,
+    /// End flow of the last step, m3/s (positive into the accumulator).
+    pub flow_m3_s: f64,
+    /// Oil the accumulator has received since the start, m3.
+    pub oil_received_m3: f64,
+    /// Drop over the branch's restrictions, strut minus accumulator, Pa.
+    pub drop_pa: f64,
+}
+
+/// State of a circuit strut: small `Copy` data owned by the caller.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CircuitState {
+    pub(crate) cylinder: CylinderState,
+    /// The branches (the first `n` of them).
+    pub branches: [CircuitBranchState; MAX_BRANCHES],
+    /// The actuators' states (damping current, A; a switched valve's opening, 0-1).
+    pub actuators: [f64; MAX_ACTUATORS],
+    /// Flow-split residual of the last step, Pa.
+    pub equilibrium_error_pa: f64,
+}
+
+impl CircuitState {
+    /// Simulated time, s.
+    pub fn time_s(&self) -> f64 {
+        self.cylinder.time_s
+    }
+
+    /// Strut pressure, Pa.
+    pub fn p_strut_pa(&self) -> f64 {
+        self.cylinder.p_strut_pa
+    }
+
+    /// Oil displaced by the piston since the start, m3.
+    pub fn oil_displaced_m3(&self) -> f64 {
+        self.cylinder.oil_displaced_m3
+    }
+
+    /// Oil held compressed in the strut while every branch blocks, m3.
+    pub fn oil_stored_m3(&self) -> f64 {
+        self.cylinder.oil_stored_m3
+    }
+
+    /// Cavity volume, m3.
+    pub fn cavity_m3(&self) -> f64 {
+        self.cylinder.cavity_m3
+    }
+}
+
+impl CircuitStrut {
+    /// Builds the circuit; `map` is the map of every proportional valve in it.
+    pub fn new(p: &CircuitParams, map: &ValveMap) -> Result<Self, ConfigError> {
+        use crate::params::{OIL, STRUT};
+        p.cylinder.validate(STRUT)?;
+        p.oil.validate(OIL)?;
+        let n = p.branches.len();
+        if n == 0 || n > MAX_BRANCHES {
+            return Err(ConfigError::Other(format!(
+                "circuit {}: a strut has 1 to {MAX_BRANCHES} branches, not {n}",
+                p.name
+            )));
+        }
+        if !(p.oil_density_kg_m3.is_finite() && p.oil_density_kg_m3 > 0.0) {
+            return Err(ConfigError::Other(format!(
+                "circuit {}: oil_density_kg_m3 = {} must be finite and positive",
+                p.name, p.oil_density_kg_m3
+            )));
+        }
+        if let Some(c) = &p.coil {
+            if !(c.rate_n_m.is_finite() && c.rate_n_m >= 0.0 && c.preload_n.is_finite()) {
+                return Err(ConfigError::Other(format!(
+                    "circuit {}: coil rate {} N/m and preload {} N must be finite, the rate not negative",
+                    p.name, c.rate_n_m, c.preload_n
+                )));
+            }
+        }
+        let cylinder = Cylinder {
+            area_m2: std::f64::consts::PI * p.cylinder.piston_diameter_m.powi(2) / 4.0,
+            p_atm: p.cylinder.atmospheric_pressure_pa,
+            kappa_strut_m3_pa: p.oil.strut_side_volume_m3 / p.oil.bulk_modulus_pa,
+            p_cav_pa: p.oil.cavitation_pressure_pa,
+            friction: p.friction.clone(),
+        };
+        let total_v0: f64 = p
+            .branches
+            .iter()
+            .map(|b| b.accumulator.charge_volume_m3)
+            .sum();
+        let mut actuators = Vec::new();
+        let mut branches = Vec::with_capacity(n);
+        for (k, b) in p.branches.iter().enumerate() {
+            let at = format!("circuit {}: branch {} ({})", p.name, k + 1, b.name);
+            Restriction::Series(vec![b.path.clone()])
+                .validate(&at)
+                .map_err(ConfigError::Other)?;
+            let acc = Accumulator::with_prefix(b.accumulator, &format!("{at}: accumulator"))?;
+            if b.accumulator.charge_pressure_pa <= cylinder.p_atm {
+                return Err(ConfigError::Other(format!(
+                    "{at}: charge pressure {} Pa must be above the atmospheric pressure {} Pa",
+                    b.accumulator.charge_pressure_pa, cylinder.p_atm
+                )));
+            }
+            let path = build(
+                &b.path,
+                &at,
+                p.oil_density_kg_m3,
+                cylinder.area_m2,
+                map,
+                &mut actuators,
+            )?;
+            branches.push(BuiltBranch {
+                number: k + 1,
+                name: b.name.clone(),
+                path,
+                kappa_m3_pa: p.oil.volume_m3 / p.oil.bulk_modulus_pa * b.accumulator.charge_volume_m3
+                    / total_v0,
+                v0_m3: b.accumulator.charge_volume_m3,
+                acc,
+            });
+        }
+        let mut max_command_a = [0.0f64; 2];
+        for a in &actuators {
+            let c = a.control();
+            max_command_a[c] = max_command_a[c].max(a.max_current_a());
+        }
+        Ok(Self {
+            name: p.name.clone(),
+            cylinder,
+            branches,
+            actuators,
+            coil: p.coil,
+            max_command_a,
+        })
+    }
+
+    /// The circuit's name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Number of branches.
+    pub fn branch_count(&self) -> usize {
+        self.branches.len()
+    }
+
+    /// Branch `k`'s name (0-based).
+    pub fn branch_name(&self, k: usize) -> &str {
+        &self.branches[k].name
+    }
+
+    /// Accumulator of branch `k` (0-based).
+    pub fn accumulator(&self, k: usize) -> &Accumulator {
+        &self.branches[k].acc
+    }
+
+    /// Piston area, m2.
+    pub fn area_m2(&self) -> f64 {
+        self.cylinder.area_m2
+    }
+
+    /// Largest command of control `k` (0-based), A (0: nothing follows it).
+    pub fn max_command_a(&self, k: usize) -> f64 {
+        self.max_command_a[k]
+    }
+
+    /// Whether branch `k` passes flow in `state`.
+    pub fn is_open(&self, state: &CircuitState, k: usize) -> bool {
+        !self.branches[k].path.blocked(&state.actuators)
+    }
+
+    /// Energy stored in the strut, J: the gases' internal energy with the atmosphere's share
+    /// `p_atm V_gas`, the oil's compression, the cavity's, and the coil's.
+    pub fn stored_energy_j(&self, s: &CircuitState) -> f64 {
+        let c = &self.cylinder;
+        let mut e = cavity::strut_side_energy(
+            s.cylinder.p_strut_pa,
+            s.cylinder.oil_stored_m3,
+            s.cylinder.cavity_m3,
+            c.kappa_strut_m3_pa,
+            c.p_atm,
+            c.p_cav_pa,
+        );
+        for (k, b) in self.branches.iter().enumerate() {
+            let g = &s.branches[k].gas;
+            let dp = g.pressure_pa - c.p_atm;
+            e += b.acc.energy(g).0 + c.p_atm * b.acc.gas_volume_m3(g) + 0.5 * b.kappa_m3_pa * dp * dp;
+        }
+        e + self.coil.map_or(0.0, |k| k.energy_j(s.cylinder.displacement_m))
+    }
+
+    /// Power dissipated in the restrictions over the last step's end, `sum_i dp_i Q_i`, W, and
+    /// the heat flow to the surroundings, W.
+    pub fn losses_w(&self, s: &CircuitState) -> (f64, f64) {
+        let mut heat = 0.0;
+        let mut valves = 0.0;
+        for (k, b) in self.branches.iter().enumerate() {
+            heat += b.acc.energy(&s.branches[k].gas).1;
+            valves += s.branches[k].drop_pa * s.branches[k].flow_m3_s;
+        }
+        (valves, heat)
+    }
+
+    fn commands(&self, time_s: f64, input: &StrutInput) -> Result<[f64; 2], StepError> {
+        Cylinder::check_kinematics(time_s, input)?;
+        let c = [input.current_1_a, input.current_2_a];
+        for k in 0..2 {
+            let max = self.max_command_a[k];
+            if !(c[k] >= 0.0 && c[k] <= max) && !(max == 0.0 && c[k] == 0.0) {
+                return Err(StepError::CurrentOutOfRange {
+                    time_s,
+                    valve: k + 1,
+                    current_a: c[k],
+                    max_a: max,
+                });
+            }
+        }
+        Ok(c)
+    }
+
+    fn output(&self, s: &CircuitState, input: &StrutInput) -> Result<StepOutput, StepError> {
+        let c = &self.cylinder;
+        let mut o = c.output(&s.cylinder, input);
+        if let Some(coil) = &self.coil {
+            o.force_n += coil.force_n(input.displacement_m);
+        }
+        o.current_cmd_2_a = input.current_2_a;
+        let eff = |k: usize| {
+            self.actuators
+                .iter()
+                .enumerate()
+                .find_map(|(j, a)| match a {
+                    Actuator::Proportional { valve, .. } if a.control() == k => {
+                        Some(valve.physical_current(s.actuators[j]))
+                    }
+                    _ => None,
+                })
+                .unwrap_or(if k == 0 { input.current_1_a } else { input.current_2_a })
+        };
+        for (k, b) in self.branches.iter().enumerate() {
+            let st = &s.branches[k];
+            let g = &st.gas;
+            let dp = g.pressure_pa - c.p_atm;
+            o.oil_energy_j += 0.5 * b.kappa_m3_pa * dp * dp;
+            let (internal, heat) = b.acc.energy(g);
+            let v_gas = b.acc.gas_volume_m3(g);
+            match k {
+                0 => {
+                    (o.p_gas_1_pa, o.t_gas_1_k, o.v_gas_1_m3) = (g.pressure_pa, g.temperature_k, v_gas);
+                    (o.dp_valve_1_pa, o.q_1_m3_s, o.oil_received_1_m3) =
+                        (st.drop_pa, st.flow_m3_s, st.oil_received_m3);
+                    (o.gas_internal_energy_1_j, o.heat_loss_1_w) = (internal, heat);
+                    o.current_eff_1_a = eff(0);
+                }
+                1 => {
+                    (o.p_gas_2_pa, o.t_gas_2_k, o.v_gas_2_m3) = (g.pressure_pa, g.temperature_k, v_gas);
+                    (o.dp_valve_2_pa, o.q_2_m3_s, o.oil_received_2_m3) =
+                        (st.drop_pa, st.flow_m3_s, st.oil_received_m3);
+                    (o.gas_internal_energy_2_j, o.heat_loss_2_w) = (internal, heat);
+                    o.current_eff_2_a = eff(1);
+                }
+                _ => {}
+            }
+        }
+        o.equilibrium_error_pa = s.equilibrium_error_pa;
+        o.split_force();
+        o.check_finite(s.cylinder.time_s)?;
+        for st in &s.branches[..self.branches.len()] {
+            if !(st.gas.temperature_k.is_finite() && st.gas.pressure_pa.is_finite()) {
+                return Err(StepError::NonFinite {
+                    time_s: s.cylinder.time_s,
+                    quantity: "circuit accumulator state".into(),
+                    value: st.gas.pressure_pa,
+                });
+            }
+        }
+        Ok(o)
+    }
+
+    /// The oil received by each open branch when they share `displaced` m3 at rest (equal
+    /// gas pressures).
+    fn rest_split(
+        &self,
+        time_s: f64,
+        open: &[bool],
+        displaced: f64,
+    ) -> Result<[f64; MAX_BRANCHES], StepError> {
+        let p_atm = self.cylinder.p_atm;
+        let mut received = [0.0; MAX_BRANCHES];
+        let mut failed = None;
+        // the oil branch k holds at gas pressure P
+        let held = |k: usize, p: f64, failed: &mut Option<StepError>| -> (f64, f64) {
+            let b = &self.branches[k];
+            let r = crate::solve::increasing_root(
+                |r| match b.acc.equilibrium(b.v0_m3 - r, b.kappa_m3_pa, p_atm) {
+                    Ok(g) => (g.pressure_pa - p, g.pressure_pa / (b.v0_m3 - r).max(1e-300)),
+                    Err(crate::accumulator::AdvanceError::Bottoming { .. }) => (f64::INFINITY, 0.0),
+                    Err(_) => (f64::NAN, 0.0),
+                },
+                0.0,
+                1e-3 * b.v0_m3,
+                crate::solve::MonotoneOptions {
+                    xtol: 1e-18,
+                    rtol: 1e-15,
+                    ..Default::default()
+                },
+            );
+            match r {
+                Ok(r) => (r.x, (b.v0_m3 - r.x) / p),
+                Err(_) => {
+                    *failed = Some(StepError::Bottoming {
+                        time_s,
+                        accumulator: k + 1,
+                        gas_volume_m3: 0.0,
+                        reason: format!("no rest state at gas pressure {p} Pa"),
+                    });
+                    (f64::NAN, 0.0)
+                }
+            }
+        };
+        let p0 = self.branches[0].acc.params().charge_pressure_pa;
+        let r = crate::solve::increasing_root(
+            |p| {
+                let (mut sum, mut slope) = (-displaced, 0.0);
+                for k in (0..self.branches.len()).filter(|&k| open[k]) {
+                    let (r, s) = held(k, p, &mut failed);
+                    received[k] = r;
+                    sum += r;
+                    slope += s;
+                }
+                (sum, slope)
+            },
+            p0,
+            0.1 * p0,
+            crate::solve::MonotoneOptions {
+                xtol: 1e-6,
+                rtol: 1e-15,
+                ..Default::default()
+            },
+        );
+        match (r, failed) {
+            (Ok(_), _) => Ok(received),
+            (Err(_), Some(e)) => Err(e),
+            (Err(_), None) => Err(StepError::Bottoming {
+                time_s,
+                accumulator: 1,
+                gas_volume_m3: 0.0,
+                reason: format!(
+                    "no equilibrium split of the displaced oil {displaced} m3 between the accumulators"
+                ),
+            }),
+        }
+    }
+}
+
+impl StrutModel for CircuitStrut {
+    type State = CircuitState;
+
+    fn start(
+        &self,
+        time_s: f64,
+        input: &StrutInput,
+    ) -> Result<(CircuitState, StepOutput), StepError> {
+        let cmd = self.commands(time_s, input)?;
+        let c = &self.cylinder;
+        let n = self.branches.len();
+        let mut act = [0.0; MAX_ACTUATORS];
+        for (j, a) in self.actuators.iter().enumerate() {
+            act[j] = a.settled(cmd[a.control()]);
+        }
+        let mut open = [false; MAX_BRANCHES];
+        for k in 0..n {
+            open[k] = !self.branches[k].path.blocked(&act);
+        }
+        let x = input.displacement_m;
+        let displaced = -c.area_m2 * x;
+        let any = open.iter().any(|&o| o);
+        let received = if any {
+            self.rest_split(time_s, &open, displaced)?
+        } else {
+            [0.0; MAX_BRANCHES]
+        };
+        let stored = if any { 0.0 } else { displaced };
+        let blank = CircuitBranchState {
+            gas: GasState {
+                temperature_k: 0.0,
+                specific_volume_m3_kg: 0.0,
+                pressure_pa: 0.0,
+                carry: None,
+            },
+            flow_m3_s: 0.0,
+            oil_received_m3: 0.0,
+            drop_pa: 0.0,
+        };
+        let mut branches = [blank; MAX_BRANCHES];
+        let mut p_acc = [0.0; MAX_BRANCHES];
+        for k in 0..n {
+            let b = &self.branches[k];
+            let gas = b
+                .acc
+                .equilibrium(b.v0_m3 - received[k], b.kappa_m3_pa, c.p_atm)
+                .map_err(|e| b.advance_error(time_s, e))?;
+            p_acc[k] = gas.pressure_pa;
+            branches[k] = CircuitBranchState {
+                gas,
+                oil_received_m3: received[k],
+                ..blank
+            };
+        }
+        let q3 = -c.area_m2 * input.velocity_m_s;
+        let (p_strut, cavity_0) = if any {
+            let (p, flows) = solve_held(&self.branches, &act, &open, &p_acc, q3, time_s)?;
+            for k in (0..n).filter(|&k| open[k]) {
+                branches[k].flow_m3_s = flows[k];
+                branches[k].drop_pa = p - p_acc[k];
+            }
+            (p, 0.0)
+        } else {
+            let top = p_acc[..n].iter().copied().fold(0.0, f64::max);
+            let (p, _, cav) =
+                cavity::locked_column(top, 0.0, 0.0, stored, c.kappa_strut_m3_pa, c.p_cav_pa);
+            (p, cav)
+        };
+        let state = CircuitState {
+            cylinder: CylinderState {
+                time_s,
+                displacement_m: x,
+                oil_displaced_m3: displaced,
+                oil_stored_m3: stored + cavity_0,
+                p_strut_pa: p_strut.max(c.p_cav_pa),
+                cavity_m3: cavity_0,
+            },
+            branches,
+            actuators: act,
+            equilibrium_error_pa: 0.0,
+        };
+        let out = self.output(&state, input)?;
+        Ok((state, out))
+    }
+
+    fn step(
+        &self,
+        state: &mut CircuitState,
+        dt: f64,
+        input: &StrutInput,
+    ) -> Result<StepOutput, StepError> {
+        let c = &self.cylinder;
+        let n = self.branches.len();
+        Cylinder::check_step(state.cylinder.time_s, dt)?;
+        let time_s = state.cylinder.time_s + dt;
+        let cmd = self.commands(time_s, input)?;
+        let mut next = *state;
+        for (j, a) in self.actuators.iter().enumerate() {
+            next.actuators[j] = a.advance(state.actuators[j], cmd[a.control()], dt);
+        }
+        let act = next.actuators;
+        let mut open = [false; MAX_BRANCHES];
+        for k in 0..n {
+            open[k] = !self.branches[k].path.blocked(&act);
+        }
+        let any = open[..n].iter().any(|&o| o);
+        let s = &state.cylinder;
+        let prev = &state.branches;
+        let x = input.displacement_m;
+        let q3 = -c.area_m2 * input.velocity_m_s;
+        let moved = -c.area_m2 * (x - s.displacement_m);
+        let displaced = s.oil_displaced_m3 + moved;
+        let (p_cav, p_atm) = (c.p_cav_pa, c.p_atm);
+        let prep: [_; MAX_BRANCHES] = std::array::from_fn(|k| {
+            self.branches
+                .get(k)
+                .map(|b| b.acc.prepare(&prev[k].gas, dt))
+        });
+        next.cylinder.time_s = time_s;
+        next.cylinder.displacement_m = x;
+        next.cylinder.oil_displaced_m3 = displaced;
+        next.cylinder.cavity_m3 = 0.0;
+        next.equilibrium_error_pa = 0.0;
+        // the blocked branches keep their oil; their gas exchanges heat
+        for k in (0..n).filter(|&k| !open[k]) {
+            let b = &self.branches[k];
+            let fin = b
+                .finish(prep[k].as_ref().unwrap(), prev[k].oil_received_m3, p_atm)
+                .map_err(|e| b.advance_error(time_s, e))?;
+            next.branches[k].gas = b.acc.with_carry(&fin);
+            next.branches[k].flow_m3_s = 0.0;
+            next.branches[k].drop_pa = 0.0;
+        }
+        if any {
+            let total_prev: f64 = prev[..n].iter().map(|b| b.flow_m3_s).sum();
+            let frames_with = |w: f64| -> [Option<StepFrame<'_>>; MAX_BRANCHES] {
+                std::array::from_fn(|k| {
+                    (k < n && open[k]).then(|| StepFrame {
+                        act: &act,
+                        prep: prep[k].as_ref().unwrap(),
+                        flow_prev: prev[k].flow_m3_s,
+                        received_prev: prev[k].oil_received_m3,
+                        w,
+                        dt,
+                        p_atm,
+                    })
+                })
+            };
+            let blocked_oil: f64 = (0..n)
+                .filter(|&k| !open[k])
+                .map(|k| prev[k].oil_received_m3)
+                .sum();
+            // the column separated at p_c: each branch delivers what its restrictions pass
+            let separated = |next: &mut CircuitState| -> Result<bool, StepError> {
+                let frames = frames_with(0.5);
+                let at = at_pressure(&self.branches, &frames, p_cav, time_s)?;
+                let held: f64 = at.iter().flatten().map(|a| a.received).sum();
+                let cav = held + blocked_oil - displaced;
+                if cav <= 0.0 {
+                    return Ok(false);
+                }
+                self.take(next, &at, p_cav, None);
+                next.cylinder.cavity_m3 = cav;
+                next.cylinder.p_strut_pa = p_cav;
+                Ok(true)
+            };
+            let mut done = s.cavity_m3 > 0.0 && separated(&mut next)?;
+            if !done {
+                let frames = frames_with(end_flow_weight(total_prev, q3, moved, dt));
+                let (p, at) = solve_step(&self.branches, &frames, q3, s.p_strut_pa, time_s)?;
+                if p < p_cav && s.cavity_m3 <= 0.0 && separated(&mut next)? {
+                    done = true;
+                }
+                if !done {
+                    // the last open branch takes the rest of the displaced oil
+                    let last = (0..n).rev().find(|&k| open[k]).unwrap();
+                    let others: f64 = (0..n)
+                        .filter(|&k| k != last)
+                        .map(|k| at[k].map_or(prev[k].oil_received_m3, |a| a.received))
+                        .sum();
+                    let mut at = at;
+                    let mut a = at[last].unwrap();
+                    let b = &self.branches[last];
+                    a.received = displaced - others;
+                    a.fin = b
+                        .finish(prep[last].as_ref().unwrap(), a.received, p_atm)
+                        .map_err(|e| b.advance_error(time_s, e))?;
+                    let alone = (0..n).filter(|&k| open[k]).count() == 1;
+                    // one open branch: its pressure balance is exact (the single layout's)
+                    let p = if alone { a.fin.pressure_pa + a.drop } else { p };
+                    next.equilibrium_error_pa = (a.fin.pressure_pa + a.drop - p).abs();
+                    at[last] = Some(a);
+                    let p_end = p.max(p_cav);
+                    self.take(&mut next, &at, p_end, (p >= p_cav).then_some(()));
+                    next.cylinder.p_strut_pa = p_end;
+                }
+            }
+            next.cylinder.oil_stored_m3 = 0.0;
+        } else {
+            let (p, held, cav) = cavity::locked_column(
+                s.p_strut_pa,
+                s.oil_stored_m3,
+                s.cavity_m3,
+                moved,
+                c.kappa_strut_m3_pa,
+                p_cav,
+            );
+            next.cylinder.oil_stored_m3 = held;
+            next.cylinder.cavity_m3 = cav;
+            next.cylinder.p_strut_pa = p;
+        }
+        let mut out = self.output(&next, input)?;
+        if any && s.oil_stored_m3 != 0.0 {
+            // a branch opened on the column shut in: its excess is throttled away this step
+            let j = (0..n).find(|&k| open[k]).unwrap();
+            let p_acc = 0.5 * (prev[j].gas.pressure_pa + next.branches[j].gas.pressure_pa);
+            out.release_power_w =
+                cavity::release_energy(s.p_strut_pa, s.oil_stored_m3, c.kappa_strut_m3_pa, p_acc)
+                    / dt;
+        }
+        *state = next;
+        Ok(out)
+    }
+}
+
+impl CircuitStrut {
+    /// Takes the open branches' trial results into `next` at strut pressure `p`: their drops
+    /// are the restrictions' (`Some`) or what `p` leaves over the gas (`None`: a floored or
+    /// separated column).
+    fn take(
+        &self,
+        next: &mut CircuitState,
+        at: &[Option<AtPressure>; MAX_BRANCHES],
+        p: f64,
+        own_drop: Option<()>,
+    ) {
+        for (k, a) in at.iter().enumerate() {
+            if let Some(a) = a {
+                let b = &self.branches[k];
+                let n = &mut next.branches[k];
+                n.gas = b.acc.with_carry(&a.fin);
+                n.oil_received_m3 = a.received;
+                n.flow_m3_s = a.q;
+                n.drop_pa = if own_drop.is_some() {
+                    a.drop
+                } else {
+                    p - a.fin.pressure_pa
+                };
+            }
+        }
+    }
+}
