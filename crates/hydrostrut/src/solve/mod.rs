@@ -12,5 +12,5 @@ mod monotone;
 
 pub use brent::{brent, BrentError, BrentOptions, Root};
 pub use fminbnd::{fminbnd, FminbndOptions, Minimum};
-pub use monotone::{increasing_root, MonotoneError, MonotoneOptions};
 pub use levenberg_marquardt::{levenberg_marquardt, levenberg_marquardt_with, LmOptions, LmResult};
+pub use monotone::{increasing_root, MonotoneError, MonotoneOptions};

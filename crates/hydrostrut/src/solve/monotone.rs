@@ -144,7 +144,8 @@ pub fn increasing_root<F: FnMut(f64) -> (f64, f64)>(
         (v, s) = eval(x, &mut evaluations)?;
     }
     let mut dx_old = hi - lo;
-    let mut dx = dx_old;
+    // |g| before the last Newton step (a step that does not halve it gives way to bisection)
+    let mut v_before = f64::INFINITY;
     loop {
         if v == 0.0 || v.abs() <= opts.ftol {
             return Ok(done(x, v, evaluations));
@@ -154,27 +155,32 @@ pub fn increasing_root<F: FnMut(f64) -> (f64, f64)>(
         } else {
             hi = x;
         }
-        let newton_ok = s > 0.0 && v.is_finite() && {
+        let newton_ok = s > 0.0 && v.is_finite() && v.abs() <= 0.5 * v_before && {
             let xn = x - v / s;
             xn > lo && xn < hi && (2.0 * v / s).abs() <= dx_old.abs()
         };
-        dx_old = dx;
-        let next = if newton_ok {
-            dx = -v / s;
-            x + dx
+        let (next, dx) = if newton_ok {
+            v_before = v.abs();
+            (x - v / s, -v / s)
         } else {
-            dx = 0.5 * (hi - lo);
-            lo + dx
+            v_before = f64::INFINITY;
+            (0.5 * (lo + hi), 0.5 * (hi - lo))
         };
+        dx_old = dx;
         let tol = opts.xtol + opts.rtol * next.abs();
-        let converged = dx.abs() <= tol || (hi - lo) <= tol;
         if evaluations >= opts.max_evaluations {
             let (vv, _) = eval(next, &mut evaluations)?;
             return Err(MonotoneError::MaxEvaluations(done(next, vv, evaluations)));
         }
-        x = next;
-        let (vv, ss) = eval(x, &mut evaluations)?;
-        (v, s) = (vv, ss);
+        let (vv, ss) = eval(next, &mut evaluations)?;
+        // converged: the bracket is within the tolerance, or a Newton step within it that
+        // crossed the root or at least halved |g| (a step from a point of infinite slope,
+        // an orifice's at zero flow, is tiny without being close)
+        let converged = (hi - lo) <= tol
+            || (newton_ok
+                && dx.abs() <= tol
+                && ((vv > 0.0) != (v > 0.0) || vv.abs() <= 0.5 * v.abs()));
+        (x, v, s) = (next, vv, ss);
         if converged {
             return Ok(done(x, v, evaluations));
         }
@@ -193,7 +199,12 @@ mod tests {
         assert!((r.x - 5f64.ln()).abs() < 1e-13, "{r:?}");
         // square-root law (infinite slope at 0), as an orifice's flow
         let r = increasing_root(
-            |x| (x.signum() * x.abs().sqrt() - 0.3, 0.5 / x.abs().sqrt().max(1e-300)),
+            |x| {
+                (
+                    x.signum() * x.abs().sqrt() - 0.3,
+                    0.5 / x.abs().sqrt().max(1e-300),
+                )
+            },
             0.0,
             1e-3,
             o,

@@ -26,7 +26,11 @@ pub(crate) enum Element {
     /// Piecewise linear through the table.
     Pack { q: Vec<f64>, dp: Vec<f64> },
     /// Flow-defined relief.
-    Relief { crack_in: f64, crack_out: f64, r: f64 },
+    Relief {
+        crack_in: f64,
+        crack_out: f64,
+        r: f64,
+    },
     /// `dp = p_s tanh(Q / Q_s)`.
     Seal { p_s: f64, q_s: f64 },
     /// Blocked while the slot is 0 (closed); no drop open.
@@ -205,7 +209,14 @@ pub(crate) fn build(
         Restriction::Series(v) | Restriction::Parallel(v) => {
             let mut built = Vec::with_capacity(v.len());
             for (k, e) in v.iter().enumerate() {
-                built.push(build(e, &format!("{at}.{}", k + 1), rho, area_m2, map, actuators)?);
+                built.push(build(
+                    e,
+                    &format!("{at}.{}", k + 1),
+                    rho,
+                    area_m2,
+                    map,
+                    actuators,
+                )?);
             }
             if matches!(r, Restriction::Series(_)) {
                 Element::Series(built)
@@ -258,7 +269,11 @@ impl Element {
                 let s = (dp[j] - dp[j - 1]) / (qs[j] - qs[j - 1]);
                 (dp[j - 1] + s * (q - qs[j - 1]), s)
             }
-            Element::Relief { crack_in, crack_out, r } => {
+            Element::Relief {
+                crack_in,
+                crack_out,
+                r,
+            } => {
                 if q > 0.0 {
                     (crack_in + r * q, *r)
                 } else if q < 0.0 {
@@ -316,7 +331,11 @@ impl Element {
                 let s = (q[j] - q[j - 1]) / (d[j] - d[j - 1]);
                 (q[j - 1] + s * (dp - d[j - 1]), s)
             }
-            Element::Relief { crack_in, crack_out, r } => {
+            Element::Relief {
+                crack_in,
+                crack_out,
+                r,
+            } => {
                 if dp > *crack_in {
                     ((dp - crack_in) / r, 1.0 / r)
                 } else if dp < -crack_out {
@@ -325,13 +344,14 @@ impl Element {
                     (0.0, 0.0)
                 }
             }
-            Element::Parallel(v) => v.iter().filter(|e| !e.blocked(act)).fold(
-                (0.0, 0.0),
-                |(f, s), e| {
-                    let (fe, se) = e.flow(dp, act);
-                    (f + fe, s + se)
-                },
-            ),
+            Element::Parallel(v) => {
+                v.iter()
+                    .filter(|e| !e.blocked(act))
+                    .fold((0.0, 0.0), |(f, s), e| {
+                        let (fe, se) = e.flow(dp, act);
+                        (f + fe, s + se)
+                    })
+            }
             _ => {
                 // the flow at which the drop is dp
                 let r = increasing_root(
@@ -359,6 +379,9 @@ impl Element {
 #[inline]
 fn orifice_flow(k: f64, r: f64, dp: f64) -> (f64, f64) {
     let a = dp.abs();
+    if a == 0.0 {
+        return (0.0, 1.0 / floor_slope(r));
+    }
     let q = if k > 0.0 {
         // the stable form of (-r + sqrt(r^2 + 4 k a)) / (2 k)
         2.0 * a / (r + (r * r + 4.0 * k * a).sqrt())
@@ -436,7 +459,10 @@ mod tests {
                     assert!((s * ds - 1.0).abs() < 1e-6, "case {n} at {q}: {s} {ds}");
                     let h = 1e-6 * q.abs();
                     let fd = (e.drop(q + h, &act).0 - e.drop(q - h, &act).0) / (2.0 * h);
-                    assert!((fd - s).abs() <= 1e-4 * s.abs() + 1e-3, "case {n} at {q}: {fd} {s}");
+                    assert!(
+                        (fd - s).abs() <= 1e-4 * s.abs() + 1e-3,
+                        "case {n} at {q}: {fd} {s}"
+                    );
                 }
             }
         }
@@ -472,8 +498,15 @@ mod tests {
             &mut a,
         )
         .unwrap();
-        let p = build(&Restriction::Parallel(vec![shut, orifice]), "p", 870.0, 8e-4, &map, &mut a)
-            .unwrap();
+        let p = build(
+            &Restriction::Parallel(vec![shut, orifice]),
+            "p",
+            870.0,
+            8e-4,
+            &map,
+            &mut a,
+        )
+        .unwrap();
         let closed = [a[0].settled(1.0), a[1].settled(1.0)];
         let open = [a[0].settled(0.0), a[1].settled(0.0)];
         assert!(s.blocked(&closed) && !s.blocked(&open));

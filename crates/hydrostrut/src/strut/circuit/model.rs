@@ -150,7 +150,8 @@ impl CircuitStrut {
                 number: k + 1,
                 name: b.name.clone(),
                 path,
-                kappa_m3_pa: p.oil.volume_m3 / p.oil.bulk_modulus_pa * b.accumulator.charge_volume_m3
+                kappa_m3_pa: p.oil.volume_m3 / p.oil.bulk_modulus_pa
+                    * b.accumulator.charge_volume_m3
                     / total_v0,
                 v0_m3: b.accumulator.charge_volume_m3,
                 acc,
@@ -221,9 +222,13 @@ impl CircuitStrut {
         for (k, b) in self.branches.iter().enumerate() {
             let g = &s.branches[k].gas;
             let dp = g.pressure_pa - c.p_atm;
-            e += b.acc.energy(g).0 + c.p_atm * b.acc.gas_volume_m3(g) + 0.5 * b.kappa_m3_pa * dp * dp;
+            e += b.acc.energy(g).0
+                + c.p_atm * b.acc.gas_volume_m3(g)
+                + 0.5 * b.kappa_m3_pa * dp * dp;
         }
-        e + self.coil.map_or(0.0, |k| k.energy_j(s.cylinder.displacement_m))
+        e + self
+            .coil
+            .map_or(0.0, |k| k.energy_j(s.cylinder.displacement_m))
     }
 
     /// Power dissipated in the restrictions over the last step's end, `sum_i dp_i Q_i`, W, and
@@ -243,7 +248,7 @@ impl CircuitStrut {
         let c = [input.current_1_a, input.current_2_a];
         for k in 0..2 {
             let max = self.max_command_a[k];
-            if !(c[k] >= 0.0 && c[k] <= max) && !(max == 0.0 && c[k] == 0.0) {
+            if !(c[k] >= 0.0 && c[k] <= max) {
                 return Err(StepError::CurrentOutOfRange {
                     time_s,
                     valve: k + 1,
@@ -272,7 +277,11 @@ impl CircuitStrut {
                     }
                     _ => None,
                 })
-                .unwrap_or(if k == 0 { input.current_1_a } else { input.current_2_a })
+                .unwrap_or(if k == 0 {
+                    input.current_1_a
+                } else {
+                    input.current_2_a
+                })
         };
         for (k, b) in self.branches.iter().enumerate() {
             let st = &s.branches[k];
@@ -283,14 +292,16 @@ impl CircuitStrut {
             let v_gas = b.acc.gas_volume_m3(g);
             match k {
                 0 => {
-                    (o.p_gas_1_pa, o.t_gas_1_k, o.v_gas_1_m3) = (g.pressure_pa, g.temperature_k, v_gas);
+                    (o.p_gas_1_pa, o.t_gas_1_k, o.v_gas_1_m3) =
+                        (g.pressure_pa, g.temperature_k, v_gas);
                     (o.dp_valve_1_pa, o.q_1_m3_s, o.oil_received_1_m3) =
                         (st.drop_pa, st.flow_m3_s, st.oil_received_m3);
                     (o.gas_internal_energy_1_j, o.heat_loss_1_w) = (internal, heat);
                     o.current_eff_1_a = eff(0);
                 }
                 1 => {
-                    (o.p_gas_2_pa, o.t_gas_2_k, o.v_gas_2_m3) = (g.pressure_pa, g.temperature_k, v_gas);
+                    (o.p_gas_2_pa, o.t_gas_2_k, o.v_gas_2_m3) =
+                        (g.pressure_pa, g.temperature_k, v_gas);
                     (o.dp_valve_2_pa, o.q_2_m3_s, o.oil_received_2_m3) =
                         (st.drop_pa, st.flow_m3_s, st.oil_received_m3);
                     (o.gas_internal_energy_2_j, o.heat_loss_2_w) = (internal, heat);
@@ -524,7 +535,9 @@ impl StrutModel for CircuitStrut {
             next.branches[k].drop_pa = 0.0;
         }
         if any {
-            let total_prev: f64 = prev[..n].iter().map(|b| b.flow_m3_s).sum();
+            // the weight with which the open branches' end flows integrate to the displaced
+            // volume (a branch that has just blocked no longer takes its share)
+            let total_prev: f64 = (0..n).filter(|&k| open[k]).map(|k| prev[k].flow_m3_s).sum();
             let frames_with = |w: f64| -> [Option<StepFrame<'_>>; MAX_BRANCHES] {
                 std::array::from_fn(|k| {
                     (k < n && open[k]).then(|| StepFrame {
@@ -558,7 +571,10 @@ impl StrutModel for CircuitStrut {
             };
             let mut done = s.cavity_m3 > 0.0 && separated(&mut next)?;
             if !done {
-                let frames = frames_with(end_flow_weight(total_prev, q3, moved, dt));
+                // the volume the open branches receive: the piston's, the oil released from a
+                // shut-in column, less the cavity closing first
+                let dv = moved + s.oil_stored_m3 - s.cavity_m3;
+                let frames = frames_with(end_flow_weight(total_prev, q3, dv, dt));
                 let (p, at) = solve_step(&self.branches, &frames, q3, s.p_strut_pa, time_s)?;
                 if p < p_cav && s.cavity_m3 <= 0.0 && separated(&mut next)? {
                     done = true;

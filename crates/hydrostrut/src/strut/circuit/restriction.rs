@@ -125,7 +125,9 @@ impl Restriction {
                 flow_m3_s: flow_m3_s.clone(),
                 drop_pa: drop_pa.iter().map(|d| d * scale).collect(),
             },
-            Restriction::Series(v) => Restriction::Series(v.iter().map(|r| r.scaled(scale)).collect()),
+            Restriction::Series(v) => {
+                Restriction::Series(v.iter().map(|r| r.scaled(scale)).collect())
+            }
             Restriction::Parallel(v) => {
                 Restriction::Parallel(v.iter().map(|r| r.scaled(scale)).collect())
             }
@@ -148,7 +150,9 @@ impl Restriction {
             if c == 1 || c == 2 {
                 Ok(())
             } else {
-                Err(format!("{at}: control = {c} must be 1 or 2 (current_1_a, current_2_a)"))
+                Err(format!(
+                    "{at}: control = {c} must be 1 or 2 (current_1_a, current_2_a)"
+                ))
             }
         };
         match self {
@@ -177,7 +181,10 @@ impl Restriction {
                 for k in 0..flow_m3_s.len() {
                     let (q, d) = (flow_m3_s[k], drop_pa[k]);
                     if !(q.is_finite() && d.is_finite()) {
-                        return Err(format!("{at}: row {}: flow {q} m3/s, drop {d} Pa must be finite", k + 1));
+                        return Err(format!(
+                            "{at}: row {}: flow {q} m3/s, drop {d} Pa must be finite",
+                            k + 1
+                        ));
                     }
                     if k > 0 && !(q > flow_m3_s[k - 1] && d > drop_pa[k - 1]) {
                         return Err(format!(
@@ -188,12 +195,16 @@ impl Restriction {
                         ));
                     }
                     if q == 0.0 && d != 0.0 {
-                        return Err(format!("{at}: row {}: the drop at zero flow must be 0, not {d} Pa", k + 1));
+                        return Err(format!(
+                            "{at}: row {}: the drop at zero flow must be 0, not {d} Pa",
+                            k + 1
+                        ));
                     }
                 }
-                if !(flow_m3_s[0] < 0.0 && *flow_m3_s.last().unwrap() > 0.0)
-                    || !flow_m3_s.contains(&0.0)
-                {
+                let through_zero = flow_m3_s[0] < 0.0
+                    && flow_m3_s[flow_m3_s.len() - 1] > 0.0
+                    && flow_m3_s.contains(&0.0);
+                if !through_zero {
                     return Err(format!(
                         "{at}: a pack's flows must run from negative through 0 to positive"
                     ));
@@ -219,7 +230,10 @@ impl Restriction {
                 positive("breakaway_pa", *breakaway_pa)?;
                 positive("smoothing_m3_s", *smoothing_m3_s)
             }
-            Restriction::ShutOff { control: c, pull_in_a } => {
+            Restriction::ShutOff {
+                control: c,
+                pull_in_a,
+            } => {
                 control(*c)?;
                 positive("pull_in_a", *pull_in_a)
             }
