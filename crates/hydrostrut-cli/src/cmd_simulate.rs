@@ -18,13 +18,18 @@ use std::path::{Path, PathBuf};
 /// `hydrostrut config`.
 #[derive(Args, Debug)]
 pub struct ConfigArgs {
-    /// Layout to print: `single` (the paper's test layout) or `full` (two accumulators).
-    #[arg(long, default_value = "single", value_parser = ["single", "full"])]
+    /// Layout to print: `single` (the paper's test layout), `full` (two accumulators, the
+    /// 4S4CVD), `4s4` (its predecessor) or `passive` (coil spring and stock damper).
+    #[arg(long, default_value = "single", value_parser = ["single", "full", "4s4", "passive"], conflicts_with = "topology")]
     layout: String,
+    /// The same by the system's name: `4s4cvd` (= full), `4s4cvd-test` (= single), `4s4`,
+    /// `passive`.
+    #[arg(long, value_parser = ["4s4cvd", "4s4cvd-test", "4s4", "passive"])]
+    topology: Option<String>,
 }
 
 pub fn config(a: ConfigArgs) -> Result<()> {
-    let layout = Layout::parse(&a.layout)?;
+    let layout = Layout::parse(a.topology.as_deref().unwrap_or(&a.layout))?;
     say_part!(
         "{}",
         config_file::render(&StrutConfig::default_for(layout))?

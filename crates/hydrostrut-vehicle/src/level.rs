@@ -68,12 +68,44 @@ pub fn at_rest(strut: &Strut, x_m: f64) -> Result<StepOutput, hydrostrut::StepEr
     Ok(StrutModel::start(strut, 0.0, &input)?.1)
 }
 
+/// The strut with every charge pressure times `scale` (their ratio kept); a circuit with a
+/// coil spring (the passive baseline) has its coil's preload scaled instead, its damper's gas
+/// charge kept.
 fn with_charge(p: &StrutParams, scale: f64) -> StrutParams {
     let mut q = p.clone();
-    for b in &mut q.branches {
-        b.accumulator.charge_pressure_pa *= scale;
+    match &mut q.circuit {
+        Some(c) => match &mut c.coil {
+            Some(coil) => coil.preload_n *= scale,
+            None => {
+                for b in &mut c.branches {
+                    b.accumulator.charge_pressure_pa *= scale;
+                }
+            }
+        },
+        None => {
+            for b in &mut q.branches {
+                b.accumulator.charge_pressure_pa *= scale;
+            }
+        }
     }
     q
+}
+
+/// The charge pressures `with_charge` scales (a coil's preload: none).
+fn pressures(params: &StrutParams) -> Vec<f64> {
+    match &params.circuit {
+        Some(c) if c.coil.is_some() => Vec::new(),
+        Some(c) => c
+            .branches
+            .iter()
+            .map(|b| b.accumulator.charge_pressure_pa)
+            .collect(),
+        None => params
+            .branches
+            .iter()
+            .map(|b| b.accumulator.charge_pressure_pa)
+            .collect(),
+    }
 }
 
 fn root(f: impl FnMut(f64) -> f64, a: f64, b: f64) -> Option<f64> {
@@ -88,18 +120,19 @@ fn root(f: impl FnMut(f64) -> f64, a: f64, b: f64) -> Option<f64> {
 /// The factor on every charge pressure that puts the static position at `x_m`.
 fn charge_scale(p: &StrutParams, x_m: f64, load_n: f64) -> Result<f64, VehicleError> {
     let p_atm = p.cylinder.atmospheric_pressure_pa;
-    let lowest = p
-        .branches
-        .iter()
-        .map(|b| b.accumulator.charge_pressure_pa)
-        .fold(f64::INFINITY, f64::min);
+    // the charges stay above the atmosphere (a coil's preload above zero)
+    let lowest = pressures(p).into_iter().fold(f64::INFINITY, f64::min);
     let residual = |s: f64| -> f64 {
         Strut::new(with_charge(p, s))
             .ok()
             .and_then(|strut| at_rest(&strut, x_m).ok())
             .map_or(f64::NAN, |o| o.force_n + load_n)
     };
-    let lo = 1.000_001 * p_atm / lowest;
+    let lo = if lowest.is_finite() {
+        1.000_001 * p_atm / lowest
+    } else {
+        1e-9
+    };
     let f_lo = residual(lo);
     if f_lo.is_nan() {
         return Err(VehicleError::Level(format!(
@@ -131,14 +164,6 @@ fn settle(strut: &Strut, lo: f64, hi: f64, load_n: f64) -> Option<f64> {
     let f = |x: f64| at_rest(strut, x).map_or(f64::NAN, |o| o.force_n + load_n);
     let (a, b) = (f(lo), f(hi));
     (a <= 0.0 && b >= 0.0).then(|| root(f, lo, hi)).flatten()
-}
-
-fn pressures(params: &StrutParams) -> Vec<f64> {
-    params
-        .branches
-        .iter()
-        .map(|b| b.accumulator.charge_pressure_pa)
-        .collect()
 }
 
 /// Levels the corner `data` on a strut built from `params`, as `mode` says.
@@ -216,8 +241,9 @@ pub fn level(
         charge_pressure_pa: (0..n)
             .map(|k| strut.accumulator(k).params().charge_pressure_pa)
             .collect(),
-        gas_pressure_pa: [rest.p_gas_1_pa, rest.p_gas_2_pa][..n].to_vec(),
-        gas_volume_m3: [rest.v_gas_1_m3, rest.v_gas_2_m3][..n].to_vec(),
+        // (the step's columns hold two accumulators)
+        gas_pressure_pa: [rest.p_gas_1_pa, rest.p_gas_2_pa][..n.min(2)].to_vec(),
+        gas_volume_m3: [rest.v_gas_1_m3, rest.v_gas_2_m3][..n.min(2)].to_vec(),
         strut_displacement_m: x_strut,
         ride_height_m: data.stroke.ride_height_m,
         // (+ 0.0: no levelling by oil reads 0, not -0)

@@ -144,6 +144,25 @@ fn strut_output(o: StepOutput, p_atm: f64) -> ElementOutput {
     }
 }
 
+/// The strut's element output; a circuit's from its own energy account (every branch, the
+/// coil).
+#[inline]
+fn element_output(strut: &Strut, state: &StrutState, o: StepOutput) -> ElementOutput {
+    match (strut, state) {
+        (Strut::Circuit(c), StrutState::Circuit(s)) => {
+            let (valves, heat) = c.losses_w(s);
+            ElementOutput {
+                force_n: o.force_n,
+                stored_j: c.stored_energy_j(s),
+                dissipation_w: valves + o.friction_power_w + o.release_power_w,
+                heat_loss_w: heat,
+                strut: Some(o),
+            }
+        }
+        _ => strut_output(o, strut.atmospheric_pressure_pa()),
+    }
+}
+
 impl Suspension for Strut {
     type State = StrutState;
     type VelocityForce<'a> = hydrostrut::strut::VelocityForce<'a>;
@@ -161,7 +180,8 @@ impl Suspension for Strut {
             current_2_a: current_a[1],
         };
         let (s, o) = StrutModel::start(self, time_s, &input)?;
-        Ok((s, strut_output(o, self.atmospheric_pressure_pa())))
+        let out = element_output(self, &s, o);
+        Ok((s, out))
     }
 
     #[inline]
@@ -180,7 +200,7 @@ impl Suspension for Strut {
             current_2_a: current_a[1],
         };
         let o = StrutModel::step(self, state, dt, &input)?;
-        Ok(strut_output(o, self.atmospheric_pressure_pa()))
+        Ok(element_output(self, state, o))
     }
 
     #[inline]

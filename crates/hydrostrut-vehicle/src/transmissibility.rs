@@ -158,6 +158,21 @@ pub fn linearise(
     let e = |error| VehicleError::Step { time_s: 0.0, error };
     let open_a = crate::valves::Valves::open_at(strut, 0.0);
     let k = crate::suspension::dynamic_rate(strut, x_m, open_a, current_a).map_err(e)?;
+    if strut.circuit().is_some() {
+        // a circuit: the secant of its velocity-dependent force (friction and every open
+        // path) about rest, under the commands
+        use hydrostrut::strut::{StrutInput, StrutModel};
+        let input = StrutInput {
+            displacement_m: x_m,
+            velocity_m_s: 0.0,
+            current_1_a: current_a[0],
+            current_2_a: current_a[1],
+        };
+        let (mut s, _) = StrutModel::start(strut, 0.0, &input).map_err(e)?;
+        let f = strut.velocity_force(&mut s, 1e-3, current_a);
+        let c = (f.eval(v_ref).0 - f.eval(-v_ref).0) / (2.0 * v_ref);
+        return Ok((k, c));
+    }
     let n = (0..strut.accumulators())
         .filter(|&k| open[k])
         .count()

@@ -40,25 +40,44 @@ pub trait Valves {
     }
 }
 
+/// A circuit's commands stand for its valves: command 1 its damping (the 4S4's bypasses),
+/// command 2 its spring (the 4S4's shut-off valve), each read through the circuit's own
+/// valves; the map is that of its proportional valves (the controllers' continuous laws, which
+/// a switched valve quantises at its pull-in current).
 impl Valves for Strut {
     fn valves(&self) -> usize {
-        self.accumulators()
+        match self.circuit() {
+            Some(c) => c.controls(),
+            None => self.accumulators(),
+        }
     }
 
     fn command(&self, k: usize, damping_current_a: f64) -> f64 {
-        self.valve(k).physical_current(damping_current_a)
+        match self.circuit() {
+            Some(c) => c.command_for(k, damping_current_a),
+            None => self.valve(k).physical_current(damping_current_a),
+        }
     }
 
     fn blocking_current(&self, k: usize) -> f64 {
-        self.valve(k).params().max_current_a
+        match self.circuit() {
+            Some(c) => c.max_command_a(k),
+            None => self.valve(k).params().max_current_a,
+        }
     }
 
     fn max_damping_current(&self, k: usize) -> f64 {
-        self.valve(k).map().current_range().1
+        match self.circuit() {
+            Some(c) => c.max_damping_current_a(k),
+            None => self.valve(k).map().current_range().1,
+        }
     }
 
     fn map(&self, k: usize) -> &ValveMap {
-        self.valve(k).map()
+        match self.circuit() {
+            Some(c) => c.map(),
+            None => self.valve(k).map(),
+        }
     }
 
     fn area_m2(&self) -> f64 {

@@ -10,6 +10,7 @@ use crate::accumulator::AccumulatorParams;
 use crate::error::ConfigError;
 use crate::friction::FrictionCurve;
 use crate::params::{Bound, ParamError, ParamSpec, Parameters, Section};
+use crate::strut::circuit::{preset, CircuitSection, CIRCUIT};
 use crate::strut::{BranchParams, CylinderParams, OilParams, SplitParams, Strut, StrutParams};
 use crate::valve::{Normally, ValveMap, ValveParams};
 
@@ -24,6 +25,12 @@ pub enum Layout {
     Single,
     /// Two accumulators behind two valves: the paper's full 4S4CVD.
     Full,
+    /// The 4S4, the 4S4CVD's predecessor: two accumulators with floating pistons, damper packs
+    /// with bypass solenoids, a shut-off valve ([`crate::strut::circuit::preset`]).
+    #[cfg_attr(feature = "serde", serde(rename = "4s4"))]
+    FourSFour,
+    /// The passive baseline: a coil spring and a monotube damper.
+    Passive,
 }
 
 crate::parameters! {
@@ -70,20 +77,28 @@ pub struct StrutConfig {
     pub flow_split: SplitParams,
     /// Friction.
     pub friction: FrictionSection,
+    /// The assumed data of a circuit (the 4s4 and passive layouts only).
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub circuit: Option<CircuitSection>,
 }
 
 pub use crate::params::{branch_sections, FLOW_SPLIT, FRICTION, OIL, STRUT};
 
-crate::choice_parameter!(Layout, ["single", "full"]);
+crate::choice_parameter!(Layout, ["single", "full", "4s4", "passive"]);
 
 impl Layout {
     /// The layout named `name` (`"single"` or `"full"`, as in configuration files).
     pub fn parse(name: &str) -> Result<Self, ConfigError> {
         match name {
-            "single" => Ok(Layout::Single),
-            "full" => Ok(Layout::Full),
+            "single" | "4s4cvd-test" => Ok(Layout::Single),
+            "full" | "4s4cvd" => Ok(Layout::Full),
+            "4s4" => Ok(Layout::FourSFour),
+            "passive" => Ok(Layout::Passive),
             other => Err(ConfigError::Other(format!(
-                "layout `{other}`: expected \"single\" or \"full\""
+                "layout `{other}`: expected \"single\" (or \"4s4cvd-test\"), \"full\" (or \"4s4cvd\"), \"4s4\" or \"passive\""
             ))),
         }
     }
@@ -96,8 +111,8 @@ pub const LAYOUT: ParamSpec = ParamSpec {
     kind: <Layout as crate::params::ParamField>::KIND,
     bound: Bound::Any,
     default: "single",
-    meaning: "\"single\" (one accumulator and valve: the paper's test layout) or \"full\" (two: the 4S4CVD)",
-    source: "paper, Fig. 2",
+    meaning: "\"single\" (one accumulator and valve: the paper's test layout), \"full\" (two: the 4S4CVD), \"4s4\" (its predecessor: damper packs, bypass and shut-off solenoids, floating pistons) or \"passive\" (coil spring and stock damper)",
+    source: "paper, Fig. 2 and Fig. 1; the 4s4 and passive data are assumptions (see [circuit])",
 };
 
 /// A parameter of the configuration: its section (`""` for the top level) and its spec.
@@ -111,7 +126,7 @@ pub struct Param {
 
 /// The sections of the configuration in file order with their parameters (the `_2` sections
 /// serve the full layout).
-pub fn sections() -> [(&'static str, &'static [ParamSpec]); 9] {
+pub fn sections() -> [(&'static str, &'static [ParamSpec]); 10] {
     let (a1, v1) = branch_sections(1);
     let (a2, v2) = branch_sections(2);
     const TOP: &[ParamSpec] = &[LAYOUT];
@@ -125,6 +140,7 @@ pub fn sections() -> [(&'static str, &'static [ParamSpec]); 9] {
         (v2, ValveParams::SPECS),
         (FLOW_SPLIT, SplitParams::SPECS),
         (FRICTION, FrictionSection::SPECS),
+        (CIRCUIT, CircuitSection::SPECS),
     ]
 }
 
@@ -150,6 +166,7 @@ impl StrutConfig {
             valve_2: None,
             flow_split: SplitParams::default(),
             friction: FrictionSection::default(),
+            circuit: None,
         }
     }
 
@@ -179,11 +196,42 @@ impl StrutConfig {
         match layout {
             Layout::Single => Self::test_layout(),
             Layout::Full => Self::full_layout(),
+            Layout::FourSFour => {
+                let (strut, oil, [a1, a2]) = preset::four_s_four_parts();
+                Self {
+                    layout,
+                    strut,
+                    oil,
+                    accumulator_1: a1,
+                    accumulator_2: Some(a2),
+                    circuit: Some(CircuitSection::default()),
+                    ..Self::test_layout()
+                }
+            }
+            Layout::Passive => {
+                let (strut, oil, a1) = preset::passive_parts();
+                Self {
+                    layout,
+                    strut,
+                    oil,
+                    accumulator_1: a1,
+                    circuit: Some(preset::passive_section()),
+                    ..Self::test_layout()
+                }
+            }
         }
     }
 
     /// The strut parameters, with the data tables in `data`.
     pub fn strut_params(&self, data: &StrutData) -> Result<StrutParams, ConfigError> {
+        if matches!(self.layout, Layout::FourSFour | Layout::Passive) {
+            return self.circuit_params(data);
+        }
+        if self.circuit.is_some() {
+            return Err(ConfigError::Other(
+                "a [circuit] section belongs to layout \"4s4\" or \"passive\"".into(),
+            ));
+        }
         let map = |k: usize| {
             data.valve_maps.get(k).cloned().ok_or_else(|| {
                 ConfigError::Other(format!("no valve map given for valve {}", k + 1))
@@ -216,6 +264,7 @@ impl StrutConfig {
                     "layout = \"full\" needs a [valve_2] section".into(),
                 ))
             }
+            (Layout::FourSFour | Layout::Passive, _, _) => unreachable!("built as circuits"),
         }
         Ok(StrutParams {
             cylinder: self.strut,
@@ -223,7 +272,79 @@ impl StrutConfig {
             branches,
             friction: data.friction.clone(),
             split: self.flow_split,
+            circuit: None,
         })
+    }
+
+    /// The strut parameters of a circuit layout (4s4, passive): the preset on the
+    /// configuration's cylinder, oil, accumulators and `[circuit]` data.
+    fn circuit_params(&self, data: &StrutData) -> Result<StrutParams, ConfigError> {
+        let section = self.circuit.ok_or_else(|| {
+            ConfigError::Other(format!(
+                "layout = \"{}\" needs a [circuit] section",
+                self.layout_name()
+            ))
+        })?;
+        section.validate(CIRCUIT)?;
+        if self.valve_2.is_some() {
+            return Err(ConfigError::Other(format!(
+                "layout = \"{}\" takes no [valve_2] section (its valves are the circuit's)",
+                self.layout_name()
+            )));
+        }
+        let circuit = match (self.layout, &self.accumulator_2) {
+            (Layout::FourSFour, Some(a2)) => preset::four_s_four_with(
+                self.strut,
+                self.oil,
+                [self.accumulator_1, *a2],
+                &data.friction,
+                &section,
+            )?,
+            (Layout::FourSFour, None) => {
+                return Err(ConfigError::Other(
+                    "layout = \"4s4\" needs an [accumulator_2] section".into(),
+                ))
+            }
+            (_, None) => preset::passive_with(
+                self.strut,
+                self.oil,
+                self.accumulator_1,
+                &data.friction,
+                &section,
+            )?,
+            (_, Some(_)) => {
+                return Err(ConfigError::Other(
+                    "layout = \"passive\" takes no [accumulator_2] section".into(),
+                ))
+            }
+        };
+        let map = data
+            .valve_maps
+            .first()
+            .cloned()
+            .ok_or_else(|| ConfigError::Other("no valve map given for valve 1".into()))?;
+        Ok(StrutParams {
+            cylinder: self.strut,
+            oil: self.oil,
+            branches: vec![BranchParams {
+                accumulator: self.accumulator_1,
+                map,
+                valve: self.valve_1.clone(),
+            }],
+            friction: data.friction.clone(),
+            split: self.flow_split,
+            circuit: Some(circuit),
+        })
+    }
+
+    /// The layout's name as files write it.
+    pub fn layout_name(&self) -> &'static str {
+        match self.layout {
+            Layout::Single => "single",
+            Layout::Full => "full",
+            Layout::FourSFour => "4s4",
+            Layout::Passive => "passive",
+        }
     }
 
     /// Builds the strut with the data tables in `data`.
@@ -249,7 +370,7 @@ pub struct StrutData {
 
 impl StrutConfig {
     /// The sections the configuration has, by name, in file order.
-    fn present_sections(&self) -> [(&'static str, Option<&dyn Section>); 8] {
+    fn present_sections(&self) -> [(&'static str, Option<&dyn Section>); 9] {
         let (a1, v1) = branch_sections(1);
         let (a2, v2) = branch_sections(2);
         [
@@ -261,6 +382,7 @@ impl StrutConfig {
             (v2, self.valve_2.as_ref().map(|s| s as &dyn Section)),
             (FLOW_SPLIT, Some(&self.flow_split)),
             (FRICTION, Some(&self.friction)),
+            (CIRCUIT, self.circuit.as_ref().map(|s| s as &dyn Section)),
         ]
     }
 
@@ -273,6 +395,7 @@ impl StrutConfig {
             OIL => Some(&mut self.oil),
             FLOW_SPLIT => Some(&mut self.flow_split),
             FRICTION => Some(&mut self.friction),
+            CIRCUIT => self.circuit.as_mut().map(|s| s as &mut dyn Section),
             s if s == a1 => Some(&mut self.accumulator_1),
             s if s == v1 => Some(&mut self.valve_1),
             s if s == a2 => self.accumulator_2.as_mut().map(|s| s as &mut dyn Section),

@@ -390,7 +390,7 @@ fn plots(
                 points: kept
                     .iter()
                     .filter(|r| r[t] <= window)
-                    .map(|r| (r[t], strut.valve(k).damping_current(r[c])))
+                    .map(|r| (r[t], strut.damping_current(k, r[c])))
                     .collect(),
                 wide: j == 1 && (k == 1 || valves == 1),
             });

@@ -404,9 +404,14 @@ impl Instance {
         let theirs = match s.state {
             Some(StrutState::Dual(_)) => Some(true),
             Some(StrutState::Single(_)) => Some(false),
-            None => None,
+            Some(StrutState::Circuit(_)) | None => None,
         };
-        if theirs.is_some_and(|t| t != mine) {
+        let kinds = (
+            s.state.as_ref().map(std::mem::discriminant),
+            self.state.as_ref().map(std::mem::discriminant),
+        );
+        let other_kind = matches!(kinds, (Some(a), Some(b)) if a != b);
+        if other_kind || theirs.is_some_and(|t| t != mine) {
             return Err("the saved state belongs to an FMU of the other layout".into());
         }
         self.inputs = s.inputs;

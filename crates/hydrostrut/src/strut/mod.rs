@@ -69,7 +69,7 @@ pub trait StrutModel {
     ) -> Result<StepOutput, StepError>;
 }
 
-/// A strut of either layout: what a configuration builds.
+/// A strut of any layout: what a configuration builds.
 // built once and shared: the size of the smaller variant does not matter
 #[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
@@ -78,6 +78,8 @@ pub enum Strut {
     Single(SingleStrut),
     /// Two accumulators behind two valves (the full layout).
     Dual(DualStrut),
+    /// A circuit of restrictions and accumulators (the 4S4, the passive baseline).
+    Circuit(circuit::CircuitStrut),
 }
 
 /// State of a [`Strut`]: the state of its model.
@@ -89,6 +91,8 @@ pub enum StrutState {
     Single(SingleState),
     /// State of a two-accumulator strut.
     Dual(DualState),
+    /// State of a circuit strut.
+    Circuit(circuit::CircuitState),
 }
 
 impl StrutState {
@@ -97,6 +101,7 @@ impl StrutState {
         match self {
             StrutState::Single(s) => s.time_s(),
             StrutState::Dual(s) => s.time_s(),
+            StrutState::Circuit(s) => s.time_s(),
         }
     }
 }
@@ -117,6 +122,12 @@ impl Strut {
     /// assert!(out.friction_n < 0.0 && out.damping_force_n < 0.0);
     /// ```
     pub fn new(p: StrutParams) -> Result<Self, ConfigError> {
+        if let Some(c) = &p.circuit {
+            let map = p.branches.first().map(|b| &b.map).ok_or_else(|| {
+                ConfigError::Other("a circuit needs the valve map of its valve 1".into())
+            })?;
+            return Ok(Strut::Circuit(circuit::CircuitStrut::new(c, map)?));
+        }
         let cylinder = Cylinder::new(&p)?;
         if p.branches.is_empty() || p.branches.len() > 2 {
             return Err(ConfigError::Other(format!(
@@ -176,6 +187,9 @@ impl Strut {
     /// What is doubtful but usable about the strut's data, one message each (see
     /// [`Valve::warnings`]): for the caller to show (the library prints nothing).
     pub fn warnings(&self) -> Vec<String> {
+        if let Strut::Circuit(_) = self {
+            return Vec::new();
+        }
         (0..self.accumulators())
             .flat_map(|k| {
                 self.valve(k)
@@ -188,6 +202,7 @@ impl Strut {
         match self {
             Strut::Single(s) => &s.cylinder,
             Strut::Dual(s) => &s.cylinder,
+            Strut::Circuit(s) => &s.cylinder,
         }
     }
 
@@ -196,6 +211,29 @@ impl Strut {
             Strut::Single(s) if k == 0 => &s.branch,
             Strut::Single(_) => panic!("a single-accumulator strut has no branch {}", k + 1),
             Strut::Dual(s) => &s.branches[k],
+            Strut::Circuit(s) => panic!(
+                "circuit {} has no proportional-valve branch {} (use its circuit API)",
+                s.name(),
+                k + 1
+            ),
+        }
+    }
+
+    /// The damping current of valve (or command) `k` at physical current `i` (A): a valve's
+    /// convention ([`Valve::damping_current`]); a circuit's switched valves take the command
+    /// as it is.
+    pub fn damping_current(&self, k: usize, i: f64) -> f64 {
+        match self {
+            Strut::Circuit(c) => c.damping_current_for(k, i),
+            _ => self.valve(k).damping_current(i),
+        }
+    }
+
+    /// The circuit, if the strut is one.
+    pub fn circuit(&self) -> Option<&circuit::CircuitStrut> {
+        match self {
+            Strut::Circuit(c) => Some(c),
+            _ => None,
         }
     }
 
@@ -214,27 +252,35 @@ impl Strut {
         self.cylinder().p_atm
     }
 
-    /// Number of accumulators (1 or 2).
+    /// Number of accumulators (1 or 2; a circuit's branches, 1 to 4).
     pub fn accumulators(&self) -> usize {
         match self {
             Strut::Single(_) => 1,
             Strut::Dual(_) => 2,
+            Strut::Circuit(c) => c.branch_count(),
         }
     }
 
     /// Accumulator `k` (0-based). Panics if the strut has no such accumulator.
     pub fn accumulator(&self, k: usize) -> &Accumulator {
-        &self.branch(k).acc
+        match self {
+            Strut::Circuit(c) => c.accumulator(k),
+            _ => &self.branch(k).acc,
+        }
     }
 
-    /// Valve `k` (0-based). Panics if the strut has no such valve.
+    /// Valve `k` (0-based). Panics if the strut has no such valve (a circuit's valves are its
+    /// restrictions: [`Strut::circuit`]).
     pub fn valve(&self, k: usize) -> &Valve {
         &self.branch(k).valve
     }
 
-    /// The valve map of valve 1.
+    /// The valve map of valve 1 (a circuit's proportional valves' map).
     pub fn valve_map(&self) -> &ValveMap {
-        self.valve(0).map()
+        match self {
+            Strut::Circuit(c) => c.map(),
+            _ => self.valve(0).map(),
+        }
     }
 
     /// The friction curve.
@@ -245,7 +291,7 @@ impl Strut {
     /// The flow-split settings (`None` for a single-accumulator strut).
     pub fn split_params(&self) -> Option<&SplitParams> {
         match self {
-            Strut::Single(_) => None,
+            Strut::Single(_) | Strut::Circuit(_) => None,
             Strut::Dual(s) => Some(&s.split),
         }
     }
@@ -268,6 +314,10 @@ impl StrutModel for Strut {
                 let (s, o) = m.start(time_s, input)?;
                 (StrutState::Dual(s), o)
             }
+            Strut::Circuit(m) => {
+                let (s, o) = m.start(time_s, input)?;
+                (StrutState::Circuit(s), o)
+            }
         })
     }
 
@@ -281,6 +331,7 @@ impl StrutModel for Strut {
         match (self, state) {
             (Strut::Single(m), StrutState::Single(s)) => m.step(s, dt, input),
             (Strut::Dual(m), StrutState::Dual(s)) => m.step(s, dt, input),
+            (Strut::Circuit(m), StrutState::Circuit(s)) => m.step(s, dt, input),
             (_, s) => Err(StepError::BadInput {
                 time_s: s.time_s(),
                 name: "state",

@@ -74,4 +74,7 @@ pub struct StrutParams {
     pub friction: FrictionCurve,
     /// The flow split (two branches only).
     pub split: SplitParams,
+    /// A circuit instead of the valve layouts (`branches` then gives only the valve map of
+    /// its proportional valves).
+    pub circuit: Option<super::circuit::CircuitParams>,
 }

@@ -44,6 +44,8 @@ enum Paths<'a> {
     /// Two valves open: slices, the flow fraction `phi` of valve 1, the flow-weighted
     /// accumulator pressure, Pa.
     Two([ValveSlice<'a>; 2], f64, f64),
+    /// A circuit's open paths.
+    Circuit(super::circuit::CircuitPaths<'a>),
 }
 
 /// The velocity-dependent force of one coming step (friction and the open valves), from
@@ -76,6 +78,10 @@ impl VelocityForce<'_> {
                 let (d1, s1) = s[0].pressure_drop_with_slope(phi * q3);
                 let (d2, s2) = s[1].pressure_drop_with_slope(psi * q3);
                 (phi * d1 + psi * d2, phi * phi * s1 + psi * psi * s2, *p)
+            }
+            Paths::Circuit(c) => {
+                let (d, s) = c.drop(q3);
+                (d, s, c.p_acc)
             }
         };
         let floor = self.p_cav_pa - p_acc;
@@ -147,6 +153,9 @@ impl Strut {
                     }
                 }
             }
+            (Strut::Circuit(m), StrutState::Circuit(s)) => m
+                .paths(s, dt, current_a)
+                .map_or(Paths::None, Paths::Circuit),
             // a state of the other layout: the step will refuse it
             _ => Paths::None,
         };

@@ -19,15 +19,20 @@
 //! displaced volume, as in the two-branch model).
 
 pub mod element;
+pub mod params;
 pub mod preset;
 pub mod restriction;
 pub mod split;
 
 mod branch;
 mod model;
+mod paths;
+mod step;
 
 pub use element::MAX_ACTUATORS;
 pub use model::{CircuitBranchState, CircuitState, CircuitStrut};
+pub use params::{CircuitKeys, CircuitSection, CIRCUIT};
+pub(crate) use paths::CircuitPaths;
 pub use restriction::Restriction;
 
 use super::{CylinderParams, OilParams};

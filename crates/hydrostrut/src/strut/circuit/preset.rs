@@ -32,15 +32,19 @@
 //!   handling state (bypasses closed, valve 3 closed) and 0 A its ride state.
 //!
 //! ## The passive baseline (the Defender's coil spring and stock damper)
-//! A coil carries the static load; the stock damper is a monotube: its rod (the "cylinder",
-//! 20 mm) displaces oil into a small gas charge (0.1 l at 2.5 MPa, a weak spring) through the
-//! damper valving, a pack whose force-velocity curve is twice the 4S4's ride damping (Els 2006
-//! as cited: the 4S4's damping "50 % less" than the baseline for a real comfort gain; assumed
-//! shape). Coil rate: the 4S4CVD's soft spring rate at the static load (assumed: the 4S4 was
-//! sized to ride like the vehicle's springs in its soft state).
+//! A coil carries the static load; the stock damper is its valving (a pack whose force-velocity
+//! curve is twice the 4S4's ride damping: Els 2006 as cited, the 4S4's damping "50 % less" than
+//! the baseline for a real comfort gain; digressive, assumed shape) between the damper's piston
+//! (the "cylinder", 46 mm, assumed) and a large, soft gas volume (2 l at 1.2 MPa, assumed: it
+//! keeps the oil above cavitation as a damper's gas charge does, and adds under 3 kN/m to the
+//! coil). Coil rate 40 kN/m: the 4S4CVD's soft spring rate at the static load (assumed: the
+//! 4S4 was sized to ride like the vehicle's springs in its soft state); levelling sets its
+//! preload.
 
+use super::params::CircuitSection;
 use super::{CircuitBranch, CircuitParams, Coil, Restriction};
 use crate::accumulator::AccumulatorParams;
+use crate::error::ConfigError;
 use crate::friction::FrictionCurve;
 use crate::strut::{CylinderParams, OilParams};
 use crate::valve::{Normally, ValveParams};
@@ -108,9 +112,9 @@ pub fn four_s_four_cvd_test(friction: &FrictionCurve) -> CircuitParams {
     }
 }
 
-/// A damper pack from a damper's force-velocity curve at piston area `area_m2`: `Q = A v`,
-/// `dp = F / A` (compression: `v < 0`, `F < 0`, flow out of the strut... into the
-/// accumulator, so the signs turn: `Q = -A v`, `dp = -F / A`). `v` must rise and include 0.
+/// A damper pack from a damper's force-velocity curve at piston area `area_m2` (the sign
+/// convention's: compression `v < 0` with `F < 0`): compression sends the flow `Q = -A v`
+/// towards the accumulator against the drop `dp = -F / A`. `v` must rise and include 0.
 pub fn pack_from_force(area_m2: f64, v_m_s: &[f64], force_n: &[f64]) -> Restriction {
     let mut rows: Vec<(f64, f64)> = v_m_s
         .iter()
@@ -128,7 +132,8 @@ pub fn pack_from_force(area_m2: f64, v_m_s: &[f64], force_n: &[f64]) -> Restrict
 /// (compression negative); the same both ways (assumed).
 fn four_s_four_pack(area_m2: f64, f_knee_n: f64, v_knee: f64) -> Restriction {
     let c = f_knee_n / v_knee;
-    let v = [-1.5, -v_knee, 0.0, v_knee, 1.5];
+    let top = (1.5f64).max(2.0 * v_knee);
+    let v = [-top, -v_knee, 0.0, v_knee, top];
     let f = |v: f64| {
         let a = v.abs();
         let m = if a <= v_knee {
@@ -142,73 +147,62 @@ fn four_s_four_pack(area_m2: f64, f_knee_n: f64, v_knee: f64) -> Restriction {
     pack_from_force(area_m2, &v, &force)
 }
 
-/// Numbers of the 4S4 preset that are assumed (see the module docs), for a study to move.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FourSFourData {
-    /// The packs' force at the knee velocity, N (the 4S4CVD's 1.2 A force on its stiff spring
-    /// at 0.25 m/s).
-    pub pack_knee_force_n: f64,
-    /// The knee velocity, m/s.
-    pub pack_knee_m_s: f64,
-    /// The bypass orifice's area, m2.
-    pub bypass_area_m2: f64,
-    /// The bypass path's laminar resistance, Pa s/m3.
-    pub bypass_laminar_pa_s_m3: f64,
-}
-
-impl Default for FourSFourData {
-    fn default() -> Self {
-        Self {
-            pack_knee_force_n: FOUR_S_FOUR_KNEE_FORCE_N,
-            pack_knee_m_s: 0.25,
-            bypass_area_m2: FOUR_S_FOUR_BYPASS_M2,
-            bypass_laminar_pa_s_m3: FOUR_S_FOUR_BYPASS_LAMINAR,
-        }
-    }
-}
-
-/// Assumed: the 4S4CVD's 1.2 A damping force on its stiff spring at 0.25 m/s, N (measured by
-/// `hydrostrut circuit characterise`).
-const FOUR_S_FOUR_KNEE_FORCE_N: f64 = 1500.0;
-/// Assumed: the bypass orifice, m2 (twice the 4S4CVD's 0 A damping at 0.3 m/s).
-const FOUR_S_FOUR_BYPASS_M2: f64 = 40e-6;
-/// Assumed: the bypass path's laminar part, Pa s/m3.
-const FOUR_S_FOUR_BYPASS_LAMINAR: f64 = 1e8;
-
-/// The 4S4 (see the module docs) with the default assumed data.
-pub fn four_s_four(friction: &FrictionCurve) -> CircuitParams {
-    four_s_four_with(friction, &FourSFourData::default())
-}
-
-/// The 4S4 with assumed data `d`.
-pub fn four_s_four_with(friction: &FrictionCurve, d: &FourSFourData) -> CircuitParams {
-    let cylinder = CylinderParams {
-        piston_diameter_m: 0.050,
-        ..CylinderParams::default()
-    };
-    let area = std::f64::consts::PI * 0.05f64.powi(2) / 4.0;
+/// The 4S4's cylinder, oil and accumulators (see the module docs).
+pub fn four_s_four_parts() -> (CylinderParams, OilParams, [AccumulatorParams; 2]) {
     let acc = |v0: f64| AccumulatorParams {
         charge_pressure_pa: 1.971e6,
         charge_volume_m3: v0,
         ..AccumulatorParams::test_unit()
     };
+    (
+        CylinderParams {
+            piston_diameter_m: 0.050,
+            ..CylinderParams::default()
+        },
+        OilParams {
+            volume_m3: 0.6e-3,
+            strut_side_volume_m3: 0.3e-3,
+            ..OilParams::default()
+        },
+        [acc(0.2685e-3), acc(0.2315e-3)],
+    )
+}
+
+/// The 4S4 with the default assumed data (see the module docs).
+pub fn four_s_four(friction: &FrictionCurve) -> CircuitParams {
+    let (cylinder, oil, acc) = four_s_four_parts();
+    four_s_four_with(cylinder, oil, acc, friction, &CircuitSection::default())
+        .expect("the defaults are valid")
+}
+
+/// The 4S4 on `cylinder`, `oil` and accumulators `acc` (stiff, soft), its cylinder friction
+/// the measured curve `friction` scaled, with the assumed data `d`.
+pub fn four_s_four_with(
+    cylinder: CylinderParams,
+    oil: OilParams,
+    acc: [AccumulatorParams; 2],
+    friction: &FrictionCurve,
+    d: &CircuitSection,
+) -> Result<CircuitParams, ConfigError> {
+    let area = std::f64::consts::PI * cylinder.piston_diameter_m.powi(2) / 4.0;
+    // the floating piston is taken to be of the cylinder's diameter
     let seal = Restriction::Seal {
-        breakaway_pa: 100.0 / area,
+        breakaway_pa: d.floating_piston_friction_n / area,
         smoothing_m3_s: 1e-6,
     };
-    let solenoid = |control: usize, area_m2: f64| Restriction::Solenoid {
+    let solenoid = |control: usize| Restriction::Solenoid {
         control,
-        pull_in_a: 0.75,
-        switching_time_s: 0.02,
+        pull_in_a: d.pull_in_a,
+        switching_time_s: d.switching_time_s,
         normally_open: true,
-        area_m2,
+        area_m2: d.bypass_area_m2,
         discharge_coefficient: 0.7,
     };
     let bypassed = || {
         Restriction::Parallel(vec![
-            four_s_four_pack(area, d.pack_knee_force_n, d.pack_knee_m_s),
+            four_s_four_pack(area, d.pack_knee_force_n, d.pack_knee_velocity_m_s),
             Restriction::Series(vec![
-                solenoid(1, d.bypass_area_m2),
+                solenoid(1),
                 Restriction::Orifice {
                     area_m2: 4.0 * d.bypass_area_m2,
                     discharge_coefficient: 0.7,
@@ -217,97 +211,103 @@ pub fn four_s_four_with(friction: &FrictionCurve, d: &FourSFourData) -> CircuitP
             ]),
         ])
     };
-    CircuitParams {
+    Ok(CircuitParams {
         name: "4s4".into(),
         cylinder,
-        oil: OilParams {
-            volume_m3: 0.6e-3,
-            strut_side_volume_m3: 0.3e-3,
-            ..OilParams::default()
-        },
+        oil,
         oil_density_kg_m3: OIL_DENSITY_KG_M3,
-        friction: friction.scaled(50.0 / 32.0).expect("a positive factor"),
+        friction: friction.scaled(d.friction_scale)?,
         coil: None,
         branches: vec![
             CircuitBranch {
                 name: "stiff".into(),
                 path: Restriction::Series(vec![seal.clone(), bypassed()]),
-                accumulator: acc(0.2685e-3),
+                accumulator: acc[0],
             },
             CircuitBranch {
                 name: "soft".into(),
                 path: Restriction::Series(vec![
                     Restriction::ShutOff {
                         control: 2,
-                        pull_in_a: 0.75,
+                        pull_in_a: d.pull_in_a,
                     },
                     seal,
                     bypassed(),
                 ]),
-                accumulator: acc(0.2315e-3),
+                accumulator: acc[1],
             },
         ],
+    })
+}
+
+/// The passive baseline's cylinder (the damper's piston), oil and gas volume (see the module
+/// docs).
+pub fn passive_parts() -> (CylinderParams, OilParams, AccumulatorParams) {
+    (
+        CylinderParams {
+            piston_diameter_m: 0.046,
+            ..CylinderParams::default()
+        },
+        OilParams {
+            volume_m3: 0.4e-3,
+            strut_side_volume_m3: 0.2e-3,
+            ..OilParams::default()
+        },
+        AccumulatorParams {
+            charge_pressure_pa: 1.2e6,
+            charge_volume_m3: 2.0e-3,
+            ..AccumulatorParams::test_unit()
+        },
+    )
+}
+
+/// The passive section defaults (a friction scale of 0.5).
+pub fn passive_section() -> CircuitSection {
+    CircuitSection {
+        friction_scale: 0.5,
+        ..CircuitSection::default()
     }
 }
 
-/// Numbers of the passive preset that are assumed.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PassiveData {
-    /// Coil rate, N/m.
-    pub coil_rate_n_m: f64,
-    /// Coil preload at zero displacement, N.
-    pub coil_preload_n: f64,
-    /// The damper's force at 0.25 m/s, N (twice the 4S4's ride damping there).
-    pub damper_force_n: f64,
-}
-
-impl Default for PassiveData {
-    fn default() -> Self {
-        Self {
-            coil_rate_n_m: 60e3,
-            coil_preload_n: 5.0e3,
-            damper_force_n: 800.0,
-        }
-    }
-}
-
-/// The passive baseline (see the module docs) with the default assumed data.
+/// The passive baseline with the default assumed data (see the module docs).
 pub fn passive(friction: &FrictionCurve) -> CircuitParams {
-    passive_with(friction, &PassiveData::default())
+    let (cylinder, oil, acc) = passive_parts();
+    passive_with(cylinder, oil, acc, friction, &passive_section()).expect("the defaults are valid")
 }
 
-/// The passive baseline with assumed data `d`.
-pub fn passive_with(friction: &FrictionCurve, d: &PassiveData) -> CircuitParams {
-    let rod = 0.020;
-    let area = std::f64::consts::PI * rod * rod / 4.0;
-    // a digressive stock damper: linear to 0.25 m/s, a third as steep above (assumed shape)
-    let c = d.damper_force_n / 0.25;
-    let v = [-1.5, -0.25, 0.0, 0.25, 1.5];
+/// The passive baseline on `cylinder` (the damper's rod), `oil` and gas charge `acc`, with the
+/// assumed data `d`.
+pub fn passive_with(
+    cylinder: CylinderParams,
+    oil: OilParams,
+    acc: AccumulatorParams,
+    friction: &FrictionCurve,
+    d: &CircuitSection,
+) -> Result<CircuitParams, ConfigError> {
+    let area = std::f64::consts::PI * cylinder.piston_diameter_m.powi(2) / 4.0;
+    // a digressive stock damper: linear to the knee, a third as steep above (assumed shape)
+    let (f_k, v_k) = (d.damper_force_n, d.damper_knee_m_s);
+    let c = f_k / v_k;
+    let top = (1.5f64).max(2.0 * v_k);
+    let v = [-top, -v_k, 0.0, v_k, top];
     let f: Vec<f64> = v
         .iter()
         .map(|&v: &f64| {
             let a = v.abs();
-            let m = if a <= 0.25 {
+            let m = if a <= v_k {
                 c * a
             } else {
-                d.damper_force_n + c / 3.0 * (a - 0.25)
+                f_k + c / 3.0 * (a - v_k)
             };
             m.copysign(v)
         })
         .collect();
-    CircuitParams {
+    Ok(CircuitParams {
         name: "passive".into(),
-        cylinder: CylinderParams {
-            piston_diameter_m: rod,
-            ..CylinderParams::default()
-        },
-        oil: OilParams {
-            volume_m3: 0.3e-3,
-            strut_side_volume_m3: 0.2e-3,
-            ..OilParams::default()
-        },
+        cylinder,
+        oil,
         oil_density_kg_m3: OIL_DENSITY_KG_M3,
-        friction: friction.scaled(0.5).expect("a positive factor"),
+        friction: friction.scaled(d.friction_scale)?,
         coil: Some(Coil {
             rate_n_m: d.coil_rate_n_m,
             preload_n: d.coil_preload_n,
@@ -315,13 +315,9 @@ pub fn passive_with(friction: &FrictionCurve, d: &PassiveData) -> CircuitParams 
         branches: vec![CircuitBranch {
             name: "damper".into(),
             path: pack_from_force(area, &v, &f),
-            accumulator: AccumulatorParams {
-                charge_pressure_pa: 2.5e6,
-                charge_volume_m3: 0.1e-3,
-                ..AccumulatorParams::test_unit()
-            },
+            accumulator: acc,
         }],
-    }
+    })
 }
 
 /// The preset called `name` (one of [`TOPOLOGIES`]).

@@ -1,0 +1,124 @@
+//! The laws of the circuit's elements: drop and flow inverse to each other, slopes that match
+//! finite differences, Bernoulli's orifice, blocking through series and parallel.
+use super::*;
+
+fn act() -> [f64; MAX_ACTUATORS] {
+    [1.0; MAX_ACTUATORS]
+}
+
+#[test]
+fn drop_and_flow_are_inverse_for_every_law() {
+    let map = crate::io::embedded_valve_map();
+    let area = std::f64::consts::PI * 0.032f64.powi(2) / 4.0;
+    let rho = 870.0;
+    let pack = Restriction::Pack {
+        flow_m3_s: vec![-4e-4, -1e-4, 0.0, 1e-4, 4e-4],
+        drop_pa: vec![-6e6, -1e6, 0.0, 0.8e6, 4e6],
+    };
+    let orifice = Restriction::Orifice {
+        area_m2: 3e-6,
+        discharge_coefficient: 0.7,
+        laminar_pa_s_m3: 1e8,
+    };
+    let cases = [
+        orifice.clone(),
+        pack.clone(),
+        // a seal is inverted only with a restriction in series (its drop saturates)
+        Restriction::Series(vec![
+            Restriction::Seal {
+                breakaway_pa: 5e4,
+                smoothing_m3_s: 1e-6,
+            },
+            orifice.clone(),
+        ]),
+        Restriction::shim_pack(2e-6, 1.5e6, 5e9),
+        Restriction::Series(vec![orifice.clone(), pack.clone()]),
+        Restriction::Parallel(vec![
+            Restriction::Series(vec![orifice.clone(), pack.clone()]),
+            Restriction::Solenoid {
+                control: 1,
+                pull_in_a: 0.5,
+                switching_time_s: 0.02,
+                normally_open: true,
+                area_m2: 2e-5,
+                discharge_coefficient: 0.6,
+            },
+        ]),
+        Restriction::Proportional {
+            control: 1,
+            valve: crate::valve::ValveParams::default(),
+        },
+    ];
+    for (n, r) in cases.iter().enumerate() {
+        r.validate("case").unwrap();
+        let mut a = Vec::new();
+        let e = build(r, "case", rho, area, &map, &mut a).unwrap();
+        let mut act = act();
+        if let Some(Actuator::Proportional { .. }) = a.first() {
+            act[0] = 0.6;
+        }
+        for &q in &[-3e-4, -2e-5, -1e-7, 0.0, 3e-8, 1e-5, 2.5e-4] {
+            let (dp, s) = e.drop(q, &act);
+            let (back, ds) = e.flow(dp, &act);
+            assert!(
+                (back - q).abs() <= 1e-9 * q.abs() + 1e-14,
+                "case {n}: q {q} -> dp {dp} -> q {back}"
+            );
+            // slopes reciprocal, and equal to a finite difference
+            if q != 0.0 {
+                assert!((s * ds - 1.0).abs() < 1e-6, "case {n} at {q}: {s} {ds}");
+                let h = 1e-6 * q.abs();
+                let fd = (e.drop(q + h, &act).0 - e.drop(q - h, &act).0) / (2.0 * h);
+                assert!(
+                    (fd - s).abs() <= 1e-4 * s.abs() + 1e-3,
+                    "case {n} at {q}: {fd} {s}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn the_orifice_law_is_bernoulli() {
+    // Q = C_d a sqrt(2 dp / rho)
+    let (cd, a, rho, dp) = (0.62, 2e-6, 870.0, 3e6);
+    let (q, _) = orifice_flow(orifice_k(rho, cd, a), 0.0, dp);
+    assert!((q - cd * a * (2.0 * dp / rho).sqrt()).abs() < 1e-15);
+}
+
+#[test]
+fn blocking_follows_series_and_parallel() {
+    let map = crate::io::embedded_valve_map();
+    let shut = Restriction::ShutOff {
+        control: 2,
+        pull_in_a: 0.5,
+    };
+    let orifice = Restriction::Orifice {
+        area_m2: 3e-6,
+        discharge_coefficient: 0.7,
+        laminar_pa_s_m3: 0.0,
+    };
+    let mut a = Vec::new();
+    let s = build(
+        &Restriction::Series(vec![shut.clone(), orifice.clone()]),
+        "s",
+        870.0,
+        8e-4,
+        &map,
+        &mut a,
+    )
+    .unwrap();
+    let p = build(
+        &Restriction::Parallel(vec![shut, orifice]),
+        "p",
+        870.0,
+        8e-4,
+        &map,
+        &mut a,
+    )
+    .unwrap();
+    let closed = [a[0].settled(1.0), a[1].settled(1.0)];
+    let open = [a[0].settled(0.0), a[1].settled(0.0)];
+    assert!(s.blocked(&closed) && !s.blocked(&open));
+    assert!(!p.blocked(&closed) && !p.blocked(&open));
+}
