@@ -4,11 +4,14 @@
 //!
 //! - [`spring`](mod@spring): quasi-static spring characteristics and their rates;
 //! - [`damping`](mod@damping): damping characteristics at each current;
-//! - [`response`](mod@response): valve response times, simulated and from recordings.
+//! - [`response`](mod@response): valve response times, simulated and from recordings;
+//! - [`systems`](mod@systems): any strut's states (the 4S4, the baseline) about a loaded
+//!   static position, as the seed compares them.
 
 pub mod damping;
 pub mod response;
 pub mod spring;
+pub mod systems;
 
 pub use damping::{damping, DampingCurve};
 pub use response::{response, response_time, ResponseTest, ResponseTime, RESPONSE_FRACTION};

@@ -117,10 +117,11 @@ impl BuiltBranch {
             },
             f.flow_prev,
             1e-6 + f.flow_prev.abs(),
+            // the balance to 1e-6 Pa (3e-13 of a 3 MPa gas), the flow to 1e-13
             MonotoneOptions {
                 xtol: 1e-300,
-                rtol: 1e-15,
-                ftol: 1e-9,
+                rtol: 1e-13,
+                ftol: 1e-6,
                 max_evaluations: 200,
             },
         );

@@ -227,12 +227,13 @@ pub(crate) fn build(
     })
 }
 
-/// The tolerance of the inner inverses.
-fn inverse_options() -> MonotoneOptions {
+/// The tolerance of the inner inverses: 1e-13 of the unknown, or a residual of 1e-20 m3/s
+/// (a flow) or 1e-6 Pa (a drop).
+fn inverse_options(ftol: f64) -> MonotoneOptions {
     MonotoneOptions {
         xtol: 1e-300,
-        rtol: 1e-15,
-        ftol: 0.0,
+        rtol: 1e-13,
+        ftol,
         max_evaluations: 200,
     }
 }
@@ -294,16 +295,27 @@ impl Element {
                 let (de, se) = e.drop(q, act);
                 (d + de, s + se)
             }),
-            Element::Parallel(_) => {
-                // the drop at which the open elements' flows add up to q
+            Element::Parallel(v) => {
+                // the drop at which the open elements' flows add up to q: at most the least
+                // drop any one open element would need for the whole flow (a start on the
+                // root's side, close to it where one element carries most of the flow)
+                let start = v
+                    .iter()
+                    .filter(|e| {
+                        !e.blocked(act) && e.quadratic(act).is_some_and(|(k, r)| k > 0.0 || r > 0.0)
+                            || matches!(e, Element::Pack { .. })
+                    })
+                    .map(|e| e.drop(q, act).0)
+                    .fold(f64::NAN, |a: f64, d| if a.abs() <= d.abs() { a } else { d });
+                let start = if start.is_finite() { start } else { 0.0 };
                 let r = increasing_root(
                     |dp| {
                         let (f, s) = self.flow(dp, act);
                         (f - q, s)
                     },
-                    0.0,
+                    start,
                     DROP_SCALE,
-                    inverse_options(),
+                    inverse_options(1e-20),
                 );
                 match r {
                     Ok(r) => {
@@ -317,8 +329,31 @@ impl Element {
         }
     }
 
+    /// The element's law as `dp = k Q |Q| + r Q` when it has that form (orifices, open
+    /// solenoids and shut-off valves, and series of them): `(k, r)`.
+    #[inline]
+    fn quadratic(&self, act: &[f64]) -> Option<(f64, f64)> {
+        match self {
+            Element::Orifice { k, r } => Some((*k, *r)),
+            Element::Solenoid { slot, k } => Some((k / (act[*slot] * act[*slot]), 0.0)),
+            Element::ShutOff { .. } => Some((0.0, 0.0)),
+            Element::Series(v) => v.iter().try_fold((0.0, 0.0), |(k, r), e| {
+                e.quadratic(act).map(|(ke, re)| (k + ke, r + re))
+            }),
+            _ => None,
+        }
+    }
+
     /// Flow at drop `dp`, m3/s, and its slope `dQ / d dp`, m3/(s Pa) (an open element).
     pub fn flow(&self, dp: f64, act: &[f64]) -> (f64, f64) {
+        if let Element::Series(_) = self {
+            // a series of orifices is one orifice: its flow in closed form
+            if let Some((k, r)) = self.quadratic(act) {
+                if k > 0.0 || r > 0.0 {
+                    return orifice_flow(k, r, dp);
+                }
+            }
+        }
         match self {
             Element::Orifice { k, r } => orifice_flow(*k, *r, dp),
             Element::Solenoid { slot, k } => {
@@ -361,7 +396,7 @@ impl Element {
                     },
                     0.0,
                     FLOW_SCALE,
-                    inverse_options(),
+                    inverse_options(1e-6),
                 );
                 match r {
                     Ok(r) | Err(crate::solve::MonotoneError::MaxEvaluations(r)) => {

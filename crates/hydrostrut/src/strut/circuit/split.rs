@@ -22,8 +22,8 @@ use crate::solve::{increasing_root, MonotoneError, MonotoneOptions};
 /// Tolerances of the outer root in the strut pressure.
 fn options() -> MonotoneOptions {
     MonotoneOptions {
-        xtol: 1e-6,
-        rtol: 1e-15,
+        xtol: 1e-5,
+        rtol: 1e-14,
         ftol: 0.0,
         max_evaluations: 200,
     }

@@ -186,7 +186,32 @@ impl StrutModel for CircuitStrut {
                 // shut-in column, less the cavity closing first
                 let dv = moved + s.oil_stored_m3 - s.cavity_m3;
                 let frames = frames_with(end_flow_weight(total_prev, q3, dv, dt));
-                let (p, at) = solve_step(&self.branches, &frames, q3, s.p_strut_pa, time_s)?;
+                let (p, at) = match single_open(&open[..n]) {
+                    // one open branch: it passes the piston's flow and receives the rest of
+                    // the displaced oil (the single layout's step: no split to solve)
+                    Some(j) => {
+                        let b = &self.branches[j];
+                        let others: f64 = (0..n)
+                            .filter(|&k| k != j)
+                            .map(|k| prev[k].oil_received_m3)
+                            .sum();
+                        let received = displaced - others;
+                        let fin = b
+                            .finish(prep[j].as_ref().unwrap(), received, p_atm)
+                            .map_err(|e| b.advance_error(time_s, e))?;
+                        let (drop, ds) = b.path.drop(q3, &act);
+                        let mut at = [None; MAX_BRANCHES];
+                        at[j] = Some(AtPressure {
+                            q: q3,
+                            received,
+                            fin,
+                            drop,
+                            slope: ds,
+                        });
+                        (fin.pressure_pa + drop, at)
+                    }
+                    None => solve_step(&self.branches, &frames, q3, s.p_strut_pa, time_s)?,
+                };
                 if p < p_cav && s.cavity_m3 <= 0.0 && separated(&mut next)? {
                     done = true;
                 }
@@ -267,5 +292,15 @@ impl CircuitStrut {
                 };
             }
         }
+    }
+}
+
+/// The one open branch, if exactly one is open.
+#[inline]
+fn single_open(open: &[bool]) -> Option<usize> {
+    let mut it = open.iter().enumerate().filter(|(_, &o)| o);
+    match (it.next(), it.next()) {
+        (Some((j, _)), None) => Some(j),
+        _ => None,
     }
 }
