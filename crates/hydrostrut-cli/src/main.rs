@@ -14,6 +14,7 @@ mod cmd_fmu;
 mod cmd_gas;
 mod cmd_input;
 mod cmd_simulate;
+mod cmd_study;
 mod cmd_sweep;
 mod cmd_vehicle;
 mod config_file;
@@ -50,6 +51,10 @@ enum Command {
     /// Spring and damping characteristics (the paper's Figures 21 and 22).
     #[command(subcommand)]
     Characterise(cmd_characterise::CharacteriseCommand),
+    /// Studies: `successor`, the 4S4CVD against the 4S4 and a passive baseline on ride and
+    /// handling.
+    #[command(subcommand)]
+    Study(cmd_study::StudyCommand),
     /// Fit the valve map, the friction table, the spring parameters or the valve response to test-bench recordings.
     #[command(subcommand)]
     Fit(cmd_fit::FitCommand),
@@ -75,6 +80,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Input(c) => cmd_input::run(c),
         Command::Simulate(a) => cmd_simulate::run(a),
         Command::Characterise(c) => cmd_characterise::run(c),
+        Command::Study(c) => cmd_study::run(c),
         Command::Fit(c) => cmd_fit::run(c),
         Command::Compare(a) => cmd_compare::run(a),
         Command::Bench(a) => cmd_bench::run(a),

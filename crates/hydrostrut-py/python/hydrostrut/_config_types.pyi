@@ -123,11 +123,41 @@ class FrictionSection(TypedDict):
     table_file: str
     """friction CSV (velocity_m_s,friction_n), or 'embedded' (synthetic) [-]; default: scripts/generate_default_data.py"""
 
+class CircuitSection(TypedDict):
+    """[circuit]"""
+
+    pack_knee_force_n: float
+    """4s4: damper packs' force at the knee velocity (linear below, half as steep above); the packs act with the bypasses closed [N]; default: assumed: the 4S4CVD's 1.2 A rebound damping force on its stiff spring at 0.2 m/s (the seed, Figure 22: the 4S4's handling damping is comparable, more linear, far higher below 0.15 m/s)"""
+    pack_knee_velocity_m_s: float
+    """4s4: strut velocity at the damper packs' knee [m/s]; default: assumed"""
+    bypass_area_m2: float
+    """4s4: flow area of each bypass solenoid valve fully open (an orifice in series with the valve's port, 4 times the area) [m2]; default: assumed: large, so that the laminar part rules the bypass (see bypass_laminar_pa_s_m3)"""
+    bypass_laminar_pa_s_m3: float
+    """4s4: laminar resistance of the bypass path [Pa s/m3]; default: assumed: the stiff spring's low damping twice the 4S4CVD test unit's 0 A damping (the seed: its lower limit up to 50 % below the 4S4's) and, being linear, the soft spring's half of it: four times the 4S4CVD's soft 0 A damping (the seed: around four times less)"""
+    bypass_drop_scale: float
+    """4s4: factor on the bypass path's drop at every flow (orifice area / sqrt(factor), laminar part x factor) [-]; default: 1: the assumed bypass"""
+    switching_time_s: float
+    """4s4: time a solenoid valve takes from open to closed (the opening moves linearly) [s]; default: assumed: a fast spool solenoid"""
+    pull_in_a: float
+    """4s4: command at and above which a solenoid valve is energised (commands run to twice this) [A]; default: assumed: half the 4S4CVD's blocking current, so its handling currents select the 4S4's handling state"""
+    floating_piston_friction_n: float
+    """4s4: seal friction of each accumulator's floating piston (a 50 mm piston), as a pressure drop [N]; default: assumed"""
+    friction_scale: float
+    """the cylinder's friction as a multiple of the measured 4S4CVD curve ([friction] table) [-]; default: assumed: 4s4 50/32 (seal circumference), passive 0.5"""
+    coil_rate_n_m: float
+    """passive: coil spring rate at the strut [N/m]; default: assumed: about the 4S4CVD's soft gas spring rate at the Defender corner's static load (n F^2 / (P_0 V_0) = 1.3 x 5.6 kN^2 / 986 J)"""
+    coil_preload_n: float
+    """passive: coil preload at zero strut displacement (levelling by charge pressure sets it to carry the load) [N]; default: assumed"""
+    damper_force_n: float
+    """passive: stock damper's force at the knee velocity (linear below, a third as steep above) [N]; default: assumed: twice the 4S4's ride damping, 0.1-0.5 m/s (Els 2006 as cited: the 4S4's damping 50 % less than the baseline for a comfort gain)"""
+    damper_knee_m_s: float
+    """passive: strut velocity at the stock damper's knee [m/s]; default: assumed"""
+
 class StrutConfigDict(TypedDict, total=False):
     """A strut configuration, as default_config() returns it."""
 
-    layout: Literal["single", "full"]
-    """'single' (one accumulator and valve: the paper's test layout) or 'full' (two: the 4S4CVD) [-]; default: paper, Fig. 2"""
+    layout: Literal["single", "full", "4s4", "passive"]
+    """'single' (one accumulator and valve: the paper's test layout), 'full' (two: the 4S4CVD), '4s4' (its predecessor: damper packs, bypass and shut-off solenoids, floating pistons) or 'passive' (coil spring and stock damper) [-]; default: paper, Fig. 2 and Fig. 1; the 4s4 and passive data are assumptions (see [circuit])"""
     strut: StrutSection
     oil: OilSection
     accumulator_1: Accumulator1Section
@@ -136,3 +166,4 @@ class StrutConfigDict(TypedDict, total=False):
     valve_2: Valve2Section
     flow_split: FlowSplitSection
     friction: FrictionSection
+    circuit: CircuitSection

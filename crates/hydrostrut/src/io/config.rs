@@ -166,8 +166,19 @@ mod tests {
 
     #[test]
     fn rendered_default_reads_back_identically_and_documents_every_field() {
-        for cfg in [StrutConfig::test_layout(), StrutConfig::full_layout()] {
+        use crate::config::Layout;
+        for cfg in [
+            Layout::Single,
+            Layout::Full,
+            Layout::FourSFour,
+            Layout::Passive,
+        ]
+        .map(StrutConfig::default_for)
+        {
+            // every layout builds from its printed configuration
             let text = render_config(&cfg).unwrap();
+            let back = parse_config(&text, "rendered").unwrap();
+            back.build(Path::new(".")).unwrap();
             assert_eq!(parse_config(&text, "rendered").unwrap(), cfg);
             // every serialised field has an entry in the parameter table, and no entry is
             // missing from the serialised configuration

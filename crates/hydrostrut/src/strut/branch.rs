@@ -171,35 +171,12 @@ impl Branch {
 
     /// The step error of a failed accumulator step.
     pub fn advance_error(&self, time_s: f64, e: AdvanceError) -> StepError {
-        match e {
-            AdvanceError::Bottoming { gas_volume_m3 } => StepError::Bottoming {
-                time_s,
-                accumulator: self.number,
-                gas_volume_m3,
-                reason: format!(
-                    "no gas volume left that the equation of state covers (charge volume {} m3)",
-                    self.v0_m3
-                ),
-            },
-            AdvanceError::NotFinite { quantity, value } => StepError::NonFinite {
-                time_s,
-                quantity: format!("accumulator {} {quantity}", self.number),
-                value,
-            },
-            AdvanceError::NoConvergence {
-                residual_m3,
-                iterations,
-            } => StepError::NoConvergence {
-                time_s,
-                what: if self.number == 1 {
-                    "accumulator 1 state"
-                } else {
-                    "accumulator 2 state"
-                },
-                iterations,
-                residual: residual_m3,
-            },
-        }
+        let what = if self.number == 1 {
+            "accumulator 1 state"
+        } else {
+            "accumulator 2 state"
+        };
+        step_error(time_s, self.number, "", self.v0_m3, what, e)
     }
 
     /// The branch's columns of a step's outputs (branch 1 or 2).
@@ -259,5 +236,41 @@ impl Branch {
                 max_a: max,
             })
         }
+    }
+}
+
+/// The step error of accumulator `number`'s failed step at `time_s`: `place` (`""`, or `in
+/// branch 3 (soft) `) says where it is, `what` names its state in a convergence failure.
+pub(crate) fn step_error(
+    time_s: f64,
+    number: usize,
+    place: &str,
+    v0_m3: f64,
+    what: &'static str,
+    e: AdvanceError,
+) -> StepError {
+    match e {
+        AdvanceError::Bottoming { gas_volume_m3 } => StepError::Bottoming {
+            time_s,
+            accumulator: number,
+            gas_volume_m3,
+            reason: format!(
+                "no gas volume left {place}that the equation of state covers (charge volume {v0_m3} m3)"
+            ),
+        },
+        AdvanceError::NotFinite { quantity, value } => StepError::NonFinite {
+            time_s,
+            quantity: format!("accumulator {number} {quantity}"),
+            value,
+        },
+        AdvanceError::NoConvergence {
+            residual_m3,
+            iterations,
+        } => StepError::NoConvergence {
+            time_s,
+            what,
+            iterations,
+            residual: residual_m3,
+        },
     }
 }

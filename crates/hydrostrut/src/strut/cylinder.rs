@@ -129,3 +129,23 @@ impl Cylinder {
         }
     }
 }
+
+impl CylinderState {
+    /// The column with every valve blocked after a step that pushes `moved` m3 in, from the
+    /// pressure `p_n`, the oil held `stored_n` and the cavity `cavity_n` before it
+    /// ([`super::cavity::locked_column`]).
+    #[inline]
+    pub fn lock(
+        &mut self,
+        (p_n, stored_n, cavity_n): (f64, f64, f64),
+        moved: f64,
+        kappa: f64,
+        p_cav_pa: f64,
+    ) {
+        let (p, held, cav) =
+            super::cavity::locked_column(p_n, stored_n, cavity_n, moved, kappa, p_cav_pa);
+        self.oil_stored_m3 = held;
+        self.cavity_m3 = cav;
+        self.p_strut_pa = p;
+    }
+}

@@ -388,17 +388,12 @@ impl StrutModel for DualStrut {
                     next.branches[k].gas = finish(k, prev[k].oil_received_m3)?;
                     next.branches[k].flow_m3_s = 0.0;
                 }
-                let (p, held, cav) = cavity::locked_column(
-                    s.p_strut_pa,
-                    stored,
-                    s.cavity_m3,
+                next.cylinder.lock(
+                    (s.p_strut_pa, stored, s.cavity_m3),
                     moved,
                     c.kappa_strut_m3_pa,
                     p_cav,
                 );
-                next.cylinder.oil_stored_m3 = held;
-                next.cylinder.cavity_m3 = cav;
-                next.cylinder.p_strut_pa = p;
             }
         }
         if open[0] || open[1] {

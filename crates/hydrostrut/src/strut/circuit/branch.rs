@@ -145,30 +145,13 @@ impl BuiltBranch {
 
     /// The step error of a failed accumulator step.
     pub fn advance_error(&self, time_s: f64, e: AdvanceError) -> StepError {
-        match e {
-            AdvanceError::Bottoming { gas_volume_m3 } => StepError::Bottoming {
-                time_s,
-                accumulator: self.number,
-                gas_volume_m3,
-                reason: format!(
-                    "no gas volume left in branch {} ({}) that the equation of state covers (charge volume {} m3)",
-                    self.number, self.name, self.v0_m3
-                ),
-            },
-            AdvanceError::NotFinite { quantity, value } => StepError::NonFinite {
-                time_s,
-                quantity: format!("accumulator {} {quantity}", self.number),
-                value,
-            },
-            AdvanceError::NoConvergence {
-                residual_m3,
-                iterations,
-            } => StepError::NoConvergence {
-                time_s,
-                what: "circuit accumulator state",
-                iterations,
-                residual: residual_m3,
-            },
-        }
+        crate::strut::branch::step_error(
+            time_s,
+            self.number,
+            &format!("in branch {} ({}) ", self.number, self.name),
+            self.v0_m3,
+            "circuit accumulator state",
+            e,
+        )
     }
 }

@@ -10,21 +10,26 @@
 //! damper packs (open: low damping; closed: the oil goes through the packs, high damping);
 //! 50 mm piston (stated).
 //! - Charges: the seed (Section 5.3, Figure 21) finds the 4S4CVD's 0.27 l at 3.65 MPa to give
-//!   the 4S4's soft spring and 0.145 l alone its hard spring. A gas spring's curve under one
-//!   static load depends on `P_0 V_0` alone (ideal gas: `F(x) = F_s (V_s / (V_s - A x))^n`,
-//!   `V_s / A = P_0 V_0 / F_s`, whatever the piston), so the 4S4's accumulator 1 holds
-//!   `P_0 V_0 = 529 J` and both together 986 J. With the 0.5 l total of Uys et al. (2007, as
-//!   cited) and one charge pressure: 1.971 MPa, 0.2685 l and 0.2315 l (assumed; Uys et al.'s
-//!   "0.1 l and 0.5 l" cannot be both charge volumes at one charge and match Figure 21's
-//!   statements, so the seed's own statements win).
-//! - Damper packs and bypasses (assumed, shaped by the seed's statements, checked by the tests
-//!   and `hydrostrut circuit characterise`): the bypass path (a solenoid orifice with a laminar
-//!   part, in parallel with the pack) gives the stiff spring twice the 4S4CVD test unit's 0 A
-//!   damping (its lower limit "up to 50 %" below the 4S4's); the packs are linear to 0.25 m/s,
-//!   where they give the 4S4CVD's 1.2 A force on the stiff spring, and half as steep above (the
-//!   4S4's "more linear increase").
+//!   the 4S4's soft spring and 0.145 l alone its hard spring. On the vehicle both struts rest
+//!   at one ride height under one load, charged to carry it; a gas spring's rate there is
+//!   `n F A / V_s` with `V_s` the static gas volume, so the springs match where `V_s / A` does:
+//!   the 4S4CVD at ride height (80 mm in) holds 0.206 l of gas, 0.256 m of its piston area, so
+//!   the 4S4 needs 0.503 l static and 0.660 l charged in all, 0.354 l of it in accumulator 1
+//!   (the 0.145 l share of 0.27 l) and 0.306 l in accumulator 2, one charge pressure (1.971 MPa
+//!   before levelling) (assumed: Uys et al.'s "0.1 l and 0.5 l", as the seed cites them, are
+//!   optimum volumes of another geometry and cannot be both charge volumes here and match
+//!   Figure 21's statements, so the seed's own statements win).
+//! - Damper packs and bypasses (assumed, shaped by the seed's statements and checked by the
+//!   tests and `hydrostrut study successor`'s `characteristics.md`): the bypass path (a
+//!   solenoid orifice in series with a laminar passage, in parallel with the pack) is laminar,
+//!   so that the stiff spring's low damping is twice the 4S4CVD test unit's 0 A damping (its
+//!   lower limit "up to 50 %" below the 4S4's) and the soft spring's, which halves it, four
+//!   times the 4S4CVD's soft 0 A damping (the seed: "around four times less"; the two
+//!   statements hold together only for a near-linear bypass against the 4S4CVD's near-quadratic
+//!   valve); the packs are linear to 0.2 m/s, where they give the 4S4CVD's 1.2 A rebound force
+//!   on the stiff spring, and half as steep above (the 4S4's "more linear increase").
 //! - Friction: the 4S4CVD's measured curve times 1.56 (assumed: seal circumference 50/32).
-//! - Floating pistons: a 100 N seal friction over a 50 mm piston (assumed), as a drop
+//! - Floating pistons: a 30 N seal friction over a 50 mm piston (assumed), as a drop
 //!   `p_s tanh(Q / Q_s)`; their mass (under 1 kg) would add `m / A_fp^2 dQ/dt`, about 0.1 % of
 //!   the gas pressure at 10 g, and is left out.
 //! - Valves switch in 20 ms (assumed, a fast spool solenoid); energised at 0.75 A, so that the
@@ -164,7 +169,7 @@ pub fn four_s_four_parts() -> (CylinderParams, OilParams, [AccumulatorParams; 2]
             strut_side_volume_m3: 0.3e-3,
             ..OilParams::default()
         },
-        [acc(0.2685e-3), acc(0.2315e-3)],
+        [acc(0.354e-3), acc(0.306e-3)],
     )
 }
 
@@ -186,16 +191,20 @@ pub fn four_s_four_with(
 ) -> Result<CircuitParams, ConfigError> {
     let area = std::f64::consts::PI * cylinder.piston_diameter_m.powi(2) / 4.0;
     // the floating piston is taken to be of the cylinder's diameter
+    // the friction builds up over 5 mm/s of the floating piston (a seal's stiction, smoothed
+    // for the implicit solve)
     let seal = Restriction::Seal {
         breakaway_pa: d.floating_piston_friction_n / area,
-        smoothing_m3_s: 1e-6,
+        smoothing_m3_s: 5e-3 * area,
     };
+    // the bypass's drop scaled by s at every flow: its areas / sqrt(s), its laminar part x s
+    let bypass_area = d.bypass_area_m2 / d.bypass_drop_scale.sqrt();
     let solenoid = |control: usize| Restriction::Solenoid {
         control,
         pull_in_a: d.pull_in_a,
         switching_time_s: d.switching_time_s,
         normally_open: true,
-        area_m2: d.bypass_area_m2,
+        area_m2: bypass_area,
         discharge_coefficient: 0.7,
     };
     let bypassed = || {
@@ -204,9 +213,9 @@ pub fn four_s_four_with(
             Restriction::Series(vec![
                 solenoid(1),
                 Restriction::Orifice {
-                    area_m2: 4.0 * d.bypass_area_m2,
+                    area_m2: 4.0 * bypass_area,
                     discharge_coefficient: 0.7,
-                    laminar_pa_s_m3: d.bypass_laminar_pa_s_m3,
+                    laminar_pa_s_m3: d.bypass_laminar_pa_s_m3 * d.bypass_drop_scale,
                 },
             ]),
         ])

@@ -241,17 +241,12 @@ impl StrutModel for CircuitStrut {
             }
             next.cylinder.oil_stored_m3 = 0.0;
         } else {
-            let (p, held, cav) = cavity::locked_column(
-                s.p_strut_pa,
-                s.oil_stored_m3,
-                s.cavity_m3,
+            next.cylinder.lock(
+                (s.p_strut_pa, s.oil_stored_m3, s.cavity_m3),
                 moved,
                 c.kappa_strut_m3_pa,
                 p_cav,
             );
-            next.cylinder.oil_stored_m3 = held;
-            next.cylinder.cavity_m3 = cav;
-            next.cylinder.p_strut_pa = p;
         }
         let mut out = self.output(&next, input)?;
         if any && s.oil_stored_m3 != 0.0 {
