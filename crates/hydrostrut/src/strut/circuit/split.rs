@@ -4,7 +4,7 @@
 //! T(p) = sum_{i open} Q_i(p) - Q3 = 0,       T'(p) = sum_i 1 / g_i'(Q_i) > 0
 //! ```
 //!
-//! `Q_i(p)` is branch `i`'s end flow at strut pressure `p` ([`super::branch`]); every one rises
+//! `Q_i(p)` is branch `i`'s end flow at strut pressure `p` (the `branch` module); every one rises
 //! with `p`, so `T` is increasing and its root unique. It is found by a safeguarded Newton
 //! iteration from last step's strut pressure ([`crate::solve::increasing_root`]): each trial
 //! costs one inner root per open branch. With the accumulator pressures held (the start, no
