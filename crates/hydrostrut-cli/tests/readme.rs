@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// Commands not run here, by their start, and why.
-const NOT_RUN: [(&str, &str); 9] = [
+const NOT_RUN: [(&str, &str); 10] = [
     ("hydrostrut fit ", "needs the user's bench recordings (bench/); the fits are tested on generated recordings in tests/fit.rs"),
     ("hydrostrut characterise response --measured bench/", "needs the user's recording; tested on a generated one in tests/characterise.rs"),
     ("hydrostrut compare --config fitted.toml", "needs the user's recording and fitted.toml; tested in tests/compare.rs"),
@@ -17,6 +17,7 @@ const NOT_RUN: [(&str, &str); 9] = [
     ("hydrostrut sweep merge --out results.parquet shard_", "merges the job array's shards; tested in tests/sweep.rs"),
     ("hydrostrut fmu ", "packaged and driven by FMPy in crates/hydrostrut-fmu/tests"),
     ("hydrostrut sweep summary --results study/results.csv", "needs the study's results: run on them, and its table compared with the README's, in the_accumulator_study_table_is_what_the_sweep_gives"),
+    ("hydrostrut study successor --out successor-study", "130 s on two cores: its --quick form runs in tests/study.rs, and the README's table is compared with the committed docs/successor/successor.md there"),
 ];
 
 fn root() -> PathBuf {

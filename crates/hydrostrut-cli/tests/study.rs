@@ -84,3 +84,56 @@ fn the_successor_study_holds_the_seeds_ratios_and_writes_its_answer() {
         "{rerun}"
     );
 }
+
+/// The README's successor table quotes the committed study (`docs/successor/successor.md`,
+/// written by `hydrostrut study successor`): every figure of each row, system by system.
+#[test]
+fn the_readmes_successor_table_is_the_committed_study() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+    let study = std::fs::read_to_string(root.join("docs/successor/successor.md")).unwrap();
+    let cells = |l: &str| -> Vec<String> {
+        l.split('|')
+            .map(|c| c.trim().to_string())
+            .filter(|c| !c.is_empty())
+            .collect()
+    };
+    let study_rows: Vec<Vec<String>> = study
+        .lines()
+        .filter(|l| l.starts_with("| 4S4") || l.starts_with("| passive baseline,"))
+        .map(cells)
+        .collect();
+    let mut checked = 0;
+    for l in readme
+        .lines()
+        .filter(|l| l.starts_with("| 4S4") || l.starts_with("| passive baseline |"))
+    {
+        let c = cells(l);
+        if c.len() != 5 {
+            continue;
+        }
+        // the README names a setting by its table name's start
+        let key = c[0]
+            .split(" (")
+            .next()
+            .unwrap()
+            .replace("passive baseline", "passive baseline, coil");
+        let key = key
+            .replace(", ride setting", ", passive, ride setting")
+            .replace(", handling setting", ", passive, handling setting");
+        let row = study_rows
+            .iter()
+            .find(|r| r[0].starts_with(&key))
+            .unwrap_or_else(|| panic!("README row `{}` not in the study", c[0]));
+        // W_k class C / D, front tyre load ratio, peak roll and roll rate at 70 km/h
+        let (wk_c, wk_d) = c[1].split_once(" / ").unwrap();
+        assert_eq!(
+            [wk_c, wk_d, &c[2], &c[3], &c[4]],
+            [&row[1][..], &row[2], &row[4], &row[6], &row[7]],
+            "README row `{}`",
+            c[0]
+        );
+        checked += 1;
+    }
+    assert_eq!(checked, 8, "every system and setting quoted");
+}
