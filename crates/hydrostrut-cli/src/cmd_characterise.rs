@@ -103,7 +103,9 @@ fn load(common: &Common) -> Result<Strut> {
     std::fs::create_dir_all(&common.out)
         .map_err(|e| anyhow::anyhow!("{}: cannot create: {e}", common.out.display()))?;
     if common.config.is_some() {
-        return Ok(config_file::load_strut(common.config.as_deref())?.2);
+        let (cfg, _, strut) = config_file::load_strut(common.config.as_deref())?;
+        config_file::require_valve_layout(&cfg, "hydrostrut characterise")?;
+        return Ok(strut);
     }
     let cfg = hydrostrut::config::StrutConfig::default_for(hydrostrut::config::Layout::parse(
         &common.layout,

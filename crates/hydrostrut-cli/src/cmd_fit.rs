@@ -53,6 +53,7 @@ pub struct ResponseArgs {
 
 fn response(a: ResponseArgs) -> Result<()> {
     let (mut cfg, dir) = config_file::load(a.config.as_deref())?;
+    config_file::require_valve_layout(&cfg, "hydrostrut fit")?;
     let data = hydrostrut::io::load_data(&cfg, &dir)?;
     let recs = read_dir(&a.recordings)?;
     let fit = hydrostrut_lab::fit::fit_response(&cfg, &data, &recs, &a.column, a.window)?;
@@ -140,6 +141,7 @@ pub struct SpringArgs {
 fn spring(a: SpringArgs) -> Result<()> {
     use hydrostrut_lab::fit::{fit_spring_with, SpringParameter as P};
     let (cfg, dir) = config_file::load(a.config.as_deref())?;
+    config_file::require_valve_layout(&cfg, "hydrostrut fit")?;
     let params = if a.parameters.is_empty() {
         P::DEFAULT.to_vec()
     } else {
@@ -261,6 +263,7 @@ pub fn run(c: FitCommand) -> Result<()> {
         FitCommand::Response(a) => return response(a),
     };
     let (cfg, _) = config_file::load(a.config.as_deref())?;
+    config_file::require_valve_layout(&cfg, "hydrostrut fit")?;
     let recs = read_dir(&a.recordings)?;
     let opts = SegmentOptions {
         velocity_tolerance: a.velocity_tolerance,

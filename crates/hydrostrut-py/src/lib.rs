@@ -231,7 +231,7 @@ fn check_currents(
     name: &str,
     values: &[f64],
 ) -> PyResult<()> {
-    let max = strut.valve(k).params().max_current_a;
+    let max = strut.max_current_a(k);
     match values.iter().position(|&i| !(i >= 0.0 && i <= max)) {
         None => Ok(()),
         Some(j) => Err(err(format!(

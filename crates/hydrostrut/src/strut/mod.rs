@@ -229,6 +229,15 @@ impl Strut {
         }
     }
 
+    /// The largest current command of valve (or command) `k` (0-based), A: a valve's
+    /// `max_current_a`, a circuit's largest command on it (0 where nothing follows it).
+    pub fn max_current_a(&self, k: usize) -> f64 {
+        match self {
+            Strut::Circuit(c) => c.max_command_a(k),
+            _ => self.valve(k).params().max_current_a,
+        }
+    }
+
     /// The circuit, if the strut is one.
     pub fn circuit(&self) -> Option<&circuit::CircuitStrut> {
         match self {
