@@ -175,7 +175,7 @@ impl StrutModel for CircuitStrut {
                 if cav <= 0.0 {
                     return Ok(false);
                 }
-                self.take(next, &at, p_cav, None);
+                self.take(next, &at, p_cav, false);
                 next.cylinder.cavity_m3 = cav;
                 next.cylinder.p_strut_pa = p_cav;
                 Ok(true)
@@ -186,7 +186,8 @@ impl StrutModel for CircuitStrut {
                 // shut-in column, less the cavity closing first
                 let dv = moved + s.oil_stored_m3 - s.cavity_m3;
                 let frames = frames_with(end_flow_weight(total_prev, q3, dv, dt));
-                let (p, at) = match single_open(&open[..n]) {
+                let single = single_open(&open[..n]);
+                let (p, at) = match single {
                     // one open branch: it passes the piston's flow and receives the rest of
                     // the displaced oil (the single layout's step: no split to solve)
                     Some(j) => {
@@ -216,26 +217,26 @@ impl StrutModel for CircuitStrut {
                     done = true;
                 }
                 if !done {
-                    // the last open branch takes the rest of the displaced oil
-                    let last = (0..n).rev().find(|&k| open[k]).unwrap();
-                    let others: f64 = (0..n)
-                        .filter(|&k| k != last)
-                        .map(|k| at[k].map_or(prev[k].oil_received_m3, |a| a.received))
-                        .sum();
                     let mut at = at;
-                    let mut a = at[last].unwrap();
-                    let b = &self.branches[last];
-                    a.received = displaced - others;
-                    a.fin = b
-                        .finish(prep[last].as_ref().unwrap(), a.received, p_atm)
-                        .map_err(|e| b.advance_error(time_s, e))?;
-                    let alone = (0..n).filter(|&k| open[k]).count() == 1;
-                    // one open branch: its pressure balance is exact (the single layout's)
-                    let p = if alone { a.fin.pressure_pa + a.drop } else { p };
-                    next.equilibrium_error_pa = (a.fin.pressure_pa + a.drop - p).abs();
-                    at[last] = Some(a);
+                    if single.is_none() {
+                        // the last open branch takes the rest of the displaced oil (a single
+                        // open branch received it exactly above)
+                        let last = (0..n).rev().find(|&k| open[k]).unwrap();
+                        let others: f64 = (0..n)
+                            .filter(|&k| k != last)
+                            .map(|k| at[k].map_or(prev[k].oil_received_m3, |a| a.received))
+                            .sum();
+                        let mut a = at[last].unwrap();
+                        let b = &self.branches[last];
+                        a.received = displaced - others;
+                        a.fin = b
+                            .finish(prep[last].as_ref().unwrap(), a.received, p_atm)
+                            .map_err(|e| b.advance_error(time_s, e))?;
+                        next.equilibrium_error_pa = (a.fin.pressure_pa + a.drop - p).abs();
+                        at[last] = Some(a);
+                    }
                     let p_end = p.max(p_cav);
-                    self.take(&mut next, &at, p_end, (p >= p_cav).then_some(()));
+                    self.take(&mut next, &at, p_end, p >= p_cav);
                     next.cylinder.p_strut_pa = p_end;
                 }
             }
@@ -264,14 +265,14 @@ impl StrutModel for CircuitStrut {
 
 impl CircuitStrut {
     /// Takes the open branches' trial results into `next` at strut pressure `p`: their drops
-    /// are the restrictions' (`Some`) or what `p` leaves over the gas (`None`: a floored or
+    /// are the restrictions' (`own_drop`) or what `p` leaves over the gas (a floored or
     /// separated column).
     fn take(
         &self,
         next: &mut CircuitState,
         at: &[Option<AtPressure>; MAX_BRANCHES],
         p: f64,
-        own_drop: Option<()>,
+        own_drop: bool,
     ) {
         for (k, a) in at.iter().enumerate() {
             if let Some(a) = a {
@@ -280,7 +281,7 @@ impl CircuitStrut {
                 n.gas = b.acc.with_carry(&a.fin);
                 n.oil_received_m3 = a.received;
                 n.flow_m3_s = a.q;
-                n.drop_pa = if own_drop.is_some() {
+                n.drop_pa = if own_drop {
                     a.drop
                 } else {
                     p - a.fin.pressure_pa
