@@ -144,11 +144,7 @@ pub fn run(a: FmuArgs) -> Result<()> {
     eprintln!(
         "wrote {} ({} layout, FMI 2.0 co-simulation, linux64)",
         a.output.display(),
-        if cfg.accumulator_2.is_some() {
-            "full"
-        } else {
-            "single"
-        }
+        cfg.layout_name()
     );
     Ok(())
 }

@@ -19,21 +19,27 @@ use std::path::{Path, PathBuf};
 #[derive(Args, Debug)]
 pub struct ConfigArgs {
     /// Layout to print: `single` (the paper's test layout), `full` (two accumulators, the
-    /// 4S4CVD), `4s4` (its predecessor) or `passive` (coil spring and stock damper).
-    #[arg(long, default_value = "single", value_parser = ["single", "full", "4s4", "passive"], conflicts_with = "topology")]
+    /// 4S4CVD), `4s4` (its predecessor), `passive` (coil spring and stock damper) or `circuit`
+    /// (a topology of one's own: the 4S4 written element by element, to edit).
+    #[arg(long, default_value = "single", value_parser = ["single", "full", "4s4", "passive", "circuit"], conflicts_with = "topology")]
     layout: String,
     /// The same by the system's name: `4s4cvd` (= full), `4s4cvd-test` (= single), `4s4`,
     /// `passive`.
     #[arg(long, value_parser = ["4s4cvd", "4s4cvd-test", "4s4", "passive"])]
     topology: Option<String>,
+    /// Print the layout as a described circuit (`layout = "circuit"`: its branches element by
+    /// element, the same strut), the start of a topology of one's own.
+    #[arg(long)]
+    as_circuit: bool,
 }
 
 pub fn config(a: ConfigArgs) -> Result<()> {
     let layout = Layout::parse(a.topology.as_deref().unwrap_or(&a.layout))?;
-    say_part!(
-        "{}",
-        config_file::render(&StrutConfig::default_for(layout))?
-    );
+    let mut cfg = StrutConfig::default_for(layout);
+    if a.as_circuit {
+        cfg = cfg.as_circuit()?;
+    }
+    say_part!("{}", config_file::render(&cfg)?);
     Ok(())
 }
 

@@ -30,11 +30,10 @@ pub fn build(cfg: &StrutConfig, dir: &Path, path: Option<&Path>) -> Result<Strut
     Ok(strut)
 }
 
-/// Refuses a circuit layout (`4s4`, `passive`) for `what`, a workflow written for the
+/// Refuses a circuit layout (`4s4`, `passive`, `circuit`) for `what`, a workflow written for the
 /// 4S4CVD's valve layouts (its valves' currents, maps and flow paths).
 pub fn require_valve_layout(cfg: &StrutConfig, what: &str) -> Result<()> {
-    use hydrostrut::config::Layout;
-    if matches!(cfg.layout, Layout::FourSFour | Layout::Passive) {
+    if cfg.layout.is_circuit() {
         anyhow::bail!(
             "{what} covers the 4S4CVD's valve layouts (single, full), not layout \"{}\": the 4S4's and the baseline's characteristics are written by `hydrostrut study successor`",
             cfg.layout_name()

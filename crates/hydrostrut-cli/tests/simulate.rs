@@ -215,3 +215,95 @@ fn an_input_that_overflows_the_model_is_a_step_error_not_an_infinite_force() {
     assert!(e.contains("t = 0.001 s") && e.contains("not finite"), "{e}");
     assert!(!d.path().join("o.csv").exists());
 }
+
+#[test]
+fn a_described_circuit_of_three_branches_simulates_and_writes_every_branch() {
+    let d = Dir::new();
+    let o = d.ok(&["config", "--topology", "4s4cvd", "--as-circuit"]);
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(text.contains("layout = \"circuit\"") && text.contains("[[branch]]"));
+    // a third accumulator, 0.1 l at 3 MPa, behind a shim pack and a floating piston's seal
+    let acc1 = text.split("[accumulator_1]").nth(1).unwrap();
+    let acc1 = acc1.split("\n[").next().unwrap();
+    let acc3 = acc1
+        .replace(
+            "charge_pressure_pa = 3650000.0",
+            "charge_pressure_pa = 3000000.0",
+        )
+        .replace("charge_volume_m3 = 0.00011", "charge_volume_m3 = 0.0001");
+    assert_ne!(acc3, acc1, "the third accumulator differs from the first");
+    let three = format!(
+        "{text}\n[accumulator_3]{acc3}\n[[branch]]\nname = \"third\"\npath = [\n  {{ kind = \"shim_pack\", bleed_m2 = 3e-6, crack_pa = 8e5, resistance_pa_s_m3 = 4e9 }},\n  {{ kind = \"seal\", breakaway_pa = 2e4, smoothing_m3_s = 5e-6 }},\n]\n"
+    );
+    d.write("three.toml", &three);
+    d.ok(&[
+        "input",
+        "triangle",
+        "--amplitude",
+        "0.04",
+        "--velocity",
+        "0.4",
+        "--current",
+        "0.9",
+        "--current-2",
+        "0.6",
+        "--output",
+        "in.csv",
+    ]);
+    d.ok(&[
+        "simulate",
+        "--config",
+        "three.toml",
+        "--input",
+        "in.csv",
+        "--output",
+        "out.csv",
+    ]);
+    let out = d.read("out.csv");
+    let header: Vec<&str> = out.lines().next().unwrap().split(',').collect();
+    for c in [
+        "p_gas_3_pa",
+        "q_3_m3_s",
+        "valve_power_3_w",
+        "oil_received_3_m3",
+    ] {
+        assert!(header.contains(&c), "{c} missing from {header:?}");
+    }
+    assert!(!header.contains(&"p_gas_4_pa"));
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let cols: Vec<usize> = [
+        "oil_received_1_m3",
+        "oil_received_2_m3",
+        "oil_received_3_m3",
+        "oil_stored_m3",
+        "cavity_m3",
+        "oil_displaced_m3",
+    ]
+    .iter()
+    .map(|c| col(c))
+    .collect();
+    let (mut worst, mut third) = (0.0f64, 0.0f64);
+    for line in out.lines().skip(1) {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        let oil = v[cols[0]] + v[cols[1]] + v[cols[2]] + v[cols[3]] - v[cols[4]] - v[cols[5]];
+        worst = worst.max(oil.abs());
+        third = third.max(v[cols[2]].abs());
+    }
+    assert!(third > 1e-6, "the third accumulator took oil ({third} m3)");
+    assert!(worst < 1e-12, "oil balance from the CSV {worst} m3");
+    // its accumulator removed: refused by name, nothing written
+    let broken = three.replacen("[accumulator_3]", "[accumulator_x]", 1);
+    d.write("broken.toml", &broken);
+    let o = d.run(&[
+        "simulate",
+        "--config",
+        "broken.toml",
+        "--input",
+        "in.csv",
+        "--output",
+        "b.csv",
+    ]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("accumulator_x"), "{}", stderr(&o));
+    assert!(!d.path().join("b.csv").exists());
+}

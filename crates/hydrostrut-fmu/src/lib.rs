@@ -51,6 +51,30 @@ mod tests {
     }
 
     #[test]
+    fn a_three_branch_circuit_has_its_third_accumulator_as_outputs_and_parameters() {
+        let mut cfg = StrutConfig::full_layout().as_circuit().unwrap();
+        cfg.accumulator_3 = Some(cfg.accumulator_1);
+        let mut third = cfg.branch.as_ref().unwrap()[0].clone();
+        third.name = "third".into();
+        cfg.branch.as_mut().unwrap().push(third);
+        let text = hydrostrut::io::render_config(&cfg).unwrap();
+        let xml = crate::model_description::model_description(&cfg, &text);
+        for name in [
+            "p_gas_3_pa",
+            "q_3_m3_s",
+            "oil_received_3_m3",
+            "accumulator_3.charge_volume_m3",
+            "hydraulics.friction_scale",
+        ] {
+            assert!(xml.contains(&format!("name=\"{name}\"")), "{name}");
+        }
+        assert!(!xml.contains("name=\"p_gas_4_pa\""));
+        assert!(xml.contains("(circuit layout)"));
+        let outputs = xml.matches("causality=\"output\"").count();
+        assert_eq!(xml.matches("<Unknown ").count(), 2 * outputs);
+    }
+
+    #[test]
     fn null_instances_and_bad_calls_are_errors() {
         unsafe {
             assert_eq!(fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, 1), FMI2_ERROR);

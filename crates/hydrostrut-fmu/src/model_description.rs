@@ -113,7 +113,7 @@ pub fn model_description_at(
     x.push_str(&format!(
         "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"hydrostrut\" guid=\"{}\" description=\"4S4CVD hydropneumatic semi-active strut ({} layout): SI units, compression and the force resisting it negative. Inputs set at t are the values at t; fmi2DoStep(t, h) steps to t + h along the inputs carried by their derivatives (fmi2SetRealInputDerivatives, orders 1 and 2) or else extrapolated (displacement by the velocity input, velocity through its last samples); valve currents held over the step. x = 0 is the charge position; the static force there is the gas force on the piston.\" author=\"{}\" version=\"{}\" license=\"{}\" generationTool=\"hydrostrut {}\"{} variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">\n",
         guid(config_toml),
-        if cfg.accumulator_2.is_some() { "full" } else { "single" },
+        cfg.layout_name(),
         xml_escape(env!("CARGO_PKG_AUTHORS")),
         env!("CARGO_PKG_VERSION"),
         env!("CARGO_PKG_LICENSE"),

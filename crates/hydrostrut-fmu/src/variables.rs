@@ -73,8 +73,9 @@ pub fn variables(cfg: &StrutConfig) -> Vec<Variable> {
             .strip_prefix("current_")
             .and_then(|r| r.chars().next())
             .and_then(|c| c.to_digit(10));
-        if valve == Some(2) && !dual {
-            continue; // a single-accumulator strut has no valve 2
+        // a single-accumulator strut has no valve 2; a described circuit has two commands
+        if valve == Some(2) && !dual && cfg.layout != hydrostrut::config::Layout::Circuit {
+            continue;
         }
         // the upper bound is the parameter valve_N.max_current_a, which the importer may change:
         // a static max would go stale, so the description names it and the step checks it
@@ -101,7 +102,7 @@ pub fn variables(cfg: &StrutConfig) -> Vec<Variable> {
             max: None,
         });
     }
-    let n = if cfg.accumulator_2.is_some() { 2 } else { 1 };
+    let n = cfg.branch_count();
     for &k in hydrostrut::strut::output_indices(n) {
         let (name, unit, desc) = OUTPUT_COLUMNS[k];
         if NOT_OUTPUTS.contains(&name) {

@@ -86,6 +86,7 @@ fn parameter_table(py: Python<'_>) -> PyResult<Vec<Py<PyDict>>> {
                 Kind::Real => "real".to_string(),
                 Kind::Integer => "integer".to_string(),
                 Kind::Text => "text".to_string(),
+                Kind::Table => "table of reals".to_string(),
                 Kind::Choice(names) => format!("one of {}", names.join(", ")),
             };
             d.set_item("kind", kind)?;

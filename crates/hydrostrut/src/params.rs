@@ -20,12 +20,15 @@ pub const FLOW_SPLIT: &str = "flow_split";
 /// The `[friction]` section.
 pub const FRICTION: &str = "friction";
 
-/// The sections of accumulator `n` and valve `n` (1 or 2).
+/// The sections of accumulator `n` and valve `n` (1 to 4; a described circuit's third and
+/// fourth branches have accumulator sections only, their valves being elements of the
+/// branch: `valve_3` and `valve_4` name no section).
 pub fn branch_sections(n: usize) -> (&'static str, &'static str) {
-    if n == 1 {
-        ("accumulator_1", "valve_1")
-    } else {
-        ("accumulator_2", "valve_2")
+    match n {
+        1 => ("accumulator_1", "valve_1"),
+        2 => ("accumulator_2", "valve_2"),
+        3 => ("accumulator_3", "valve_3"),
+        _ => ("accumulator_4", "valve_4"),
     }
 }
 
@@ -40,6 +43,8 @@ pub enum Kind {
     Choice(&'static [&'static str]),
     /// Text (a file name).
     Text,
+    /// A column of real numbers (a pack's table), each within the bound.
+    Table,
 }
 
 /// The range a numeric parameter must lie in.
@@ -61,6 +66,9 @@ pub enum Bound {
     Within(f64, f64),
     /// Exactly `0` (the feature off), or from the first value to the second, both included.
     ZeroOr(f64, f64),
+    /// From the first value to the second, both included, or `inf` (never: a threshold that
+    /// is never reached).
+    OrNever(f64, f64),
 }
 
 impl Bound {
@@ -75,6 +83,7 @@ impl Bound {
             Bound::AtLeast(lo) => v.is_finite() && v >= lo,
             Bound::Within(lo, hi) => v.is_finite() && v >= lo && v <= hi,
             Bound::ZeroOr(lo, hi) => v == 0.0 || (v.is_finite() && v >= lo && v <= hi),
+            Bound::OrNever(lo, hi) => v == f64::INFINITY || (v.is_finite() && v >= lo && v <= hi),
         }
     }
 
@@ -95,6 +104,9 @@ impl Bound {
             Bound::ZeroOr(lo, hi) => format!("must be 0 or from {lo} to {hi} {unit}")
                 .trim_end()
                 .to_string(),
+            Bound::OrNever(lo, hi) => format!("must be from {lo} to {hi} {unit}, or inf (never)")
+                .trim_end()
+                .to_string(),
             Bound::AtLeast(lo) => format!("must be at least {lo} {unit}")
                 .trim_end()
                 .to_string(),
@@ -105,7 +117,10 @@ impl Bound {
     pub fn min(&self) -> Option<f64> {
         match *self {
             Bound::Positive | Bound::NonNegative | Bound::TimeConstant => Some(0.0),
-            Bound::Between(lo, _) | Bound::AtLeast(lo) | Bound::Within(lo, _) => Some(lo),
+            Bound::Between(lo, _)
+            | Bound::AtLeast(lo)
+            | Bound::Within(lo, _)
+            | Bound::OrNever(lo, _) => Some(lo),
             Bound::ZeroOr(..) => Some(0.0),
             Bound::Any => None,
         }
@@ -268,6 +283,10 @@ impl ParamField for usize {
 
 impl ParamField for String {
     const KIND: Kind = Kind::Text;
+}
+
+impl ParamField for Vec<f64> {
+    const KIND: Kind = Kind::Table;
 }
 
 /// Makes an enum a parameter type: one of the listed names (as serialised).

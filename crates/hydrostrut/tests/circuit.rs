@@ -5,7 +5,7 @@
 use hydrostrut::config::StrutConfig;
 use hydrostrut::io::{embedded_friction, embedded_valve_map};
 use hydrostrut::strut::circuit::{preset, CircuitBranch, CircuitParams, CircuitStrut, Restriction};
-use hydrostrut::strut::{StepOutput, StrutInput, StrutModel};
+use hydrostrut::strut::{output_columns, StepOutput, StrutInput, StrutModel};
 
 /// A drive that reaches both directions, a reversal and high speed: a 25 mm sine at 2 Hz with
 /// a 5 mm, 9 Hz ripple, and the currents stepped.
@@ -127,14 +127,48 @@ fn a_three_accumulator_strut_conserves_oil_balances_pressures_and_energy() {
     let dt = 1e-4;
     let (mut s, o) = c.start(0.0, &drive(0.0, true)).unwrap();
     let (mut worst_oil, mut worst_p, mut checked) = (0.0f64, 0.0f64, 0);
+    let (mut worst_oil_cols, mut worst_power) = (0.0f64, 0.0f64);
     let (mut work, mut lost, mut scale) = (0.0, 0.0, 0.0);
     let e0 = c.stored_energy_j(&s);
+    let names: Vec<&str> = output_columns(3).iter().map(|c| c.0).collect();
+    for want in [
+        "p_gas_3_pa",
+        "q_3_m3_s",
+        "valve_power_3_w",
+        "oil_received_3_m3",
+    ] {
+        assert!(
+            names.contains(&want),
+            "{want} among a three-branch strut's columns"
+        );
+    }
+    assert!(!names.contains(&"p_gas_4_pa") && !names.contains(&"current_cmd_3_a"));
     let mut last = (o, c.losses_w(&s));
     for k in 1..=20000 {
         let o = c.step(&mut s, dt, &drive(k as f64 * dt, true)).unwrap();
         let held: f64 = s.branches[..3].iter().map(|b| b.oil_received_m3).sum();
         let oil = held + s.oil_stored_m3() - s.cavity_m3() - s.oil_displaced_m3();
         worst_oil = worst_oil.max(oil.abs());
+        // the same balances from the output columns alone, as a CSV or FMU user reads them
+        let oil_cols =
+            o.oil_received_1_m3 + o.oil_received_2_m3 + o.oil_received_3_m3 + o.oil_stored_m3
+                - o.cavity_m3
+                - o.oil_displaced_m3;
+        worst_oil_cols = worst_oil_cols.max(oil_cols.abs());
+        let power_cols = o.valve_power_1_w + o.valve_power_2_w + o.valve_power_3_w;
+        worst_power = worst_power.max((power_cols - c.losses_w(&s).0).abs());
+        let g3 = &s.branches[2].gas;
+        assert_eq!(
+            (o.p_gas_3_pa, o.t_gas_3_k, o.q_3_m3_s, o.oil_received_3_m3),
+            (
+                g3.pressure_pa,
+                g3.temperature_k,
+                s.branches[2].flow_m3_s,
+                s.branches[2].oil_received_m3
+            ),
+            "branch 3's columns are its state at {k}"
+        );
+        assert_eq!((o.p_gas_4_pa, o.q_4_m3_s), (0.0, 0.0), "no fourth branch");
         if s.cavity_m3() == 0.0 && s.oil_stored_m3() == 0.0 {
             for b in 0..3 {
                 if c.is_open(&s, b) {
@@ -161,7 +195,15 @@ fn a_three_accumulator_strut_conserves_oil_balances_pressures_and_energy() {
     println!(
         "three accumulators: oil {worst_oil:.2e} m3, pressure balance {worst_p:.3e} Pa over {checked} branch steps, first-law gap {gap:.2e}"
     );
+    println!(
+        "  from the output columns: oil {worst_oil_cols:.2e} m3, valve power against the state's {worst_power:.2e} W"
+    );
     assert!(worst_oil <= 1e-12 * 3.7e-4, "oil balance {worst_oil} m3");
+    assert!(
+        worst_oil_cols <= 1e-12 * 3.7e-4,
+        "oil balance from the columns {worst_oil_cols} m3"
+    );
+    assert!(worst_power <= 1e-9, "valve power columns {worst_power} W");
     assert!(worst_p <= 0.1, "pressure balance {worst_p} Pa");
     assert!(
         checked > 40000,

@@ -100,6 +100,7 @@ fn config_stubs() -> String {
             Kind::Real => "float".into(),
             Kind::Integer => "int".into(),
             Kind::Text => "str".into(),
+            Kind::Table => "list[float]".into(),
             Kind::Choice(names) => {
                 let quoted: Vec<String> = names.iter().map(|n| format!("\"{n}\"")).collect();
                 format!("Literal[{}]", quoted.join(", "))

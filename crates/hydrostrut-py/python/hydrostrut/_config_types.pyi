@@ -105,6 +105,34 @@ class Valve2Section(TypedDict):
     blow_off_gain_m3_s_pa: float
     """flow of the blow-off valve per pascal above its cracking pressure [m3/(s Pa)]; default: assumption: 1e-9, the 0.4 l/s of a 0.5 m/s stroke of the 32 mm piston at 0.4 MPa over cracking"""
 
+class Accumulator3Section(TypedDict):
+    """[accumulator_3]"""
+
+    charge_pressure_pa: float
+    """nitrogen charge pressure, absolute [Pa]; default: paper: 7 MPa (test layout, Section 2); 3.65 MPa in both accumulators of the full layout (Section 5.3)"""
+    charge_volume_m3: float
+    """gas volume at charge (V_0 of Eq. 7) [m3]; default: assumed 0.16 l for the test unit (not given); full layout: 0.11 l (accumulator 1) and 0.16 l (accumulator 2), paper Section 5.3"""
+    thermal_time_constant_s: float
+    """thermal time constant of Eq. (3): inf adiabatic, 0 isothermal [s]; default: assumed: 3 s, within the 1-10 s that Pourmovahed & Otis report for accumulators"""
+    ambient_temperature_k: float
+    """ambient (wall) temperature T_s, also the charge temperature; 200-450 K: nitrogen well above its critical 126 K, where the BWR constants hold (c_v within 3 %) [K]; default: assumed: 293.15 K"""
+    gas_mass_model: Literal["real_gas", "ideal_gas"]
+    """gas mass from the charge state: 'real_gas' (BWR) or 'ideal_gas' (the paper's Eq. 6) [-]; default: real gas, consistent with the BWR spring"""
+
+class Accumulator4Section(TypedDict):
+    """[accumulator_4]"""
+
+    charge_pressure_pa: float
+    """nitrogen charge pressure, absolute [Pa]; default: paper: 7 MPa (test layout, Section 2); 3.65 MPa in both accumulators of the full layout (Section 5.3)"""
+    charge_volume_m3: float
+    """gas volume at charge (V_0 of Eq. 7) [m3]; default: assumed 0.16 l for the test unit (not given); full layout: 0.11 l (accumulator 1) and 0.16 l (accumulator 2), paper Section 5.3"""
+    thermal_time_constant_s: float
+    """thermal time constant of Eq. (3): inf adiabatic, 0 isothermal [s]; default: assumed: 3 s, within the 1-10 s that Pourmovahed & Otis report for accumulators"""
+    ambient_temperature_k: float
+    """ambient (wall) temperature T_s, also the charge temperature; 200-450 K: nitrogen well above its critical 126 K, where the BWR constants hold (c_v within 3 %) [K]; default: assumed: 293.15 K"""
+    gas_mass_model: Literal["real_gas", "ideal_gas"]
+    """gas mass from the charge state: 'real_gas' (BWR) or 'ideal_gas' (the paper's Eq. 6) [-]; default: real gas, consistent with the BWR spring"""
+
 class FlowSplitSection(TypedDict):
     """[flow_split]"""
 
@@ -153,17 +181,32 @@ class CircuitSection(TypedDict):
     damper_knee_m_s: float
     """passive: strut velocity at the stock damper's knee [m/s]; default: assumed"""
 
+class HydraulicsSection(TypedDict):
+    """[hydraulics]"""
+
+    oil_density_kg_m3: float
+    """oil density in the orifice laws [kg/m3]; default: Shell Tellus S2 V46 data sheet, 15 C"""
+    friction_scale: float
+    """the cylinder's friction as a multiple of the [friction] table [-]; default: 1: the table as measured"""
+    coil_rate_n_m: float
+    """rate of a coil spring beside the cylinder (0 and a zero preload: no coil) [N/m]; default: none"""
+    coil_preload_n: float
+    """coil preload at zero strut displacement, positive compressed (levelling scales it) [N]; default: none"""
+
 class StrutConfigDict(TypedDict, total=False):
     """A strut configuration, as default_config() returns it."""
 
-    layout: Literal["single", "full", "4s4", "passive"]
-    """'single' (one accumulator and valve: the paper's test layout), 'full' (two: the 4S4CVD), '4s4' (its predecessor: damper packs, bypass and shut-off solenoids, floating pistons) or 'passive' (coil spring and stock damper) [-]; default: paper, Fig. 2 and Fig. 1; the 4s4 and passive data are assumptions (see [circuit])"""
+    layout: Literal["single", "full", "4s4", "passive", "circuit"]
+    """'single' (one accumulator and valve: the paper's test layout), 'full' (two: the 4S4CVD), '4s4' (its predecessor: damper packs, bypass and shut-off solenoids, floating pistons), 'passive' (coil spring and stock damper) or 'circuit' (the [[branch]] tables' own topology) [-]; default: paper, Fig. 2 and Fig. 1; the 4s4 and passive data are assumptions (see [circuit])"""
     strut: StrutSection
     oil: OilSection
     accumulator_1: Accumulator1Section
     valve_1: Valve1Section
     accumulator_2: Accumulator2Section
     valve_2: Valve2Section
+    accumulator_3: Accumulator3Section
+    accumulator_4: Accumulator4Section
     flow_split: FlowSplitSection
     friction: FrictionSection
     circuit: CircuitSection
+    hydraulics: HydraulicsSection

@@ -143,7 +143,78 @@ pub fn render_config(cfg: &StrutConfig) -> Result<String, ConfigError> {
             spec.meaning, spec.unit, spec.source
         ));
     }
+    if let Some(branches) = table.get("branch").and_then(|b| b.as_array()) {
+        render_branches(&mut out, branches)?;
+    }
     Ok(out)
+}
+
+/// The `[[branch]]` tables of a described circuit, after a comment listing every element kind
+/// and its fields from the parameter table.
+fn render_branches(out: &mut String, branches: &[toml::Value]) -> Result<(), ConfigError> {
+    use crate::strut::circuit::describe::ELEMENT_KINDS;
+    out.push_str(
+        "\n# The circuit's branches: branch i ends in [accumulator_i]; its path lists the\n\
+         # restrictions from the strut to the accumulator, in series, each an inline table\n\
+         # with its kind. The kinds and their fields:\n",
+    );
+    for (kind, what, specs) in ELEMENT_KINDS {
+        out.push_str(&format!("#   {kind}: {what}\n"));
+        for s in *specs {
+            out.push_str(&format!(
+                "#     {} [{}]: {}; {}\n",
+                s.key,
+                s.unit,
+                s.meaning,
+                s.bound.describe(s.unit)
+            ));
+        }
+    }
+    for b in branches {
+        let name = b
+            .get("name")
+            .ok_or_else(|| ConfigError::Other("a [[branch]] table without a name".into()))?;
+        out.push_str(&format!("\n[[branch]]\nname = {name}\npath = [\n"));
+        for e in b
+            .get("path")
+            .and_then(|p| p.as_array())
+            .into_iter()
+            .flatten()
+        {
+            render_element(out, e, 1)?;
+        }
+        out.push_str("]\n");
+    }
+    Ok(())
+}
+
+/// One element as an inline table (`kind` first, then its fields in table order), a group's
+/// elements one per line below it.
+fn render_element(out: &mut String, e: &toml::Value, depth: usize) -> Result<(), ConfigError> {
+    use crate::strut::circuit::describe::ELEMENT_KINDS;
+    let indent = "  ".repeat(depth);
+    let kind = e.get("kind").and_then(|k| k.as_str()).unwrap_or("");
+    let (_, _, specs) = ELEMENT_KINDS
+        .iter()
+        .find(|(k, _, _)| *k == kind)
+        .ok_or_else(|| ConfigError::Other(format!("an element of unknown kind `{kind}`")))?;
+    if let Some(inner) = e.get("elements").and_then(|v| v.as_array()) {
+        out.push_str(&format!("{indent}{{ kind = \"{kind}\", elements = [\n"));
+        for i in inner {
+            render_element(out, i, depth + 1)?;
+        }
+        out.push_str(&format!("{indent}] }},\n"));
+        return Ok(());
+    }
+    let mut fields = vec![format!("kind = \"{kind}\"")];
+    for s in *specs {
+        let v = e.get(s.key).ok_or_else(|| {
+            ConfigError::Other(format!("element {kind} without its field {}", s.key))
+        })?;
+        fields.push(format!("{} = {v}", s.key));
+    }
+    out.push_str(&format!("{indent}{{ {} }},\n", fields.join(", ")));
+    Ok(())
 }
 
 #[cfg(test)]
@@ -172,8 +243,11 @@ mod tests {
             Layout::Full,
             Layout::FourSFour,
             Layout::Passive,
+            Layout::Circuit,
         ]
         .map(StrutConfig::default_for)
+        .into_iter()
+        .chain([StrutConfig::full_layout().as_circuit().unwrap()])
         {
             // every layout builds from its printed configuration
             let text = render_config(&cfg).unwrap();
@@ -185,6 +259,14 @@ mod tests {
             let value = toml::Value::try_from(&cfg).unwrap();
             let mut fields = 0;
             for (k, v) in value.as_table().unwrap() {
+                if k == "branch" {
+                    for b in v.as_array().unwrap() {
+                        for e in b["path"].as_array().unwrap() {
+                            documented_element(e);
+                        }
+                    }
+                    continue;
+                }
                 let keys: Vec<(&str, &str)> = match v.as_table() {
                     Some(t) => t.keys().map(|key| (k.as_str(), key.as_str())).collect(),
                     None => vec![("", k.as_str())],
@@ -202,6 +284,27 @@ mod tests {
                 .count();
             assert_eq!(fields, expected);
         }
+    }
+
+    /// Every field of element `e` (and of its group's elements) is in its kind's table.
+    fn documented_element(e: &toml::Value) {
+        use crate::strut::circuit::describe::ELEMENT_KINDS;
+        let kind = e["kind"].as_str().unwrap();
+        let (_, _, specs) = ELEMENT_KINDS.iter().find(|k| k.0 == kind).unwrap();
+        for (key, v) in e.as_table().unwrap() {
+            assert!(
+                key == "kind" || specs.iter().any(|s| s.key == key),
+                "{kind}.{key} undocumented"
+            );
+            if key == "elements" {
+                v.as_array().unwrap().iter().for_each(documented_element);
+            }
+        }
+        assert_eq!(
+            e.as_table().unwrap().len(),
+            specs.len() + 1,
+            "{kind}: every field written"
+        );
     }
 
     #[test]

@@ -31,8 +31,10 @@ pub use crate::input::StrutInput;
 pub use branch::BranchState;
 pub use dual::{DualState, DualStrut};
 pub use flow_split::{SplitKeys, SplitMethod, SplitParams};
+pub(crate) use output::BranchOutput;
 pub use output::{
-    output_columns, output_indices, StepOutput, OUTPUT_BRANCH, OUTPUT_COLUMNS, SINGLE_COLUMNS,
+    output_columns, output_indices, StepOutput, OUTPUT_BRANCH, OUTPUT_BRANCHES, OUTPUT_COLUMNS,
+    SINGLE_COLUMNS,
 };
 pub use params::{BranchParams, CylinderKeys, CylinderParams, OilKeys, OilParams, StrutParams};
 pub use single::{SingleState, SingleStrut};
@@ -123,10 +125,16 @@ impl Strut {
     /// ```
     pub fn new(p: StrutParams) -> Result<Self, ConfigError> {
         if let Some(c) = &p.circuit {
-            let map = p.branches.first().map(|b| &b.map).ok_or_else(|| {
-                ConfigError::Other("a circuit needs the valve map of its valve 1".into())
-            })?;
-            return Ok(Strut::Circuit(circuit::CircuitStrut::new(c, map)?));
+            let mut maps: Vec<ValveMap> = p.branches.iter().map(|b| b.map.clone()).collect();
+            if maps.is_empty() {
+                return Err(ConfigError::Other(
+                    "a circuit needs the valve map of its valve 1".into(),
+                ));
+            }
+            if maps.len() == 1 {
+                maps.push(maps[0].clone()); // one map serves both commands
+            }
+            return Ok(Strut::Circuit(circuit::CircuitStrut::with_maps(c, &maps)?));
         }
         let cylinder = Cylinder::new(&p)?;
         if p.branches.is_empty() || p.branches.len() > 2 {

@@ -1,13 +1,17 @@
 //! Outputs of a strut step, and the one table of output names, units, branches and meanings
 //! that the CSV writer, the plots, the FMU and the bindings read. Each column belongs to the
 //! strut as a whole (branch 0) or to one branch (`_1`: valve 1 and accumulator 1; `_2`: the
-//! second); a strut with `n` branches has the columns of branches `0..=n`, in table order
-//! ([`output_columns`], [`output_indices`]), chosen by the table's branch and never by position.
+//! second; `_3`, `_4`: a circuit's third and fourth branch, whose restrictions follow the two
+//! commands and so have no current columns of their own); a strut with `n` branches has the
+//! columns of branches `0..=n`, in table order ([`output_columns`], [`output_indices`]), chosen
+//! by the table's branch and never by position. The third and fourth branches' columns come
+//! last, so that the columns (and the FMU's value references) of one- and two-branch struts are
+//! the ones they always were.
 
 macro_rules! outputs {
     ($( $field:ident, $unit:literal, $branch:literal, $doc:literal; )*) => {
-        /// Every quantity of a step, for CSV rows, plots and bindings. Fields of accumulator 2 and
-        /// valve 2 are zero for a single-accumulator strut.
+        /// Every quantity of a step, for CSV rows, plots and bindings. Fields of a branch the
+        /// strut does not have are zero.
         #[derive(Debug, Clone, Copy, PartialEq, Default)]
         pub struct StepOutput {
             $( #[doc = concat!($doc, ", ", $unit, ".")] pub $field: f64, )*
@@ -68,6 +72,24 @@ outputs! {
     oil_received_1_m3, "m3", 1, "oil received by accumulator 1 since the start";
     oil_received_2_m3, "m3", 2, "oil received by accumulator 2 since the start";
     oil_stored_m3, "m3", 0, "oil held compressed in the strut while every valve blocks";
+    p_gas_3_pa, "Pa", 3, "gas pressure of accumulator 3, absolute";
+    t_gas_3_k, "K", 3, "gas temperature of accumulator 3";
+    v_gas_3_m3, "m3", 3, "gas volume of accumulator 3";
+    dp_valve_3_pa, "Pa", 3, "pressure drop across branch 3's restrictions, strut minus accumulator";
+    q_3_m3_s, "m3/s", 3, "flow through branch 3 into accumulator 3";
+    valve_power_3_w, "W", 3, "power dissipated in branch 3's restrictions, dp_valve_3 q_3 (never negative)";
+    heat_loss_3_w, "W", 3, "heat flow from the gas of accumulator 3 to the surroundings";
+    gas_internal_energy_3_j, "J", 3, "internal energy of the gas of accumulator 3, m u(T, v)";
+    oil_received_3_m3, "m3", 3, "oil received by accumulator 3 since the start";
+    p_gas_4_pa, "Pa", 4, "gas pressure of accumulator 4, absolute";
+    t_gas_4_k, "K", 4, "gas temperature of accumulator 4";
+    v_gas_4_m3, "m3", 4, "gas volume of accumulator 4";
+    dp_valve_4_pa, "Pa", 4, "pressure drop across branch 4's restrictions, strut minus accumulator";
+    q_4_m3_s, "m3/s", 4, "flow through branch 4 into accumulator 4";
+    valve_power_4_w, "W", 4, "power dissipated in branch 4's restrictions, dp_valve_4 q_4 (never negative)";
+    heat_loss_4_w, "W", 4, "heat flow from the gas of accumulator 4 to the surroundings";
+    gas_internal_energy_4_j, "J", 4, "internal energy of the gas of accumulator 4, m u(T, v)";
+    oil_received_4_m3, "m3", 4, "oil received by accumulator 4 since the start";
 }
 
 /// Number of the columns of branches `0..=branches`.
@@ -85,73 +107,101 @@ const fn count_columns(branches: usize) -> usize {
 /// Number of output columns of a single-accumulator strut (the strut's and branch 1's).
 pub const SINGLE_COLUMNS: usize = count_columns(1);
 
-/// Indices into [`OUTPUT_COLUMNS`] of the single-accumulator strut's columns.
-const SINGLE_INDEX: [usize; SINGLE_COLUMNS] = {
-    let mut out = [0; SINGLE_COLUMNS];
+/// Indices into [`OUTPUT_COLUMNS`] of the columns of branches `0..=branches`, `N` of them.
+const fn index_of<const N: usize>(branches: usize) -> [usize; N] {
+    let mut out = [0; N];
     let (mut n, mut i) = (0, 0);
     while i < OUTPUT_BRANCH.len() {
-        if OUTPUT_BRANCH[i] <= 1 {
+        if OUTPUT_BRANCH[i] <= branches {
             out[n] = i;
             n += 1;
         }
         i += 1;
     }
     out
-};
+}
 
-/// The single-accumulator strut's columns.
-const SINGLE_TABLE: [(&str, &str, &str); SINGLE_COLUMNS] = {
-    let mut out = [("", "", ""); SINGLE_COLUMNS];
+/// The columns at `index`.
+const fn table_of<const N: usize>(
+    index: [usize; N],
+) -> [(&'static str, &'static str, &'static str); N] {
+    let mut out = [("", "", ""); N];
     let mut n = 0;
-    while n < SINGLE_COLUMNS {
-        out[n] = OUTPUT_COLUMNS[SINGLE_INDEX[n]];
+    while n < N {
+        out[n] = OUTPUT_COLUMNS[index[n]];
         n += 1;
     }
     out
-};
+}
 
-/// Indices of every column.
-const ALL_INDEX: [usize; OUTPUT_COLUMNS.len()] = {
-    let mut out = [0; OUTPUT_COLUMNS.len()];
-    let mut i = 0;
-    while i < out.len() {
-        out[i] = i;
-        i += 1;
-    }
-    out
-};
+const INDEX_1: [usize; count_columns(1)] = index_of(1);
+const INDEX_2: [usize; count_columns(2)] = index_of(2);
+const INDEX_3: [usize; count_columns(3)] = index_of(3);
+const INDEX_4: [usize; count_columns(4)] = index_of(4);
+const TABLE_1: [(&str, &str, &str); INDEX_1.len()] = table_of(INDEX_1);
+const TABLE_2: [(&str, &str, &str); INDEX_2.len()] = table_of(INDEX_2);
+const TABLE_3: [(&str, &str, &str); INDEX_3.len()] = table_of(INDEX_3);
+const TABLE_4: [(&str, &str, &str); INDEX_4.len()] = table_of(INDEX_4);
+
+/// The most branches the output table has columns for.
+pub const OUTPUT_BRANCHES: usize = 4;
 
 /// Velocity below which the damping force fades to zero, m/s: `F_d = P_v v / (v^2 + v_e^2)`
 /// stays finite at rest, where the valves may still pass flow between the accumulators.
 pub const DAMPING_FADE_M_S: f64 = 1e-5;
 
-/// The output columns of a strut with `accumulators` accumulators (its branches'), in table
-/// order.
+/// The output columns of a strut with `accumulators` accumulators (its branches', 1 to
+/// [`OUTPUT_BRANCHES`]; more are clamped), in table order.
 ///
 /// ```
 /// use hydrostrut::strut::output_columns;
 /// let single: Vec<&str> = output_columns(1).iter().map(|c| c.0).collect();
 /// assert!(single.contains(&"oil_received_1_m3") && !single.contains(&"p_gas_2_pa"));
-/// assert_eq!(output_columns(2).len(), hydrostrut::strut::OUTPUT_COLUMNS.len());
+/// let three: Vec<&str> = output_columns(3).iter().map(|c| c.0).collect();
+/// assert!(three.contains(&"p_gas_3_pa") && !three.contains(&"p_gas_4_pa"));
+/// assert_eq!(output_columns(4).len(), hydrostrut::strut::OUTPUT_COLUMNS.len());
 /// ```
 pub fn output_columns(
     accumulators: usize,
 ) -> &'static [(&'static str, &'static str, &'static str)] {
-    if accumulators == 1 {
-        &SINGLE_TABLE
-    } else {
-        OUTPUT_COLUMNS
+    match accumulators {
+        0 | 1 => &TABLE_1,
+        2 => &TABLE_2,
+        3 => &TABLE_3,
+        _ => &TABLE_4,
     }
 }
 
 /// Where each of [`output_columns`]`(accumulators)` sits in [`OUTPUT_COLUMNS`] and in
 /// [`StepOutput::values`].
 pub fn output_indices(accumulators: usize) -> &'static [usize] {
-    if accumulators == 1 {
-        &SINGLE_INDEX
-    } else {
-        &ALL_INDEX
+    match accumulators {
+        0 | 1 => &INDEX_1,
+        2 => &INDEX_2,
+        3 => &INDEX_3,
+        _ => &INDEX_4,
     }
+}
+
+/// One branch's outputs, as [`StepOutput::set_branch`] writes them.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct BranchOutput {
+    /// Gas pressure `P_i`, Pa.
+    pub p_gas_pa: f64,
+    /// Gas temperature `T_i`, K.
+    pub t_gas_k: f64,
+    /// Gas volume `V_i`, m3.
+    pub v_gas_m3: f64,
+    /// Drop across the branch's restrictions `dp_i`, Pa.
+    pub dp_pa: f64,
+    /// Flow into the accumulator `Q_i`, m3/s.
+    pub q_m3_s: f64,
+    /// Heat flow from the gas to the surroundings, W.
+    pub heat_loss_w: f64,
+    /// Internal energy of the gas, J.
+    pub gas_internal_energy_j: f64,
+    /// Oil received since the start, m3.
+    pub oil_received_m3: f64,
 }
 
 impl StepOutput {
@@ -171,6 +221,87 @@ impl StepOutput {
         self.friction_power_w = self.friction_n * self.velocity_m_s;
         let v = self.velocity_m_s;
         let power = self.valve_power_1_w + self.valve_power_2_w;
+        self.finish_force(v, power);
+    }
+
+    /// As [`Self::split_force`], with a circuit's third and fourth branches.
+    #[inline]
+    pub(crate) fn split_force_circuit(&mut self) {
+        self.valve_power_3_w = self.dp_valve_3_pa * self.q_3_m3_s;
+        self.valve_power_4_w = self.dp_valve_4_pa * self.q_4_m3_s;
+        self.valve_power_1_w = self.dp_valve_1_pa * self.q_1_m3_s;
+        self.valve_power_2_w = self.dp_valve_2_pa * self.q_2_m3_s;
+        self.friction_power_w = self.friction_n * self.velocity_m_s;
+        let v = self.velocity_m_s;
+        let power = self.valve_power_1_w
+            + self.valve_power_2_w
+            + self.valve_power_3_w
+            + self.valve_power_4_w;
+        self.finish_force(v, power);
+    }
+
+    /// Writes branch `k`'s outputs (0-based; below [`OUTPUT_BRANCHES`]).
+    pub(crate) fn set_branch(&mut self, k: usize, b: &BranchOutput) {
+        let f = match k {
+            0 => [
+                &mut self.p_gas_1_pa,
+                &mut self.t_gas_1_k,
+                &mut self.v_gas_1_m3,
+                &mut self.dp_valve_1_pa,
+                &mut self.q_1_m3_s,
+                &mut self.heat_loss_1_w,
+                &mut self.gas_internal_energy_1_j,
+                &mut self.oil_received_1_m3,
+            ],
+            1 => [
+                &mut self.p_gas_2_pa,
+                &mut self.t_gas_2_k,
+                &mut self.v_gas_2_m3,
+                &mut self.dp_valve_2_pa,
+                &mut self.q_2_m3_s,
+                &mut self.heat_loss_2_w,
+                &mut self.gas_internal_energy_2_j,
+                &mut self.oil_received_2_m3,
+            ],
+            2 => [
+                &mut self.p_gas_3_pa,
+                &mut self.t_gas_3_k,
+                &mut self.v_gas_3_m3,
+                &mut self.dp_valve_3_pa,
+                &mut self.q_3_m3_s,
+                &mut self.heat_loss_3_w,
+                &mut self.gas_internal_energy_3_j,
+                &mut self.oil_received_3_m3,
+            ],
+            _ => [
+                &mut self.p_gas_4_pa,
+                &mut self.t_gas_4_k,
+                &mut self.v_gas_4_m3,
+                &mut self.dp_valve_4_pa,
+                &mut self.q_4_m3_s,
+                &mut self.heat_loss_4_w,
+                &mut self.gas_internal_energy_4_j,
+                &mut self.oil_received_4_m3,
+            ],
+        };
+        let v = [
+            b.p_gas_pa,
+            b.t_gas_k,
+            b.v_gas_m3,
+            b.dp_pa,
+            b.q_m3_s,
+            b.heat_loss_w,
+            b.gas_internal_energy_j,
+            b.oil_received_m3,
+        ];
+        for (f, v) in f.into_iter().zip(v) {
+            *f = v;
+        }
+    }
+
+    /// `F_d` and `F_s` from the valves' power `P_v` at velocity `v`.
+    #[inline]
+    fn finish_force(&mut self, v: f64, power: f64) {
         self.damping_force_n = power * v / (v * v + DAMPING_FADE_M_S * DAMPING_FADE_M_S);
         self.spring_force_n = self.force_n - self.friction_n - self.damping_force_n;
     }

@@ -124,7 +124,7 @@ pub(crate) fn build(
     at: &str,
     rho: f64,
     area_m2: f64,
-    map: &ValveMap,
+    maps: &[ValveMap],
     actuators: &mut Vec<Actuator>,
 ) -> Result<Element, ConfigError> {
     let slot = |a: Actuator, actuators: &mut Vec<Actuator>| -> Result<usize, ConfigError> {
@@ -194,6 +194,11 @@ pub(crate) fn build(
             k: orifice_k(rho, *discharge_coefficient, *a),
         },
         Restriction::Proportional { control, valve } => {
+            let map = maps.get(control.wrapping_sub(1)).ok_or_else(|| {
+                ConfigError::Other(format!(
+                    "{at}: no valve map for the proportional valve on command {control}"
+                ))
+            })?;
             let valve = Box::new(Valve::new(map.clone(), valve.clone(), area_m2, at)?);
             Element::Proportional {
                 slot: slot(
@@ -214,7 +219,7 @@ pub(crate) fn build(
                     &format!("{at}.{}", k + 1),
                     rho,
                     area_m2,
-                    map,
+                    maps,
                     actuators,
                 )?);
             }

@@ -52,7 +52,7 @@ fn drop_and_flow_are_inverse_for_every_law() {
     for (n, r) in cases.iter().enumerate() {
         r.validate("case").unwrap();
         let mut a = Vec::new();
-        let e = build(r, "case", rho, area, &map, &mut a).unwrap();
+        let e = build(r, "case", rho, area, std::slice::from_ref(&map), &mut a).unwrap();
         let mut act = act();
         if let Some(Actuator::Proportional { .. }) = a.first() {
             act[0] = 0.6;
@@ -104,7 +104,7 @@ fn blocking_follows_series_and_parallel() {
         "s",
         870.0,
         8e-4,
-        &map,
+        std::slice::from_ref(&map),
         &mut a,
     )
     .unwrap();
@@ -113,7 +113,7 @@ fn blocking_follows_series_and_parallel() {
         "p",
         870.0,
         8e-4,
-        &map,
+        std::slice::from_ref(&map),
         &mut a,
     )
     .unwrap();

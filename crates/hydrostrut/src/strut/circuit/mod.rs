@@ -18,6 +18,9 @@
 //! branches drop out. Oil is conserved exactly (the last open branch takes the remainder of the
 //! displaced volume, as in the two-branch model).
 
+pub mod describe;
+#[cfg(feature = "serde")]
+mod describe_read;
 pub mod element;
 pub mod params;
 pub mod preset;

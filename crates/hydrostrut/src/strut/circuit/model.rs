@@ -17,7 +17,7 @@ use crate::error::{ConfigError, StepError};
 use crate::params::Parameters;
 use crate::strut::cavity;
 use crate::strut::cylinder::{Cylinder, CylinderState};
-use crate::strut::{StepOutput, StrutInput};
+use crate::strut::{BranchOutput, StepOutput, StrutInput};
 use crate::valve::ValveMap;
 
 /// A strut built from a circuit description.
@@ -28,7 +28,8 @@ pub struct CircuitStrut {
     pub(crate) branches: Vec<BuiltBranch>,
     pub(crate) actuators: Vec<Actuator>,
     pub(crate) coil: Option<Coil>,
-    pub(crate) map: ValveMap,
+    /// The maps of the proportional valves on commands 1 and 2.
+    pub(crate) maps: Vec<ValveMap>,
     /// Largest command of each control, A.
     max_command_a: [f64; 2],
 }
@@ -88,6 +89,12 @@ impl CircuitState {
 impl CircuitStrut {
     /// Builds the circuit; `map` is the map of every proportional valve in it.
     pub fn new(p: &CircuitParams, map: &ValveMap) -> Result<Self, ConfigError> {
+        Self::with_maps(p, &[map.clone(), map.clone()])
+    }
+
+    /// Builds the circuit; `maps[N - 1]` is the map of the proportional valves on command `N`
+    /// (a proportional valve on a command without a map is refused).
+    pub fn with_maps(p: &CircuitParams, maps: &[ValveMap]) -> Result<Self, ConfigError> {
         use crate::params::{OIL, STRUT};
         p.cylinder.validate(STRUT)?;
         p.oil.validate(OIL)?;
@@ -143,7 +150,7 @@ impl CircuitStrut {
                 &at,
                 p.oil_density_kg_m3,
                 cylinder.area_m2,
-                map,
+                maps,
                 &mut actuators,
             )?;
             branches.push(BuiltBranch {
@@ -168,7 +175,7 @@ impl CircuitStrut {
             branches,
             actuators,
             coil: p.coil,
-            map: map.clone(),
+            maps: maps.to_vec(),
             max_command_a,
         })
     }
@@ -178,9 +185,9 @@ impl CircuitStrut {
         &self.name
     }
 
-    /// The map of its proportional valves.
+    /// The map of its proportional valves on command 1 (command 2's when it has only those).
     pub fn map(&self) -> &ValveMap {
-        &self.map
+        &self.maps[0]
     }
 
     /// The coil beside the cylinder, if any.
@@ -344,28 +351,26 @@ impl CircuitStrut {
             o.oil_energy_j += 0.5 * b.kappa_m3_pa * dp * dp;
             let (internal, heat) = b.acc.energy(g);
             let v_gas = b.acc.gas_volume_m3(g);
-            match k {
-                0 => {
-                    (o.p_gas_1_pa, o.t_gas_1_k, o.v_gas_1_m3) =
-                        (g.pressure_pa, g.temperature_k, v_gas);
-                    (o.dp_valve_1_pa, o.q_1_m3_s, o.oil_received_1_m3) =
-                        (st.drop_pa, st.flow_m3_s, st.oil_received_m3);
-                    (o.gas_internal_energy_1_j, o.heat_loss_1_w) = (internal, heat);
-                    o.current_eff_1_a = eff(0);
-                }
-                1 => {
-                    (o.p_gas_2_pa, o.t_gas_2_k, o.v_gas_2_m3) =
-                        (g.pressure_pa, g.temperature_k, v_gas);
-                    (o.dp_valve_2_pa, o.q_2_m3_s, o.oil_received_2_m3) =
-                        (st.drop_pa, st.flow_m3_s, st.oil_received_m3);
-                    (o.gas_internal_energy_2_j, o.heat_loss_2_w) = (internal, heat);
-                    o.current_eff_2_a = eff(1);
-                }
-                _ => {}
-            }
+            o.set_branch(
+                k,
+                &BranchOutput {
+                    p_gas_pa: g.pressure_pa,
+                    t_gas_k: g.temperature_k,
+                    v_gas_m3: v_gas,
+                    dp_pa: st.drop_pa,
+                    q_m3_s: st.flow_m3_s,
+                    heat_loss_w: heat,
+                    gas_internal_energy_j: internal,
+                    oil_received_m3: st.oil_received_m3,
+                },
+            );
+        }
+        o.current_eff_1_a = eff(0);
+        if self.branches.len() > 1 {
+            o.current_eff_2_a = eff(1);
         }
         o.equilibrium_error_pa = s.equilibrium_error_pa;
-        o.split_force();
+        o.split_force_circuit();
         o.check_finite(s.cylinder.time_s)?;
         for st in &s.branches[..self.branches.len()] {
             if !(st.gas.temperature_k.is_finite() && st.gas.pressure_pa.is_finite()) {

@@ -189,6 +189,24 @@ pub fn four_s_four_with(
     friction: &FrictionCurve,
     d: &CircuitSection,
 ) -> Result<CircuitParams, ConfigError> {
+    Ok(CircuitParams {
+        name: "4s4".into(),
+        cylinder,
+        oil,
+        oil_density_kg_m3: OIL_DENSITY_KG_M3,
+        friction: friction.scaled(d.friction_scale)?,
+        coil: None,
+        branches: four_s_four_branches(&cylinder, acc, d),
+    })
+}
+
+/// The 4S4's branches (stiff, soft) on `cylinder` and accumulators `acc`, with the assumed
+/// data `d`.
+pub fn four_s_four_branches(
+    cylinder: &CylinderParams,
+    acc: [AccumulatorParams; 2],
+    d: &CircuitSection,
+) -> Vec<CircuitBranch> {
     let area = std::f64::consts::PI * cylinder.piston_diameter_m.powi(2) / 4.0;
     // the floating piston is taken to be of the cylinder's diameter
     // the friction builds up over 5 mm/s of the floating piston (a seal's stiction, smoothed
@@ -220,33 +238,25 @@ pub fn four_s_four_with(
             ]),
         ])
     };
-    Ok(CircuitParams {
-        name: "4s4".into(),
-        cylinder,
-        oil,
-        oil_density_kg_m3: OIL_DENSITY_KG_M3,
-        friction: friction.scaled(d.friction_scale)?,
-        coil: None,
-        branches: vec![
-            CircuitBranch {
-                name: "stiff".into(),
-                path: Restriction::Series(vec![seal.clone(), bypassed()]),
-                accumulator: acc[0],
-            },
-            CircuitBranch {
-                name: "soft".into(),
-                path: Restriction::Series(vec![
-                    Restriction::ShutOff {
-                        control: 2,
-                        pull_in_a: d.pull_in_a,
-                    },
-                    seal,
-                    bypassed(),
-                ]),
-                accumulator: acc[1],
-            },
-        ],
-    })
+    vec![
+        CircuitBranch {
+            name: "stiff".into(),
+            path: Restriction::Series(vec![seal.clone(), bypassed()]),
+            accumulator: acc[0],
+        },
+        CircuitBranch {
+            name: "soft".into(),
+            path: Restriction::Series(vec![
+                Restriction::ShutOff {
+                    control: 2,
+                    pull_in_a: d.pull_in_a,
+                },
+                seal,
+                bypassed(),
+            ]),
+            accumulator: acc[1],
+        },
+    ]
 }
 
 /// The passive baseline's cylinder (the damper's piston), oil and gas volume (see the module
@@ -293,6 +303,27 @@ pub fn passive_with(
     friction: &FrictionCurve,
     d: &CircuitSection,
 ) -> Result<CircuitParams, ConfigError> {
+    Ok(CircuitParams {
+        name: "passive".into(),
+        cylinder,
+        oil,
+        oil_density_kg_m3: OIL_DENSITY_KG_M3,
+        friction: friction.scaled(d.friction_scale)?,
+        coil: Some(Coil {
+            rate_n_m: d.coil_rate_n_m,
+            preload_n: d.coil_preload_n,
+        }),
+        branches: vec![passive_branch(&cylinder, acc, d)],
+    })
+}
+
+/// The passive baseline's one branch (its damper valving in front of the gas charge `acc`)
+/// on `cylinder`, with the assumed data `d`.
+pub fn passive_branch(
+    cylinder: &CylinderParams,
+    acc: AccumulatorParams,
+    d: &CircuitSection,
+) -> CircuitBranch {
     let area = std::f64::consts::PI * cylinder.piston_diameter_m.powi(2) / 4.0;
     // a digressive stock damper: linear to the knee, a third as steep above (assumed shape)
     let (f_k, v_k) = (d.damper_force_n, d.damper_knee_m_s);
@@ -311,22 +342,11 @@ pub fn passive_with(
             m.copysign(v)
         })
         .collect();
-    Ok(CircuitParams {
-        name: "passive".into(),
-        cylinder,
-        oil,
-        oil_density_kg_m3: OIL_DENSITY_KG_M3,
-        friction: friction.scaled(d.friction_scale)?,
-        coil: Some(Coil {
-            rate_n_m: d.coil_rate_n_m,
-            preload_n: d.coil_preload_n,
-        }),
-        branches: vec![CircuitBranch {
-            name: "damper".into(),
-            path: pack_from_force(area, &v, &f),
-            accumulator: acc,
-        }],
-    })
+    CircuitBranch {
+        name: "damper".into(),
+        path: pack_from_force(area, &v, &f),
+        accumulator: acc,
+    }
 }
 
 /// The preset called `name` (one of [`TOPOLOGIES`]).

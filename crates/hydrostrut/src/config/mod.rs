@@ -10,6 +10,7 @@ use crate::accumulator::AccumulatorParams;
 use crate::error::ConfigError;
 use crate::friction::FrictionCurve;
 use crate::params::{Bound, ParamError, ParamSpec, Parameters, Section};
+use crate::strut::circuit::describe::{BranchSection, HydraulicsSection, HYDRAULICS};
 use crate::strut::circuit::{preset, CircuitSection, CIRCUIT};
 use crate::strut::{BranchParams, CylinderParams, OilParams, SplitParams, Strut, StrutParams};
 use crate::valve::{Normally, ValveMap, ValveParams};
@@ -31,6 +32,9 @@ pub enum Layout {
     FourSFour,
     /// The passive baseline: a coil spring and a monotube damper.
     Passive,
+    /// A circuit of the user's own topology: `[hydraulics]` and one `[[branch]]` per branch
+    /// ([`crate::strut::circuit::describe`]), branch `i`'s accumulator `[accumulator_i]`.
+    Circuit,
 }
 
 crate::parameters! {
@@ -83,11 +87,37 @@ pub struct StrutConfig {
         serde(default, skip_serializing_if = "Option::is_none")
     )]
     pub circuit: Option<CircuitSection>,
+    /// Accumulator 3 (a described circuit's third branch).
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub accumulator_3: Option<AccumulatorParams>,
+    /// Accumulator 4 (a described circuit's fourth branch).
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub accumulator_4: Option<AccumulatorParams>,
+    /// The common data of a described circuit (layout `circuit` only).
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub hydraulics: Option<HydraulicsSection>,
+    /// The branches of a described circuit, `[[branch]]` (layout `circuit` only).
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub branch: Option<Vec<BranchSection>>,
 }
+
+mod circuit;
 
 pub use crate::params::{branch_sections, FLOW_SPLIT, FRICTION, OIL, STRUT};
 
-crate::choice_parameter!(Layout, ["single", "full", "4s4", "passive"]);
+crate::choice_parameter!(Layout, ["single", "full", "4s4", "passive", "circuit"]);
 
 impl Layout {
     /// The layout named `name` (`"single"` or `"full"`, as in configuration files).
@@ -97,10 +127,17 @@ impl Layout {
             "full" | "4s4cvd" => Ok(Layout::Full),
             "4s4" => Ok(Layout::FourSFour),
             "passive" => Ok(Layout::Passive),
+            "circuit" => Ok(Layout::Circuit),
             other => Err(ConfigError::Other(format!(
-                "layout `{other}`: expected \"single\" (or \"4s4cvd-test\"), \"full\" (or \"4s4cvd\"), \"4s4\" or \"passive\""
+                "layout `{other}`: expected \"single\" (or \"4s4cvd-test\"), \"full\" (or \"4s4cvd\"), \"4s4\", \"passive\" or \"circuit\""
             ))),
         }
+    }
+
+    /// Whether the strut is built as a circuit (4s4, passive, circuit) rather than the
+    /// 4S4CVD's own valve models.
+    pub fn is_circuit(self) -> bool {
+        matches!(self, Layout::FourSFour | Layout::Passive | Layout::Circuit)
     }
 }
 
@@ -111,7 +148,7 @@ pub const LAYOUT: ParamSpec = ParamSpec {
     kind: <Layout as crate::params::ParamField>::KIND,
     bound: Bound::Any,
     default: "single",
-    meaning: "\"single\" (one accumulator and valve: the paper's test layout), \"full\" (two: the 4S4CVD), \"4s4\" (its predecessor: damper packs, bypass and shut-off solenoids, floating pistons) or \"passive\" (coil spring and stock damper)",
+    meaning: "\"single\" (one accumulator and valve: the paper's test layout), \"full\" (two: the 4S4CVD), \"4s4\" (its predecessor: damper packs, bypass and shut-off solenoids, floating pistons), \"passive\" (coil spring and stock damper) or \"circuit\" (the [[branch]] tables' own topology)",
     source: "paper, Fig. 2 and Fig. 1; the 4s4 and passive data are assumptions (see [circuit])",
 };
 
@@ -126,9 +163,11 @@ pub struct Param {
 
 /// The sections of the configuration in file order with their parameters (the `_2` sections
 /// serve the full layout).
-pub fn sections() -> [(&'static str, &'static [ParamSpec]); 10] {
+pub fn sections() -> [(&'static str, &'static [ParamSpec]); 13] {
     let (a1, v1) = branch_sections(1);
     let (a2, v2) = branch_sections(2);
+    let (a3, _) = branch_sections(3);
+    let (a4, _) = branch_sections(4);
     const TOP: &[ParamSpec] = &[LAYOUT];
     [
         ("", TOP),
@@ -138,9 +177,12 @@ pub fn sections() -> [(&'static str, &'static [ParamSpec]); 10] {
         (v1, ValveParams::SPECS),
         (a2, AccumulatorParams::SPECS),
         (v2, ValveParams::SPECS),
+        (a3, AccumulatorParams::SPECS),
+        (a4, AccumulatorParams::SPECS),
         (FLOW_SPLIT, SplitParams::SPECS),
         (FRICTION, FrictionSection::SPECS),
         (CIRCUIT, CircuitSection::SPECS),
+        (HYDRAULICS, HydraulicsSection::SPECS),
     ]
 }
 
@@ -167,6 +209,10 @@ impl StrutConfig {
             flow_split: SplitParams::default(),
             friction: FrictionSection::default(),
             circuit: None,
+            accumulator_3: None,
+            accumulator_4: None,
+            hydraulics: None,
+            branch: None,
         }
     }
 
@@ -219,18 +265,17 @@ impl StrutConfig {
                     ..Self::test_layout()
                 }
             }
+            Layout::Circuit => Self::default_for(Layout::FourSFour)
+                .as_circuit()
+                .expect("the 4s4 preset describes itself"),
         }
     }
 
     /// The strut parameters, with the data tables in `data`.
     pub fn strut_params(&self, data: &StrutData) -> Result<StrutParams, ConfigError> {
-        if matches!(self.layout, Layout::FourSFour | Layout::Passive) {
+        self.check_circuit_sections()?;
+        if self.layout.is_circuit() {
             return self.circuit_params(data);
-        }
-        if self.circuit.is_some() {
-            return Err(ConfigError::Other(
-                "a [circuit] section belongs to layout \"4s4\" or \"passive\"".into(),
-            ));
         }
         let map = |k: usize| {
             data.valve_maps.get(k).cloned().ok_or_else(|| {
@@ -264,7 +309,9 @@ impl StrutConfig {
                     "layout = \"full\" needs a [valve_2] section".into(),
                 ))
             }
-            (Layout::FourSFour | Layout::Passive, _, _) => unreachable!("built as circuits"),
+            (Layout::FourSFour | Layout::Passive | Layout::Circuit, _, _) => {
+                unreachable!("built as circuits")
+            }
         }
         Ok(StrutParams {
             cylinder: self.strut,
@@ -276,67 +323,6 @@ impl StrutConfig {
         })
     }
 
-    /// The strut parameters of a circuit layout (4s4, passive): the preset on the
-    /// configuration's cylinder, oil, accumulators and `[circuit]` data.
-    fn circuit_params(&self, data: &StrutData) -> Result<StrutParams, ConfigError> {
-        let section = self.circuit.ok_or_else(|| {
-            ConfigError::Other(format!(
-                "layout = \"{}\" needs a [circuit] section",
-                self.layout_name()
-            ))
-        })?;
-        section.validate(CIRCUIT)?;
-        if self.valve_2.is_some() {
-            return Err(ConfigError::Other(format!(
-                "layout = \"{}\" takes no [valve_2] section (its valves are the circuit's)",
-                self.layout_name()
-            )));
-        }
-        let circuit = match (self.layout, &self.accumulator_2) {
-            (Layout::FourSFour, Some(a2)) => preset::four_s_four_with(
-                self.strut,
-                self.oil,
-                [self.accumulator_1, *a2],
-                &data.friction,
-                &section,
-            )?,
-            (Layout::FourSFour, None) => {
-                return Err(ConfigError::Other(
-                    "layout = \"4s4\" needs an [accumulator_2] section".into(),
-                ))
-            }
-            (_, None) => preset::passive_with(
-                self.strut,
-                self.oil,
-                self.accumulator_1,
-                &data.friction,
-                &section,
-            )?,
-            (_, Some(_)) => {
-                return Err(ConfigError::Other(
-                    "layout = \"passive\" takes no [accumulator_2] section".into(),
-                ))
-            }
-        };
-        let map = data
-            .valve_maps
-            .first()
-            .cloned()
-            .ok_or_else(|| ConfigError::Other("no valve map given for valve 1".into()))?;
-        Ok(StrutParams {
-            cylinder: self.strut,
-            oil: self.oil,
-            branches: vec![BranchParams {
-                accumulator: self.accumulator_1,
-                map,
-                valve: self.valve_1.clone(),
-            }],
-            friction: data.friction.clone(),
-            split: self.flow_split,
-            circuit: Some(circuit),
-        })
-    }
-
     /// The layout's name as files write it.
     pub fn layout_name(&self) -> &'static str {
         match self.layout {
@@ -344,6 +330,7 @@ impl StrutConfig {
             Layout::Full => "full",
             Layout::FourSFour => "4s4",
             Layout::Passive => "passive",
+            Layout::Circuit => "circuit",
         }
     }
 
@@ -370,9 +357,11 @@ pub struct StrutData {
 
 impl StrutConfig {
     /// The sections the configuration has, by name, in file order.
-    fn present_sections(&self) -> [(&'static str, Option<&dyn Section>); 9] {
+    fn present_sections(&self) -> [(&'static str, Option<&dyn Section>); 12] {
         let (a1, v1) = branch_sections(1);
         let (a2, v2) = branch_sections(2);
+        let (a3, _) = branch_sections(3);
+        let (a4, _) = branch_sections(4);
         [
             (STRUT, Some(&self.strut)),
             (OIL, Some(&self.oil)),
@@ -380,9 +369,15 @@ impl StrutConfig {
             (v1, Some(&self.valve_1)),
             (a2, self.accumulator_2.as_ref().map(|s| s as &dyn Section)),
             (v2, self.valve_2.as_ref().map(|s| s as &dyn Section)),
+            (a3, self.accumulator_3.as_ref().map(|s| s as &dyn Section)),
+            (a4, self.accumulator_4.as_ref().map(|s| s as &dyn Section)),
             (FLOW_SPLIT, Some(&self.flow_split)),
             (FRICTION, Some(&self.friction)),
             (CIRCUIT, self.circuit.as_ref().map(|s| s as &dyn Section)),
+            (
+                HYDRAULICS,
+                self.hydraulics.as_ref().map(|s| s as &dyn Section),
+            ),
         ]
     }
 
@@ -390,6 +385,8 @@ impl StrutConfig {
     fn section_mut(&mut self, name: &str) -> Option<&mut dyn Section> {
         let (a1, v1) = branch_sections(1);
         let (a2, v2) = branch_sections(2);
+        let (a3, _) = branch_sections(3);
+        let (a4, _) = branch_sections(4);
         match name {
             STRUT => Some(&mut self.strut),
             OIL => Some(&mut self.oil),
@@ -400,6 +397,9 @@ impl StrutConfig {
             s if s == v1 => Some(&mut self.valve_1),
             s if s == a2 => self.accumulator_2.as_mut().map(|s| s as &mut dyn Section),
             s if s == v2 => self.valve_2.as_mut().map(|s| s as &mut dyn Section),
+            s if s == a3 => self.accumulator_3.as_mut().map(|s| s as &mut dyn Section),
+            s if s == a4 => self.accumulator_4.as_mut().map(|s| s as &mut dyn Section),
+            HYDRAULICS => self.hydraulics.as_mut().map(|s| s as &mut dyn Section),
             _ => None,
         }
     }
