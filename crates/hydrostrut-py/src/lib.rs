@@ -31,7 +31,8 @@ fn layout(name: &str) -> PyResult<Layout> {
     Layout::parse(name).map_err(err)
 }
 
-/// The default configuration of a layout (`"single"` or `"full"`) as a dict.
+/// The default configuration of a layout (`"single"`, `"full"`, `"4s4"`, `"passive"` or
+/// `"circuit"`) as a dict.
 #[pyfunction]
 #[pyo3(signature = (layout_name = "single"))]
 fn default_config(py: Python<'_>, layout_name: &str) -> PyResult<Py<PyAny>> {
@@ -340,7 +341,7 @@ impl Strut {
         Ok(Self { strut, state: None })
     }
 
-    /// Number of accumulators (1 or 2).
+    /// Number of accumulators (1 or 2; a circuit's branches, 1 to 4).
     #[getter]
     fn accumulators(&self) -> usize {
         self.strut.accumulators()

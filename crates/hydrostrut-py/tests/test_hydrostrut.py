@@ -146,3 +146,28 @@ def test_results_equal_the_cli(tmp_path, layout):
         cli_values = np.array([float(r[name]) for r in rows])
         scale = np.maximum(np.abs(cli_values), 1e-300)
         assert np.all(np.abs(values - cli_values) <= 1e-9 * scale + 1e-300), name
+
+
+def test_a_described_circuit_of_three_branches_from_a_dict_writes_its_third_branch():
+    cfg = hydrostrut.default_config("circuit")  # the 4S4, element by element
+    assert [b["name"] for b in cfg["branch"]] == ["stiff", "soft"]
+    cfg["accumulator_3"] = dict(cfg["accumulator_1"], charge_volume_m3=1e-4)
+    cfg["branch"].append({"name": "third", "path": [
+        {"kind": "orifice", "area_m2": 1e-5, "discharge_coefficient": 0.7, "laminar_pa_s_m3": 2e8},
+        {"kind": "seal", "breakaway_pa": 2e4, "smoothing_m3_s": 5e-6},
+    ]})
+    s = hydrostrut.Strut(cfg)
+    assert s.accumulators == 3
+    assert "p_gas_3_pa" in s.columns and "oil_received_3_m3" in s.columns
+    assert "p_gas_4_pa" not in s.columns
+    t = np.arange(2001) * 5e-4
+    x = -0.03 * np.sin(2 * np.pi * 1.5 * t)
+    out = s.simulate(t, x, 0.0)
+    oil = (out["oil_received_1_m3"] + out["oil_received_2_m3"] + out["oil_received_3_m3"]
+           + out["oil_stored_m3"] - out["cavity_m3"] - out["oil_displaced_m3"])
+    assert np.max(np.abs(oil)) < 1e-12
+    assert np.max(np.abs(out["oil_received_3_m3"])) > 1e-6
+    # a field of the wrong type is named
+    cfg["branch"][2]["path"][0]["area_m2"] = "large"
+    with pytest.raises(hydrostrut.HydrostrutError, match=r"orifice.area_m2 must be a number"):
+        hydrostrut.Strut(cfg)

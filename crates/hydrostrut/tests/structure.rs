@@ -124,7 +124,7 @@ fn config_stubs() -> String {
     let mut s = String::from(
         "\"\"\"Types of the configuration dict, generated from hydrostrut's parameter table.\n\n\
          Regenerate: HYDROSTRUT_BLESS=1 cargo test -p hydrostrut --test structure\n\"\"\"\n\n\
-         from typing import Literal, TypedDict\n",
+         from typing import Literal, TypedDict, Union\n",
     );
     let mut fields = vec![format!(
         "    {}: {}\n    \"\"\"{}\"\"\"\n",
@@ -147,6 +147,32 @@ fn config_stubs() -> String {
         }
         fields.push(format!("    {section}: {name}\n"));
     }
+    // a described circuit's elements, one class per kind, and its branches
+    let mut kinds = Vec::new();
+    for (kind, what, specs) in hydrostrut::strut::circuit::describe::ELEMENT_KINDS {
+        let name = class_name(kind).replace("Section", "Element");
+        s.push_str(&format!(
+            "\nclass {name}(TypedDict):\n    \"\"\"kind = '{kind}': {}\"\"\"\n\n    kind: Literal[\"{kind}\"]\n",
+            what.replace('"', "'")
+        ));
+        for spec in *specs {
+            let ty = if spec.key == "elements" {
+                "list[\"Element\"]".to_string()
+            } else {
+                py_type(spec)
+            };
+            s.push_str(&format!(
+                "    {}: {ty}\n    \"\"\"{} [{}]\"\"\"\n",
+                spec.key,
+                spec.meaning.replace('"', "'"),
+                spec.unit
+            ));
+        }
+        kinds.push(name);
+    }
+    s.push_str(&format!("\nElement = Union[{}]\n", kinds.join(", ")));
+    s.push_str("\nclass Branch(TypedDict):\n    \"\"\"[[branch]]: a described circuit's branch, ending in [accumulator_i]\"\"\"\n\n    name: str\n    path: list[Element]\n");
+    fields.push("    branch: list[Branch]\n".to_string());
     s.push_str("\nclass StrutConfigDict(TypedDict, total=False):\n    \"\"\"A strut configuration, as default_config() returns it.\"\"\"\n\n");
     for f in fields {
         s.push_str(&f);

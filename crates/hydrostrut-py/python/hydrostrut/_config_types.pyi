@@ -3,7 +3,7 @@
 Regenerate: HYDROSTRUT_BLESS=1 cargo test -p hydrostrut --test structure
 """
 
-from typing import Literal, TypedDict
+from typing import Literal, TypedDict, Union
 
 class StrutSection(TypedDict):
     """[strut]"""
@@ -193,6 +193,121 @@ class HydraulicsSection(TypedDict):
     coil_preload_n: float
     """coil preload at zero strut displacement, positive compressed (levelling scales it) [N]; default: none"""
 
+class OrificeElement(TypedDict):
+    """kind = 'orifice': a fixed orifice: dp = rho Q|Q| / (2 C_d^2 a^2) + R_l Q"""
+
+    kind: Literal["orifice"]
+    area_m2: float
+    """flow area [m2]"""
+    discharge_coefficient: float
+    """discharge coefficient [-]"""
+    laminar_pa_s_m3: float
+    """laminar resistance (0: none) [Pa s/m3]"""
+
+class PackElement(TypedDict):
+    """kind = 'pack': a damper pack's characteristic, piecewise linear through (0, 0)"""
+
+    kind: Literal["pack"]
+    flow_m3_s: list[float]
+    """flows, rising from negative through 0 (positive: into the accumulator) [m3/s]"""
+    drop_pa: list[float]
+    """pressure drops at those flows, rising, 0 at zero flow [Pa]"""
+
+class DamperElement(TypedDict):
+    """kind = 'damper': a damper pack from its force-velocity curve at the piston area (compression negative): Q = -A v, dp = -F / A"""
+
+    kind: Literal["damper"]
+    velocity_m_s: list[float]
+    """strut velocities, rising from negative through 0 [m/s]"""
+    force_n: list[float]
+    """damping forces at those velocities (negative in compression) [N]"""
+
+class ShimPackElement(TypedDict):
+    """kind = 'shim_pack': a bleed orifice (C_d 0.7) in parallel with a shim stack that lifts at the cracking drop both ways"""
+
+    kind: Literal["shim_pack"]
+    bleed_m2: float
+    """bleed orifice area [m2]"""
+    crack_pa: float
+    """drop at which the shims lift [Pa]"""
+    resistance_pa_s_m3: float
+    """resistance of the lifted shims [Pa s/m3]"""
+
+class ReliefElement(TypedDict):
+    """kind = 'relief': a relief valve, closed below its cracking drop (only in parallel): Q = sign(dp) max(|dp| - p_crack, 0) / R"""
+
+    kind: Literal["relief"]
+    crack_in_pa: float
+    """cracking drop towards the accumulator (inf: never opens that way) [Pa]"""
+    crack_out_pa: float
+    """cracking drop out of the accumulator (inf: never opens that way) [Pa]"""
+    resistance_pa_s_m3: float
+    """resistance once open [Pa s/m3]"""
+
+class SealElement(TypedDict):
+    """kind = 'seal': a floating piston's seal friction as a drop: dp = p_s tanh(Q / Q_s) (not in parallel)"""
+
+    kind: Literal["seal"]
+    breakaway_pa: float
+    """seal friction over the floating piston's area [Pa]"""
+    smoothing_m3_s: float
+    """flow over which the friction builds up [m3/s]"""
+
+class ShutOffElement(TypedDict):
+    """kind = 'shut_off': an ideal shut-off valve, closed while its command is at or above pull-in (not in parallel)"""
+
+    kind: Literal["shut_off"]
+    control: int
+    """the command it follows (1: current_1_a, 2: current_2_a) [-]"""
+    pull_in_a: float
+    """command at and above which it is closed [A]"""
+
+class SolenoidElement(TypedDict):
+    """kind = 'solenoid': a two-state solenoid valve: an orifice of area y a, its opening y moving at 1 / t_s"""
+
+    kind: Literal["solenoid"]
+    control: int
+    """the command it follows (1: current_1_a, 2: current_2_a) [-]"""
+    pull_in_a: float
+    """command at and above which it is energised [A]"""
+    switching_time_s: float
+    """time from fully open to fully closed (0: instant) [s]"""
+    normally: Literal["open", "closed"]
+    """'open' or 'closed' when not energised [-]"""
+    area_m2: float
+    """flow area fully open [m2]"""
+    discharge_coefficient: float
+    """discharge coefficient fully open [-]"""
+
+class ProportionalElement(TypedDict):
+    """kind = 'proportional': the proportional valve: map, response and blow-off of the [valve_N] section of its command N"""
+
+    kind: Literal["proportional"]
+    control: int
+    """the command it follows and its [valve_N] section (1 or 2) [-]"""
+
+class SeriesElement(TypedDict):
+    """kind = 'series': elements one after the other: dp = sum dp_k(Q)"""
+
+    kind: Literal["series"]
+    elements: list["Element"]
+    """the group's elements, 1 to 16, each an inline table with its kind [-]"""
+
+class ParallelElement(TypedDict):
+    """kind = 'parallel': elements side by side: Q = sum Q_k(dp)"""
+
+    kind: Literal["parallel"]
+    elements: list["Element"]
+    """the group's elements, 1 to 16, each an inline table with its kind [-]"""
+
+Element = Union[OrificeElement, PackElement, DamperElement, ShimPackElement, ReliefElement, SealElement, ShutOffElement, SolenoidElement, ProportionalElement, SeriesElement, ParallelElement]
+
+class Branch(TypedDict):
+    """[[branch]]: a described circuit's branch, ending in [accumulator_i]"""
+
+    name: str
+    path: list[Element]
+
 class StrutConfigDict(TypedDict, total=False):
     """A strut configuration, as default_config() returns it."""
 
@@ -210,3 +325,4 @@ class StrutConfigDict(TypedDict, total=False):
     friction: FrictionSection
     circuit: CircuitSection
     hydraulics: HydraulicsSection
+    branch: list[Branch]
