@@ -11,7 +11,9 @@ use hydrostrut::config::{Layout, StrutConfig};
 use hydrostrut::input::InputSeries;
 use hydrostrut::io::InputStream;
 use hydrostrut::simulate::simulate_samples;
-use hydrostrut::strut::{output_columns, output_indices, StepOutput, Strut, StrutInput};
+use hydrostrut::strut::{
+    output_columns, output_indices, StepOutput, Strut, StrutInput, StrutModel,
+};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -130,9 +132,9 @@ where
 {
     let index = output_indices(strut.accumulators());
     let mut row = Row::new(index.len());
-    simulate_samples(strut, samples, |o: &StepOutput| -> Result<()> {
+    simulate_samples(strut, samples, |state, o: &StepOutput| -> Result<()> {
         row.clear();
-        let values = o.values();
+        let values = strut.values(state, o);
         for k in index {
             row.push(values[*k]);
         }

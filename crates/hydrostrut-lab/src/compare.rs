@@ -159,6 +159,7 @@ pub fn compare(
     let mut metrics = Vec::new();
     for name in COMPARED {
         if let (Some(col), Some(k)) = (table.column(name), names.iter().position(|c| *c == name)) {
+            // the compared columns are the strut's and its first two branches', a step's own
             let k = output_indices(strut.accumulators())[k];
             let m: Vec<f64> = model.iter().map(|o| o.values()[k]).collect();
             metrics.push(metric(name, col, &m));

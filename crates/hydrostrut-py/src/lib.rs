@@ -6,7 +6,7 @@
 use hydrostrut::config::{Layout, StrutConfig};
 use hydrostrut::gas::{Nitrogen, Volume};
 use hydrostrut::input::InputSeries;
-use hydrostrut::simulate::simulate_collect;
+use hydrostrut::simulate::simulate_values;
 use hydrostrut::strut::{
     output_columns, output_indices, StepOutput, StrutInput, StrutModel, StrutState,
 };
@@ -311,9 +311,15 @@ struct Strut {
     state: Option<StrutState>,
 }
 
-fn out_dict<'py>(py: Python<'py>, n: usize, o: &StepOutput) -> PyResult<Bound<'py, PyDict>> {
+fn out_dict<'py>(
+    py: Python<'py>,
+    strut: &hydrostrut::strut::Strut,
+    state: &StrutState,
+    o: &StepOutput,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    let values = o.values();
+    let n = strut.accumulators();
+    let values = strut.values(state, o);
     for ((name, _, _), k) in output_columns(n).iter().zip(output_indices(n)) {
         d.set_item(*name, values[*k])?;
     }
@@ -381,7 +387,7 @@ impl Strut {
         };
         let (state, out) = self.strut.start(time_s, &input).map_err(err)?;
         self.state = Some(state);
-        out_dict(py, self.strut.accumulators(), &out)
+        out_dict(py, &self.strut, &state, &out)
     }
 
     /// Advances the stepper by `dt` (s) to the given displacement and velocity with the currents
@@ -407,7 +413,7 @@ impl Strut {
             current_2_a,
         };
         let out = self.strut.step(state, dt, &input).map_err(err)?;
-        out_dict(py, self.strut.accumulators(), &out)
+        out_dict(py, &self.strut, state, &out)
     }
 
     /// Runs the strut over whole arrays (time_s strictly increasing; velocity from the
@@ -430,7 +436,7 @@ impl Strut {
             .map(|a| array_arg("current_2_a", a, Some(n)))
             .transpose()?;
         check_currents(&self.strut, 0, "current_1_a", &i1)?;
-        if let (Some(i2), 2) = (&i2, self.strut.accumulators()) {
+        if let (Some(i2), true) = (&i2, self.strut.accumulators() >= 2) {
             check_currents(&self.strut, 1, "current_2_a", i2)?;
         }
         let series = InputSeries::new(
@@ -444,14 +450,12 @@ impl Strut {
         )
         .map_err(err)?;
         let strut = &self.strut;
-        let rows = py
-            .detach(|| simulate_collect(strut, &series))
-            .map_err(err)?;
+        let rows = py.detach(|| simulate_values(strut, &series)).map_err(err)?;
         let cols = output_columns(strut.accumulators());
         let d = PyDict::new(py);
         let index = output_indices(strut.accumulators());
         for ((name, _, _), k) in cols.iter().zip(index) {
-            let col: Vec<f64> = rows.iter().map(|o| o.values()[*k]).collect();
+            let col: Vec<f64> = rows.iter().map(|v| v[*k]).collect();
             d.set_item(*name, col.into_pyarray(py))?;
         }
         Ok(d)

@@ -5,7 +5,7 @@
 use hydrostrut::config::StrutConfig;
 use hydrostrut::io::{embedded_friction, embedded_valve_map};
 use hydrostrut::strut::circuit::{preset, CircuitBranch, CircuitParams, CircuitStrut, Restriction};
-use hydrostrut::strut::{output_columns, StepOutput, StrutInput, StrutModel};
+use hydrostrut::strut::{output_columns, StepOutput, StrutInput, StrutModel, OUTPUT_COLUMNS};
 
 /// A drive that reaches both directions, a reversal and high speed: a 25 mm sine at 2 Hz with
 /// a 5 mm, 9 Hz ripple, and the currents stepped.
@@ -150,16 +150,26 @@ fn a_three_accumulator_strut_conserves_oil_balances_pressures_and_energy() {
         let oil = held + s.oil_stored_m3() - s.cavity_m3() - s.oil_displaced_m3();
         worst_oil = worst_oil.max(oil.abs());
         // the same balances from the output columns alone, as a CSV or FMU user reads them
-        let oil_cols =
-            o.oil_received_1_m3 + o.oil_received_2_m3 + o.oil_received_3_m3 + o.oil_stored_m3
-                - o.cavity_m3
-                - o.oil_displaced_m3;
+        let v = c.values(&s, &o);
+        let at = |name: &str| OUTPUT_COLUMNS.iter().position(|c| c.0 == name).unwrap();
+        let oil_cols = v[at("oil_received_1_m3")]
+            + v[at("oil_received_2_m3")]
+            + v[at("oil_received_3_m3")]
+            + v[at("oil_stored_m3")]
+            - v[at("cavity_m3")]
+            - v[at("oil_displaced_m3")];
         worst_oil_cols = worst_oil_cols.max(oil_cols.abs());
-        let power_cols = o.valve_power_1_w + o.valve_power_2_w + o.valve_power_3_w;
+        let power_cols =
+            v[at("valve_power_1_w")] + v[at("valve_power_2_w")] + v[at("valve_power_3_w")];
         worst_power = worst_power.max((power_cols - c.losses_w(&s).0).abs());
         let g3 = &s.branches[2].gas;
         assert_eq!(
-            (o.p_gas_3_pa, o.t_gas_3_k, o.q_3_m3_s, o.oil_received_3_m3),
+            (
+                v[at("p_gas_3_pa")],
+                v[at("t_gas_3_k")],
+                v[at("q_3_m3_s")],
+                v[at("oil_received_3_m3")]
+            ),
             (
                 g3.pressure_pa,
                 g3.temperature_k,
@@ -168,7 +178,11 @@ fn a_three_accumulator_strut_conserves_oil_balances_pressures_and_energy() {
             ),
             "branch 3's columns are its state at {k}"
         );
-        assert_eq!((o.p_gas_4_pa, o.q_4_m3_s), (0.0, 0.0), "no fourth branch");
+        assert_eq!(
+            (v[at("p_gas_4_pa")], v[at("q_4_m3_s")]),
+            (0.0, 0.0),
+            "no fourth branch"
+        );
         if s.cavity_m3() == 0.0 && s.oil_stored_m3() == 0.0 {
             for b in 0..3 {
                 if c.is_open(&s, b) {

@@ -6,7 +6,9 @@
 
 use hydrostrut::config::{Layout, StrutConfig};
 use hydrostrut::io::{parse_config, render_config};
-use hydrostrut::strut::{output_columns, StepOutput, Strut, StrutInput, StrutModel};
+use hydrostrut::strut::{
+    output_columns, StepOutput, Strut, StrutInput, StrutModel, OUTPUT_COLUMNS,
+};
 use std::path::Path;
 
 fn drive(t: f64) -> StrutInput {
@@ -31,6 +33,12 @@ fn drive(t: f64) -> StrutInput {
 /// Runs `steps` steps of [`drive`], its currents held within what the strut takes (a passive
 /// circuit takes none).
 fn run(s: &Strut, steps: usize) -> Result<Vec<StepOutput>, String> {
+    Ok(run_values(s, steps)?.into_iter().map(|r| r.0).collect())
+}
+
+/// As [`run`], each step's outputs with the values of every column (a circuit's further
+/// branches' from its state, as a writer of rows reads them).
+fn run_values(s: &Strut, steps: usize) -> Result<Vec<(StepOutput, Vec<f64>)>, String> {
     let dt = 5e-4;
     let max = |k: usize| {
         if k < s.accumulators() || s.circuit().is_some() {
@@ -47,12 +55,12 @@ fn run(s: &Strut, steps: usize) -> Result<Vec<StepOutput>, String> {
         i
     };
     let (mut st, o) = s.start(0.0, &input(0.0)).map_err(|e| e.to_string())?;
-    let mut out = vec![o];
+    let mut out = vec![(o, s.values(&st, &o).to_vec())];
     for k in 1..=steps {
-        out.push(
-            s.step(&mut st, dt, &input(k as f64 * dt))
-                .map_err(|e| e.to_string())?,
-        );
+        let o = s
+            .step(&mut st, dt, &input(k as f64 * dt))
+            .map_err(|e| e.to_string())?;
+        out.push((o, s.values(&st, &o).to_vec()));
     }
     Ok(out)
 }
@@ -128,21 +136,35 @@ fn a_three_branch_strut_described_in_toml_runs_and_writes_its_third_branch() {
     assert_eq!(cfg.branch_count(), 3);
     let strut = cfg.build(Path::new(".")).unwrap();
     assert_eq!(strut.accumulators(), 3);
-    let out = run(&strut, 4000).unwrap();
+    let out = run_values(&strut, 4000).unwrap();
     let cols: Vec<&str> = output_columns(strut.accumulators())
         .iter()
         .map(|c| c.0)
         .collect();
     assert!(cols.contains(&"p_gas_3_pa") && cols.contains(&"oil_received_3_m3"));
-    let (mut moved, mut worst_oil) = (0.0f64, 0.0f64);
-    for o in &out {
-        moved = moved.max(o.oil_received_3_m3.abs());
-        let oil = o.oil_received_1_m3 + o.oil_received_2_m3 + o.oil_received_3_m3 + o.oil_stored_m3
+    let at = |name: &str| OUTPUT_COLUMNS.iter().position(|c| c.0 == name).unwrap();
+    let (mut moved, mut worst_oil, mut worst_power) = (0.0f64, 0.0f64, 0.0f64);
+    for (o, v) in &out {
+        moved = moved.max(v[at("oil_received_3_m3")].abs());
+        let oil = v[at("oil_received_1_m3")]
+            + v[at("oil_received_2_m3")]
+            + v[at("oil_received_3_m3")]
+            + o.oil_stored_m3
             - o.cavity_m3
             - o.oil_displaced_m3;
         worst_oil = worst_oil.max(oil.abs());
-        assert!(o.values().iter().all(|v| v.is_finite()));
+        // the damping force's power is every branch's dissipation, the third's too
+        let power = o.valve_power_1_w + o.valve_power_2_w + v[at("valve_power_3_w")];
+        let v2 = o.velocity_m_s * o.velocity_m_s;
+        let f_d = power * o.velocity_m_s / (v2 + 1e-10);
+        worst_power = worst_power.max((f_d - o.damping_force_n).abs());
+        assert!(v.iter().all(|v| v.is_finite()));
+        assert_eq!(v[at("p_gas_4_pa")], 0.0);
     }
+    assert!(
+        worst_power < 1e-6,
+        "damping force from every branch's power: {worst_power} N"
+    );
     println!("three branches from TOML: branch 3 took up to {moved:.3e} m3, oil balance {worst_oil:.2e} m3");
     assert!(moved > 1e-6, "the third accumulator took oil ({moved} m3)");
     assert!(worst_oil < 1e-15, "oil balance {worst_oil} m3");

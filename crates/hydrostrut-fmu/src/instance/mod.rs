@@ -32,7 +32,7 @@ use crate::variables::{self, Causality, Variable};
 use extrapolation::velocity_rates;
 use hydrostrut::config::{StrutConfig, StrutData};
 use hydrostrut::input::StrutInput;
-use hydrostrut::strut::{StepOutput, Strut, StrutModel, StrutState};
+use hydrostrut::strut::{StepOutput, Strut, StrutModel, StrutState, OUTPUT_COLUMNS};
 use std::path::{Path, PathBuf};
 
 /// Where an instance is in the FMI state machine.
@@ -69,7 +69,7 @@ pub struct Instance {
     output: StepOutput,
     /// In initialisation mode, the equilibrium outputs at the inputs set (renewed when a value
     /// is set).
-    initial: Option<StepOutput>,
+    initial: Option<[f64; OUTPUT_COLUMNS.len()]>,
     phase: Phase,
     start_time: f64,
     time: f64,
@@ -312,12 +312,21 @@ impl Instance {
                     ))
                 }
                 Phase::Initialization => {
-                    if self.initial.is_none() {
-                        self.initial = Some(self.started()?.2);
-                    }
-                    self.initial.expect("computed").values()[index]
+                    let values = match self.initial {
+                        Some(v) => v,
+                        None => {
+                            let (strut, state, out) = self.started()?;
+                            let v = strut.values(&state, &out);
+                            self.initial = Some(v);
+                            v
+                        }
+                    };
+                    values[index]
                 }
-                _ => self.output.values()[index],
+                _ => match (&self.strut, &self.state) {
+                    (Some(strut), Some(state)) => strut.values(state, &self.output)[index],
+                    _ => self.output.values_with(&Default::default())[index],
+                },
             },
             Causality::Parameter => self.parameters[k].or(self.variables[k].start).unwrap_or(f64::NAN),
         })

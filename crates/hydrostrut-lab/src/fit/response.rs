@@ -78,6 +78,12 @@ pub fn fit_response(
         return Err(FitError::Refused("no recordings given".into()));
     }
     let strut = cfg.build_with(data)?;
+    if strut.circuit().is_some() {
+        return Err(FitError::Refused(format!(
+            "a response fit covers the 4S4CVD's proportional valve (layouts single, full), not layout \"{}\"",
+            cfg.layout_name()
+        )));
+    }
     let names: Vec<&str> = output_columns(strut.accumulators())
         .iter()
         .map(|c| c.0)

@@ -31,10 +31,9 @@ pub use crate::input::StrutInput;
 pub use branch::BranchState;
 pub use dual::{DualState, DualStrut};
 pub use flow_split::{SplitKeys, SplitMethod, SplitParams};
-pub(crate) use output::BranchOutput;
 pub use output::{
-    output_columns, output_indices, StepOutput, OUTPUT_BRANCH, OUTPUT_BRANCHES, OUTPUT_COLUMNS,
-    SINGLE_COLUMNS,
+    output_columns, output_indices, BranchOutput, StepOutput, OUTPUT_BRANCH, OUTPUT_BRANCHES,
+    OUTPUT_COLUMNS, SINGLE_COLUMNS, STEP_COLUMNS,
 };
 pub use params::{BranchParams, CylinderKeys, CylinderParams, OilKeys, OilParams, StrutParams};
 pub use single::{SingleState, SingleStrut};
@@ -69,6 +68,14 @@ pub trait StrutModel {
         dt: f64,
         input: &StrutInput,
     ) -> Result<StepOutput, StepError>;
+
+    /// Every output column's value ([`OUTPUT_COLUMNS`]' order) of `out`, the outputs that left
+    /// `state`: its own columns and, for a circuit of more than two branches, the further
+    /// branches' from the state (zero otherwise). What a writer of rows calls.
+    fn values(&self, state: &Self::State, out: &StepOutput) -> [f64; OUTPUT_COLUMNS.len()] {
+        let _ = state;
+        out.values_with(&[BranchOutput::default(); 2])
+    }
 }
 
 /// A strut of any layout: what a configuration builds.
@@ -355,6 +362,13 @@ impl StrutModel for Strut {
                 value: f64::NAN,
                 reason: "belongs to a strut of the other layout",
             }),
+        }
+    }
+
+    fn values(&self, state: &StrutState, out: &StepOutput) -> [f64; OUTPUT_COLUMNS.len()] {
+        match (self, state) {
+            (Strut::Circuit(m), StrutState::Circuit(s)) => m.values(s, out),
+            _ => out.values_with(&[BranchOutput::default(); 2]),
         }
     }
 }

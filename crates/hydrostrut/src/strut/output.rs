@@ -9,25 +9,38 @@
 //! the ones they always were.
 
 macro_rules! outputs {
-    ($( $field:ident, $unit:literal, $branch:literal, $doc:literal; )*) => {
-        /// Every quantity of a step, for CSV rows, plots and bindings. Fields of a branch the
-        /// strut does not have are zero.
+    (
+        step { $( $field:ident, $unit:literal, $branch:literal, $doc:literal; )* }
+        further { $( $xfield:ident, $xunit:literal, $xbranch:literal, $xdoc:literal; )* }
+    ) => {
+        /// Every quantity of a step, for CSV rows, plots and bindings: the strut's and its first
+        /// two branches' (fields of a branch the strut does not have are zero). A circuit's
+        /// third and fourth branches are columns of the table too, read from the strut's state
+        /// when a row is written ([`crate::strut::StrutModel::values`]), so that the step of
+        /// every strut moves no more than it needs.
         #[derive(Debug, Clone, Copy, PartialEq, Default)]
         pub struct StepOutput {
             $( #[doc = concat!($doc, ", ", $unit, ".")] pub $field: f64, )*
         }
 
-        /// Name, unit and meaning of each output column, in CSV order (all of them: the full
-        /// strut's); [`OUTPUT_BRANCH`] says which branch each belongs to.
-        pub const OUTPUT_COLUMNS: &[(&str, &str, &str)] = &[ $( (stringify!($field), $unit, $doc), )* ];
+        /// Name, unit and meaning of each output column, in CSV order (all of them: a
+        /// four-branch strut's); [`OUTPUT_BRANCH`] says which branch each belongs to.
+        pub const OUTPUT_COLUMNS: &[(&str, &str, &str)] = &[
+            $( (stringify!($field), $unit, $doc), )*
+            $( (stringify!($xfield), $xunit, $xdoc), )*
+        ];
+
+        /// The number of [`StepOutput`]'s own columns, the first of [`OUTPUT_COLUMNS`].
+        pub const STEP_COLUMNS: usize = [ $( stringify!($field), )* ].len();
 
         /// The branch each column of [`OUTPUT_COLUMNS`] belongs to: 0 the strut as a whole,
         /// `i` valve `i` and accumulator `i`.
-        pub const OUTPUT_BRANCH: [usize; OUTPUT_COLUMNS.len()] = [ $( $branch, )* ];
+        pub const OUTPUT_BRANCH: [usize; OUTPUT_COLUMNS.len()] = [ $( $branch, )* $( $xbranch, )* ];
 
         impl StepOutput {
-            /// The values in the order of [`OUTPUT_COLUMNS`].
-            pub fn values(&self) -> [f64; OUTPUT_COLUMNS.len()] {
+            /// The values of its own columns, the first [`STEP_COLUMNS`] of [`OUTPUT_COLUMNS`].
+            #[inline]
+            pub fn values(&self) -> [f64; STEP_COLUMNS] {
                 [ $( self.$field, )* ]
             }
         }
@@ -35,6 +48,7 @@ macro_rules! outputs {
 }
 
 outputs! {
+    step {
     time_s, "s", 0, "simulated time";
     displacement_m, "m", 0, "relative displacement, negative in compression";
     velocity_m_s, "m/s", 0, "relative velocity, negative in compression";
@@ -72,6 +86,9 @@ outputs! {
     oil_received_1_m3, "m3", 1, "oil received by accumulator 1 since the start";
     oil_received_2_m3, "m3", 2, "oil received by accumulator 2 since the start";
     oil_stored_m3, "m3", 0, "oil held compressed in the strut while every valve blocks";
+    }
+    // the third and fourth branches, in the order of `BranchOutput::columns`
+    further {
     p_gas_3_pa, "Pa", 3, "gas pressure of accumulator 3, absolute";
     t_gas_3_k, "K", 3, "gas temperature of accumulator 3";
     v_gas_3_m3, "m3", 3, "gas volume of accumulator 3";
@@ -90,6 +107,7 @@ outputs! {
     heat_loss_4_w, "W", 4, "heat flow from the gas of accumulator 4 to the surroundings";
     gas_internal_energy_4_j, "J", 4, "internal energy of the gas of accumulator 4, m u(T, v)";
     oil_received_4_m3, "m3", 4, "oil received by accumulator 4 since the start";
+    }
 }
 
 /// Number of the columns of branches `0..=branches`.
@@ -173,7 +191,7 @@ pub fn output_columns(
 }
 
 /// Where each of [`output_columns`]`(accumulators)` sits in [`OUTPUT_COLUMNS`] and in
-/// [`StepOutput::values`].
+/// [`StepOutput::values_with`] (the first two branches' also in [`StepOutput::values`]).
 pub fn output_indices(accumulators: usize) -> &'static [usize] {
     match accumulators {
         0 | 1 => &INDEX_1,
@@ -183,9 +201,10 @@ pub fn output_indices(accumulators: usize) -> &'static [usize] {
     }
 }
 
-/// One branch's outputs, as [`StepOutput::set_branch`] writes them.
+/// One branch's outputs: what [`StepOutput`] holds for the first two branches and
+/// [`StepOutput::values_with`] writes for the third and fourth.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub(crate) struct BranchOutput {
+pub struct BranchOutput {
     /// Gas pressure `P_i`, Pa.
     pub p_gas_pa: f64,
     /// Gas temperature `T_i`, K.
@@ -202,6 +221,32 @@ pub(crate) struct BranchOutput {
     pub gas_internal_energy_j: f64,
     /// Oil received since the start, m3.
     pub oil_received_m3: f64,
+}
+
+/// The columns of one further branch, in the table's order.
+const FURTHER: usize = 9;
+
+impl BranchOutput {
+    /// The power dissipated in the branch's restrictions, `dp_i Q_i`, W.
+    #[inline]
+    pub fn power_w(&self) -> f64 {
+        self.dp_pa * self.q_m3_s
+    }
+
+    /// Its columns in the order of the table's third and fourth branches.
+    fn columns(&self) -> [f64; FURTHER] {
+        [
+            self.p_gas_pa,
+            self.t_gas_k,
+            self.v_gas_m3,
+            self.dp_pa,
+            self.q_m3_s,
+            self.power_w(),
+            self.heat_loss_w,
+            self.gas_internal_energy_j,
+            self.oil_received_m3,
+        ]
+    }
 }
 
 impl StepOutput {
@@ -224,26 +269,22 @@ impl StepOutput {
         self.finish_force(v, power);
     }
 
-    /// As [`Self::split_force`], with a circuit's third and fourth branches.
+    /// As [`Self::split_force`], with the power `further_w` dissipated in a circuit's third
+    /// and fourth branches.
     #[inline]
-    pub(crate) fn split_force_circuit(&mut self) {
-        self.valve_power_3_w = self.dp_valve_3_pa * self.q_3_m3_s;
-        self.valve_power_4_w = self.dp_valve_4_pa * self.q_4_m3_s;
+    pub(crate) fn split_force_with(&mut self, further_w: f64) {
         self.valve_power_1_w = self.dp_valve_1_pa * self.q_1_m3_s;
         self.valve_power_2_w = self.dp_valve_2_pa * self.q_2_m3_s;
         self.friction_power_w = self.friction_n * self.velocity_m_s;
         let v = self.velocity_m_s;
-        let power = self.valve_power_1_w
-            + self.valve_power_2_w
-            + self.valve_power_3_w
-            + self.valve_power_4_w;
+        let power = self.valve_power_1_w + self.valve_power_2_w + further_w;
         self.finish_force(v, power);
     }
 
-    /// Writes branch `k`'s outputs (0-based; below [`OUTPUT_BRANCHES`]).
+    /// Writes branch `k`'s outputs (0 or 1).
     pub(crate) fn set_branch(&mut self, k: usize, b: &BranchOutput) {
-        let f = match k {
-            0 => [
+        let f = if k == 0 {
+            [
                 &mut self.p_gas_1_pa,
                 &mut self.t_gas_1_k,
                 &mut self.v_gas_1_m3,
@@ -252,8 +293,9 @@ impl StepOutput {
                 &mut self.heat_loss_1_w,
                 &mut self.gas_internal_energy_1_j,
                 &mut self.oil_received_1_m3,
-            ],
-            1 => [
+            ]
+        } else {
+            [
                 &mut self.p_gas_2_pa,
                 &mut self.t_gas_2_k,
                 &mut self.v_gas_2_m3,
@@ -262,27 +304,7 @@ impl StepOutput {
                 &mut self.heat_loss_2_w,
                 &mut self.gas_internal_energy_2_j,
                 &mut self.oil_received_2_m3,
-            ],
-            2 => [
-                &mut self.p_gas_3_pa,
-                &mut self.t_gas_3_k,
-                &mut self.v_gas_3_m3,
-                &mut self.dp_valve_3_pa,
-                &mut self.q_3_m3_s,
-                &mut self.heat_loss_3_w,
-                &mut self.gas_internal_energy_3_j,
-                &mut self.oil_received_3_m3,
-            ],
-            _ => [
-                &mut self.p_gas_4_pa,
-                &mut self.t_gas_4_k,
-                &mut self.v_gas_4_m3,
-                &mut self.dp_valve_4_pa,
-                &mut self.q_4_m3_s,
-                &mut self.heat_loss_4_w,
-                &mut self.gas_internal_energy_4_j,
-                &mut self.oil_received_4_m3,
-            ],
+            ]
         };
         let v = [
             b.p_gas_pa,
@@ -299,6 +321,18 @@ impl StepOutput {
         }
     }
 
+    /// The values of every column of [`OUTPUT_COLUMNS`]: its own, then the third and fourth
+    /// branches' `further` (zero for a strut without them).
+    pub fn values_with(&self, further: &[BranchOutput; 2]) -> [f64; OUTPUT_COLUMNS.len()] {
+        let mut out = [0.0; OUTPUT_COLUMNS.len()];
+        out[..STEP_COLUMNS].copy_from_slice(&self.values());
+        for (j, b) in further.iter().enumerate() {
+            let at = STEP_COLUMNS + FURTHER * j;
+            out[at..at + FURTHER].copy_from_slice(&b.columns());
+        }
+        out
+    }
+
     /// `F_d` and `F_s` from the valves' power `P_v` at velocity `v`.
     #[inline]
     fn finish_force(&mut self, v: f64, power: f64) {
@@ -307,15 +341,59 @@ impl StepOutput {
     }
 
     /// The first output column whose value is not finite, as a step error at `time_s`.
+    ///
+    /// `sum_k 0 x_k` is 0 exactly when every `x_k` is finite (`0 inf` and `0 NaN` are NaN, and
+    /// no sum of zeros overflows), so the common case is one branch-free pass; only a failure
+    /// looks for the column.
+    #[inline]
     pub fn check_finite(&self, time_s: f64) -> Result<(), crate::error::StepError> {
         let values = self.values();
-        match values.iter().position(|v| !v.is_finite()) {
-            None => Ok(()),
-            Some(k) => Err(crate::error::StepError::NonFinite {
-                time_s,
-                quantity: OUTPUT_COLUMNS[k].0.to_string(),
-                value: values[k],
-            }),
+        if values.iter().fold(0.0, |acc, v| acc + 0.0 * v) == 0.0 {
+            return Ok(());
         }
+        let k = values.iter().position(|v| !v.is_finite()).unwrap_or(0); // a non-finite value makes the sum NaN
+        Err(crate::error::StepError::NonFinite {
+            time_s,
+            quantity: OUTPUT_COLUMNS[k].0.to_string(),
+            value: values[k],
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_further_branches_columns_follow_the_branch_outputs_order() {
+        assert_eq!(OUTPUT_COLUMNS.len(), STEP_COLUMNS + 2 * FURTHER);
+        let names = [
+            "p_gas_{}_pa",
+            "t_gas_{}_k",
+            "v_gas_{}_m3",
+            "dp_valve_{}_pa",
+            "q_{}_m3_s",
+            "valve_power_{}_w",
+            "heat_loss_{}_w",
+            "gas_internal_energy_{}_j",
+            "oil_received_{}_m3",
+        ];
+        for j in 0..2 {
+            for (i, n) in names.iter().enumerate() {
+                let k = STEP_COLUMNS + FURTHER * j + i;
+                assert_eq!(OUTPUT_COLUMNS[k].0, n.replace("{}", &(j + 3).to_string()));
+                assert_eq!(OUTPUT_BRANCH[k], j + 3);
+            }
+        }
+        assert!(OUTPUT_BRANCH[..STEP_COLUMNS].iter().all(|&b| b <= 2));
+        let b = BranchOutput {
+            dp_pa: 2.0,
+            q_m3_s: 3.0,
+            oil_received_m3: 7.0,
+            ..Default::default()
+        };
+        let v = StepOutput::default().values_with(&[BranchOutput::default(), b]);
+        assert_eq!(v[STEP_COLUMNS + FURTHER + 5], 6.0);
+        assert_eq!(v[STEP_COLUMNS + FURTHER + 8], 7.0);
     }
 }

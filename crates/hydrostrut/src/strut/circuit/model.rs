@@ -317,6 +317,34 @@ impl CircuitStrut {
         Ok(c)
     }
 
+    /// Branch `k`'s outputs in state `s` (0-based).
+    pub fn branch_output(&self, s: &CircuitState, k: usize) -> BranchOutput {
+        let (b, st) = (&self.branches[k], &s.branches[k]);
+        let g = &st.gas;
+        let (internal, heat) = b.acc.energy(g);
+        BranchOutput {
+            p_gas_pa: g.pressure_pa,
+            t_gas_k: g.temperature_k,
+            v_gas_m3: b.acc.gas_volume_m3(g),
+            dp_pa: st.drop_pa,
+            q_m3_s: st.flow_m3_s,
+            heat_loss_w: heat,
+            gas_internal_energy_j: internal,
+            oil_received_m3: st.oil_received_m3,
+        }
+    }
+
+    /// The third and fourth branches' outputs in state `s` (zero for those it lacks).
+    pub fn further_outputs(&self, s: &CircuitState) -> [BranchOutput; 2] {
+        let mut out = [BranchOutput::default(); 2];
+        for (k, o) in out.iter_mut().enumerate() {
+            if k + 2 < self.branches.len() {
+                *o = self.branch_output(s, k + 2);
+            }
+        }
+        out
+    }
+
     pub(super) fn output(
         &self,
         s: &CircuitState,
@@ -344,33 +372,22 @@ impl CircuitStrut {
                     input.current_2_a
                 })
         };
+        let mut further_w = 0.0;
         for (k, b) in self.branches.iter().enumerate() {
-            let st = &s.branches[k];
-            let g = &st.gas;
-            let dp = g.pressure_pa - c.p_atm;
+            let dp = s.branches[k].gas.pressure_pa - c.p_atm;
             o.oil_energy_j += 0.5 * b.kappa_m3_pa * dp * dp;
-            let (internal, heat) = b.acc.energy(g);
-            let v_gas = b.acc.gas_volume_m3(g);
-            o.set_branch(
-                k,
-                &BranchOutput {
-                    p_gas_pa: g.pressure_pa,
-                    t_gas_k: g.temperature_k,
-                    v_gas_m3: v_gas,
-                    dp_pa: st.drop_pa,
-                    q_m3_s: st.flow_m3_s,
-                    heat_loss_w: heat,
-                    gas_internal_energy_j: internal,
-                    oil_received_m3: st.oil_received_m3,
-                },
-            );
+            if k < 2 {
+                o.set_branch(k, &self.branch_output(s, k));
+            } else {
+                further_w += s.branches[k].drop_pa * s.branches[k].flow_m3_s;
+            }
         }
         o.current_eff_1_a = eff(0);
         if self.branches.len() > 1 {
             o.current_eff_2_a = eff(1);
         }
         o.equilibrium_error_pa = s.equilibrium_error_pa;
-        o.split_force_circuit();
+        o.split_force_with(further_w);
         o.check_finite(s.cylinder.time_s)?;
         for st in &s.branches[..self.branches.len()] {
             if !(st.gas.temperature_k.is_finite() && st.gas.pressure_pa.is_finite()) {

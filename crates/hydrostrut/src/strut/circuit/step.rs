@@ -15,6 +15,14 @@ use crate::strut::{StepOutput, StrutInput, StrutModel};
 impl StrutModel for CircuitStrut {
     type State = CircuitState;
 
+    fn values(
+        &self,
+        state: &CircuitState,
+        out: &StepOutput,
+    ) -> [f64; crate::strut::OUTPUT_COLUMNS.len()] {
+        out.values_with(&self.further_outputs(state))
+    }
+
     fn start(
         &self,
         time_s: f64,
