@@ -4,7 +4,7 @@
 //! accumulator `[accumulator_i]`; see [`crate::strut::circuit::describe`]). Any layout can be
 //! written as a described circuit ([`StrutConfig::as_circuit`]) to start a new topology from.
 
-use super::{Layout, StrutConfig, StrutData};
+use super::{valve_branch, Layout, StrutConfig, StrutData};
 use crate::accumulator::AccumulatorParams;
 use crate::error::ConfigError;
 use crate::params::{branch_sections, Parameters};
@@ -14,7 +14,7 @@ use crate::strut::circuit::describe::{
 use crate::strut::circuit::{
     preset, CircuitBranch, CircuitParams, Coil, Restriction, CIRCUIT, MAX_BRANCHES,
 };
-use crate::strut::{BranchParams, StrutParams};
+use crate::strut::StrutParams;
 
 /// The longest branch name, in characters.
 const MAX_NAME: usize = 64;
@@ -73,22 +73,10 @@ impl StrutConfig {
         } else {
             self.preset(data)?
         };
-        let map = |k: usize| {
-            data.valve_maps.get(k).cloned().ok_or_else(|| {
-                ConfigError::Other(format!("no valve map given for valve {}", k + 1))
-            })
-        };
-        let mut branches = vec![BranchParams {
-            accumulator: self.accumulator_1,
-            map: map(0)?,
-            valve: self.valve_1.clone(),
-        }];
+        // the proportional valves' maps and sections (a circuit's accumulators are its own)
+        let mut branches = vec![valve_branch(data, 0, &self.valve_1, self.accumulator_1)?];
         if let Some(v) = &self.valve_2 {
-            branches.push(BranchParams {
-                accumulator: self.accumulator_1,
-                map: map(1)?,
-                valve: v.clone(),
-            });
+            branches.push(valve_branch(data, 1, v, self.accumulator_1)?);
         }
         Ok(StrutParams {
             cylinder: self.strut,

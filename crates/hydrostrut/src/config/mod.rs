@@ -277,16 +277,7 @@ impl StrutConfig {
         if self.layout.is_circuit() {
             return self.circuit_params(data);
         }
-        let map = |k: usize| {
-            data.valve_maps.get(k).cloned().ok_or_else(|| {
-                ConfigError::Other(format!("no valve map given for valve {}", k + 1))
-            })
-        };
-        let mut branches = vec![BranchParams {
-            accumulator: self.accumulator_1,
-            map: map(0)?,
-            valve: self.valve_1.clone(),
-        }];
+        let mut branches = vec![valve_branch(data, 0, &self.valve_1, self.accumulator_1)?];
         match (self.layout, &self.accumulator_2, &self.valve_2) {
             (Layout::Single, None, None) => {}
             (Layout::Single, _, _) => {
@@ -294,11 +285,7 @@ impl StrutConfig {
                     "layout = \"single\" takes no [accumulator_2] or [valve_2] section".into(),
                 ))
             }
-            (Layout::Full, Some(a), Some(v)) => branches.push(BranchParams {
-                accumulator: *a,
-                map: map(1)?,
-                valve: v.clone(),
-            }),
+            (Layout::Full, Some(a), Some(v)) => branches.push(valve_branch(data, 1, v, *a)?),
             (Layout::Full, None, _) => {
                 return Err(ConfigError::Other(
                     "layout = \"full\" needs an [accumulator_2] section".into(),
@@ -343,6 +330,26 @@ impl StrutConfig {
     pub fn valves(&self) -> impl Iterator<Item = &ValveParams> {
         std::iter::once(&self.valve_1).chain(self.valve_2.as_ref())
     }
+}
+
+/// Valve `k`'s branch (0-based) of the 4S4CVD's models: its section `valve`, its map from
+/// `data`, the accumulator `accumulator`.
+fn valve_branch(
+    data: &StrutData,
+    k: usize,
+    valve: &ValveParams,
+    accumulator: AccumulatorParams,
+) -> Result<BranchParams, ConfigError> {
+    let map = data
+        .valve_maps
+        .get(k)
+        .cloned()
+        .ok_or_else(|| ConfigError::Other(format!("no valve map given for valve {}", k + 1)))?;
+    Ok(BranchParams {
+        accumulator,
+        map,
+        valve: valve.clone(),
+    })
 }
 
 /// The data tables a configuration refers to, loaded: one valve map per valve and the friction
