@@ -5,12 +5,24 @@
 # then runs the same inputs through the library and compares every column to 1e-12 relative.
 #
 #   bash scripts/behaviour/make_reference.sh target/release/hydrostrut crates/hydrostrut/tests/data/behaviour
+#
+# With a third argument `full`, only the full layout's Brent outputs are remade from the
+# committed inputs (a change of the Brent flow split's path that keeps its tolerance).
 set -euo pipefail
 bin=$1
 out=$2
+only=${3:-}
 mkdir -p "$out"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+
+if [ "$only" = full ]; then
+    "$bin" config --layout full >"$tmp/full.toml"
+    for s in full_sine full_lockup full_road; do
+        "$bin" simulate --config "$tmp/full.toml" --input "$out/${s}_input.csv" --output "$out/${s}_output.csv"
+    done
+    exit 0
+fi
 
 # Currents that step through the valve range (each value held for `seg` seconds), written into
 # column `col` (4: current_1_a, 5: current_2_a) of a CSV with a header.

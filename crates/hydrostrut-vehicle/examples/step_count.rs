@@ -10,7 +10,8 @@
 //! C at 72 km/h, passive 0.6 A). `full`: the full vehicle on four full struts, the bare step
 //! through the ISO 3888-1 lane change's steering at 60 km/h (the criterion bench's
 //! `full_vehicle/step`). `dlc`: the whole run of that lane change (driver, controllers, every
-//! account), `STEPS` steps of 1 ms.
+//! account), `STEPS` steps of 1 ms. `single` and `strut`: the strut alone (the test layout, the
+//! full layout with its Brent split) on a 1.5 Hz sine with a ripple, 1 ms steps.
 
 use hydrostrut::config::StrutConfig;
 use hydrostrut_vehicle::full::config::FullConfig;
@@ -74,8 +75,40 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 sum += car.step(&mut s, [(0.0, 0.0); 4], open, steer, None)?.q[0][2];
             }
         }
-        _ => return Err(format!("{model}: quarter, full or dlc").into()),
+        "single" | "strut" => sum = strut_alone(model == "strut", n)?,
+        _ => return Err(format!("{model}: quarter, full, dlc, single or strut").into()),
     }
     println!("{model}: {n} steps ({sum:e})");
     Ok(())
+}
+
+/// `n` steps of the strut alone (the test layout, or the full one with `full`); the sum of its
+/// forces. Apart from `main`, so that the other models' loops compile as they did.
+#[inline(never)]
+fn strut_alone(full: bool, n: usize) -> Result<f64, Box<dyn std::error::Error>> {
+    use hydrostrut::strut::StrutModel;
+    // the test layout or the full 4S4CVD (Brent split) on a 1.5 Hz, 30 mm sine with a 9 Hz
+    // ripple at 0.6 A (1.2 A on valve 2), 1 ms steps
+    let cfg = if full {
+        StrutConfig::full_layout()
+    } else {
+        StrutConfig::test_layout()
+    };
+    let strut = cfg.build(std::path::Path::new("."))?;
+    let input = |t: f64| {
+        let w = std::f64::consts::TAU;
+        hydrostrut::strut::StrutInput {
+            displacement_m: -0.03 * (w * 1.5 * t).sin() - 0.002 * (w * 9.0 * t).sin(),
+            velocity_m_s: -0.03 * w * 1.5 * (w * 1.5 * t).cos()
+                - 0.002 * w * 9.0 * (w * 9.0 * t).cos(),
+            current_1_a: 0.6,
+            current_2_a: if full { 1.2 } else { 0.0 },
+        }
+    };
+    let (mut s, _) = strut.start(0.0, &input(0.0))?;
+    let mut sum = 0.0;
+    for k in 1..=n {
+        sum += strut.step(&mut s, 1e-3, &input(k as f64 * 1e-3))?.force_n;
+    }
+    Ok(sum)
 }

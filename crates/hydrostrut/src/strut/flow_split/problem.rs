@@ -158,21 +158,49 @@ impl FlowSplit<'_> {
                 } else {
                     (q_a, scale)
                 };
-                // a linearisation that cannot be solved leaves the exact residual to solve
-                let Ok(root) = solve(
-                    lin,
-                    q3,
-                    start,
-                    width,
-                    &SplitParams {
-                        tolerance_pa: 0.1 * tol,
-                        ..*p
-                    },
-                ) else {
-                    break;
+                // Newton on the linearisation with the slices' analytic slopes, from the
+                // estimate; should it not settle, the bracketed solve
+                let lin_slope = |q: f64| {
+                    let d = (q - q_a) * half;
+                    let (d1, s1) = vs[0].pressure_drop_with_slope(q);
+                    let (d2, s2) = vs[1].pressure_drop_with_slope(q3 - q);
+                    (
+                        (p1 + k1 * d + d1) - (p2 - k2 * d + d2),
+                        (k1 + k2) * half + s1 + s2,
+                    )
                 };
-                let (r, t) = self.residual(root.q1).map_err(err)?;
-                q_a = root.q1;
+                let mut newton = None;
+                let mut q = start;
+                for _ in 0..6 {
+                    let (v, s) = lin_slope(q);
+                    if v.abs() <= 0.1 * tol {
+                        newton = Some(q);
+                        break;
+                    }
+                    if !(v.is_finite() && s > 0.0 && s.is_finite()) {
+                        break;
+                    }
+                    q -= v / s;
+                }
+                let q1 = match newton {
+                    Some(q) => q,
+                    // a linearisation that cannot be solved leaves the exact residual to solve
+                    None => match solve(
+                        lin,
+                        q3,
+                        start,
+                        width,
+                        &SplitParams {
+                            tolerance_pa: 0.1 * tol,
+                            ..*p
+                        },
+                    ) {
+                        Ok(root) => root.q1,
+                        Err(_) => break,
+                    },
+                };
+                let (r, t) = self.residual(q1).map_err(err)?;
+                q_a = q1;
                 r_a = r;
                 t_a = t;
             }
