@@ -101,12 +101,14 @@ impl FlowSplit<'_> {
         ))
     }
 
-    /// Solves the split. Brent's method (the default) runs on the residual with the two
-    /// accumulators linearised around the latest exact trial (their end pressures are smooth
-    /// and nearly linear over the step's tiny volume corrections); each root is checked with the
-    /// exact residual and the linearisation renewed until the exact residual meets the
-    /// tolerance (in practice after one or two). The paper's method, and Brent's should the
-    /// linearisation not converge, run on the exact residual throughout.
+    /// Solves the split. The default (`brent`) linearises the two accumulators around the
+    /// latest exact trial (their end pressures are smooth and nearly linear over the step's
+    /// tiny volume corrections) and finds that residual's root by Newton's method with the
+    /// valve slices' analytic slopes, from the linearisation's own estimate (Brent's bracketed
+    /// search should Newton not settle in six iterations); each root is checked with the exact
+    /// residual and the linearisation renewed until the exact residual meets the tolerance (in
+    /// practice after one or two). The paper's method, and Brent's should the linearisation not
+    /// converge, run on the exact residual throughout.
     pub fn solve(&self, p: &SplitParams, time_s: f64) -> Result<Solved, StepError> {
         let err = |(k, e): (usize, AdvanceError)| self.branches[k].advance_error(time_s, e);
         let q3 = self.q3;
