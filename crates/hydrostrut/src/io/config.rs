@@ -161,12 +161,14 @@ fn render_branches(out: &mut String, branches: &[toml::Value]) -> Result<(), Con
     for (kind, what, specs) in ELEMENT_KINDS {
         out.push_str(&format!("#   {kind}: {what}\n"));
         for s in *specs {
+            // a number's bound; a choice or a group says what it takes in its meaning
+            let bound = match s.bound {
+                crate::params::Bound::Any => String::new(),
+                b => format!("; {}", b.describe(s.unit)),
+            };
             out.push_str(&format!(
-                "#     {} [{}]: {}; {}\n",
-                s.key,
-                s.unit,
-                s.meaning,
-                s.bound.describe(s.unit)
+                "#     {} [{}]: {}{bound}\n",
+                s.key, s.unit, s.meaning
             ));
         }
     }
