@@ -6,8 +6,13 @@
 #
 #   bash scripts/behaviour/make_reference.sh target/release/hydrostrut crates/hydrostrut/tests/data/behaviour
 #
+# The full layout's Brent scenarios are made with the flow split converged to 1e-8 Pa
+# (`flow_split.tolerance_pa`; the default is 0.01 Pa), so that they hold the converged split and
+# not the point at which one solver stopped: any solver of the split reproduces them at that
+# tolerance, and the test bounds what the default tolerance costs against them.
+#
 # With a third argument `full`, only the full layout's Brent outputs are remade from the
-# committed inputs (a change of the Brent flow split's path that keeps its tolerance).
+# committed inputs.
 set -euo pipefail
 bin=$1
 out=$2
@@ -16,8 +21,13 @@ mkdir -p "$out"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
+converged() { # the full layout's configuration with the split converged to 1e-8 Pa
+    "$bin" config --layout full | sed 's/^tolerance_pa = .*/tolerance_pa = 1e-8/' >"$tmp/full.toml"
+    grep -q '^tolerance_pa = 1e-8$' "$tmp/full.toml"
+}
+
 if [ "$only" = full ]; then
-    "$bin" config --layout full >"$tmp/full.toml"
+    converged
     for s in full_sine full_lockup full_road; do
         "$bin" simulate --config "$tmp/full.toml" --input "$out/${s}_input.csv" --output "$out/${s}_output.csv"
     done
@@ -67,7 +77,7 @@ steps "$out/full_lockup_input.csv" 5 0.3 1.5 1.5 0 0.9
 "$bin" config --layout full | sed 's/^method = "brent"/method = "paper"/' >"$tmp/full_paper.toml"
 head -n 601 "$out/full_sine_input.csv" >"$out/full_paper_input.csv"
 
-"$bin" config --layout full >"$tmp/full.toml"
+converged
 for s in single_sine single_lockup single_road; do
     "$bin" simulate --input "$out/${s}_input.csv" --output "$out/${s}_output.csv"
 done

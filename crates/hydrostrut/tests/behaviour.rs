@@ -6,6 +6,14 @@
 //! binary of the commit whose behaviour is kept; a restructuring must reproduce them to
 //! 1e-12 relative. A deliberate change of physics regenerates them in the same commit, and its
 //! message says why.
+//!
+//! The full layout's Brent scenarios hold the flow split converged to [`CONVERGED_PA`], not
+//! the point within the default 0.01 Pa at which one solver of the split stops: run at that
+//! tolerance, the model reproduces them to 1e-9 relative (of the column's range for a column
+//! that passes through zero: the flows reverse) whichever way the split is solved. At the
+//! default tolerance, the force, the pressures and the gas states stay within 1e-9 relative
+//! of them and every other column within 1e-6 of its range (what a 0.01 Pa residual leaves in
+//! the flows), and the equilibrium error within the tolerance.
 
 mod harness;
 
@@ -16,9 +24,71 @@ use hydrostrut::strut::{output_columns, output_indices, SplitMethod};
 
 const RELATIVE: f64 = 1e-12;
 
+/// The flow split's tolerance of the full layout's Brent references, Pa.
+const CONVERGED_PA: f64 = 1e-8;
+
+/// How a scenario's columns are compared with their reference.
+#[derive(Clone, Copy)]
+enum Compare {
+    /// Every column to [`RELATIVE`] (the same computation).
+    Same,
+    /// The split converged to [`CONVERGED_PA`]: every column to 1e-9 of the larger of its
+    /// value and its range.
+    Converged,
+    /// The split at its default tolerance against the converged reference.
+    Default,
+}
+
+/// Columns that follow from the strut's pressures and gas states, not from the split's flows.
+const STATE_COLUMNS: [&str; 8] = [
+    "force_n",
+    "p_strut_pa",
+    "p_gas_1_pa",
+    "p_gas_2_pa",
+    "t_gas_1_k",
+    "t_gas_2_k",
+    "v_gas_1_m3",
+    "v_gas_2_m3",
+];
+
+/// The largest difference the comparison allows for a reference value `want` in a column
+/// `name` whose values span `range`.
+fn allowed(compare: Compare, name: &str, want: f64, range: f64) -> f64 {
+    match compare {
+        Compare::Same => RELATIVE * want.abs(),
+        Compare::Converged => 1e-9 * want.abs().max(range),
+        Compare::Default if STATE_COLUMNS.contains(&name) => 1e-9 * want.abs(),
+        Compare::Default => 1e-6 * range,
+    }
+}
+
 fn check(scenario: &str, layout: Layout, method: SplitMethod) {
+    let converged = layout == Layout::Full && method == SplitMethod::Brent;
+    if converged {
+        check_with(
+            scenario,
+            layout,
+            method,
+            Some(CONVERGED_PA),
+            Compare::Converged,
+        );
+        check_with(scenario, layout, method, None, Compare::Default);
+    } else {
+        check_with(scenario, layout, method, None, Compare::Same);
+    }
+}
+
+fn check_with(
+    scenario: &str,
+    layout: Layout,
+    method: SplitMethod,
+    tolerance_pa: Option<f64>,
+    compare: Compare,
+) {
     let mut cfg = StrutConfig::default_for(layout);
     cfg.flow_split.method = method;
+    let tol = tolerance_pa.unwrap_or(cfg.flow_split.tolerance_pa);
+    cfg.flow_split.tolerance_pa = tol;
     let strut = cfg.build(std::path::Path::new(".")).unwrap();
     let columns = output_columns(strut.accumulators());
     let names: Vec<&str> = columns.iter().map(|c| c.0).collect();
@@ -32,17 +102,41 @@ fn check(scenario: &str, layout: Layout, method: SplitMethod) {
     let rows = simulate_collect(&strut, &series).unwrap();
     assert_eq!(rows.len(), reference.len(), "{scenario}: number of rows");
     let index = output_indices(strut.accumulators());
+    let mut worst = (0.0f64, "");
     for (c, name) in names.iter().enumerate() {
         let want = reference.column(name).unwrap();
+        let (lo, hi) = want
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                (a.min(v), b.max(v))
+            });
+        let range = hi - lo;
         for (k, row) in rows.iter().enumerate() {
             let (got, want) = (row.values()[index[c]], want[k]);
+            if *name == "equilibrium_error_pa" && !matches!(compare, Compare::Same) {
+                // the solver's own residual: within its tolerance, whatever its value
+                assert!(
+                    got.abs() <= tol && want.abs() <= CONVERGED_PA.max(tol),
+                    "{scenario}: row {k}: equilibrium error {got:e} Pa (tolerance {tol:e})"
+                );
+                continue;
+            }
+            let bound = allowed(compare, name, want, range);
             assert!(
-                (got - want).abs() <= RELATIVE * want.abs(),
-                "{scenario}: row {k} (t = {} s), {name}: {got:e} against the reference {want:e}",
+                (got - want).abs() <= bound,
+                "{scenario} (split tolerance {tol:e} Pa): row {k} (t = {} s), {name}: {got:e} \
+                 against the reference {want:e}",
                 row.time_s
             );
+            if bound > 0.0 && (got - want).abs() / bound > worst.0 {
+                worst = ((got - want).abs() / bound, name);
+            }
         }
     }
+    println!(
+        "{scenario} (split tolerance {tol:e} Pa): the largest difference is {:.3} of the bound ({})",
+        worst.0, worst.1
+    );
 }
 
 #[test]

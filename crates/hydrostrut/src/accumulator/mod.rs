@@ -41,7 +41,7 @@ mod params;
 mod step;
 
 pub use params::{AccumulatorKeys, AccumulatorParams, GasMassModel};
-pub(crate) use step::{Finished, Prepared};
+pub(crate) use step::{Finished, Predictor, Prepared};
 
 use crate::error::{ConfigError, GasError};
 use crate::gas::Nitrogen;

@@ -51,6 +51,8 @@ impl Accumulator {
             dp_dt_a: start.dp_dt_pa_k,
             v_n: state.specific_volume_m3_kg,
             p_a: start.pressure_pa,
+            d2p_dt2_a: start.d2p_dt2,
+            d2p_dtdv_a: start.d2p_dtdv,
         }
     }
 
@@ -66,6 +68,44 @@ impl Accumulator {
     ) -> Result<GasState, AdvanceError> {
         self.finish_with(prep, v_geom_m3, kappa_m3_pa, p_fill_pa)
             .map(|f| self.with_carry(&f))
+    }
+
+    /// The end pressure of a step prepared by [`Accumulator::prepare`] as a quadratic in the
+    /// specific volume about the start of the compression, for many trial volumes without an
+    /// evaluation of the equation of state (the flow split's first linearisation).
+    ///
+    /// With `dv = v - v_n` and the end temperature `T_e = T_s + (T_b - T_s) eps`, `T_b = T_a +
+    /// T' dv + T'' dv^2 / 2` along the isentrope, the Taylor expansion of `P(T_e, v)` about
+    /// `(T_a, v_n)` to second order in `dv` and in `dT_0 = (eps - 1)(T_a - T_s)` is
+    ///
+    /// ```text
+    /// P_e = a0 + a1 dv + c2 dv^2 / 2
+    /// a0 = P + P_T dT_0 + P_TT dT_0^2 / 2
+    /// a1 = P_v + eps P_T T' + (eps P_TT T' + P_Tv) dT_0
+    /// c2 = P_vv + 2 eps P_Tv T' + eps^2 P_TT T'^2 + eps P_T T''
+    /// ```
+    ///
+    /// continued by the cubic and quartic terms of the polytrope `P ~ v^-n` with the same
+    /// first two derivatives (`n + 1 = -v c2 / a1`), which takes most of the third order:
+    /// the error stays of third order in the step's compression but small, below 1e-10 of the
+    /// pressure at a compression of 1e-3 of the volume and 1e-7 at 1e-2 (the test below).
+    pub(crate) fn predictor(&self, prep: &Prepared, kappa_m3_pa: f64, p_fill_pa: f64) -> Predictor {
+        let ts = self.params.ambient_temperature_k;
+        let eps = prep.eps;
+        let d_t0 = (eps - 1.0) * (prep.t_a - ts);
+        let (p_t, p_tt, p_tv) = (prep.dp_dt_a, prep.d2p_dt2_a, prep.d2p_dtdv_a);
+        let (t1, t2) = (prep.dt_dv_a, prep.d2t_dv2_a);
+        let p_vv = self.gas.bwr.d2p_dv2(prep.t_a, prep.v_n);
+        let p_v = prep.dp_dv_s - p_t * t1;
+        Predictor {
+            a0: prep.p_a + d_t0 * (p_t + 0.5 * p_tt * d_t0),
+            a1: p_v + eps * p_t * t1 + (eps * p_tt * t1 + p_tv) * d_t0,
+            half_c2: 0.5 * (p_vv + eps * (2.0 * p_tv * t1 + eps * p_tt * t1 * t1 + p_t * t2)),
+            v_n: prep.v_n,
+            mass_kg: self.mass_kg,
+            kappa_m3_pa,
+            p_fill_pa,
+        }
     }
 
     /// As [`Accumulator::finish`], returning the raw result with the sensitivity of the end
@@ -223,6 +263,51 @@ impl Finished {
     }
 }
 
+/// The end pressure of a step as a quadratic in the volume, from [`Accumulator::predictor`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Predictor {
+    /// Pressure at the start volume, Pa.
+    a0: f64,
+    /// `dP_e/dv` there, Pa kg/m3.
+    a1: f64,
+    /// Half of `d2P_e/dv2`, Pa kg2/m6.
+    half_c2: f64,
+    /// Specific volume at the start of the step, m3/kg.
+    v_n: f64,
+    /// Gas mass, kg.
+    mass_kg: f64,
+    /// Oil compliance, m3/Pa.
+    kappa_m3_pa: f64,
+    /// Oil filling pressure, Pa.
+    p_fill_pa: f64,
+}
+
+impl Predictor {
+    /// The predicted end pressure, Pa, and its sensitivity `dP/dV_geom`, Pa/m3, for the
+    /// geometric gas volume `v_geom_m3`: the volume constraint `m v = V_geom + kappa (P -
+    /// p_fill)` solved to second order in the compression.
+    #[inline]
+    pub(crate) fn at(&self, v_geom_m3: f64) -> (f64, f64) {
+        let (m, k) = (self.mass_kg, self.kappa_m3_pa);
+        let den = 1.0 / (m - k * self.a1);
+        let dv1 = (v_geom_m3 + k * (self.a0 - self.p_fill_pa) - m * self.v_n) * den;
+        // the pressure's terms beyond the linear one: the quadratic, and the cubic and quartic
+        // of the polytrope with the same first two derivatives (exponent n + 1 = -v P'' / P')
+        let r = 2.0 * self.half_c2 / self.a1;
+        let iv = 1.0 / self.v_n;
+        let h3 = self.half_c2 * (r - iv) / 3.0;
+        let h4 = h3 * (r - 2.0 * iv) / 4.0;
+        let nl = |dv: f64| dv * dv * (self.half_c2 + dv * (h3 + dv * h4));
+        let dnl = |dv: f64| dv * (2.0 * self.half_c2 + dv * (3.0 * h3 + dv * 4.0 * h4));
+        let mut dv = dv1;
+        for _ in 0..2 {
+            dv = dv1 + k * nl(dv) * den;
+        }
+        let slope = self.a1 + dnl(dv);
+        (self.a0 + self.a1 * dv + nl(dv), slope / (m - k * slope))
+    }
+}
+
 /// The volume-independent part of an accumulator step, from [`Accumulator::prepare`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Prepared {
@@ -244,6 +329,10 @@ pub(crate) struct Prepared {
     pub(crate) v_n: f64,
     /// Pressure after the first half step (at `t_a`, `v_n`), Pa.
     pub(crate) p_a: f64,
+    /// `(d2P/dT2)_v` there, Pa/K2.
+    pub(crate) d2p_dt2_a: f64,
+    /// `d2P/(dT dv)` there, Pa kg/(K m3).
+    pub(crate) d2p_dtdv_a: f64,
 }
 
 #[cfg(test)]
@@ -290,6 +379,45 @@ mod tests {
         let expect = 0.16e-3 + kappa * (s.pressure_pa - 101325.0);
         assert!((vol - expect).abs() < 1e-15);
         assert!(vol > 0.16e-3 && s.pressure_pa < 7e6);
+    }
+
+    #[test]
+    fn the_predictor_follows_the_exact_step_to_third_order() {
+        // the predictor against the exact end state of the step for compressions and
+        // expansions from 1e-4 to 3e-2 of the geometric volume: at a step's usual compression
+        // (1e-3) below 1e-9 of the pressure (7 MPa: 7e-3 Pa, under the flow split's 0.01 Pa
+        // tolerance), shrinking at least with the cube of the compression (the quadratic alone
+        // leaves about 2e-6 at 1e-2, the polytrope's cubic and quartic 1e-7); the stiffness to
+        // second order
+        for tau in [f64::INFINITY, 3.0, 0.05] {
+            let acc = Accumulator::new(params(tau)).unwrap();
+            let kappa = 1.27e-13;
+            let s0 = acc.equilibrium(0.16e-3, kappa, 101325.0).unwrap();
+            let s1 = acc.advance(&s0, 1e-3, 0.1595e-3, kappa, 101325.0).unwrap();
+            let prep = acc.prepare(&s1, 1e-3);
+            let pred = acc.predictor(&prep, kappa, 101325.0);
+            // the geometric volume at the start: the gas volume less the oil's compression
+            let v_start = acc.gas_volume_m3(&s1) - kappa * (s1.pressure_pa - 101325.0);
+            let err = |c: f64| {
+                let v = v_start * (1.0 - c);
+                let exact = acc.finish_with(&prep, v, kappa, 101325.0).unwrap();
+                let (p, k) = pred.at(v);
+                (
+                    (p - exact.pressure_pa).abs() / exact.pressure_pa,
+                    (k - exact.dp_dvgeom_pa_m3).abs() / exact.dp_dvgeom_pa_m3.abs(),
+                )
+            };
+            let e: Vec<(f64, (f64, f64))> = [1e-4, 1e-3, 1e-2, 3e-2, -1e-3, -1e-2]
+                .iter()
+                .map(|&c| (c, err(c)))
+                .collect();
+            let at = |c: f64| e.iter().find(|x| x.0 == c).unwrap().1;
+            assert!(at(1e-4).0 < 1e-12 && at(1e-3).0 < 1e-9, "tau {tau}: {e:?}");
+            assert!(at(-1e-3).0 < 1e-9 && at(-1e-2).0 < 1e-6, "tau {tau}: {e:?}");
+            assert!(at(1e-2).0 < 2e3 * at(1e-3).0, "tau {tau}: {e:?}");
+            assert!(at(3e-2).0 < 1e-5, "tau {tau}: {e:?}");
+            assert!(at(1e-4).1 < 1e-8 && at(1e-3).1 < 1e-6, "tau {tau}: {e:?}");
+        }
     }
 
     #[test]

@@ -207,6 +207,27 @@ impl BwrConstants {
         -self.a0 * iv - 0.5 * self.a * iv2 + 0.2 * self.a * self.alpha * iv2 * iv2 * iv
     }
 
+    /// `(d2P/dv2)_T`, Pa kg2/m6: `2 R T / v^3 + 6 X / v^4 + 12 Y / v^5 + 42 a alpha / v^8 +
+    /// c e (4 g^3 - 22 g^2 + 12 g + 12) / (v^5 T^2)` with `X = B0 R T - A0 - C0 / T^2`,
+    /// `Y = b R T - a`, `g = gamma / v^2`, `e = exp(-g)` (the second volume
+    /// derivative of [`BwrConstants::eval`]'s pressure, for the flow split's predictor).
+    #[inline]
+    pub fn d2p_dv2(&self, t: f64, v: f64) -> f64 {
+        let k = self;
+        let iv = 1.0 / v;
+        let iv2 = iv * iv;
+        let iv4 = iv2 * iv2;
+        let it2 = 1.0 / (t * t);
+        let g = k.gamma * iv2;
+        let e = (-g).exp();
+        let rt = k.r * t;
+        let x = k.b0 * rt - k.a0 - k.c0 * it2;
+        let y = k.b * rt - k.a;
+        let poly = ((4.0 * g - 22.0) * g + 12.0) * g + 12.0;
+        iv2 * iv * (2.0 * rt + iv * (6.0 * x + iv * (12.0 * y + k.c * e * poly * it2)))
+            + 42.0 * k.a * k.alpha * iv4 * iv4
+    }
+
     /// `(d2P/dT2)_v`, Pa/K2: `-6 C0 / (T^4 v^2) + 6 c (1 + g) e / (v^3 T^4)`.
     #[inline]
     pub fn d2p_dt2(&self, t: f64, v: f64) -> f64 {
@@ -253,6 +274,27 @@ mod tests {
         assert!(rel(k.alpha, 5.7864e-9) < 1e-4);
         assert!(rel(k.gamma, 6.75393e-6) < 1e-5);
         assert!(rel(k.r, 296.80) < 1e-4);
+    }
+
+    #[test]
+    fn second_volume_derivative_equals_finite_differences() {
+        let k = BwrConstants::nitrogen();
+        // from the dilute gas to the densest the accumulators reach, cold and hot
+        for &(t, rho) in &[
+            (233.0, 10.0),
+            (293.15, 80.0),
+            (330.0, 240.0),
+            (420.0, 400.0),
+        ] {
+            let v = 1.0 / rho;
+            let h = v * 1e-5;
+            let fd = (k.eval(t, v + h).dp_dv - k.eval(t, v - h).dp_dv) / (2.0 * h);
+            let exact = k.d2p_dv2(t, v);
+            assert!(
+                (exact - fd).abs() <= 1e-7 * fd.abs(),
+                "{t} K {rho} kg/m3: {exact} vs {fd}"
+            );
+        }
     }
 
     #[test]

@@ -11,7 +11,7 @@
 //! damping current reaches its blocking threshold passes no flow.
 
 use super::BranchParams;
-use crate::accumulator::{Accumulator, AdvanceError, Finished, GasState, Prepared};
+use crate::accumulator::{Accumulator, AdvanceError, Finished, GasState, Predictor, Prepared};
 use crate::error::{ConfigError, StepError};
 use crate::valve::{SliceKey, Valve, ValveSlice};
 
@@ -161,6 +161,21 @@ impl Branch {
     ) -> Result<Finished, AdvanceError> {
         self.acc
             .finish_with(prep, self.v0_m3 - received, self.kappa_m3_pa, p_atm)
+    }
+
+    /// The accumulator's end pressure as a quadratic in the volume received
+    /// ([`Accumulator::predictor`]), for [`Branch::predict`].
+    #[inline]
+    pub fn predictor(&self, prep: &Prepared, p_atm: f64) -> Predictor {
+        self.acc.predictor(prep, self.kappa_m3_pa, p_atm)
+    }
+
+    /// The predicted end pressure, Pa, and stiffness `dP/d(received)`, Pa/m3, having received
+    /// `received` m3 in total.
+    #[inline]
+    pub fn predict(&self, predictor: &Predictor, received: f64) -> (f64, f64) {
+        let (p, dp_dv) = predictor.at(self.v0_m3 - received);
+        (p, -dp_dv)
     }
 
     /// Equilibrium at ambient temperature with `received` m3 of oil in the accumulator.

@@ -55,10 +55,6 @@ pub(crate) struct Trial {
     pub dp: [f64; 2],
     /// Oil received by each accumulator, m3.
     pub received: [f64; 2],
-    /// `dP_i / d(received_i)`, Pa/m3.
-    stiffness: [f64; 2],
-    /// `d dp_i / dQ_i`, Pa s/m3.
-    dp_slope: [f64; 2],
 }
 
 /// A solved split: the flow into accumulator 1, the residual there and the trial that gave it.
@@ -72,22 +68,29 @@ pub(crate) struct Solved {
 }
 
 impl FlowSplit<'_> {
+    /// The oil each accumulator has received at the end of the step for a trial end flow `q1`
+    /// into accumulator 1, m3.
+    #[inline]
+    fn received_at(&self, q1: f64) -> [f64; 2] {
+        let d1 = (self.flow_prev[0] + self.w * (q1 - self.flow_prev[0])) * self.dt;
+        [
+            self.received_prev[0] + d1,
+            self.received_prev[1] + self.dv3 - d1,
+        ]
+    }
+
     /// Residual of the flow split for a trial end flow `q1` into accumulator 1.
     #[inline]
     fn residual(&self, q1: f64) -> Result<(f64, Trial), (usize, AdvanceError)> {
-        let d1 = (self.flow_prev[0] + self.w * (q1 - self.flow_prev[0])) * self.dt;
-        let received = [
-            self.received_prev[0] + d1,
-            self.received_prev[1] + self.dv3 - d1,
-        ];
+        let received = self.received_at(q1);
         let fin = |k: usize| {
             self.branches[k]
                 .finish_with(&self.prep[k], received[k], self.p_atm)
                 .map_err(|e| (k, e))
         };
         let (f1, f2) = (fin(0)?, fin(1)?);
-        let (d1, s1) = self.slices[0].pressure_drop_with_slope(q1);
-        let (d2, s2) = self.slices[1].pressure_drop_with_slope(self.q3 - q1);
+        let d1 = self.slices[0].pressure_drop(q1);
+        let d2 = self.slices[1].pressure_drop(self.q3 - q1);
         let r = (f1.pressure_pa + d1) - (f2.pressure_pa + d2);
         Ok((
             r,
@@ -95,8 +98,6 @@ impl FlowSplit<'_> {
                 fin: [f1, f2],
                 dp: [d1, d2],
                 received,
-                stiffness: [-f1.dp_dvgeom_pa_m3, -f2.dp_dvgeom_pa_m3],
-                dp_slope: [s1, s2],
             },
         ))
     }
@@ -123,88 +124,9 @@ impl FlowSplit<'_> {
         let scale = (1e-3 * q3.abs())
             .max(1e-3 * self.flow_prev[0].abs())
             .max(self.area_m2 * 1e-6);
-        let tol = p.tolerance_pa;
         if p.method == SplitMethod::Brent {
-            let (mut q_a, mut r_a, mut t_a) = {
-                let (r, t) = self.residual(guess).map_err(err)?;
-                (guess, r, t)
-            };
-            for _ in 0..6 {
-                if r_a.abs() <= tol {
-                    return Ok(Solved {
-                        q1: q_a,
-                        residual_pa: r_a,
-                        trial: t_a,
-                    });
-                }
-                let (p1, p2, k1, k2) = (
-                    t_a.fin[0].pressure_pa,
-                    t_a.fin[1].pressure_pa,
-                    t_a.stiffness[0],
-                    t_a.stiffness[1],
-                );
-                let half = self.w * self.dt;
-                let vs = &self.slices;
-                let lin = |q: f64| {
-                    let d = (q - q_a) * half;
-                    Some(
-                        (p1 + k1 * d + vs[0].pressure_drop(q))
-                            - (p2 - k2 * d + vs[1].pressure_drop(q3 - q)),
-                    )
-                };
-                // start the bracket at the Newton estimate of the linearised root
-                let slope = (k1 + k2) * half + t_a.dp_slope[0] + t_a.dp_slope[1];
-                let (start, width) = if slope > 0.0 && slope.is_finite() {
-                    let q_n = q_a - r_a / slope;
-                    (q_n, (0.05 * (q_n - q_a).abs()).max(1e-14))
-                } else {
-                    (q_a, scale)
-                };
-                // Newton on the linearisation with the slices' analytic slopes, from the
-                // estimate; should it not settle, the bracketed solve
-                let lin_slope = |q: f64| {
-                    let d = (q - q_a) * half;
-                    let (d1, s1) = vs[0].pressure_drop_with_slope(q);
-                    let (d2, s2) = vs[1].pressure_drop_with_slope(q3 - q);
-                    (
-                        (p1 + k1 * d + d1) - (p2 - k2 * d + d2),
-                        (k1 + k2) * half + s1 + s2,
-                    )
-                };
-                let mut newton = None;
-                let mut q = start;
-                for _ in 0..6 {
-                    let (v, s) = lin_slope(q);
-                    if v.abs() <= 0.1 * tol {
-                        newton = Some(q);
-                        break;
-                    }
-                    if !(v.is_finite() && s > 0.0 && s.is_finite()) {
-                        break;
-                    }
-                    q -= v / s;
-                }
-                let q1 = match newton {
-                    Some(q) => q,
-                    // a linearisation that cannot be solved leaves the exact residual to solve
-                    None => match solve(
-                        lin,
-                        q3,
-                        start,
-                        width,
-                        &SplitParams {
-                            tolerance_pa: 0.1 * tol,
-                            ..*p
-                        },
-                    ) {
-                        Ok(root) => root.q1,
-                        Err(_) => break,
-                    },
-                };
-                let (r, t) = self.residual(q1).map_err(err)?;
-                q_a = q1;
-                r_a = r;
-                t_a = t;
+            if let Some(solved) = self.solve_predicted(guess, scale, p) {
+                return Ok(solved);
             }
         }
         // the exact residual throughout
@@ -227,6 +149,85 @@ impl FlowSplit<'_> {
             residual_pa: r,
             trial: t,
         })
+    }
+}
+
+impl FlowSplit<'_> {
+    /// The default split: Newton's method on a model of the residual in which each
+    /// accumulator's end pressure is its [predictor](crate::accumulator::Predictor) (no evaluation of the equation of
+    /// state), with the valve slices' analytic slopes, from `guess`; each root is checked with
+    /// the exact residual, and while that misses the tolerance the predictors are shifted by
+    /// the errors the check measured and the root found again (in practice the first root
+    /// passes, on rough roads one in ten needs a second). Brent's bracketed search on the
+    /// model should Newton not settle in six iterations; `None` (the caller then solves the
+    /// exact residual) if the model cannot be solved or an exact trial fails.
+    fn solve_predicted(&self, guess: f64, scale: f64, p: &SplitParams) -> Option<Solved> {
+        let (b, vs, q3) = (self.branches, &self.slices, self.q3);
+        let tol = p.tolerance_pa;
+        let pred = [
+            b[0].predictor(&self.prep[0], self.p_atm),
+            b[1].predictor(&self.prep[1], self.p_atm),
+        ];
+        // d(received_1)/dQ1 = -d(received_2)/dQ1
+        let half = self.w * self.dt;
+        let predicted = |q: f64| {
+            let rc = self.received_at(q);
+            (b[0].predict(&pred[0], rc[0]), b[1].predict(&pred[1], rc[1]))
+        };
+        let mut offset = [0.0; 2];
+        let mut q = guess;
+        for _ in 0..6 {
+            let model = |q: f64| {
+                let ((p1, k1), (p2, k2)) = predicted(q);
+                let (d1, s1) = vs[0].pressure_drop_with_slope(q);
+                let (d2, s2) = vs[1].pressure_drop_with_slope(q3 - q);
+                (
+                    (p1 + offset[0] + d1) - (p2 + offset[1] + d2),
+                    (k1 + k2) * half + s1 + s2,
+                )
+            };
+            let start = q;
+            let mut newton = None;
+            for _ in 0..6 {
+                let (v, s) = model(q);
+                if v.abs() <= 0.1 * tol {
+                    newton = Some(q);
+                    break;
+                }
+                if !(v.is_finite() && s > 0.0 && s.is_finite()) {
+                    break;
+                }
+                q -= v / s;
+                if v.abs() <= 10.0 * tol {
+                    // Newton converges quadratically: from a residual this small the update
+                    // lands far inside the tolerance (the exact check below says if not)
+                    newton = Some(q);
+                    break;
+                }
+            }
+            q = match newton {
+                Some(q) => q,
+                None => {
+                    let value = |q: f64| Some(model(q).0);
+                    let inner = SplitParams {
+                        tolerance_pa: 0.1 * tol,
+                        ..*p
+                    };
+                    solve(value, q3, start, scale, &inner).ok()?.q1
+                }
+            };
+            let (r, t) = self.residual(q).ok()?;
+            if r.abs() <= tol {
+                return Some(Solved {
+                    q1: q,
+                    residual_pa: r,
+                    trial: t,
+                });
+            }
+            let ((p1, _), (p2, _)) = predicted(q);
+            offset = [t.fin[0].pressure_pa - p1, t.fin[1].pressure_pa - p2];
+        }
+        None
     }
 }
 
