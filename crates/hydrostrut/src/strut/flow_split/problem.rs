@@ -198,9 +198,12 @@ impl FlowSplit<'_> {
                     break;
                 }
                 q -= v / s;
-                if v.abs() <= 10.0 * tol {
-                    // Newton converges quadratically: from a residual this small the update
-                    // lands far inside the tolerance (the exact check below says if not)
+                if v.abs() <= 1e3 * tol {
+                    // Newton converges quadratically: from a residual this small (10 Pa at the
+                    // default tolerance, against drops of kPa to MPa) the update lands inside
+                    // the tolerance, and the exact check below says if not (taking the update
+                    // from 0.1 Pa, 10 Pa or 100 Pa: 7 365, 7 077 and 7 114 instructions per
+                    // full-strut step)
                     newton = Some(q);
                     break;
                 }
