@@ -35,7 +35,9 @@ enum Compare {
     /// The split converged to [`CONVERGED_PA`]: every column to 1e-9 of the larger of its
     /// value and its range.
     Converged,
-    /// The split at its default tolerance against the converged reference.
+    /// The split at its default tolerance against the converged reference (and the paper's
+    /// split against its own): the force, pressures and gas states to 1e-9 relative, every
+    /// other column to 1e-6 of its range.
     Default,
 }
 
@@ -63,18 +65,18 @@ fn allowed(compare: Compare, name: &str, want: f64, range: f64) -> f64 {
 }
 
 fn check(scenario: &str, layout: Layout, method: SplitMethod) {
-    let converged = layout == Layout::Full && method == SplitMethod::Brent;
-    if converged {
-        check_with(
-            scenario,
-            layout,
-            method,
-            Some(CONVERGED_PA),
-            Compare::Converged,
-        );
-        check_with(scenario, layout, method, None, Compare::Default);
-    } else {
-        check_with(scenario, layout, method, None, Compare::Same);
+    match (layout, method) {
+        (Layout::Full, SplitMethod::Brent) => {
+            let converged = Some(CONVERGED_PA);
+            check_with(scenario, layout, method, converged, Compare::Converged);
+            check_with(scenario, layout, method, None, Compare::Default);
+        }
+        // the paper's minimisation stops anywhere within its tolerance: a change of rounding
+        // in a residual moves that point as a change of solver does
+        (Layout::Full, SplitMethod::Paper) => {
+            check_with(scenario, layout, method, None, Compare::Default)
+        }
+        _ => check_with(scenario, layout, method, None, Compare::Same),
     }
 }
 

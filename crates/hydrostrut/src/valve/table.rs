@@ -23,9 +23,15 @@ pub struct TableRow {
 pub struct HermiteTable {
     v0: f64,
     hv: f64,
+    /// `1 / hv`, and the last velocity node's index as a float.
+    inv_hv: f64,
+    v_last: f64,
     nv: usize,
     i0: f64,
     hi: f64,
+    /// `1 / hi`, and the last current node's index as a float.
+    inv_hi: f64,
+    i_last: f64,
     ni: usize,
     /// `[y, dy/dv, dy/di, d2y/dvdi]` per node, index `ii * nv + iv`.
     nodes: Vec<[f64; 4]>,
@@ -58,9 +64,13 @@ impl HermiteTable {
         Self {
             v0: v_lo,
             hv,
+            inv_hv: 1.0 / hv,
+            v_last: (nv - 1) as f64,
             nv,
             i0: i_lo,
             hi,
+            inv_hi: 1.0 / hi,
+            i_last: (ni - 1) as f64,
             ni,
             nodes,
         }
@@ -76,7 +86,7 @@ impl HermiteTable {
     /// same current ([`HermiteTable::eval_row`]).
     #[inline]
     pub fn row(&self, i: f64) -> TableRow {
-        let si = ((i - self.i0) / self.hi).clamp(0.0, (self.ni - 1) as f64);
+        let si = ((i - self.i0) * self.inv_hi).clamp(0.0, self.i_last);
         let b = (si as usize).min(self.ni - 2);
         let t = si - b as f64;
         let Basis { h: ht, d: dt, .. } = basis(t);
@@ -86,31 +96,30 @@ impl HermiteTable {
         }
     }
 
-    /// As [`HermiteTable::eval`] at the current of `row`.
+    /// As [`HermiteTable::eval`] at the current of `row`: the four corners of the cell
+    /// combined over the current into the values `y0, y1` and the scaled slopes `m0, m1` at the
+    /// cell's velocity ends, then the cubic Hermite interpolant in `s`, in the factored form of
+    /// [`basis`] (`h1 = s^2 (3 - 2 s)`, `d0 = s (1 - s)^2`, `d1 = -s^2 (1 - s)`).
     #[inline]
     pub fn eval_row(&self, row: &TableRow, v: f64) -> (f64, f64) {
-        let sv = ((v - self.v0) / self.hv).clamp(0.0, (self.nv - 1) as f64);
+        let sv = ((v - self.v0) * self.inv_hv).clamp(0.0, self.v_last);
         let a = (sv as usize).min(self.nv - 2);
         let s = sv - a as f64;
-        let Basis {
-            h: hs,
-            d: ds,
-            hp: hps,
-            dp: dps,
-        } = basis(s);
-        let mut c = [[0.0f64; 2]; 2]; // [corner p][value, v-derivative], combined over the current
-        for (q, w) in row.w.iter().enumerate() {
-            let base = (row.b + q) * self.nv + a;
-            for p in 0..2 {
-                let n = &self.nodes[base + p];
-                c[p][0] += w.0 * n[0] + w.1 * n[2];
-                c[p][1] += w.0 * n[1] + w.1 * n[3];
-            }
-        }
+        let k = row.b * self.nv + a;
+        let (r0, r1) = (
+            &self.nodes[k..k + 2],
+            &self.nodes[k + self.nv..k + self.nv + 2],
+        );
+        let [(w0, u0), (w1, u1)] = row.w;
         let hv = self.hv;
-        let y = hs[0] * c[0][0] + hs[1] * c[1][0] + hv * (ds[0] * c[0][1] + ds[1] * c[1][1]);
-        let yv = hps[0] * c[0][0] + hps[1] * c[1][0] + hv * (dps[0] * c[0][1] + dps[1] * c[1][1]);
-        (y, yv / hv)
+        let y0 = w0 * r0[0][0] + u0 * r0[0][2] + w1 * r1[0][0] + u1 * r1[0][2];
+        let y1 = w0 * r0[1][0] + u0 * r0[1][2] + w1 * r1[1][0] + u1 * r1[1][2];
+        let m0 = hv * (w0 * r0[0][1] + u0 * r0[0][3] + w1 * r1[0][1] + u1 * r1[0][3]);
+        let m1 = hv * (w0 * r0[1][1] + u0 * r0[1][3] + w1 * r1[1][1] + u1 * r1[1][3]);
+        let (t, dy) = (1.0 - s, y1 - y0);
+        let y = y0 + s * s * (3.0 - 2.0 * s) * dy + s * t * (t * m0 - s * m1);
+        let yv = 6.0 * s * t * dy + t * (1.0 - 3.0 * s) * m0 + s * (3.0 * s - 2.0) * m1;
+        (y, yv * self.inv_hv)
     }
 
     /// Number of nodes `(velocity, current)`.
