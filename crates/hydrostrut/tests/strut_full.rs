@@ -167,6 +167,81 @@ fn a_blocked_valve_passes_no_flow() {
     check_conservation(&out);
 }
 
+#[test]
+fn a_sealed_accumulator_rests_at_ambient_and_cools_at_constant_volume_when_warm() {
+    // the full layout's accumulator 2 (normally closed, blocked at 0 A), 293.15 K ambient,
+    // thermal time constant 3 s
+    let strut = full(SplitMethod::Brent);
+    let (dt, tau, ts): (f64, f64, f64) = (1e-3, 3.0, 293.15);
+    // sealed from the start, at ambient: its state does not change while valve 1 works
+    let series = signal::sine(0.03, 1.0, 2.0, dt, 0.3, Some(0.0)).unwrap();
+    let out = simulate_collect(&strut, &series).unwrap();
+    let first = &out[0];
+    assert_eq!(first.t_gas_2_k, ts);
+    for o in &out {
+        assert_eq!(
+            (o.p_gas_2_pa, o.t_gas_2_k, o.v_gas_2_m3, o.heat_loss_2_w),
+            (first.p_gas_2_pa, ts, first.v_gas_2_m3, 0.0),
+            "t = {} s",
+            o.time_s
+        );
+    }
+    // compressed with valve 2 open (damping current 0.3 A on both), then sealed with the
+    // piston still: the gas cools at its (geometric) volume, T - T_s decaying as exp(-t / tau)
+    // but for the oil's compliance (as the pressure falls the oil expands into the gas: a
+    // compression of 1e-4 of the volume, which warms it), and by the first law its internal
+    // energy falls by the heat it loses less the work the oil does on it
+    let input = |x: f64, v: f64, i2: f64| StrutInput {
+        displacement_m: x,
+        velocity_m_s: v,
+        current_1_a: 0.3,
+        current_2_a: i2,
+    };
+    let (mut state, _) = strut.start(0.0, &input(0.0, 0.0, nc(0.3))).unwrap();
+    let speed = -0.2;
+    for k in 1..=200 {
+        let x = speed * k as f64 * dt;
+        strut
+            .step(&mut state, dt, &input(x, speed, nc(0.3)))
+            .unwrap();
+    }
+    let x_end = speed * 0.2;
+    let mut rows = Vec::new();
+    for _ in 0..3000 {
+        rows.push(strut.step(&mut state, dt, &input(x_end, 0.0, 0.0)).unwrap());
+    }
+    let (a, b) = (&rows[100], &rows[2100]);
+    assert!(
+        a.t_gas_2_k - ts > 1.0,
+        "accumulator 2 warmed by {} K",
+        a.t_gas_2_k - ts
+    );
+    let decay = (b.t_gas_2_k - ts) / (a.t_gas_2_k - ts);
+    let expect = (-2.0 / tau).exp();
+    assert!(
+        (decay - expect).abs() <= 2e-3 * expect && decay > expect,
+        "decay {decay} against exp(-t/tau) {expect}"
+    );
+    let squeeze = (a.v_gas_2_m3 - b.v_gas_2_m3) / a.v_gas_2_m3;
+    assert!(
+        squeeze > 0.0 && squeeze < 1e-3,
+        "gas volume moved by {squeeze}"
+    );
+    let (mut heat, mut work) = (0.0, 0.0);
+    for w in rows[100..=2100].windows(2) {
+        heat += 0.5 * (w[0].heat_loss_2_w + w[1].heat_loss_2_w) * dt;
+        work -= 0.5 * (w[0].p_gas_2_pa + w[1].p_gas_2_pa) * (w[1].v_gas_2_m3 - w[0].v_gas_2_m3);
+    }
+    let du = b.gas_internal_energy_2_j - a.gas_internal_energy_2_j;
+    assert!(
+        (du - (work - heat)).abs() <= 1e-4 * heat,
+        "dU {du} J against work {work} J less heat {heat} J"
+    );
+    assert!(b.p_gas_2_pa < a.p_gas_2_pa && b.heat_loss_2_w > 0.0);
+    // the valve's current response has blocked it well before the first row compared
+    assert!(rows[100..].iter().all(|o| o.q_2_m3_s == 0.0));
+}
+
 /// The state at the end of a triangle (two cycles of 30 mm at 0.25 m/s, 0.6 A on valve 1 and a
 /// damping current of 0.3 A on valve 2; reversals between samples for the coarse steps) at step
 /// `dt`: gas pressure and temperature of accumulator 1, the force.

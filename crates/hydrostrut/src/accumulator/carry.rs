@@ -37,6 +37,10 @@ impl Accumulator {
     #[inline]
     pub(crate) fn carried_point(&self, c: &Carry, t_a: f64) -> GasPoint {
         let g = &c.point;
+        if t_a == g.temperature_k {
+            // a state at the ambient temperature (an accumulator at rest): nothing to move
+            return *g;
+        }
         let (t0, t1) = (g.temperature_k, t_a);
         let d = t1 - t0;
         let (it0, it1) = (1.0 / t0, 1.0 / t1);
@@ -99,6 +103,24 @@ impl Accumulator {
         GasState {
             carry: Some(carry),
             ..fin.state()
+        }
+    }
+
+    /// The state at the point `g` of the equation of state, carrying `g` itself (a state
+    /// evaluated anew, such as an equilibrium: its next step and its energy then read `g`
+    /// instead of evaluating the equation of state again).
+    pub(crate) fn state_at_point(&self, g: GasPoint) -> GasState {
+        let dcv_dt = g.dcv0_dt - 3.0 * (g.cv_j_kg_k - g.cv0_j_kg_k) / g.temperature_k;
+        GasState {
+            temperature_k: g.temperature_k,
+            specific_volume_m3_kg: g.specific_volume_m3_kg,
+            pressure_pa: g.pressure_pa,
+            carry: Some(Carry {
+                point: g,
+                dcv_dt,
+                curvature: self.gas.isentrope_curvature(&g),
+                for_temperature_k: g.temperature_k,
+            }),
         }
     }
 

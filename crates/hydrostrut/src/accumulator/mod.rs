@@ -228,12 +228,7 @@ impl Accumulator {
                         gas_volume_m3: m * v,
                     });
                 }
-                return Ok(GasState {
-                    temperature_k: t,
-                    specific_volume_m3_kg: v,
-                    pressure_pa: self.gas.pressure(t, v),
-                    carry: None,
-                });
+                return Ok(self.state_at_point(self.gas.point(t, v)));
             }
         }
         Err(AdvanceError::NoConvergence {

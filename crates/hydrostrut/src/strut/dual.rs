@@ -348,7 +348,9 @@ impl StrutModel for DualStrut {
                 let (j, o) = if a { (0, 1) } else { (1, 0) };
                 let received = prev[j].oil_received_m3 + dv3;
                 let gas_j = finish(j, received)?;
-                next.branches[o].gas = finish(o, prev[o].oil_received_m3)?;
+                next.branches[o].gas = b[o]
+                    .hold(&prev[o], &prep[o], p_atm)
+                    .map_err(|e| b[o].advance_error(time_s, e))?;
                 next.branches[o].flow_m3_s = 0.0;
                 let slice = b[j].slice(&mut next.branches[j], id[j]);
                 let dp_whole = slice.pressure_drop(q3);
@@ -385,7 +387,9 @@ impl StrutModel for DualStrut {
                 // every valve blocked: the oil between piston and valves is compressed (or
                 // separates)
                 for k in 0..2 {
-                    next.branches[k].gas = finish(k, prev[k].oil_received_m3)?;
+                    next.branches[k].gas = b[k]
+                        .hold(&prev[k], &prep[k], p_atm)
+                        .map_err(|e| b[k].advance_error(time_s, e))?;
                     next.branches[k].flow_m3_s = 0.0;
                 }
                 next.cylinder.lock(
