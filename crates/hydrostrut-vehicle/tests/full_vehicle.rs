@@ -170,6 +170,56 @@ fn the_linear_modes_are_the_eigenvalues_of_the_hand_assembled_equations() {
     }
 }
 
+#[test]
+fn axles_alike_share_their_hop_and_tramp_modes_and_are_named_by_how_they_move() {
+    use hydrostrut_vehicle::full::modes::{
+        COORDINATES, HOP_ANTI_PHASE, HOP_IN_PHASE, TRAMP_ANTI_PHASE, TRAMP_IN_PHASE,
+    };
+    // both axles alike (the front's mass, inertia and spacing, no anti-roll bar, the same
+    // rates at every corner): the axles share each hop and tramp mode, and the in-phase hop
+    // takes the body's heave, the anti-phase hop its pitch
+    let mut d = data();
+    d.axles[1] = d.axles[0];
+    let same = [K[0]; 4];
+    let damp = [C[0]; 4];
+    let got = modes(&d, same, damp);
+    let find = |name: &str| {
+        got.iter()
+            .find(|m| m.name == name)
+            .unwrap_or_else(|| panic!("no mode {name} in {got:?}"))
+    };
+    for name in [
+        HOP_IN_PHASE,
+        HOP_ANTI_PHASE,
+        TRAMP_IN_PHASE,
+        TRAMP_ANTI_PHASE,
+    ] {
+        let m = find(name);
+        let (hop, tramp) = (
+            m.energy_share[3] + m.energy_share[5],
+            m.energy_share[4] + m.energy_share[6],
+        );
+        let (f, r) = if name.contains("hop") { (3, 5) } else { (4, 6) };
+        assert!(hop.max(tramp) > 0.9, "{m:?}");
+        assert!(
+            (m.energy_share[f] - m.energy_share[r]).abs() < 1e-6,
+            "alike axles share equally: {m:?}"
+        );
+    }
+    let (inp, anti) = (find(HOP_IN_PHASE), find(HOP_ANTI_PHASE));
+    assert!(inp.energy_share[0] > inp.energy_share[1], "{inp:?}");
+    assert!(anti.energy_share[1] > anti.energy_share[0], "{anti:?}");
+    assert!(find(TRAMP_IN_PHASE).energy_share[2] > find(TRAMP_ANTI_PHASE).energy_share[2]);
+    // the test's own vehicle (a lighter rear axle with an anti-roll bar, stiffer rear rates)
+    // keeps an axle's name for each: its energy is mostly in that axle
+    let got = modes(&data(), K, C);
+    for (k, name) in COORDINATES.iter().enumerate().skip(3) {
+        let m = got.iter().find(|m| m.name == *name).unwrap();
+        let other = if k % 2 == 1 { 8 - k } else { 10 - k };
+        assert!(m.energy_share[k] > m.energy_share[other], "{name}: {m:?}");
+    }
+}
+
 /// The free response of the stepped linear vehicle released from the static state displaced
 /// by `q0`: the coordinate `i` against time.
 fn free_response(d: &FullData, q0: [f64; 7], i: usize, seconds: f64, dt: f64) -> Vec<f64> {

@@ -117,12 +117,12 @@ fn describe_modes(modes: &[Mode], rates: &[(f64, f64); 4]) -> Vec<String> {
             .join(", ")
     )];
     out.push(format!(
-        "{:<18} {:>10} {:>9}",
+        "{:<22} {:>10} {:>9}",
         "mode", "frequency", "damping"
     ));
     for m in modes {
         out.push(format!(
-            "{:<18} {:>7.3} Hz {:>9.3}",
+            "{:<22} {:>7.3} Hz {:>9.3}",
             m.name, m.frequency_hz, m.damping_ratio
         ));
     }

@@ -16,7 +16,10 @@
 //! first-order system give each mode's natural frequency `|lambda| / 2 pi` and damping ratio
 //! `-Re(lambda) / |lambda|`; its shape (by inverse iteration) names it by the coordinate that
 //! carries most of its kinetic energy: body heave, pitch, roll; axle hop (heave) and tramp
-//! (roll).
+//! (roll). Two axles alike (the same load on the same struts and tyres) share their hop modes,
+//! and their tramp modes, equally: such a pair is named by how the axles move, together
+//! ([`HOP_IN_PHASE`], with the body's heave; [`TRAMP_IN_PHASE`], with its roll) or against
+//! each other (with its pitch), not by an axle, which rounding would choose.
 
 use super::kinematics::{FullData, DOF};
 use nalgebra::{Complex, DMatrix, DVector};
@@ -33,11 +36,25 @@ pub const COORDINATES: [&str; DOF] = [
     "rear axle tramp",
 ];
 
+/// A pair of hop modes shared by both axles: the axles hop together.
+pub const HOP_IN_PHASE: &str = "axle hop, in phase";
+/// ... and against each other.
+pub const HOP_ANTI_PHASE: &str = "axle hop, anti-phase";
+/// A pair of tramp modes shared by both axles: the axles tramp together.
+pub const TRAMP_IN_PHASE: &str = "axle tramp, in phase";
+/// ... and against each other.
+pub const TRAMP_ANTI_PHASE: &str = "axle tramp, anti-phase";
+
+/// The smallest ratio of the lesser to the greater axle's energy share at which a mode counts
+/// as shared by both axles.
+const SHARED: f64 = 0.5;
+
 /// One mode of the linearised vehicle.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Mode {
     /// The coordinate carrying most of the mode's kinetic energy (see [`COORDINATES`]; each
-    /// coordinate names one mode).
+    /// coordinate names one mode), or for a pair of axle modes both axles share, how the axles
+    /// move ([`HOP_IN_PHASE`], [`HOP_ANTI_PHASE`], [`TRAMP_IN_PHASE`], [`TRAMP_ANTI_PHASE`]).
     pub name: &'static str,
     /// Undamped natural frequency `|lambda| / 2 pi`, Hz.
     pub frequency_hz: f64,
@@ -107,7 +124,8 @@ pub fn modes(data: &FullData, k: [f64; 4], c: [f64; 4]) -> Vec<Mode> {
         }
     }
     let ac = a.map(|x| Complex::new(x, 0.0));
-    let mut out: Vec<Mode> = a
+    // each mode, and whether its front and rear axle move together in hop and in tramp
+    let (mut out, together): (Vec<Mode>, Vec<[bool; 2]>) = a
         .complex_eigenvalues()
         .iter()
         .filter(|l| l.im >= 0.0)
@@ -115,15 +133,18 @@ pub fn modes(data: &FullData, k: [f64; 4], c: [f64; 4]) -> Vec<Mode> {
             let shape = shape(&ac, l);
             let ke: Vec<f64> = (0..DOF).map(|i| m[i] * shape[DOF + i].norm_sqr()).collect();
             let total: f64 = ke.iter().sum();
-            Mode {
+            let with = |i: usize, j: usize| (shape[DOF + i] * shape[DOF + j].conj()).re > 0.0;
+            let mode = Mode {
                 name: "",
                 frequency_hz: l.norm() / (2.0 * std::f64::consts::PI),
                 damping_ratio: -l.re / l.norm(),
                 energy_share: std::array::from_fn(|i| ke[i] / total),
-            }
+            };
+            (mode, [with(3, 5), with(4, 6)])
         })
-        .collect();
+        .unzip();
     name_modes(&mut out);
+    name_shared_axle_pairs(&mut out, &together);
     out.sort_by(|x, y| x.frequency_hz.total_cmp(&y.frequency_hz));
     out
 }
@@ -154,6 +175,36 @@ fn name_modes(modes: &mut [Mode]) {
             .max_by(|&x, &y| m.energy_share[x].total_cmp(&m.energy_share[y]))
             .unwrap_or(0);
         m.name = COORDINATES[i];
+    }
+}
+
+/// Renames a pair of axle modes (hop: coordinates 3 and 5; tramp: 4 and 6) that both axles
+/// share ([`SHARED`]) by how the axles move in each, given by `together` (hop, tramp) per mode,
+/// when one mode of the pair has them together and the other against each other.
+fn name_shared_axle_pairs(modes: &mut [Mode], together: &[[bool; 2]]) {
+    let pairs = [
+        (3, 5, 0, HOP_IN_PHASE, HOP_ANTI_PHASE),
+        (4, 6, 1, TRAMP_IN_PHASE, TRAMP_ANTI_PHASE),
+    ];
+    for (front, rear, which, in_phase, anti_phase) in pairs {
+        let find = |name: &str| modes.iter().position(|m| m.name == name);
+        let (Some(a), Some(b)) = (find(COORDINATES[front]), find(COORDINATES[rear])) else {
+            continue;
+        };
+        let shared = |m: &Mode| {
+            let (f, r) = (m.energy_share[front], m.energy_share[rear]);
+            f.min(r) >= SHARED * f.max(r)
+        };
+        if !(shared(&modes[a]) && shared(&modes[b])) || together[a][which] == together[b][which] {
+            continue;
+        }
+        for k in [a, b] {
+            modes[k].name = if together[k][which] {
+                in_phase
+            } else {
+                anti_phase
+            };
+        }
     }
 }
 
