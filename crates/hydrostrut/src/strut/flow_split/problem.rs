@@ -102,14 +102,10 @@ impl FlowSplit<'_> {
         ))
     }
 
-    /// Solves the split. The default (`brent`) linearises the two accumulators around the
-    /// latest exact trial (their end pressures are smooth and nearly linear over the step's
-    /// tiny volume corrections) and finds that residual's root by Newton's method with the
-    /// valve slices' analytic slopes, from the linearisation's own estimate (Brent's bracketed
-    /// search should Newton not settle in six iterations); each root is checked with the exact
-    /// residual and the linearisation renewed until the exact residual meets the tolerance (in
-    /// practice after one or two). The paper's method, and Brent's should the linearisation not
-    /// converge, run on the exact residual throughout.
+    /// Solves the split. The default (`brent`) is [`FlowSplit::solve_predicted`]: Newton's
+    /// method on the residual with the accumulators' predicted end pressures, each root checked
+    /// on the exact residual. The paper's method, and Brent's should that model not be solved,
+    /// run on the exact residual throughout.
     pub fn solve(&self, p: &SplitParams, time_s: f64) -> Result<Solved, StepError> {
         let err = |(k, e): (usize, AdvanceError)| self.branches[k].advance_error(time_s, e);
         let q3 = self.q3;
@@ -150,17 +146,17 @@ impl FlowSplit<'_> {
             trial: t,
         })
     }
-}
 
-impl FlowSplit<'_> {
     /// The default split: Newton's method on a model of the residual in which each
-    /// accumulator's end pressure is its [predictor](crate::accumulator::Predictor) (no evaluation of the equation of
-    /// state), with the valve slices' analytic slopes, from `guess`; each root is checked with
-    /// the exact residual, and while that misses the tolerance the predictors are shifted by
-    /// the errors the check measured and the root found again (in practice the first root
-    /// passes, on rough roads one in ten needs a second). Brent's bracketed search on the
-    /// model should Newton not settle in six iterations; `None` (the caller then solves the
-    /// exact residual) if the model cannot be solved or an exact trial fails.
+    /// accumulator's end pressure is its [predictor](crate::accumulator::Predictor) (no
+    /// evaluation of the equation of state), with the valve slices' analytic slopes, from
+    /// `guess`. Each root is checked with the exact residual; while that misses the tolerance
+    /// the predictors are shifted by the errors the check measured and the root found again
+    /// (the bench strut's first root always passes; the quarter car on its class C road, with
+    /// compressions up to 1 % of the gas volume a step, needs a second in 6 % of its steps).
+    /// Brent's bracketed search on the model should Newton not settle in six iterations;
+    /// `None` (the caller then solves the exact residual) if the model cannot be solved or an
+    /// exact trial fails.
     fn solve_predicted(&self, guess: f64, scale: f64, p: &SplitParams) -> Option<Solved> {
         let (b, vs, q3) = (self.branches, &self.slices, self.q3);
         let tol = p.tolerance_pa;
