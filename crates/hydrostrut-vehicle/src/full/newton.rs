@@ -5,7 +5,8 @@ use nalgebra::{Matrix4, Vector4};
 /// Damped Newton on `R(v) = 0` from `v0`: a step below 1e-10 (1 + |v|) m/s in every corner
 /// ends it at the point last evaluated (with what `g` gave there besides `R` and its Jacobian,
 /// the forces at that point, so that nothing is evaluated twice); a larger one is taken whole
-/// while it lowers `|R|`, else halved (at most 40 times). `None` after 100 iterations.
+/// while it lowers `|R|`, else halved (at most 40 times). `None` after 100 iterations, or at
+/// once where `R`, its Jacobian or the step is not finite (the caller reports the step).
 pub(crate) fn solve_newton<A>(
     mut g: impl FnMut(&Vector4<f64>) -> (Vector4<f64>, Matrix4<f64>, A),
     v0: Vector4<f64>,
@@ -17,6 +18,10 @@ pub(crate) fn solve_newton<A>(
             return Some((v, at));
         }
         let step = jac.lu().solve(&res)?;
+        if !step.iter().all(|x| x.is_finite()) {
+            // a force or slope that is not a number: no step to take
+            return None;
+        }
         if (0..4).all(|k| step[k].abs() <= 1e-10 * (1.0 + v[k].abs())) {
             return Some((v, at));
         }
@@ -30,6 +35,9 @@ pub(crate) fn solve_newton<A>(
             next = v - t * step;
             (r1, j1, a1) = g(&next);
             halvings += 1;
+        }
+        if !r1.iter().all(|x| x.is_finite()) {
+            return None;
         }
         v = next;
         (res, jac, at) = (r1, j1, a1);

@@ -269,12 +269,7 @@ impl Element {
                 let y2 = act[*slot] * act[*slot];
                 (k * q * q.abs() / y2, 2.0 * k * q.abs() / y2)
             }
-            Element::Pack { q: qs, dp } => {
-                let n = qs.len();
-                let j = qs.partition_point(|&x| x <= q).clamp(1, n - 1);
-                let s = (dp[j] - dp[j - 1]) / (qs[j] - qs[j - 1]);
-                (dp[j - 1] + s * (q - qs[j - 1]), s)
-            }
+            Element::Pack { q: qs, dp } => piecewise_linear(qs, dp, q),
             Element::Relief {
                 crack_in,
                 crack_out,
@@ -327,7 +322,12 @@ impl Element {
                         let (_, s) = self.flow(r.x, act);
                         (r.x, 1.0 / floor_slope(s))
                     }
-                    Err(crate::solve::MonotoneError::MaxEvaluations(r)) => (r.x, f64::NAN),
+                    Err(crate::solve::MonotoneError::MaxEvaluations(r)) => {
+                        // the flows cannot match q more closely in floating point (a flow
+                        // far below its elements' resolution): the drop found, its slope
+                        let (_, s) = self.flow(r.x, act);
+                        (r.x, 1.0 / floor_slope(s))
+                    }
                     Err(_) => (f64::NAN, f64::NAN),
                 }
             }
@@ -365,12 +365,7 @@ impl Element {
                 let y = act[*slot];
                 orifice_flow(k / (y * y), 0.0, dp)
             }
-            Element::Pack { q, dp: d } => {
-                let n = q.len();
-                let j = d.partition_point(|&x| x <= dp).clamp(1, n - 1);
-                let s = (q[j] - q[j - 1]) / (d[j] - d[j - 1]);
-                (q[j - 1] + s * (dp - d[j - 1]), s)
-            }
+            Element::Pack { q, dp: d } => piecewise_linear(d, q, dp),
             Element::Relief {
                 crack_in,
                 crack_out,
@@ -413,6 +408,23 @@ impl Element {
             }
         }
     }
+}
+
+/// The piecewise-linear `y(x)` through the nodes `(xs, ys)` (`xs` increasing), extended by its
+/// end segments, with its slope; taken from the segment's nearer node, so that it is exact at
+/// every node and keeps its relative precision near a node at zero (a pack's `(0, 0)`: a flow of
+/// 1e-20 m3/s gives a drop of 1e-20 times the slope, not the rounding of the segment's far end).
+#[inline]
+fn piecewise_linear(xs: &[f64], ys: &[f64], x: f64) -> (f64, f64) {
+    let n = xs.len();
+    let j = xs.partition_point(|&t| t <= x).clamp(1, n - 1);
+    let s = (ys[j] - ys[j - 1]) / (xs[j] - xs[j - 1]);
+    let k = if (x - xs[j - 1]).abs() <= (xs[j] - x).abs() {
+        j - 1
+    } else {
+        j
+    };
+    (ys[k] + s * (x - xs[k]), s)
 }
 
 /// The orifice's flow at drop `dp`: the root of `k Q |Q| + r Q = dp`, with its slope.

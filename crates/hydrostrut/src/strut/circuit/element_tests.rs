@@ -122,3 +122,91 @@ fn blocking_follows_series_and_parallel() {
     assert!(s.blocked(&closed) && !s.blocked(&open));
     assert!(!p.blocked(&closed) && !p.blocked(&open));
 }
+
+/// A flow far below the elements' resolution (a strut at rest: 1e-20 m3/s after a step's
+/// rounding) keeps its relative precision through a pack and its inverse. The 4S4's stiff
+/// branch with its bypass shut (handling mode: the seal in series with the pack alone) is
+/// linear there, `dp = (p_s / Q_s + dp_1 / Q_1) Q`. A pack read from its segment's far node gave
+/// a third of that drop at 3.4e-20 m3/s, and the parallel inverse a slope that was not a number,
+/// which stopped the full vehicle's first step (the successor study's 4S4 in handling mode).
+#[test]
+fn a_tiny_flow_keeps_its_precision_through_a_pack() {
+    let map = crate::io::embedded_valve_map();
+    let cyl = crate::strut::CylinderParams::default();
+    let section = crate::strut::circuit::params::CircuitSection::default();
+    let branches = crate::strut::circuit::preset::four_s_four_branches(
+        &cyl,
+        [crate::accumulator::AccumulatorParams::default(); 2],
+        &section,
+    );
+    let area = std::f64::consts::PI * cyl.piston_diameter_m.powi(2) / 4.0;
+    let stiff = &branches[0].path;
+    let Restriction::Series(parts) = stiff else {
+        panic!("the stiff branch is a series: {stiff:?}")
+    };
+    let (
+        Restriction::Seal {
+            breakaway_pa,
+            smoothing_m3_s,
+        },
+        Restriction::Parallel(bypassed),
+    ) = (&parts[0], &parts[1])
+    else {
+        panic!("a seal, then the bypassed pack: {parts:?}")
+    };
+    let Restriction::Pack { flow_m3_s, drop_pa } = &bypassed[0] else {
+        panic!("the pack first: {bypassed:?}")
+    };
+    let k = flow_m3_s.iter().position(|&q| q > 0.0).unwrap();
+    let slope = breakaway_pa / smoothing_m3_s + drop_pa[k] / flow_m3_s[k];
+    let mut a = Vec::new();
+    let e = build(
+        stiff,
+        "stiff",
+        870.0,
+        area,
+        std::slice::from_ref(&map),
+        &mut a,
+    )
+    .unwrap();
+    // every actuator at 0: the bypass's solenoid shut
+    let shut = [0.0; MAX_ACTUATORS];
+    for &q in &[
+        3.3679347742174577e-20,
+        -3.3679347742174577e-20,
+        1e-25,
+        -7e-18,
+        2e-15,
+    ] {
+        let (dp, s) = e.drop(q, &shut);
+        assert!(
+            (dp - slope * q).abs() <= 1e-9 * (slope * q).abs(),
+            "drop at {q:e}: {dp:e}, linear {:e}",
+            slope * q
+        );
+        assert!(
+            (s - slope).abs() <= 1e-9 * slope,
+            "slope at {q:e}: {s:e}, {slope:e}"
+        );
+        // the series' inverse stops at a drop residual of 1e-6 Pa
+        let (back, _) = e.flow(dp, &shut);
+        assert!(
+            (back - q).abs() <= 1e-9 * q.abs() + 1e-6 / slope,
+            "flow back at {q:e}: {back:e}"
+        );
+        // the bypass alone (the pack's inverse through the parallel): a finite slope
+        let (dpp, sp) = Element::Parallel(match &e {
+            Element::Series(v) => match &v[1] {
+                Element::Parallel(p) => p.clone(),
+                other => panic!("{other:?}"),
+            },
+            other => panic!("{other:?}"),
+        })
+        .drop(q, &shut);
+        let pack = drop_pa[k] / flow_m3_s[k];
+        assert!(
+            (dpp - pack * q).abs() <= 1e-9 * (pack * q).abs() && (sp - pack).abs() <= 1e-9 * pack,
+            "bypass at {q:e}: {dpp:e} {sp:e}"
+        );
+    }
+}
