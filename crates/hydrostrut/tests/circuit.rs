@@ -507,3 +507,53 @@ fn the_flow_split_agrees_with_a_brute_force_solve_on_random_circuits() {
         worst.0, worst.1
     );
 }
+
+#[test]
+fn the_4s4s_shut_soft_accumulator_stays_at_rest_bit_for_bit() {
+    // handling mode: the bypasses shut (1.5 A) and the soft branch's shut-off closed (1.5 A);
+    // the piston works the stiff branch, and the soft accumulator at the ambient temperature
+    // is the exact step's fixed point, held as it is
+    let c = CircuitStrut::new(
+        &preset::four_s_four(&embedded_friction()),
+        &embedded_valve_map(),
+    )
+    .unwrap();
+    let dt = 1e-3;
+    let input = |t: f64| {
+        let w = 2.0 * std::f64::consts::PI * 1.5;
+        StrutInput {
+            displacement_m: -0.02 * (w * t).sin(),
+            velocity_m_s: -0.02 * w * (w * t).cos(),
+            current_1_a: 1.5,
+            current_2_a: 1.5,
+        }
+    };
+    let (mut state, first) = c.start(0.0, &input(0.0)).unwrap();
+    let mut worked = 0.0f64;
+    for k in 1..=1000 {
+        let o = c.step(&mut state, dt, &input(k as f64 * dt)).unwrap();
+        worked = worked.max((o.p_gas_1_pa - first.p_gas_1_pa).abs());
+        assert_eq!(
+            (
+                o.q_2_m3_s,
+                o.p_gas_2_pa,
+                o.t_gas_2_k,
+                o.v_gas_2_m3,
+                o.heat_loss_2_w
+            ),
+            (
+                0.0,
+                first.p_gas_2_pa,
+                first.t_gas_2_k,
+                first.v_gas_2_m3,
+                0.0
+            ),
+            "t = {} s",
+            o.time_s
+        );
+    }
+    assert!(
+        worked > 1e5,
+        "the stiff accumulator's pressure moved by {worked} Pa"
+    );
+}

@@ -223,3 +223,42 @@ fn finite_inputs_never_give_non_finite_outputs_they_give_a_step_error() {
         );
     }
 }
+
+#[test]
+fn a_locked_valve_leaves_its_accumulator_at_rest_bit_for_bit() {
+    // 1.5 A from the start: the damping current is above the blocking threshold (1.35 A), the
+    // piston compresses the locked column, and the accumulator at the ambient temperature
+    // neither takes oil nor exchanges heat: its state is the exact step's fixed point
+    let strut = strut_with(|_| {});
+    let series = signal::sine(0.002, 2.0, 0.5, 1e-3, 1.5, None).unwrap();
+    let out = simulate_collect(&strut, &series).unwrap();
+    let first = &out[0];
+    let moved = out
+        .iter()
+        .map(|o| (o.p_strut_pa - first.p_strut_pa).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        moved > 1e5,
+        "the locked column's pressure moved by {moved} Pa"
+    );
+    for o in &out {
+        assert_eq!(
+            (
+                o.q_1_m3_s,
+                o.p_gas_1_pa,
+                o.t_gas_1_k,
+                o.v_gas_1_m3,
+                o.heat_loss_1_w
+            ),
+            (
+                0.0,
+                first.p_gas_1_pa,
+                first.t_gas_1_k,
+                first.v_gas_1_m3,
+                0.0
+            ),
+            "t = {} s",
+            o.time_s
+        );
+    }
+}

@@ -33,6 +33,27 @@ impl Carry {
 }
 
 impl Accumulator {
+    /// The end state of a step in which the accumulator neither takes nor gives oil (`prev`
+    /// its state at the start, `prep` the prepared step, the gas volume and the oil's
+    /// compliance as for [`Accumulator::finish`]): it exchanges heat at constant volume. At
+    /// the ambient temperature it is in equilibrium, and the exact step leaves its state as it
+    /// is (the Newton solve of `finish` would return it to 1e-14 at the cost of an evaluation
+    /// of the equation of state): a sealed accumulator at rest costs nothing.
+    #[inline]
+    pub(crate) fn hold(
+        &self,
+        prev: &GasState,
+        prep: &super::Prepared,
+        v_geom_m3: f64,
+        kappa_m3_pa: f64,
+        p_fill_pa: f64,
+    ) -> Result<GasState, crate::accumulator::AdvanceError> {
+        if prev.temperature_k == self.params.ambient_temperature_k {
+            return Ok(*prev);
+        }
+        self.finish(prep, v_geom_m3, kappa_m3_pa, p_fill_pa)
+    }
+
     /// The carried point moved to `t_a` (K) at constant volume.
     #[inline]
     pub(crate) fn carried_point(&self, c: &Carry, t_a: f64) -> GasPoint {

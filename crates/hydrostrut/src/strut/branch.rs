@@ -152,11 +152,8 @@ impl Branch {
     }
 
     /// The end state of the accumulator of a branch whose valve passes no oil this step
-    /// (`prev` the branch's state at the start of the step, `prep` its prepared step): the
-    /// accumulator keeps its oil and exchanges heat at constant volume. At the ambient
-    /// temperature it is in equilibrium, and the exact step leaves its state as it is (the
-    /// Newton solve of [`Branch::finish`] would return it to 1e-14 at the cost of an
-    /// evaluation of the equation of state): a sealed accumulator at rest costs nothing.
+    /// (`prev` the branch's state at the start of the step, `prep` its prepared step):
+    /// [`Accumulator::hold`] at the oil it holds.
     #[inline]
     pub fn hold(
         &self,
@@ -164,10 +161,13 @@ impl Branch {
         prep: &Prepared,
         p_atm: f64,
     ) -> Result<GasState, AdvanceError> {
-        if prev.gas.temperature_k == self.acc.params().ambient_temperature_k {
-            return Ok(prev.gas);
-        }
-        self.finish(prep, prev.oil_received_m3, p_atm)
+        self.acc.hold(
+            &prev.gas,
+            prep,
+            self.v0_m3 - prev.oil_received_m3,
+            self.kappa_m3_pa,
+            p_atm,
+        )
     }
 
     /// As [`Branch::finish`], with the sensitivity of the end pressure (for the flow split).

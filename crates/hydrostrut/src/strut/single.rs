@@ -189,7 +189,7 @@ impl StrutModel for SingleStrut {
             // the valve blocks: the oil between piston and valve is compressed (or separates)
             let received = state.branch.oil_received_m3;
             let gas = b
-                .finish(&prep, received, c.p_atm)
+                .hold(&state.branch, &prep, c.p_atm)
                 .map_err(|e| b.advance_error(time_s, e))?;
             let (p_strut, held, cavity) = cavity::locked_column(
                 s.p_strut_pa,

@@ -13,7 +13,7 @@
 //! rises with its flow), solved by a safeguarded Newton root from last step's flow.
 
 use super::element::Element;
-use crate::accumulator::{Accumulator, AdvanceError, Finished, Prepared};
+use crate::accumulator::{Accumulator, AdvanceError, Finished, GasState, Prepared};
 use crate::error::StepError;
 use crate::solve::{increasing_root, MonotoneError, MonotoneOptions};
 
@@ -79,6 +79,25 @@ impl BuiltBranch {
     ) -> Result<Finished, AdvanceError> {
         self.acc
             .finish_with(prep, self.v0_m3 - received, self.kappa_m3_pa, p_atm)
+    }
+
+    /// The end state of the accumulator of a blocked branch (`prev` its state at the start
+    /// of the step, `prep` its prepared step): [`crate::accumulator::Accumulator::hold`] at
+    /// the oil it holds.
+    #[inline]
+    pub fn hold(
+        &self,
+        prev: &super::CircuitBranchState,
+        prep: &Prepared,
+        p_atm: f64,
+    ) -> Result<GasState, AdvanceError> {
+        self.acc.hold(
+            &prev.gas,
+            prep,
+            self.v0_m3 - prev.oil_received_m3,
+            self.kappa_m3_pa,
+            p_atm,
+        )
     }
 
     /// The branch at strut pressure `p` (Pa): the end flow that balances it.

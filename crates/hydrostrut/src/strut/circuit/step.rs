@@ -146,10 +146,9 @@ impl StrutModel for CircuitStrut {
         // the blocked branches keep their oil; their gas exchanges heat
         for k in (0..n).filter(|&k| !open[k]) {
             let b = &self.branches[k];
-            let fin = b
-                .finish(prep[k].as_ref().unwrap(), prev[k].oil_received_m3, p_atm)
+            next.branches[k].gas = b
+                .hold(&prev[k], prep[k].as_ref().unwrap(), p_atm)
                 .map_err(|e| b.advance_error(time_s, e))?;
-            next.branches[k].gas = b.acc.with_carry(&fin);
             next.branches[k].flow_m3_s = 0.0;
             next.branches[k].drop_pa = 0.0;
         }
