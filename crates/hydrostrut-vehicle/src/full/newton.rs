@@ -13,34 +13,39 @@ pub(crate) fn solve_newton<A>(
 ) -> Option<(Vector4<f64>, A)> {
     let mut v = v0;
     let (mut res, mut jac, mut at) = g(&v);
+    let mut norm = res.norm();
+    if !norm.is_finite() {
+        return None;
+    }
     for _ in 0..100 {
-        if res.amax() == 0.0 {
+        if norm == 0.0 {
             return Some((v, at));
         }
         let step = jac.lu().solve(&res)?;
-        if !step.iter().all(|x| x.is_finite()) {
-            // a force or slope that is not a number: no step to take
+        if !step.norm_squared().is_finite() {
+            // a slope that is not a number: no step to take
             return None;
         }
         if (0..4).all(|k| step[k].abs() <= 1e-10 * (1.0 + v[k].abs())) {
             return Some((v, at));
         }
-        let norm = res.norm();
         let mut t = 1.0;
         let mut next = v - step;
         let (mut r1, mut j1, mut a1) = g(&next);
+        let mut n1 = r1.norm();
         let mut halvings = 0;
-        while r1.norm().partial_cmp(&norm) != Some(std::cmp::Ordering::Less) && halvings < 40 {
+        while !(n1 < norm) && halvings < 40 {
             t *= 0.5;
             next = v - t * step;
             (r1, j1, a1) = g(&next);
+            n1 = r1.norm();
             halvings += 1;
         }
-        if !r1.iter().all(|x| x.is_finite()) {
+        if !n1.is_finite() {
             return None;
         }
         v = next;
-        (res, jac, at) = (r1, j1, a1);
+        (res, jac, at, norm) = (r1, j1, a1, n1);
     }
     None
 }

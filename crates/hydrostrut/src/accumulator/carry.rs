@@ -58,7 +58,10 @@ impl Accumulator {
     #[inline]
     pub(crate) fn carried_point(&self, c: &Carry, t_a: f64) -> GasPoint {
         let g = &c.point;
-
+        if t_a == g.temperature_k {
+            // a state at the ambient temperature (an accumulator at rest): nothing to move
+            return *g;
+        }
         let (t0, t1) = (g.temperature_k, t_a);
         let d = t1 - t0;
         let (it0, it1) = (1.0 / t0, 1.0 / t1);

@@ -70,9 +70,10 @@ impl Accumulator {
             .map(|f| self.with_carry(&f))
     }
 
-    /// The end pressure of a step prepared by [`Accumulator::prepare`] as a quadratic in the
+    /// The end pressure of a step prepared by [`Accumulator::prepare`] as a polynomial in the
     /// specific volume about the start of the compression, for many trial volumes without an
-    /// evaluation of the equation of state (the flow split's first linearisation).
+    /// evaluation of the equation of state: the model on which the flow split finds its root
+    /// ([`crate::strut::flow_split`]), each root then checked on the exact step.
     ///
     /// With `dv = v - v_n` and the end temperature `T_e = T_s + (T_b - T_s) eps`, `T_b = T_a +
     /// T' dv + T'' dv^2 / 2` along the isentrope, the Taylor expansion of `P(T_e, v)` about
@@ -285,7 +286,9 @@ pub(crate) struct Predictor {
 impl Predictor {
     /// The predicted end pressure, Pa, and its sensitivity `dP/dV_geom`, Pa/m3, for the
     /// geometric gas volume `v_geom_m3`: the volume constraint `m v = V_geom + kappa (P -
-    /// p_fill)` solved to second order in the compression.
+    /// p_fill)` solved for `dv` by two fixed-point corrections of its linear solution (each
+    /// gains the factor `kappa dP/dV_geom`, the oil's compliance beside the gas's, on the
+    /// nonlinear terms).
     #[inline]
     pub(crate) fn at(&self, v_geom_m3: f64) -> (f64, f64) {
         let (m, k) = (self.mass_kg, self.kappa_m3_pa);
