@@ -70,6 +70,16 @@ mod tests {
         }
         assert!(!xml.contains("name=\"p_gas_4_pa\""));
         assert!(xml.contains("(circuit layout)"));
+        // the two-valve flow split's parameters do not reach a circuit's split
+        assert!(
+            !xml.contains("name=\"flow_split."),
+            "a circuit offers flow_split.*"
+        );
+        let full = crate::model_description::model_description(
+            &StrutConfig::full_layout(),
+            &hydrostrut::io::render_config(&StrutConfig::full_layout()).unwrap(),
+        );
+        assert!(full.contains("name=\"flow_split.tolerance_pa\""));
         let outputs = xml.matches("causality=\"output\"").count();
         assert_eq!(xml.matches("<Unknown ").count(), 2 * outputs);
     }

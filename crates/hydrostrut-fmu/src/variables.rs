@@ -123,8 +123,10 @@ pub fn variables(cfg: &StrutConfig) -> Vec<Variable> {
     }
     for (k, p) in parameters().enumerate() {
         let spec = p.spec;
-        if p.section == hydrostrut::config::FLOW_SPLIT && !dual {
-            continue; // the flow split of two paths: the single layout has one
+        if p.section == hydrostrut::config::FLOW_SPLIT && (!dual || cfg.layout.is_circuit()) {
+            // the two-valve flow split: the single layout has one path, and a circuit
+            // divides its flow by its own solve, which these parameters do not reach
+            continue;
         }
         if let Some(value) = cfg.get_f64(p.section, spec.key) {
             let name = hydrostrut::params::qualified(p.section, spec.key);
