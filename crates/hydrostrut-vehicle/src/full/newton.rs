@@ -34,7 +34,7 @@ pub(crate) fn solve_newton<A>(
         let (mut r1, mut j1, mut a1) = g(&next);
         let mut n1 = r1.norm();
         let mut halvings = 0;
-        while !(n1 < norm) && halvings < 40 {
+        while n1.partial_cmp(&norm) != Some(std::cmp::Ordering::Less) && halvings < 40 {
             t *= 0.5;
             next = v - t * step;
             (r1, j1, a1) = g(&next);
