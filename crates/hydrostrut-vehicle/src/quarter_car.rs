@@ -120,7 +120,11 @@ pub struct CarOutput {
 /// least 1 (`g(v) = v - r (u_s(v) - u_u(v))` when the friction curve rises), so the root lies
 /// within `|g(v0)|` of `v0`; a slope below 1 anywhere (a friction table that falls) makes it
 /// check and widen that bracket first. Stops when the Newton step is below 1e-10 (1 + |v|) m/s
-/// (a force error under 3e-5 N on the steepest friction).
+/// (a force error under 3e-5 N on the steepest friction), or when the error after it,
+/// estimated from the quadratic convergence of the last two Newton steps `d_k ~ C d_k-1^2`
+/// (`|d_k|^3 / d_k-1^2`), is below 1e-12 (1 + |v|) m/s with the step itself below
+/// 1e-7 (1 + |v|) m/s: one evaluation fewer in most steps, whose second Newton step is 1e-10 to
+/// 1e-8 m/s after a first of 1e-4 to 1e-3 m/s.
 #[inline]
 fn solve_monotone(mut g: impl FnMut(f64) -> (f64, f64), v0: f64) -> f64 {
     let (mut gv, mut dg) = g(v0);
@@ -134,6 +138,8 @@ fn solve_monotone(mut g: impl FnMut(f64) -> (f64, f64), v0: f64) -> f64 {
     };
     let mut checked = dg >= 1.0;
     let mut v = v0;
+    // the last Newton step, m/s (0: none, or a bisection since)
+    let mut last_newton = 0.0f64;
     for _ in 0..80 {
         if !checked && dg < 1.0 {
             // widen until the bracket holds a sign change
@@ -158,14 +164,21 @@ fn solve_monotone(mut g: impl FnMut(f64) -> (f64, f64), v0: f64) -> f64 {
             lo = lo.max(v);
         }
         let newton = v - gv / dg;
-        let next = if dg > 0.0 && newton > lo && newton < hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-        if (next - v).abs() <= 1e-10 * (1.0 + v.abs()) || hi - lo <= 1e-15 {
+        let is_newton = dg > 0.0 && newton > lo && newton < hi;
+        let next = if is_newton { newton } else { 0.5 * (lo + hi) };
+        let step = (next - v).abs();
+        let scale = 1.0 + v.abs();
+        if step <= 1e-10 * scale || hi - lo <= 1e-15 {
             return next;
         }
+        if is_newton
+            && last_newton > 0.0
+            && step <= 1e-7 * scale
+            && step * step * step <= 1e-12 * scale * last_newton * last_newton
+        {
+            return next;
+        }
+        last_newton = if is_newton { step } else { 0.0 };
         v = next;
         (gv, dg) = g(v);
         if gv == 0.0 {
@@ -322,11 +335,11 @@ impl<S: Suspension> QuarterCar<S> {
         };
         let v0 = r * ((ws + h * s.body_m_s2) - (wu + h * s.wheel_m_s2));
         let v = solve_monotone(residual, v0);
-        // the root lies within the last Newton step (1e-10 m/s) of the last evaluation
+        // the root lies within the last Newton step (at most 1e-7 m/s) of the last evaluation
         let (v_last, f_last, df_last) = last.get();
         let f_velocity = if v_last == v {
             f_last
-        } else if (v - v_last).abs() <= 1e-8 * (1.0 + v.abs()) {
+        } else if (v - v_last).abs() <= 1e-7 * (1.0 + v.abs()) {
             f_last + df_last * (v - v_last)
         } else {
             implicit.eval(v).0
@@ -366,5 +379,73 @@ impl<S: Suspension> QuarterCar<S> {
             current_cmd_a: current_a,
             mechanical_j: self.mechanical(s),
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::solve_monotone;
+
+    /// A valve-like residual `g(v) = v - r + c (v - r) |v - r| + k (v - r)` (slope at least 1,
+    /// curving as a quadratic law does), its root `r`, the evaluations counted.
+    fn quadratic_law(r: f64, c: f64, k: f64) -> impl FnMut(f64) -> (f64, f64) {
+        move |v: f64| {
+            let d = v - r;
+            (d + c * d * d.abs() + k * d, 1.0 + 2.0 * c * d.abs() + k)
+        }
+    }
+
+    #[test]
+    fn the_velocity_root_stops_on_its_quadratic_convergence_to_1e_12() {
+        // starts 1e-4 to 1e-3 m/s off, as a step's extrapolated velocity is. A mild curvature
+        // (c / (1 + k) = 0.01 s/m: the first Newton step leaves 1e-5 of itself, as the quarter
+        // car's do) stops after two evaluations, where a step below 1e-10 took three; a strong
+        // one (c = 1e3 s/m) goes on until the estimate allows, at the same accuracy
+        for &(r, off, c, most) in &[
+            (-0.31, 7e-4, 0.06, 2),
+            (0.05, -2e-4, 0.06, 2),
+            (1.2, 1e-3, 0.06, 2),
+            (-0.31, 7e-4, 1e3, 5),
+            (-0.004, 1e-4, 1e4, 5),
+        ] {
+            let mut n = 0;
+            let mut law = quadratic_law(r, c, 5.0);
+            let v = solve_monotone(
+                |v| {
+                    n += 1;
+                    law(v)
+                },
+                r + off,
+            );
+            assert!(
+                (v - r).abs() <= 1e-12 * (1.0 + r.abs()),
+                "root {r}, c {c}: {v} ({:e} off) after {n} evaluations",
+                v - r
+            );
+            assert!(n <= most, "root {r}, c {c}: {n} evaluations");
+        }
+    }
+
+    #[test]
+    fn a_kink_at_the_root_is_found_to_the_step_tolerance() {
+        // the force's slope jumps by 1000 at the root (a column separating at the cavitation
+        // pressure, a tyre lifting off): Newton from either side
+        for &off in &[3e-4, -3e-4, 1e-9, -1e-9] {
+            let r = 0.123;
+            let g = |v: f64| {
+                let d = v - r;
+                if d > 0.0 {
+                    (1e3 * d + 50.0 * d * d, 1e3 + 100.0 * d)
+                } else {
+                    (d - 20.0 * d * d, 1.0 - 40.0 * d)
+                }
+            };
+            let v = solve_monotone(g, r + off);
+            assert!(
+                (v - r).abs() <= 1e-10 * (1.0 + r),
+                "from {off:e}: {v} ({:e})",
+                v - r
+            );
+        }
     }
 }
