@@ -210,3 +210,58 @@ fn a_tiny_flow_keeps_its_precision_through_a_pack() {
         );
     }
 }
+
+/// Every preset branch at rest (flows of 1e-25 to 1e-15 m3/s, each actuator shut and open):
+/// a finite, positive slope, and a drop proportional to the flow by it (each law is linear
+/// there: a pack, a seal, an orifice's laminar part), to the 1e-20 m3/s to which a parallel's
+/// inverse matches its flows.
+#[test]
+fn every_preset_branch_is_linear_and_finite_at_rest() {
+    let map = crate::io::embedded_valve_map();
+    let cyl = crate::strut::CylinderParams::default();
+    let area = std::f64::consts::PI * cyl.piston_diameter_m.powi(2) / 4.0;
+    let acc = crate::accumulator::AccumulatorParams::default();
+    let mut branches = crate::strut::circuit::preset::four_s_four_branches(
+        &cyl,
+        [acc; 2],
+        &crate::strut::circuit::params::CircuitSection::default(),
+    );
+    branches.push(crate::strut::circuit::preset::passive_branch(
+        &cyl,
+        acc,
+        &crate::strut::circuit::preset::passive_section(),
+    ));
+    for b in &branches {
+        let mut a = Vec::new();
+        let e = build(
+            &b.path,
+            &b.name,
+            870.0,
+            area,
+            std::slice::from_ref(&map),
+            &mut a,
+        )
+        .unwrap();
+        for y in [0.0, 1.0] {
+            let act = [y; MAX_ACTUATORS];
+            if e.blocked(&act) {
+                continue;
+            }
+            for &q in &[1e-25, -3.4e-20, 7e-18, -2e-15] {
+                let (dp, s) = e.drop(q, &act);
+                assert!(
+                    dp.is_finite() && s.is_finite() && s > 0.0,
+                    "{} at {y}: {q:e} -> {dp:e}, slope {s:e}",
+                    b.name
+                );
+                // a parallel's inverse matches its flows to 1e-20 m3/s
+                assert!(
+                    (dp - s * q).abs() <= 1e-6 * (s * q).abs() + s * 1e-20,
+                    "{} at {y}: {q:e} -> {dp:e}, linear {:e}",
+                    b.name,
+                    s * q
+                );
+            }
+        }
+    }
+}
