@@ -38,9 +38,11 @@
 
 mod carry;
 mod params;
+mod spring;
 mod step;
 
 pub use params::{AccumulatorKeys, AccumulatorParams, GasMassModel};
+pub(crate) use spring::GasSpring;
 pub(crate) use step::{Finished, Predictor, Prepared};
 
 use crate::error::{ConfigError, GasError};

@@ -11,7 +11,7 @@
 //! damping current reaches its blocking threshold passes no flow.
 
 use super::BranchParams;
-use crate::accumulator::{Accumulator, AdvanceError, Finished, GasState, Predictor, Prepared};
+use crate::accumulator::{Accumulator, AdvanceError, GasSpring, GasState, Prepared};
 use crate::error::{ConfigError, StepError};
 use crate::valve::{SliceKey, Valve, ValveSlice};
 
@@ -20,14 +20,10 @@ use crate::valve::{SliceKey, Valve, ValveSlice};
 pub(crate) struct Branch {
     /// Branch number in messages (1 or 2).
     pub number: usize,
-    /// The accumulator.
-    pub acc: Accumulator,
+    /// The accumulator behind its oil.
+    pub spring: GasSpring,
     /// The valve.
     pub valve: Valve,
-    /// Oil compliance lumped with this accumulator, m3/Pa.
-    pub kappa_m3_pa: f64,
-    /// Charge volume `V_0`, m3.
-    pub v0_m3: f64,
 }
 
 /// State of a branch: the gas, the valve's effective current, the flow, the oil received.
@@ -94,10 +90,8 @@ impl Branch {
         let valve = Valve::new(p.map.clone(), p.valve.clone(), area_m2, valve_section)?;
         Ok(Self {
             number,
-            v0_m3: acc.params().charge_volume_m3,
-            acc,
+            spring: GasSpring::new(acc, kappa_m3_pa),
             valve,
-            kappa_m3_pa,
         })
     }
 
@@ -105,7 +99,7 @@ impl Branch {
     #[inline]
     pub fn refresh(&self, s: &mut BranchState, dt: f64) {
         if s.cache.dt_s != dt {
-            s.cache.heat_decay = self.acc.half_step_decay(dt);
+            s.cache.heat_decay = self.spring.acc.half_step_decay(dt);
             s.cache.response = self.valve.response().factors(dt);
             s.cache.dt_s = dt;
         }
@@ -130,77 +124,13 @@ impl Branch {
     /// The volume-independent part of the accumulator's step (needs [`Branch::refresh`]).
     #[inline]
     pub fn prepare(&self, s: &BranchState) -> Prepared {
-        self.acc.prepare_with(&s.gas, s.cache.heat_decay)
+        self.spring.acc.prepare_with(&s.gas, s.cache.heat_decay)
     }
 
     /// The valve at damping current `i_d`, through the state's cache.
     #[inline]
     pub fn slice<'a>(&'a self, s: &mut BranchState, i_d: f64) -> ValveSlice<'a> {
         self.valve.at_cached(i_d, &mut s.cache.slice)
-    }
-
-    /// The end state of the accumulator having received `received` m3 of oil in total.
-    #[inline]
-    pub fn finish(
-        &self,
-        prep: &Prepared,
-        received: f64,
-        p_atm: f64,
-    ) -> Result<GasState, AdvanceError> {
-        self.acc
-            .finish(prep, self.v0_m3 - received, self.kappa_m3_pa, p_atm)
-    }
-
-    /// The end state of the accumulator of a branch whose valve passes no oil this step
-    /// (`prev` the branch's state at the start of the step, `prep` its prepared step):
-    /// [`Accumulator::hold`] at the oil it holds.
-    #[inline]
-    pub fn hold(
-        &self,
-        prev: &BranchState,
-        prep: &Prepared,
-        p_atm: f64,
-    ) -> Result<GasState, AdvanceError> {
-        self.acc.hold(
-            &prev.gas,
-            prep,
-            self.v0_m3 - prev.oil_received_m3,
-            self.kappa_m3_pa,
-            p_atm,
-        )
-    }
-
-    /// As [`Branch::finish`], with the sensitivity of the end pressure (for the flow split).
-    #[inline]
-    pub fn finish_with(
-        &self,
-        prep: &Prepared,
-        received: f64,
-        p_atm: f64,
-    ) -> Result<Finished, AdvanceError> {
-        self.acc
-            .finish_with(prep, self.v0_m3 - received, self.kappa_m3_pa, p_atm)
-    }
-
-    /// The accumulator's end pressure as a quadratic in the volume received
-    /// ([`Accumulator::predictor`]), for [`Branch::predict`].
-    #[inline]
-    pub fn predictor(&self, prep: &Prepared, p_atm: f64) -> Predictor {
-        self.acc.predictor(prep, self.kappa_m3_pa, p_atm)
-    }
-
-    /// The predicted end pressure, Pa, and stiffness `dP/d(received)`, Pa/m3, having received
-    /// `received` m3 in total.
-    #[inline]
-    pub fn predict(&self, predictor: &Predictor, received: f64) -> (f64, f64) {
-        let (p, dp_dv) = predictor.at(self.v0_m3 - received);
-        (p, -dp_dv)
-    }
-
-    /// Equilibrium at ambient temperature with `received` m3 of oil in the accumulator.
-    pub fn equilibrium(&self, received: f64, p_atm: f64) -> Result<GasState, AdvanceError> {
-        self.acc
-            .equilibrium(self.v0_m3 - received, self.kappa_m3_pa, p_atm)
     }
 
     /// The step error of a failed accumulator step.
@@ -210,7 +140,7 @@ impl Branch {
         } else {
             "accumulator 2 state"
         };
-        step_error(time_s, self.number, "", self.v0_m3, what, e)
+        step_error(time_s, self.number, "", self.spring.v0_m3, what, e)
     }
 
     /// The branch's columns of a step's outputs (branch 1 or 2).
@@ -224,11 +154,11 @@ impl Branch {
         o: &mut super::StepOutput,
     ) {
         let gas = &s.gas;
-        let v_gas = self.acc.gas_volume_m3(gas);
+        let v_gas = self.spring.acc.gas_volume_m3(gas);
         let i_eff = self.valve.physical_current(s.damping_current_a);
-        let (internal, heat) = self.acc.energy(gas);
+        let (internal, heat) = self.spring.acc.energy(gas);
         let dp_oil = gas.pressure_pa - p_atm;
-        o.oil_energy_j += 0.5 * self.kappa_m3_pa * dp_oil * dp_oil;
+        o.oil_energy_j += 0.5 * self.spring.kappa_m3_pa * dp_oil * dp_oil;
         if self.number == 1 {
             o.p_gas_1_pa = gas.pressure_pa;
             o.t_gas_1_k = gas.temperature_k;

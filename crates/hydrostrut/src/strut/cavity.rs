@@ -85,7 +85,7 @@ pub(crate) fn cavitating_branch(
     let q0 = prev.flow_m3_s;
     let mut failed: Option<AdvanceError> = None;
     let mut flow_of = |r: f64| -> Option<(GasState, f64)> {
-        match b.finish(prep, r, p_atm) {
+        match b.spring.finish(prep, r, p_atm) {
             Ok(g) => Some((g, flow_at_drop(slice, p_cav_pa - g.pressure_pa, area_m2))),
             Err(e) => {
                 failed = Some(e);

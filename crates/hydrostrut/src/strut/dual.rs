@@ -83,16 +83,16 @@ impl DualStrut {
         let (b, p_atm) = (&self.branches, self.cylinder.p_atm);
         let f = |r1: f64| -> f64 {
             match (
-                b[0].equilibrium(r1, p_atm),
-                b[1].equilibrium(displaced - r1, p_atm),
+                b[0].spring.equilibrium(r1, p_atm),
+                b[1].spring.equilibrium(displaced - r1, p_atm),
             ) {
                 (Ok(a), Ok(b)) => a.pressure_pa - b.pressure_pa,
                 (Err(_), _) => 1e30,
                 (_, Err(_)) => -1e30,
             }
         };
-        let lo = displaced - 0.999 * b[1].v0_m3;
-        let hi = 0.999 * b[0].v0_m3;
+        let lo = displaced - 0.999 * b[1].spring.v0_m3;
+        let hi = 0.999 * b[0].spring.v0_m3;
         brent(f, lo.min(hi), hi.max(lo), BrentOptions::default())
             .map(|r| r.x)
             .map_err(|_| StepError::Bottoming {
@@ -130,7 +130,8 @@ impl StrutModel for DualStrut {
             [false, false] => ([0.0, 0.0], displaced),
         };
         let equilibrium = |k: usize| {
-            b[k].equilibrium(received[k], c.p_atm)
+            b[k].spring
+                .equilibrium(received[k], c.p_atm)
                 .map_err(|e| b[k].advance_error(time_s, e))
         };
         let gas = [equilibrium(0)?, equilibrium(1)?];
@@ -253,7 +254,8 @@ impl StrutModel for DualStrut {
             next.branches[k].damping_current_a = id[k];
         }
         let finish = |k: usize, received: f64| {
-            b[k].finish(&prep[k], received, c.p_atm)
+            b[k].spring
+                .finish(&prep[k], received, c.p_atm)
                 .map_err(|e| b[k].advance_error(time_s, e))
         };
         let mut dp = [0.0; 2];
@@ -330,7 +332,7 @@ impl StrutModel for DualStrut {
                         let flows = [solved.q1, q3 - solved.q1];
                         for k in 0..2 {
                             let n = &mut next.branches[k];
-                            n.gas = b[k].acc.with_carry(&t.fin[k]);
+                            n.gas = b[k].spring.acc.with_carry(&t.fin[k]);
                             n.oil_received_m3 = t.received[k];
                             n.flow_m3_s = flows[k];
                         }
@@ -349,7 +351,8 @@ impl StrutModel for DualStrut {
                 let received = prev[j].oil_received_m3 + dv3;
                 let gas_j = finish(j, received)?;
                 next.branches[o].gas = b[o]
-                    .hold(&prev[o], &prep[o], p_atm)
+                    .spring
+                    .hold(&prev[o].gas, prev[o].oil_received_m3, &prep[o], p_atm)
                     .map_err(|e| b[o].advance_error(time_s, e))?;
                 next.branches[o].flow_m3_s = 0.0;
                 let slice = b[j].slice(&mut next.branches[j], id[j]);
@@ -388,7 +391,8 @@ impl StrutModel for DualStrut {
                 // separates)
                 for k in 0..2 {
                     next.branches[k].gas = b[k]
-                        .hold(&prev[k], &prep[k], p_atm)
+                        .spring
+                        .hold(&prev[k].gas, prev[k].oil_received_m3, &prep[k], p_atm)
                         .map_err(|e| b[k].advance_error(time_s, e))?;
                     next.branches[k].flow_m3_s = 0.0;
                 }

@@ -289,7 +289,7 @@ impl Strut {
     pub fn accumulator(&self, k: usize) -> &Accumulator {
         match self {
             Strut::Circuit(c) => c.accumulator(k),
-            _ => &self.branch(k).acc,
+            _ => &self.branch(k).spring.acc,
         }
     }
 

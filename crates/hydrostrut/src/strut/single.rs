@@ -92,6 +92,7 @@ impl StrutModel for SingleStrut {
             (0.0, displaced)
         };
         let gas = b
+            .spring
             .equilibrium(received, c.p_atm)
             .map_err(|e| b.advance_error(time_s, e))?;
         let q3 = -c.area_m2 * input.velocity_m_s;
@@ -152,6 +153,7 @@ impl StrutModel for SingleStrut {
             // (the cavity closed first, any oil compressed in the strut released)
             let received = state.branch.oil_received_m3 + (moved + s.oil_stored_m3 - s.cavity_m3);
             let gas = b
+                .spring
                 .finish(&prep, received, c.p_atm)
                 .map_err(|e| b.advance_error(time_s, e))?;
             let slice = b.slice(&mut state.branch, id);
@@ -189,7 +191,8 @@ impl StrutModel for SingleStrut {
             // the valve blocks: the oil between piston and valve is compressed (or separates)
             let received = state.branch.oil_received_m3;
             let gas = b
-                .hold(&state.branch, &prep, c.p_atm)
+                .spring
+                .hold(&state.branch.gas, received, &prep, c.p_atm)
                 .map_err(|e| b.advance_error(time_s, e))?;
             let (p_strut, held, cavity) = cavity::locked_column(
                 s.p_strut_pa,

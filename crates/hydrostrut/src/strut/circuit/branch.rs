@@ -13,7 +13,7 @@
 //! rises with its flow), solved by a safeguarded Newton root from last step's flow.
 
 use super::element::Element;
-use crate::accumulator::{Accumulator, AdvanceError, Finished, GasState, Prepared};
+use crate::accumulator::{AdvanceError, Finished, GasSpring, Prepared};
 use crate::error::StepError;
 use crate::solve::{increasing_root, MonotoneError, MonotoneOptions};
 
@@ -26,12 +26,8 @@ pub(crate) struct BuiltBranch {
     pub name: String,
     /// The restrictions.
     pub path: Element,
-    /// The accumulator.
-    pub acc: Accumulator,
-    /// Oil compliance lumped with it, m3/Pa.
-    pub kappa_m3_pa: f64,
-    /// Charge volume, m3.
-    pub v0_m3: f64,
+    /// The accumulator behind its oil.
+    pub spring: GasSpring,
 }
 
 /// A branch's flow, oil and gas at a trial strut pressure.
@@ -69,37 +65,6 @@ pub(crate) struct StepFrame<'a> {
 }
 
 impl BuiltBranch {
-    /// The end state after receiving `received` m3 in total.
-    #[inline]
-    pub fn finish(
-        &self,
-        prep: &Prepared,
-        received: f64,
-        p_atm: f64,
-    ) -> Result<Finished, AdvanceError> {
-        self.acc
-            .finish_with(prep, self.v0_m3 - received, self.kappa_m3_pa, p_atm)
-    }
-
-    /// The end state of the accumulator of a blocked branch (`prev` its state at the start
-    /// of the step, `prep` its prepared step): [`crate::accumulator::Accumulator::hold`] at
-    /// the oil it holds.
-    #[inline]
-    pub fn hold(
-        &self,
-        prev: &super::CircuitBranchState,
-        prep: &Prepared,
-        p_atm: f64,
-    ) -> Result<GasState, AdvanceError> {
-        self.acc.hold(
-            &prev.gas,
-            prep,
-            self.v0_m3 - prev.oil_received_m3,
-            self.kappa_m3_pa,
-            p_atm,
-        )
-    }
-
     /// The branch at strut pressure `p` (Pa): the end flow that balances it.
     pub fn at_pressure(
         &self,
@@ -113,7 +78,7 @@ impl BuiltBranch {
         let r = increasing_root(
             |q| {
                 let received = received_at(q);
-                match self.finish(f.prep, received, f.p_atm) {
+                match self.spring.finish_with(f.prep, received, f.p_atm) {
                     Ok(fin) => {
                         let (drop, ds) = self.path.drop(q, f.act);
                         let slope = f.w * f.dt * (-fin.dp_dvgeom_pa_m3) + ds;
@@ -168,7 +133,7 @@ impl BuiltBranch {
             time_s,
             self.number,
             &format!("in branch {} ({}) ", self.number, self.name),
-            self.v0_m3,
+            self.spring.v0_m3,
             "circuit accumulator state",
             e,
         )

@@ -12,7 +12,7 @@
 use super::branch::BuiltBranch;
 use super::element::{build, Actuator, MAX_ACTUATORS};
 use super::{CircuitParams, Coil, Restriction, MAX_BRANCHES};
-use crate::accumulator::{Accumulator, GasState};
+use crate::accumulator::{Accumulator, GasSpring, GasState};
 use crate::error::{ConfigError, StepError};
 use crate::params::Parameters;
 use crate::strut::cavity;
@@ -157,11 +157,11 @@ impl CircuitStrut {
                 number: k + 1,
                 name: b.name.clone(),
                 path,
-                kappa_m3_pa: p.oil.volume_m3 / p.oil.bulk_modulus_pa
-                    * b.accumulator.charge_volume_m3
-                    / total_v0,
-                v0_m3: b.accumulator.charge_volume_m3,
-                acc,
+                spring: GasSpring::new(
+                    acc,
+                    p.oil.volume_m3 / p.oil.bulk_modulus_pa * b.accumulator.charge_volume_m3
+                        / total_v0,
+                ),
             });
         }
         let mut max_command_a = [0.0f64; 2];
@@ -207,7 +207,7 @@ impl CircuitStrut {
 
     /// Accumulator of branch `k` (0-based).
     pub fn accumulator(&self, k: usize) -> &Accumulator {
-        &self.branches[k].acc
+        &self.branches[k].spring.acc
     }
 
     /// Piston area, m2.
@@ -279,9 +279,9 @@ impl CircuitStrut {
         for (k, b) in self.branches.iter().enumerate() {
             let g = &s.branches[k].gas;
             let dp = g.pressure_pa - c.p_atm;
-            e += b.acc.energy(g).0
-                + c.p_atm * b.acc.gas_volume_m3(g)
-                + 0.5 * b.kappa_m3_pa * dp * dp;
+            e += b.spring.acc.energy(g).0
+                + c.p_atm * b.spring.acc.gas_volume_m3(g)
+                + 0.5 * b.spring.kappa_m3_pa * dp * dp;
         }
         e + self
             .coil
@@ -294,7 +294,7 @@ impl CircuitStrut {
         let mut heat = 0.0;
         let mut valves = 0.0;
         for (k, b) in self.branches.iter().enumerate() {
-            heat += b.acc.energy(&s.branches[k].gas).1;
+            heat += b.spring.acc.energy(&s.branches[k].gas).1;
             valves += s.branches[k].drop_pa * s.branches[k].flow_m3_s;
         }
         (valves, heat)
@@ -321,11 +321,11 @@ impl CircuitStrut {
     pub fn branch_output(&self, s: &CircuitState, k: usize) -> BranchOutput {
         let (b, st) = (&self.branches[k], &s.branches[k]);
         let g = &st.gas;
-        let (internal, heat) = b.acc.energy(g);
+        let (internal, heat) = b.spring.acc.energy(g);
         BranchOutput {
             p_gas_pa: g.pressure_pa,
             t_gas_k: g.temperature_k,
-            v_gas_m3: b.acc.gas_volume_m3(g),
+            v_gas_m3: b.spring.acc.gas_volume_m3(g),
             dp_pa: st.drop_pa,
             q_m3_s: st.flow_m3_s,
             heat_loss_w: heat,
@@ -375,7 +375,7 @@ impl CircuitStrut {
         let mut further_w = 0.0;
         for (k, b) in self.branches.iter().enumerate() {
             let dp = s.branches[k].gas.pressure_pa - c.p_atm;
-            o.oil_energy_j += 0.5 * b.kappa_m3_pa * dp * dp;
+            o.oil_energy_j += 0.5 * b.spring.kappa_m3_pa * dp * dp;
             if k < 2 {
                 o.set_branch(k, &self.branch_output(s, k));
             } else {
@@ -416,13 +416,20 @@ impl CircuitStrut {
         let held = |k: usize, p: f64, failed: &mut Option<StepError>| -> (f64, f64) {
             let b = &self.branches[k];
             let r = crate::solve::increasing_root(
-                |r| match b.acc.equilibrium(b.v0_m3 - r, b.kappa_m3_pa, p_atm) {
-                    Ok(g) => (g.pressure_pa - p, g.pressure_pa / (b.v0_m3 - r).max(1e-300)),
+                |r| match b
+                    .spring
+                    .acc
+                    .equilibrium(b.spring.v0_m3 - r, b.spring.kappa_m3_pa, p_atm)
+                {
+                    Ok(g) => (
+                        g.pressure_pa - p,
+                        g.pressure_pa / (b.spring.v0_m3 - r).max(1e-300),
+                    ),
                     Err(crate::accumulator::AdvanceError::Bottoming { .. }) => (f64::INFINITY, 0.0),
                     Err(_) => (f64::NAN, 0.0),
                 },
                 0.0,
-                1e-3 * b.v0_m3,
+                1e-3 * b.spring.v0_m3,
                 crate::solve::MonotoneOptions {
                     xtol: 1e-18,
                     rtol: 1e-15,
@@ -430,7 +437,7 @@ impl CircuitStrut {
                 },
             );
             match r {
-                Ok(r) => (r.x, (b.v0_m3 - r.x) / p),
+                Ok(r) => (r.x, (b.spring.v0_m3 - r.x) / p),
                 Err(_) => {
                     *failed = Some(StepError::Bottoming {
                         time_s,
@@ -442,7 +449,7 @@ impl CircuitStrut {
                 }
             }
         };
-        let p0 = self.branches[0].acc.params().charge_pressure_pa;
+        let p0 = self.branches[0].spring.acc.params().charge_pressure_pa;
         let r = crate::solve::increasing_root(
             |p| {
                 let (mut sum, mut slope) = (-displaced, 0.0);

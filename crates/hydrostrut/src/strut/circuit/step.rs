@@ -64,8 +64,8 @@ impl StrutModel for CircuitStrut {
         for k in 0..n {
             let b = &self.branches[k];
             let gas = b
-                .acc
-                .equilibrium(b.v0_m3 - received[k], b.kappa_m3_pa, c.p_atm)
+                .spring
+                .equilibrium(received[k], c.p_atm)
                 .map_err(|e| b.advance_error(time_s, e))?;
             p_acc[k] = gas.pressure_pa;
             branches[k] = CircuitBranchState {
@@ -136,7 +136,7 @@ impl StrutModel for CircuitStrut {
         let prep: [_; MAX_BRANCHES] = std::array::from_fn(|k| {
             self.branches
                 .get(k)
-                .map(|b| b.acc.prepare(&prev[k].gas, dt))
+                .map(|b| b.spring.acc.prepare(&prev[k].gas, dt))
         });
         next.cylinder.time_s = time_s;
         next.cylinder.displacement_m = x;
@@ -147,7 +147,13 @@ impl StrutModel for CircuitStrut {
         for k in (0..n).filter(|&k| !open[k]) {
             let b = &self.branches[k];
             next.branches[k].gas = b
-                .hold(&prev[k], prep[k].as_ref().unwrap(), p_atm)
+                .spring
+                .hold(
+                    &prev[k].gas,
+                    prev[k].oil_received_m3,
+                    prep[k].as_ref().unwrap(),
+                    p_atm,
+                )
                 .map_err(|e| b.advance_error(time_s, e))?;
             next.branches[k].flow_m3_s = 0.0;
             next.branches[k].drop_pa = 0.0;
@@ -205,7 +211,8 @@ impl StrutModel for CircuitStrut {
                             .sum();
                         let received = displaced - others;
                         let fin = b
-                            .finish(prep[j].as_ref().unwrap(), received, p_atm)
+                            .spring
+                            .finish_with(prep[j].as_ref().unwrap(), received, p_atm)
                             .map_err(|e| b.advance_error(time_s, e))?;
                         let (drop, ds) = b.path.drop(q3, &act);
                         let mut at = [None; MAX_BRANCHES];
@@ -237,7 +244,8 @@ impl StrutModel for CircuitStrut {
                         let b = &self.branches[last];
                         a.received = displaced - others;
                         a.fin = b
-                            .finish(prep[last].as_ref().unwrap(), a.received, p_atm)
+                            .spring
+                            .finish_with(prep[last].as_ref().unwrap(), a.received, p_atm)
                             .map_err(|e| b.advance_error(time_s, e))?;
                         next.equilibrium_error_pa = (a.fin.pressure_pa + a.drop - p).abs();
                         at[last] = Some(a);
@@ -285,7 +293,7 @@ impl CircuitStrut {
             if let Some(a) = a {
                 let b = &self.branches[k];
                 let n = &mut next.branches[k];
-                n.gas = b.acc.with_carry(&a.fin);
+                n.gas = b.spring.acc.with_carry(&a.fin);
                 n.oil_received_m3 = a.received;
                 n.flow_m3_s = a.q;
                 n.drop_pa = if own_drop {

@@ -85,6 +85,7 @@ impl FlowSplit<'_> {
         let received = self.received_at(q1);
         let fin = |k: usize| {
             self.branches[k]
+                .spring
                 .finish_with(&self.prep[k], received[k], self.p_atm)
                 .map_err(|e| (k, e))
         };
@@ -161,14 +162,17 @@ impl FlowSplit<'_> {
         let (b, vs, q3) = (self.branches, &self.slices, self.q3);
         let tol = p.tolerance_pa;
         let pred = [
-            b[0].predictor(&self.prep[0], self.p_atm),
-            b[1].predictor(&self.prep[1], self.p_atm),
+            b[0].spring.predictor(&self.prep[0], self.p_atm),
+            b[1].spring.predictor(&self.prep[1], self.p_atm),
         ];
         // d(received_1)/dQ1 = -d(received_2)/dQ1
         let half = self.w * self.dt;
         let predicted = |q: f64| {
             let rc = self.received_at(q);
-            (b[0].predict(&pred[0], rc[0]), b[1].predict(&pred[1], rc[1]))
+            (
+                b[0].spring.predict(&pred[0], rc[0]),
+                b[1].spring.predict(&pred[1], rc[1]),
+            )
         };
         let mut offset = [0.0; 2];
         let mut q = guess;
