@@ -232,16 +232,26 @@ pub(crate) fn build(
     })
 }
 
-/// The tolerance of the inner inverses: 1e-13 of the unknown, or a residual of 1e-20 m3/s
-/// (a flow) or 1e-6 Pa (a drop).
-fn inverse_options(ftol: f64) -> MonotoneOptions {
-    MonotoneOptions {
-        xtol: 1e-300,
-        rtol: 1e-13,
-        ftol,
-        max_evaluations: 200,
-    }
-}
+/// The tolerance of a parallel's inverse, the drop at which its flows add up: 1e-13 of the
+/// drop or 1e-12 Pa, or a flow residual of 1e-20 m3/s. The absolute 1e-12 Pa ends the search
+/// of a root at zero drop whose flows cannot meet the residual in floating point (a flow far
+/// below its elements' resolution), which would otherwise bisect toward zero until the
+/// evaluation limit.
+const PARALLEL_INVERSE: MonotoneOptions = MonotoneOptions {
+    xtol: 1e-12,
+    rtol: 1e-13,
+    ftol: 1e-20,
+    max_evaluations: 200,
+};
+
+/// The tolerance of a series' inverse, the flow at which its drops add up: 1e-13 of the flow or
+/// 1e-24 m3/s (four orders below the parallel's residual), or a drop residual of 1e-6 Pa.
+const SERIES_INVERSE: MonotoneOptions = MonotoneOptions {
+    xtol: 1e-24,
+    rtol: 1e-13,
+    ftol: 1e-6,
+    max_evaluations: 200,
+};
 
 /// The larger of a slope and a tiny positive floor (an infinite conductance's stand-in).
 #[inline]
@@ -315,7 +325,7 @@ impl Element {
                     },
                     start,
                     DROP_SCALE,
-                    inverse_options(1e-20),
+                    PARALLEL_INVERSE,
                 );
                 match r {
                     Ok(r) => {
@@ -396,7 +406,7 @@ impl Element {
                     },
                     0.0,
                     FLOW_SCALE,
-                    inverse_options(1e-6),
+                    SERIES_INVERSE,
                 );
                 match r {
                     Ok(r) | Err(crate::solve::MonotoneError::MaxEvaluations(r)) => {

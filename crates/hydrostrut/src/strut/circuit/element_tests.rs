@@ -265,3 +265,21 @@ fn every_preset_branch_is_linear_and_finite_at_rest() {
         }
     }
 }
+
+#[test]
+fn a_parallel_inverse_at_an_unresolvable_zero_drop_ends_within_its_tolerance() {
+    // flows that jump across zero drop by more than the 1e-20 m3/s residual (a flow below the
+    // elements' resolution): the root is the jump, found to the inverse's absolute 1e-12 Pa
+    // well within its evaluation limit (with a relative tolerance alone it bisects toward zero
+    // until the limit, 200 evaluations)
+    let jump = |dp: f64| (if dp > 0.0 { 1e-18 } else { -1e-18 }, 0.0);
+    let r = increasing_root(jump, 0.7, DROP_SCALE, PARALLEL_INVERSE)
+        .expect("the jump is a root within the tolerance");
+    assert!(r.x.abs() <= 1e-12, "root {} Pa", r.x);
+    assert!(r.evaluations < 80, "{} evaluations", r.evaluations);
+    // the same for a series' inverse, the flow at which a drop jumps across zero
+    let jump = |q: f64| (if q > 0.0 { 1e-3 } else { -1e-3 }, 0.0);
+    let r = increasing_root(jump, 3e-6, FLOW_SCALE, SERIES_INVERSE).expect("a root");
+    assert!(r.x.abs() <= 1e-24, "root {} m3/s", r.x);
+    assert!(r.evaluations < 80, "{} evaluations", r.evaluations);
+}
