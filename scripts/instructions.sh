@@ -9,7 +9,7 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
 cargo build --release -q -p hydrostrut-vehicle --example step_count
-bin="$root/target/release/examples/step_count"
+bin="${CARGO_TARGET_DIR:-$root/target}/release/examples/step_count"
 count() {
   valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" "$1" "$2" 2>&1 \
     | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'

@@ -154,6 +154,10 @@ mod tests {
 pub struct IdealTable {
     t0: f64,
     h: f64,
+    /// `1 / h`: `h` is a power of two, so multiplying by it is dividing by `h`, bit for bit.
+    inv_h: f64,
+    /// The last node's index as a float, the end of the table in units of `h`.
+    s_end: f64,
     /// `[c_v0, dc_v0/dT, integral c_v0/T, c_v0 / T, integral c_v0]` per node.
     nodes: Vec<[f64; 5]>,
     source: IdealHeatCapacity,
@@ -181,6 +185,8 @@ impl IdealTable {
         Self {
             t0: Self::T_MIN,
             h,
+            inv_h: 1.0 / h,
+            s_end: (n - 1) as f64,
             nodes,
             source: c,
         }
@@ -195,15 +201,14 @@ impl IdealTable {
     /// differences of the correlation outside its range).
     #[inline]
     pub fn dcv0_dt(&self, t: f64) -> f64 {
-        let s = (t - self.t0) / self.h;
-        if !(s >= 0.0 && s < (self.nodes.len() - 1) as f64) {
+        let s = (t - self.t0) * self.inv_h;
+        if !(s >= 0.0 && s < self.s_end) {
             return (self.source.cv0(t + 1e-3) - self.source.cv0(t - 1e-3)) / 2e-3;
         }
-        let k = s as usize;
-        let x = s - k as f64;
+        let (k, x) = crate::interp::hermite::cell(s);
         let (a, b) = (&self.nodes[k], &self.nodes[k + 1]);
         let x2 = x * x;
-        (6.0 * x2 - 6.0 * x) * (a[0] - b[0]) / self.h
+        (6.0 * x2 - 6.0 * x) * (a[0] - b[0]) * self.inv_h
             + (3.0 * x2 - 4.0 * x + 1.0) * a[1]
             + (3.0 * x2 - 2.0 * x) * b[1]
     }
@@ -211,23 +216,22 @@ impl IdealTable {
     /// `(c_v0, integral c_v0/T dT, dc_v0/dT)` at `t` (K) in one pass.
     #[inline]
     pub fn eval3(&self, t: f64) -> (f64, f64, f64) {
-        let s = (t - self.t0) / self.h;
-        if !(s >= 0.0 && s < (self.nodes.len() - 1) as f64) {
+        let s = (t - self.t0) * self.inv_h;
+        if !(s >= 0.0 && s < self.s_end) {
             return (
                 self.source.cv0(t),
                 self.source.entropy_integral(t),
                 self.dcv0_dt(t),
             );
         }
-        let k = s as usize;
-        let x = s - k as f64;
+        let (k, x) = crate::interp::hermite::cell(s);
         let (a, b) = (&self.nodes[k], &self.nodes[k + 1]);
         let w = crate::interp::hermite::basis(x);
         let h00 = w.h[0];
         let h10 = w.d[0] * self.h;
         let h01 = w.h[1];
         let h11 = w.d[1] * self.h;
-        let d = w.hp[0] * (a[0] - b[0]) / self.h + w.dp[0] * a[1] + w.dp[1] * b[1];
+        let d = w.hp[0] * (a[0] - b[0]) * self.inv_h + w.dp[0] * a[1] + w.dp[1] * b[1];
         (
             h00 * a[0] + h10 * a[1] + h01 * b[0] + h11 * b[1],
             h00 * a[2] + h10 * a[3] + h01 * b[2] + h11 * b[3],
@@ -245,12 +249,11 @@ impl IdealTable {
     /// `(c_v0, integral c_v0 dT)` at `t` (K) in one look-up (the energy audit of a step).
     #[inline]
     pub fn cv0_and_energy(&self, t: f64) -> (f64, f64) {
-        let s = (t - self.t0) / self.h;
-        if !(s >= 0.0 && s < (self.nodes.len() - 1) as f64) {
+        let s = (t - self.t0) * self.inv_h;
+        if !(s >= 0.0 && s < self.s_end) {
             return (self.source.cv0(t), self.source.energy_integral(t));
         }
-        let k = s as usize;
-        let x = s - k as f64;
+        let (k, x) = crate::interp::hermite::cell(s);
         let (a, b) = (&self.nodes[k], &self.nodes[k + 1]);
         let w = crate::interp::hermite::basis(x);
         let (h10, h11) = (w.d[0] * self.h, w.d[1] * self.h);
@@ -272,6 +275,17 @@ impl IdealTable {
 #[cfg(test)]
 mod table_tests {
     use super::*;
+
+    #[test]
+    fn the_node_spacing_is_a_power_of_two() {
+        // the look-ups multiply by 1 / h: the same as dividing by h, bit for bit, only then
+        let t = IdealTable::new(IdealHeatCapacity::nitrogen(296.8));
+        assert_eq!(t.h.log2().fract(), 0.0, "h = {}", t.h);
+        assert_eq!(t.h * t.inv_h, 1.0);
+        for x in [0.1, 1.0 / 3.0, 2.7e-300, 6.02e23] {
+            assert_eq!(x * t.inv_h, x / t.h);
+        }
+    }
 
     #[test]
     fn tabulated_energy_matches_the_correlation() {

@@ -20,6 +20,25 @@ pub struct Basis {
     pub dp: [f64; 2],
 }
 
+/// The cell of a position `u` on a uniform grid of unit spacing: the index `k = floor(u)` of its
+/// left node and the fraction `u - k` in `[0, 1)`, for `0 <= u < 2^31` (a negative `u` or NaN
+/// gives the cell 0, as `u as usize` does). The same `k` and fraction as `u.floor() as usize`,
+/// in two instructions where that takes a call of `floor` and a saturating conversion to 64
+/// bits (x86-64's baseline has neither a rounding nor an unsigned conversion instruction); the
+/// caller clamps `k` to its last cell.
+///
+/// ```
+/// use hydrostrut::interp::hermite::cell;
+/// assert_eq!(cell(3.25), (3, 0.25));
+/// assert_eq!(cell(0.0), (0, 0.0));
+/// assert_eq!(cell(f64::NAN).0, 0);
+/// ```
+#[inline(always)]
+pub fn cell(u: f64) -> (usize, f64) {
+    let k = (u as i32).max(0);
+    (k as usize, u - f64::from(k))
+}
+
 /// The basis at `s`.
 ///
 /// ```

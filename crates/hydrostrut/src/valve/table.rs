@@ -9,7 +9,7 @@
 //! time until the table deviates from the spline by at most 0.1 % of the local pressure drop
 //! on a check grid between the nodes, over the measured range.
 
-use crate::interp::hermite::{basis, Basis};
+use crate::interp::hermite::{basis, cell, Basis};
 
 /// The current-direction weights of a table evaluation, from [`HermiteTable::row`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -87,8 +87,12 @@ impl HermiteTable {
     #[inline]
     pub fn row(&self, i: f64) -> TableRow {
         let si = ((i - self.i0) * self.inv_hi).clamp(0.0, self.i_last);
-        let b = (si as usize).min(self.ni - 2);
-        let t = si - b as f64;
+        let (b, t) = cell(si);
+        let (b, t) = if b < self.ni - 1 {
+            (b, t)
+        } else {
+            (self.ni - 2, 1.0)
+        };
         let Basis { h: ht, d: dt, .. } = basis(t);
         TableRow {
             b,
@@ -103,8 +107,13 @@ impl HermiteTable {
     #[inline]
     pub fn eval_row(&self, row: &TableRow, v: f64) -> (f64, f64) {
         let sv = ((v - self.v0) * self.inv_hv).clamp(0.0, self.v_last);
-        let a = (sv as usize).min(self.nv - 2);
-        let s = sv - a as f64;
+        let (a, s) = cell(sv);
+        let (a, s) = if a < self.nv - 1 {
+            (a, s)
+        } else {
+            // the last node itself: the end of the last cell
+            (self.nv - 2, 1.0)
+        };
         let k = row.b * self.nv + a;
         let (r0, r1) = (
             &self.nodes[k..k + 2],
