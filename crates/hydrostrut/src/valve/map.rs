@@ -131,6 +131,7 @@ pub struct ValveMap {
     current_max_a: f64,
     source: String,
     velocity_violation: Option<(f64, f64, f64)>,
+    current_violation: Option<(f64, f64, f64, f64)>,
     data_findings: Vec<String>,
 }
 
@@ -205,11 +206,14 @@ impl ValveMap {
             current_max_a,
             source: origin.source.to_string(),
             velocity_violation: None,
+            current_violation: None,
             data_findings: Vec::new(),
         };
         map.build_table();
-        // checked once here: every strut built from the map asks (a design study builds many)
+        // checked once here: every strut built from the map asks, and a study's every run
+        // (23 000 look-ups each for the current's check, 18e6 instructions a run)
         map.velocity_violation = map.find_monotonicity_violation();
+        map.current_violation = map.find_current_monotonicity_violation();
         map.data_findings = super::data_checks::findings(&origin, v, i, dp, &map);
         Ok(map)
     }
@@ -431,6 +435,10 @@ impl ValveMap {
     /// or `None` if it never does. Returns `(velocity_m_s, current_a, next_current_a,
     /// decrease_pa)`: from `current_a` to `next_current_a` the drop falls by `decrease_pa`.
     pub fn current_monotonicity_violation(&self) -> Option<(f64, f64, f64, f64)> {
+        self.current_violation
+    }
+
+    fn find_current_monotonicity_violation(&self) -> Option<(f64, f64, f64, f64)> {
         let (i0, i1) = self.current_range();
         let (v0, v1) = self.velocity_span();
         let mut worst: Option<(f64, f64, f64, f64)> = None;
