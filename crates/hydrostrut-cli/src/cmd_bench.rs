@@ -19,9 +19,46 @@ pub struct BenchArgs {
     json: bool,
 }
 
+/// The instruction-set extensions this binary was compiled to use (a figure belongs to its
+/// build: `RUSTFLAGS="-C target-cpu=native"` on a machine with them lets the compiler fuse
+/// multiply-adds and widen vectors).
+const FEATURES: [(&str, bool); 4] = [
+    ("sse4.1", cfg!(target_feature = "sse4.1")),
+    ("avx", cfg!(target_feature = "avx")),
+    ("avx2", cfg!(target_feature = "avx2")),
+    ("fma", cfg!(target_feature = "fma")),
+];
+
+/// The build of this binary: its architecture, profile and extensions beyond the baseline.
+fn build() -> serde_json::Value {
+    let on: Vec<&str> = FEATURES.iter().filter(|f| f.1).map(|f| f.0).collect();
+    serde_json::json!({
+        "arch": std::env::consts::ARCH,
+        "profile": if cfg!(debug_assertions) { "debug" } else { "release" },
+        "target_features": on,
+    })
+}
+
 pub fn run(a: BenchArgs) -> Result<()> {
     if a.steps < 1_000_000 {
         anyhow::bail!("--steps {}: the benchmark runs at least 1e6 steps", a.steps);
+    }
+    let build = build();
+    if !a.json {
+        let features = build["target_features"]
+            .as_array()
+            .map(|f| f.iter().filter_map(|x| x.as_str()).collect::<Vec<_>>())
+            .unwrap_or_default();
+        say!(
+            "build: {} {}, {}",
+            build["arch"].as_str().unwrap_or("?"),
+            build["profile"].as_str().unwrap_or("?"),
+            if features.is_empty() {
+                "the architecture's baseline instructions (RUSTFLAGS=\"-C target-cpu=native\" builds for this machine's)".to_string()
+            } else {
+                format!("with {}", features.join(", "))
+            }
+        );
     }
     let scenarios = [
         ("single", "none", true, Layout::Single, SplitMethod::Brent),
@@ -94,6 +131,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
         say!(
             "{}",
             serde_json::to_string_pretty(&serde_json::json!({
+                "build": build,
                 "scenarios": results,
                 "end_to_end": {"rows": rows, "ns_per_row": ns_per_row, "times_the_single_step": ns_per_row / single},
                 "vehicle": vehicle,

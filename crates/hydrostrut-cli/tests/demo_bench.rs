@@ -45,4 +45,22 @@ fn bench_json_reports_every_scenario() {
         assert!(v[key].as_f64().unwrap() > 0.0, "{key}");
     }
     assert!(v["steps"].as_u64().unwrap() >= 1_000_000);
+    // the figures name their build: the tests run a release build for the architecture's
+    // baseline unless RUSTFLAGS asked for more
+    let b = &j["build"];
+    assert_eq!(b["arch"].as_str().unwrap(), std::env::consts::ARCH);
+    assert_eq!(
+        b["profile"].as_str().unwrap(),
+        if cfg!(debug_assertions) {
+            "debug"
+        } else {
+            "release"
+        }
+    );
+    let features = b["target_features"].as_array().unwrap();
+    assert_eq!(
+        features.iter().any(|f| f == "fma"),
+        cfg!(target_feature = "fma"),
+        "{features:?}"
+    );
 }
