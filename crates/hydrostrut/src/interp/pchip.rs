@@ -21,7 +21,15 @@ pub struct Pchip {
     x: Vec<f64>,
     y: Vec<f64>,
     d: Vec<f64>,
+    /// A uniform grid of bins over the knot range, each holding the interval of its left edge
+    /// (a start for the search of [`Pchip::interval`], which walks from it to the interval):
+    /// bins per unit of `x`, and the interval of each bin.
+    bin_scale: f64,
+    bins: Vec<u32>,
 }
+
+/// Bins per knot interval of the search grid.
+const BINS_PER_INTERVAL: usize = 8;
 
 /// Why a PCHIP interpolant cannot be built.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -101,10 +109,20 @@ impl Pchip {
             d[0] = edge_slope(h[0], h[1], m[0], m[1]);
             d[n - 1] = edge_slope(h[n - 2], h[n - 3], m[n - 2], m[n - 3]);
         }
+        let m = (BINS_PER_INTERVAL * (n - 1)).min(1 << 16);
+        let bin_scale = m as f64 / (x[n - 1] - x[0]);
+        let bins = (0..m)
+            .map(|j| {
+                let edge = x[0] + j as f64 / bin_scale;
+                (x.partition_point(|&xk| xk <= edge).clamp(1, n - 1) - 1) as u32
+            })
+            .collect();
         Ok(Self {
             x: x.to_vec(),
             y: y.to_vec(),
             d,
+            bin_scale,
+            bins,
         })
     }
 
@@ -112,11 +130,18 @@ impl Pchip {
     #[inline]
     fn interval(&self, x: f64) -> usize {
         let n = self.x.len();
-        match self.x.partition_point(|&xk| xk <= x) {
-            0 => 0,
-            p if p >= n => n - 2,
-            p => p - 1,
+        // the bin's interval, then a walk to the largest k <= n - 2 with x_k <= x (either way,
+        // so that the rounding of a bin's edge cannot mislead it): the interval a binary
+        // search gives, in a step or two where the search takes log2(n)
+        let (j, _) = super::hermite::cell((x - self.x[0]) * self.bin_scale);
+        let mut k = self.bins[j.min(self.bins.len() - 1)] as usize;
+        while k + 2 < n && self.x[k + 1] <= x {
+            k += 1;
         }
+        while k > 0 && self.x[k] > x {
+            k -= 1;
+        }
+        k
     }
 
     /// Value and derivative at `x`; held constant (derivative 0) outside the knot range.
@@ -185,6 +210,43 @@ mod tests {
             let h = 1e-6;
             let fd = (p.eval(x + h) - p.eval(x - h)) / (2.0 * h);
             assert!((p.eval_with_derivative(x).1 - fd).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn the_binned_search_finds_the_binary_searchs_interval() {
+        // the interval of a binary search over the knots, clamped to the knot range
+        let reference = |x: &[f64], v: f64| {
+            let n = x.len();
+            x.partition_point(|&xk| xk <= v).clamp(1, n - 1) - 1
+        };
+        // knots crowded near zero and sparse beyond (a friction table's), a uniform set, and
+        // two knots far apart with one close to the first
+        let sets: [&[f64]; 3] = [
+            &[
+                -1.0, -0.3, -0.05, -0.011, -0.01, -0.002, 0.0, 0.003, 0.02, 0.5, 1.0,
+            ],
+            &[0.0, 1.0, 2.0, 3.0, 4.0, 5.0],
+            &[-1e3, -1e3 + 1e-9, 7.0, 2e4],
+        ];
+        for x in sets {
+            let y: Vec<f64> = x.iter().map(|v| v * v).collect();
+            let p = Pchip::new(x, &y).unwrap();
+            let (lo, hi) = (x[0], x[x.len() - 1]);
+            let mut probes: Vec<f64> = (0..=20_000)
+                .map(|i| lo + (hi - lo) * i as f64 / 20_000.0)
+                .collect();
+            for &k in x {
+                // every knot, and the floats on either side of it
+                probes.extend([
+                    k,
+                    f64::from_bits(k.to_bits().wrapping_sub(1)),
+                    f64::from_bits(k.to_bits().wrapping_add(1)),
+                ]);
+            }
+            for v in probes.into_iter().filter(|v| *v > lo && *v < hi) {
+                assert_eq!(p.interval(v), reference(x, v), "x = {v:e} in {x:?}");
+            }
         }
     }
 
