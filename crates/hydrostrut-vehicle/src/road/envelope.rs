@@ -154,8 +154,7 @@ fn samples(length_m: f64, dx_m: f64, what: &str) -> Result<usize, RoadError> {
 pub(crate) fn grid_at(dx: f64, z: &[f64], dz: &[f64], s_m: f64) -> (f64, f64) {
     let n = z.len();
     let u = (s_m / dx).clamp(0.0, (n - 1) as f64);
-    let (k, x) = hydrostrut::interp::hermite::cell(u);
-    let (k, x) = if k < n - 1 { (k, x) } else { (n - 2, 1.0) };
+    let (k, x) = hydrostrut::interp::hermite::cell(u, n as i32 - 2);
     let b = hydrostrut::interp::hermite::basis(x);
     let height = b.h[0] * z[k] + b.h[1] * z[k + 1] + dx * (b.d[0] * dz[k] + b.d[1] * dz[k + 1]);
     let slope = (b.hp[0] * z[k] + b.hp[1] * z[k + 1]) / dx + b.dp[0] * dz[k] + b.dp[1] * dz[k + 1];

@@ -158,6 +158,8 @@ pub struct IdealTable {
     inv_h: f64,
     /// The last node's index as a float, the end of the table in units of `h`.
     s_end: f64,
+    /// The last cell's index.
+    last_cell: i32,
     /// `[c_v0, dc_v0/dT, integral c_v0/T, c_v0 / T, integral c_v0]` per node.
     nodes: Vec<[f64; 5]>,
     source: IdealHeatCapacity,
@@ -187,6 +189,7 @@ impl IdealTable {
             h,
             inv_h: 1.0 / h,
             s_end: (n - 1) as f64,
+            last_cell: n as i32 - 2,
             nodes,
             source: c,
         }
@@ -205,7 +208,7 @@ impl IdealTable {
         if !(s >= 0.0 && s < self.s_end) {
             return (self.source.cv0(t + 1e-3) - self.source.cv0(t - 1e-3)) / 2e-3;
         }
-        let (k, x) = crate::interp::hermite::cell(s);
+        let (k, x) = crate::interp::hermite::cell(s, self.last_cell);
         let (a, b) = (&self.nodes[k], &self.nodes[k + 1]);
         let x2 = x * x;
         (6.0 * x2 - 6.0 * x) * (a[0] - b[0]) * self.inv_h
@@ -224,7 +227,7 @@ impl IdealTable {
                 self.dcv0_dt(t),
             );
         }
-        let (k, x) = crate::interp::hermite::cell(s);
+        let (k, x) = crate::interp::hermite::cell(s, self.last_cell);
         let (a, b) = (&self.nodes[k], &self.nodes[k + 1]);
         let w = crate::interp::hermite::basis(x);
         let h00 = w.h[0];
@@ -253,7 +256,7 @@ impl IdealTable {
         if !(s >= 0.0 && s < self.s_end) {
             return (self.source.cv0(t), self.source.energy_integral(t));
         }
-        let (k, x) = crate::interp::hermite::cell(s);
+        let (k, x) = crate::interp::hermite::cell(s, self.last_cell);
         let (a, b) = (&self.nodes[k], &self.nodes[k + 1]);
         let w = crate::interp::hermite::basis(x);
         let (h10, h11) = (w.d[0] * self.h, w.d[1] * self.h);

@@ -20,22 +20,23 @@ pub struct Basis {
     pub dp: [f64; 2],
 }
 
-/// The cell of a position `u` on a uniform grid of unit spacing: the index `k = floor(u)` of its
-/// left node and the fraction `u - k` in `[0, 1)`, for `0 <= u < 2^31` (a negative `u` or NaN
-/// gives the cell 0, as `u as usize` does). The same `k` and fraction as `u.floor() as usize`,
-/// in two instructions where that takes a call of `floor` and a saturating conversion to 64
-/// bits (x86-64's baseline has neither a rounding nor an unsigned conversion instruction); the
-/// caller clamps `k` to its last cell.
+/// The cell of a position `u` on a uniform grid of unit spacing whose last cell is `last`: the
+/// index `k = floor(u)` of its left node, clamped to `0..=last`, and `u - k` (in `[0, 1)` inside
+/// the grid, 1 at its last node), for `u < 2^31`; NaN gives the cell 0. The same as
+/// `(u.floor() as usize).min(last)`, in a few instructions where that takes a call of `floor`
+/// and saturating conversions to and from 64 bits (x86-64's baseline has no rounding and no
+/// unsigned conversion instruction).
 ///
 /// ```
 /// use hydrostrut::interp::hermite::cell;
-/// assert_eq!(cell(3.25), (3, 0.25));
-/// assert_eq!(cell(0.0), (0, 0.0));
-/// assert_eq!(cell(f64::NAN).0, 0);
+/// assert_eq!(cell(3.25, 9), (3, 0.25));
+/// assert_eq!(cell(10.0, 9), (9, 1.0)); // the last node: the end of the last cell
+/// assert_eq!(cell(-0.5, 9), (0, -0.5));
+/// assert_eq!(cell(f64::NAN, 9).0, 0);
 /// ```
 #[inline(always)]
-pub fn cell(u: f64) -> (usize, f64) {
-    let k = (u as i32).max(0);
+pub fn cell(u: f64, last: i32) -> (usize, f64) {
+    let k = (u as i32).clamp(0, last);
     (k as usize, u - f64::from(k))
 }
 

@@ -26,6 +26,7 @@ pub struct Pchip {
     /// bins per unit of `x`, and the interval of each bin.
     bin_scale: f64,
     bins: Vec<u32>,
+    last_bin: i32,
 }
 
 /// Bins per knot interval of the search grid.
@@ -123,6 +124,7 @@ impl Pchip {
             d,
             bin_scale,
             bins,
+            last_bin: m as i32 - 1,
         })
     }
 
@@ -133,8 +135,8 @@ impl Pchip {
         // the bin's interval, then a walk to the largest k <= n - 2 with x_k <= x (either way,
         // so that the rounding of a bin's edge cannot mislead it): the interval a binary
         // search gives, in a step or two where the search takes log2(n)
-        let (j, _) = super::hermite::cell((x - self.x[0]) * self.bin_scale);
-        let mut k = self.bins[j.min(self.bins.len() - 1)] as usize;
+        let (j, _) = super::hermite::cell((x - self.x[0]) * self.bin_scale, self.last_bin);
+        let mut k = self.bins[j] as usize;
         while k + 2 < n && self.x[k + 1] <= x {
             k += 1;
         }

@@ -87,12 +87,7 @@ impl HermiteTable {
     #[inline]
     pub fn row(&self, i: f64) -> TableRow {
         let si = ((i - self.i0) * self.inv_hi).clamp(0.0, self.i_last);
-        let (b, t) = cell(si);
-        let (b, t) = if b < self.ni - 1 {
-            (b, t)
-        } else {
-            (self.ni - 2, 1.0)
-        };
+        let (b, t) = cell(si, self.ni as i32 - 2);
         let Basis { h: ht, d: dt, .. } = basis(t);
         TableRow {
             b,
@@ -107,13 +102,7 @@ impl HermiteTable {
     #[inline]
     pub fn eval_row(&self, row: &TableRow, v: f64) -> (f64, f64) {
         let sv = ((v - self.v0) * self.inv_hv).clamp(0.0, self.v_last);
-        let (a, s) = cell(sv);
-        let (a, s) = if a < self.nv - 1 {
-            (a, s)
-        } else {
-            // the last node itself: the end of the last cell
-            (self.nv - 2, 1.0)
-        };
+        let (a, s) = cell(sv, self.nv as i32 - 2);
         let k = row.b * self.nv + a;
         let (r0, r1) = (
             &self.nodes[k..k + 2],
