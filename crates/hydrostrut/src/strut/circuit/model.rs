@@ -416,11 +416,7 @@ impl CircuitStrut {
         let held = |k: usize, p: f64, failed: &mut Option<StepError>| -> (f64, f64) {
             let b = &self.branches[k];
             let r = crate::solve::increasing_root(
-                |r| match b
-                    .spring
-                    .acc
-                    .equilibrium(b.spring.v0_m3 - r, b.spring.kappa_m3_pa, p_atm)
-                {
+                |r| match b.spring.equilibrium(r, p_atm) {
                     Ok(g) => (
                         g.pressure_pa - p,
                         g.pressure_pa / (b.spring.v0_m3 - r).max(1e-300),
