@@ -131,14 +131,16 @@ impl<S: Suspension> FullVehicle<S> {
         }));
         // 2. the strut velocities at t_n+1
         let els = &self.elements;
+        // an array literal: each corner's force is made in its place (an `array::map` would
+        // move each through a buffer)
         let implicit: [S::VelocityForce<'_>; 4] = {
-            let st = &mut s.elements;
-            let mut k = 0;
-            [(); 4].map(|_| {
-                let v = els[k].velocity_force(&mut st[k], dt, current_a[k]);
-                k += 1;
-                v
-            })
+            let [s0, s1, s2, s3] = &mut s.elements;
+            [
+                els[0].velocity_force(s0, dt, current_a[0]),
+                els[1].velocity_force(s1, dt, current_a[1]),
+                els[2].velocity_force(s2, dt, current_a[2]),
+                els[3].velocity_force(s3, dt, current_a[3]),
+            ]
         };
         // the strut forces at velocities `v`, their slopes, and the velocity-dependent parts
         let strut_forces = |v: &Vector4<f64>| -> ([f64; 4], [f64; 4], [f64; 4]) {

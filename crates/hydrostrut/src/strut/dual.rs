@@ -306,7 +306,7 @@ impl StrutModel for DualStrut {
                     let problem = FlowSplit {
                         branches: b,
                         prep: &prep,
-                        slices,
+                        slices: &slices,
                         flow_prev: [prev[0].flow_m3_s, prev[1].flow_m3_s],
                         received_prev: [prev[0].oil_received_m3, prev[1].oil_received_m3],
                         q3,

@@ -35,7 +35,7 @@ use crate::friction::FrictionCurve;
 use crate::valve::ValveSlice;
 
 /// The open paths of one step.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 enum Paths<'a> {
     /// Every valve blocks.
     None,
@@ -50,7 +50,7 @@ enum Paths<'a> {
 
 /// The velocity-dependent force of one coming step (friction and the open valves), from
 /// [`Strut::velocity_force`].
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct VelocityForce<'a> {
     friction: &'a FrictionCurve,
     paths: Paths<'a>,

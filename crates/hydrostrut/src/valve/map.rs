@@ -29,7 +29,7 @@
 
 use super::surface::{MapMethod, Surface};
 use super::transform::MapTransform;
-use super::{HermiteTable, TableRow};
+use super::HermiteTable;
 use crate::error::{ConfigError, DataError};
 use crate::table::Origin;
 
@@ -63,53 +63,6 @@ impl MapOptions {
     }
 }
 
-/// The current-dependent data of a [`MapSlice`], from [`ValveMap::slice_key`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SliceKey {
-    /// The current it was made for, A.
-    pub current_a: f64,
-    row: TableRow,
-    lo: f64,
-    hi: f64,
-}
-
-/// The map at one current, from [`ValveMap::at_current`].
-#[derive(Debug, Clone, Copy)]
-pub struct MapSlice<'a> {
-    map: &'a ValveMap,
-    row: TableRow,
-    lo: f64,
-    hi: f64,
-}
-
-impl MapSlice<'_> {
-    /// Pressure drop, Pa, and its velocity derivative, Pa s/m, at strut velocity `v` (m/s).
-    #[inline]
-    pub fn pressure_drop_with_slope(&self, v: f64) -> (f64, f64) {
-        let m = self.map;
-        let edge = v.clamp(self.lo, self.hi);
-        let (y, yv) = m.table.eval_row(&self.row, edge);
-        let (p, dpdy) = m.transform.inverse(y);
-        let slope = dpdy * yv;
-        (p + slope * (v - edge), slope)
-    }
-
-    /// Pressure drop, Pa, at strut velocity `v` (m/s): the same as [`ValveMap::pressure_drop`]
-    /// at the slice's current.
-    #[inline]
-    pub fn pressure_drop(&self, v: f64) -> f64 {
-        let m = self.map;
-        if v < self.lo || v > self.hi {
-            let edge = if v < self.lo { self.lo } else { self.hi };
-            let (y, yv) = m.table.eval_row(&self.row, edge);
-            let (p, dpdy) = m.transform.inverse(y);
-            p + dpdy * yv * (v - edge)
-        } else {
-            m.transform.inverse(m.table.eval_row(&self.row, v).0).0
-        }
-    }
-}
-
 /// One line of constant current in the data, with its measured velocity range.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct CurrentLine {
@@ -123,12 +76,12 @@ struct CurrentLine {
 pub struct ValveMap {
     surface: Surface,
     method: MapMethod,
-    table: HermiteTable,
+    pub(super) table: HermiteTable,
     table_deviation: f64,
-    transform: MapTransform,
+    pub(super) transform: MapTransform,
     lines: Vec<CurrentLine>,
-    current_min_a: f64,
-    current_max_a: f64,
+    pub(super) current_min_a: f64,
+    pub(super) current_max_a: f64,
     source: String,
     velocity_violation: Option<(f64, f64, f64)>,
     current_violation: Option<(f64, f64, f64, f64)>,
@@ -312,38 +265,6 @@ impl ValveMap {
     #[inline]
     pub fn pressure_drop(&self, v: f64, i: f64) -> f64 {
         self.at_current(i).pressure_drop(v)
-    }
-
-    /// The map at one effective current `i` (A), for many evaluations at that current (a flow
-    /// split): the current's part of the work is done once.
-    #[inline]
-    pub fn at_current(&self, i: f64) -> MapSlice<'_> {
-        self.slice_from(self.slice_key(i))
-    }
-
-    /// The current-dependent part of [`ValveMap::at_current`] as plain data, to keep between
-    /// steps while the current does not change ([`ValveMap::slice_from`]).
-    #[inline]
-    pub fn slice_key(&self, i: f64) -> SliceKey {
-        let ic = i.clamp(self.current_min_a, self.current_max_a);
-        let (lo, hi) = self.velocity_range(ic);
-        SliceKey {
-            current_a: i,
-            row: self.table.row(ic),
-            lo,
-            hi,
-        }
-    }
-
-    /// The slice of a key made by [`ValveMap::slice_key`] of this map.
-    #[inline]
-    pub fn slice_from(&self, key: SliceKey) -> MapSlice<'_> {
-        MapSlice {
-            map: self,
-            row: key.row,
-            lo: key.lo,
-            hi: key.hi,
-        }
     }
 
     /// As [`ValveMap::pressure_drop`], from the interpolating surface itself (slower: the

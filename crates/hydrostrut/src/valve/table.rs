@@ -10,12 +10,29 @@
 //! on a check grid between the nodes, over the measured range.
 
 use crate::interp::hermite::{basis, cell, Basis};
+use std::cell::Cell;
 
 /// The current-direction weights of a table evaluation, from [`HermiteTable::row`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TableRow {
     b: usize,
     w: [(f64, f64); 2],
+}
+
+/// One velocity cell of a [`TableRow`]: its index and its ends `[y0, y1, m0, m1]` (values and
+/// slopes times the node spacing), from [`HermiteTable::row_cell`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RowCell {
+    cell: usize,
+    ends: [f64; 4],
+}
+
+impl RowCell {
+    /// No cell: what a cache of [`HermiteTable::eval_row_cached`] starts from.
+    pub const NONE: Self = Self {
+        cell: usize::MAX,
+        ends: [f64::NAN; 4],
+    };
 }
 
 /// A bicubic Hermite table on a uniform grid.
@@ -97,12 +114,44 @@ impl HermiteTable {
 
     /// As [`HermiteTable::eval`] at the current of `row`: the four corners of the cell
     /// combined over the current into the values `y0, y1` and the scaled slopes `m0, m1` at the
-    /// cell's velocity ends, then the cubic Hermite interpolant in `s`, in the factored form of
-    /// [`basis`] (`h1 = s^2 (3 - 2 s)`, `d0 = s (1 - s)^2`, `d1 = -s^2 (1 - s)`).
+    /// cell's velocity ends ([`HermiteTable::row_cell`]), then the cubic Hermite interpolant in
+    /// `s`, in the factored form of [`basis`] (`h1 = s^2 (3 - 2 s)`, `d0 = s (1 - s)^2`,
+    /// `d1 = -s^2 (1 - s)`).
     #[inline]
     pub fn eval_row(&self, row: &TableRow, v: f64) -> (f64, f64) {
+        let (a, s) = self.velocity_cell(v);
+        self.hermite(&self.row_cell(row, a).ends, s)
+    }
+
+    /// As [`HermiteTable::eval_row`], with the cell's combined ends kept in `last`: a row's
+    /// evaluations mostly fall in the cell of the one before (a flow split's iterations, a
+    /// vehicle's velocity solve), and then the combination over the current is not repeated.
+    /// The same arithmetic on the same numbers, so bit for bit [`HermiteTable::eval_row`].
+    #[inline]
+    pub fn eval_row_cached(&self, row: &TableRow, last: &Cell<RowCell>, v: f64) -> (f64, f64) {
+        let (a, s) = self.velocity_cell(v);
+        let kept = last.get();
+        let c = if kept.cell == a {
+            kept
+        } else {
+            let c = self.row_cell(row, a);
+            last.set(c);
+            c
+        };
+        self.hermite(&c.ends, s)
+    }
+
+    /// The velocity cell of `v` and the fraction `s` in it (clamped to the grid).
+    #[inline]
+    fn velocity_cell(&self, v: f64) -> (usize, f64) {
         let sv = ((v - self.v0) * self.inv_hv).clamp(0.0, self.v_last);
-        let (a, s) = cell(sv, self.nv as i32 - 2);
+        cell(sv, self.nv as i32 - 2)
+    }
+
+    /// The ends `[y0, y1, m0, m1]` of velocity cell `a` at the current of `row`: the cell's
+    /// four corner nodes combined over the current, the slopes scaled by the node spacing.
+    #[inline]
+    pub fn row_cell(&self, row: &TableRow, a: usize) -> RowCell {
         let k = row.b * self.nv + a;
         let (r0, r1) = (
             &self.nodes[k..k + 2],
@@ -114,6 +163,16 @@ impl HermiteTable {
         let y1 = w0 * r0[1][0] + u0 * r0[1][2] + w1 * r1[1][0] + u1 * r1[1][2];
         let m0 = hv * (w0 * r0[0][1] + u0 * r0[0][3] + w1 * r1[0][1] + u1 * r1[0][3]);
         let m1 = hv * (w0 * r0[1][1] + u0 * r0[1][3] + w1 * r1[1][1] + u1 * r1[1][3]);
+        RowCell {
+            cell: a,
+            ends: [y0, y1, m0, m1],
+        }
+    }
+
+    /// The cubic Hermite interpolant of the ends `[y0, y1, m0, m1]` at fraction `s`, and its
+    /// velocity derivative.
+    #[inline]
+    fn hermite(&self, &[y0, y1, m0, m1]: &[f64; 4], s: f64) -> (f64, f64) {
         let (t, dy) = (1.0 - s, y1 - y0);
         let y = y0 + s * s * (3.0 - 2.0 * s) * dy + s * t * (t * m0 - s * m1);
         let yv = 6.0 * s * t * dy + t * (1.0 - 3.0 * s) * m0 + s * (3.0 * s - 2.0) * m1;
@@ -148,5 +207,35 @@ mod tests {
             assert!((y - f(v, i)).abs() < 1e-12, "{y} vs {}", f(v, i));
             assert!((yv - (3.0 * v * v - 2.0 * i * i + i)).abs() < 1e-11);
         }
+    }
+
+    #[test]
+    fn the_kept_cell_gives_the_uncached_evaluation_bit_for_bit() {
+        // a walk to and fro across cells, with repeats in one cell and a jump back to the first
+        // one: every evaluation equals the one without the cache, which fails if a kept cell
+        // were used outside itself or a changed cell not kept
+        let f = |v: f64, i: f64| {
+            [
+                (3.0 * v).sin() * i,
+                3.0 * (3.0 * v).cos() * i,
+                (3.0 * v).sin(),
+                3.0 * (3.0 * v).cos(),
+            ]
+        };
+        let t = HermiteTable::build(f, (-1.0, 1.0), 9, (0.0, 1.5), 4);
+        let row = t.row(0.83);
+        let last = Cell::new(RowCell::NONE);
+        let mut cells = Vec::new();
+        for &v in &[
+            0.1, 0.11, 0.12, 0.3, 0.31, -0.9, -0.91, 0.105, 1.0, 1.2, -1.5, 0.1,
+        ] {
+            assert_eq!(
+                t.eval_row_cached(&row, &last, v),
+                t.eval_row(&row, v),
+                "v = {v}"
+            );
+            cells.push(last.get().cell);
+        }
+        assert_eq!(cells, [4, 4, 4, 5, 5, 0, 0, 4, 7, 7, 0, 4]);
     }
 }

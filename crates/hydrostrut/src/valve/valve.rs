@@ -24,7 +24,7 @@ use super::{BlowOff, CurrentResponse, MapSlice, ValveMap, ValveParams};
 use crate::params::Parameters;
 
 /// A valve at one damping current, from [`Valve::at`].
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct ValveSlice<'a> {
     map: MapSlice<'a>,
     inv_area: f64,

@@ -27,7 +27,7 @@ pub(crate) struct FlowSplit<'a> {
     /// Their prepared accumulator steps.
     pub prep: &'a [Prepared; 2],
     /// Their valves at this step's damping currents.
-    pub slices: [ValveSlice<'a>; 2],
+    pub slices: &'a [ValveSlice<'a>; 2],
     /// Valve flows at the end of the last step, m3/s.
     pub flow_prev: [f64; 2],
     /// Oil received by each accumulator up to the last step, m3.
@@ -159,7 +159,7 @@ impl FlowSplit<'_> {
     /// `None` (the caller then solves the exact residual) if the model cannot be solved or an
     /// exact trial fails.
     fn solve_predicted(&self, guess: f64, scale: f64, p: &SplitParams) -> Option<Solved> {
-        let (b, vs, q3) = (self.branches, &self.slices, self.q3);
+        let (b, vs, q3) = (self.branches, self.slices, self.q3);
         let tol = p.tolerance_pa;
         let pred = [
             b[0].spring.predictor(&self.prep[0], self.p_atm),
