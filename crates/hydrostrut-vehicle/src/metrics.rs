@@ -82,6 +82,36 @@ fn fraction(a: f64, b: f64) -> f64 {
     }
 }
 
+/// What the step-to-step integrals read of the output before: a dozen numbers, where a copy of
+/// the whole [`CarOutput`] would move its strut columns every step.
+#[derive(Debug, Clone, Copy)]
+struct Previous {
+    time_s: f64,
+    tyre: crate::tyre::TyreState,
+    bump_m: f64,
+    rebound_m: f64,
+    stop_dissipation_w: f64,
+    dissipation_w: f64,
+    heat_loss_w: f64,
+    /// The strut's cavity, m3 (`None` without a strut).
+    cavity_m3: Option<f64>,
+}
+
+impl Previous {
+    fn of(o: &CarOutput) -> Self {
+        Self {
+            time_s: o.time_s,
+            tyre: o.tyre,
+            bump_m: o.stop.bump_m,
+            rebound_m: o.stop.rebound_m,
+            stop_dissipation_w: o.stop.dissipation_w,
+            dissipation_w: o.element.dissipation_w,
+            heat_loss_w: o.element.heat_loss_w,
+            cavity_m3: o.element.strut.as_ref().map(|s| s.cavity_m3),
+        }
+    }
+}
+
 /// Accumulates [`Metrics`] from the outputs of a run.
 #[derive(Debug, Clone)]
 pub struct MetricsAccount {
@@ -97,7 +127,7 @@ pub struct MetricsAccount {
     first_s: f64,
     last_s: f64,
     dissipated: [f64; 4],
-    last: Option<CarOutput>,
+    last: Option<Previous>,
     peak_t: f64,
     cavitating: f64,
     largest_cavity: f64,
@@ -138,7 +168,7 @@ impl MetricsAccount {
     pub fn push(&mut self, o: &CarOutput) {
         let counted = o.time_s >= self.from_s - 1e-12;
         self.body.push(o.body[2], counted);
-        let last = self.last.replace(*o);
+        let last = self.last.replace(Previous::of(o));
         if !counted {
             return;
         }
@@ -153,15 +183,15 @@ impl MetricsAccount {
         if let Some(p) = last.filter(|p| p.time_s >= self.from_s - 1e-12) {
             let dt = o.time_s - p.time_s;
             self.off_ground += dt * fraction(-p.tyre.push_n, -o.tyre.push_n);
-            self.bump += dt * fraction(p.stop.bump_m, o.stop.bump_m);
-            self.rebound += dt * fraction(p.stop.rebound_m, o.stop.rebound_m);
+            self.bump += dt * fraction(p.bump_m, o.stop.bump_m);
+            self.rebound += dt * fraction(p.rebound_m, o.stop.rebound_m);
             let trap = |x: f64, y: f64| 0.5 * (x + y) * dt;
-            self.dissipated[0] += trap(p.element.dissipation_w, o.element.dissipation_w);
+            self.dissipated[0] += trap(p.dissipation_w, o.element.dissipation_w);
             self.dissipated[1] += crate::tyre::step_dissipation_j(&p.tyre, &o.tyre);
-            self.dissipated[2] += trap(p.stop.dissipation_w, o.stop.dissipation_w);
-            self.dissipated[3] += trap(p.element.heat_loss_w, o.element.heat_loss_w);
-            if let (Some(a), Some(b)) = (&p.element.strut, &o.element.strut) {
-                if a.cavity_m3 > 0.0 || b.cavity_m3 > 0.0 {
+            self.dissipated[2] += trap(p.stop_dissipation_w, o.stop.dissipation_w);
+            self.dissipated[3] += trap(p.heat_loss_w, o.element.heat_loss_w);
+            if let (Some(a), Some(b)) = (p.cavity_m3, &o.element.strut) {
+                if a > 0.0 || b.cavity_m3 > 0.0 {
                     self.cavitating += dt;
                 }
             }
