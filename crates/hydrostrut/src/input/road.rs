@@ -183,8 +183,7 @@ impl Road {
                 spec_r[k] = spec[k] * g + Complex::from_polar(amp * (1.0 - g * g).sqrt(), psi);
             }
         }
-        let mut planner = FftPlanner::new();
-        let ifft = planner.plan_fft_inverse(n);
+        let ifft = inverse_fft(n);
         let track = |spec: &mut [Complex<f64>]| -> Self {
             if spec.is_empty() {
                 return Self {
@@ -275,6 +274,28 @@ impl Road {
     }
 }
 
+/// The inverse FFT of length `n`, the last plan kept per thread: a sweep generates a road of
+/// the same length for every run, and planning (the twiddle factors, a `sin_cos` each) costs as
+/// much as the transforms. The plan is the one a new planner makes, so the road is the same;
+/// one plan is kept, so the memory does not grow with the lengths asked for.
+fn inverse_fft(n: usize) -> std::sync::Arc<dyn rustfft::Fft<f64>> {
+    type Plan = Option<(usize, std::sync::Arc<dyn rustfft::Fft<f64>>)>;
+    thread_local! {
+        static LAST: std::cell::RefCell<Plan> = const { std::cell::RefCell::new(None) };
+    }
+    LAST.with(|last| {
+        let mut last = last.borrow_mut();
+        match &*last {
+            Some((m, plan)) if *m == n => plan.clone(),
+            _ => {
+                let plan = FftPlanner::new().plan_fft_inverse(n);
+                *last = Some((n, plan.clone()));
+                plan
+            }
+        }
+    })
+}
+
 /// One-sided spectral density of `z` sampled every `dx` by Welch's method (Hann window,
 /// segments of `segment` samples overlapping by half, linear trend kept): `(n, G(n))` in
 /// cycles per unit of `dx` and units of `z`^2 per cycle per unit (SciPy `welch` with
@@ -341,6 +362,21 @@ mod tests {
             worst = worst.max((fd - a.slope[k]).abs());
         }
         assert!(worst < 0.02 * scale, "{worst} vs {scale}");
+    }
+
+    #[test]
+    fn a_kept_plan_serves_only_its_own_length() {
+        // roads of two lengths made alternately on one thread (the kept plan of the other
+        // length each time) equal the ones a fresh thread makes; a plan of half the length
+        // applied to a longer buffer would transform it in pieces
+        let make = |len: f64| Road::generate(256e-6, 2.0, len, 0.05, 1.0, 7).unwrap();
+        let fresh = |len: f64| std::thread::spawn(move || make(len)).join().unwrap();
+        let (long, short) = (fresh(200.0), fresh(100.0));
+        assert_ne!(long.height_m.len(), short.height_m.len());
+        for _ in 0..2 {
+            assert_eq!(make(200.0), long);
+            assert_eq!(make(100.0), short);
+        }
     }
 
     #[test]
