@@ -32,6 +32,7 @@ use super::transform::MapTransform;
 use super::HermiteTable;
 use crate::error::{ConfigError, DataError};
 use crate::table::Origin;
+use std::sync::Arc;
 
 /// How a map is made from its data: the interpolation, the transform and the valve's current
 /// range (from a valve's parameters: [`MapOptions::of`]).
@@ -74,9 +75,11 @@ struct CurrentLine {
 /// The valve pressure-drop map `dp(v, i)`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ValveMap {
-    surface: Surface,
+    /// The surface and its table are shared between clones (a sweep's every run clones the
+    /// map it was configured with): they never change after the map is built.
+    surface: Arc<Surface>,
     method: MapMethod,
-    pub(super) table: HermiteTable,
+    pub(super) table: Arc<HermiteTable>,
     table_deviation: f64,
     pub(super) transform: MapTransform,
     lines: Vec<CurrentLine>,
@@ -149,9 +152,15 @@ impl ValveMap {
         let current_min_a = i.iter().copied().fold(f64::INFINITY, f64::min);
         let current_max_a = i.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let mut map = Self {
-            surface,
+            surface: Arc::new(surface),
             method,
-            table: HermiteTable::build(|_, _| [0.0; 4], (-1.0, 1.0), 2, (0.0, 1.0), 2),
+            table: Arc::new(HermiteTable::build(
+                |_, _| [0.0; 4],
+                (-1.0, 1.0),
+                2,
+                (0.0, 1.0),
+                2,
+            )),
             table_deviation: f64::INFINITY,
             transform,
             lines,
@@ -193,7 +202,13 @@ impl ValveMap {
             let nv = (a_hi - a_lo) as usize + 1;
             let surface = &self.surface;
             let node = |v: f64, i: f64| surface.node(v, i, span, (i_lo, i_hi));
-            self.table = HermiteTable::build(node, (a_lo * hv, a_hi * hv), nv, (i_lo, i_hi), ni);
+            self.table = Arc::new(HermiteTable::build(
+                node,
+                (a_lo * hv, a_hi * hv),
+                nv,
+                (i_lo, i_hi),
+                ni,
+            ));
             self.table_deviation = self.measure_table_deviation();
             if self.table_deviation <= 1e-3 {
                 break;
