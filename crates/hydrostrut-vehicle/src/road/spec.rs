@@ -213,8 +213,12 @@ impl Course {
 
     /// `base` with the events on it, enveloped, driven.
     fn finish(&self, base: Box<dyn Profile>, events: &[Event]) -> Result<Drive, RoadError> {
-        let parts: Vec<Box<dyn Profile>> = vec![base, Box::new(Events::new(events.to_vec())?)];
-        let mut profile: Box<dyn Profile> = Box::new(Sum(parts));
+        // without events the base alone: a sum would add their zero at every evaluation
+        let mut profile: Box<dyn Profile> = if events.is_empty() {
+            base
+        } else {
+            Box::new(Sum(vec![base, Box::new(Events::new(events.to_vec())?)]))
+        };
         let contact_length_m = self.contact_length_m;
         if contact_length_m > 0.0 {
             // the enveloped road tabulated once over the distance driven (see `envelope`)
