@@ -22,14 +22,14 @@ pub struct TableRow {
 /// One velocity cell of a [`TableRow`]: its index and its ends `[y0, y1, m0, m1]` (values and
 /// slopes times the node spacing), from [`HermiteTable::row_cell`].
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RowCell {
+pub(crate) struct RowCell {
     cell: usize,
     ends: [f64; 4],
 }
 
 impl RowCell {
     /// No cell: what a cache of [`HermiteTable::eval_row_cached`] starts from.
-    pub const NONE: Self = Self {
+    pub(crate) const NONE: Self = Self {
         cell: usize::MAX,
         ends: [f64::NAN; 4],
     };
@@ -114,7 +114,7 @@ impl HermiteTable {
 
     /// As [`HermiteTable::eval`] at the current of `row`: the four corners of the cell
     /// combined over the current into the values `y0, y1` and the scaled slopes `m0, m1` at the
-    /// cell's velocity ends ([`HermiteTable::row_cell`]), then the cubic Hermite interpolant in
+    /// cell's velocity ends (`row_cell`), then the cubic Hermite interpolant in
     /// `s`, in the factored form of [`basis`] (`h1 = s^2 (3 - 2 s)`, `d0 = s (1 - s)^2`,
     /// `d1 = -s^2 (1 - s)`).
     #[inline]
@@ -128,7 +128,12 @@ impl HermiteTable {
     /// vehicle's velocity solve), and then the combination over the current is not repeated.
     /// The same arithmetic on the same numbers, so bit for bit [`HermiteTable::eval_row`].
     #[inline]
-    pub fn eval_row_cached(&self, row: &TableRow, last: &Cell<RowCell>, v: f64) -> (f64, f64) {
+    pub(crate) fn eval_row_cached(
+        &self,
+        row: &TableRow,
+        last: &Cell<RowCell>,
+        v: f64,
+    ) -> (f64, f64) {
         let (a, s) = self.velocity_cell(v);
         let kept = last.get();
         let c = if kept.cell == a {
@@ -151,7 +156,7 @@ impl HermiteTable {
     /// The ends `[y0, y1, m0, m1]` of velocity cell `a` at the current of `row`: the cell's
     /// four corner nodes combined over the current, the slopes scaled by the node spacing.
     #[inline]
-    pub fn row_cell(&self, row: &TableRow, a: usize) -> RowCell {
+    pub(crate) fn row_cell(&self, row: &TableRow, a: usize) -> RowCell {
         let k = row.b * self.nv + a;
         let (r0, r1) = (
             &self.nodes[k..k + 2],
