@@ -83,6 +83,8 @@ pub struct ValveMap {
     table_deviation: f64,
     pub(super) transform: MapTransform,
     lines: Vec<CurrentLine>,
+    /// `(v_min, v_max)` over every line, m/s: asked for by every slice of a PCHIP surface.
+    span: (f64, f64),
     pub(super) current_min_a: f64,
     pub(super) current_max_a: f64,
     source: String,
@@ -149,6 +151,7 @@ impl ValveMap {
         let surface = Surface::fit(method, v, i, dp, transform, |k| origin.line(k))
             .map_err(|msg| ConfigError::Other(format!("{}: valve map: {msg}", origin.source)))?;
         let lines = current_lines(v, i);
+        let span = lines_span(&lines);
         let current_min_a = i.iter().copied().fold(f64::INFINITY, f64::min);
         let current_max_a = i.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let mut map = Self {
@@ -164,6 +167,7 @@ impl ValveMap {
             table_deviation: f64::INFINITY,
             transform,
             lines,
+            span,
             current_min_a,
             current_max_a,
             source: origin.source.to_string(),
@@ -201,9 +205,12 @@ impl ValveMap {
             let a_hi = (v_hi / hv).ceil();
             let nv = (a_hi - a_lo) as usize + 1;
             let surface = &self.surface;
-            let node = |v: f64, i: f64| surface.node(v, i, span, (i_lo, i_hi));
-            self.table = Arc::new(HermiteTable::build(
-                node,
+            let column = |v: f64| {
+                let nodes = surface.nodes_at(v, span, (i_lo, i_hi));
+                move |i: f64| nodes.node(i)
+            };
+            self.table = Arc::new(HermiteTable::build_by_column(
+                column,
                 (a_lo * hv, a_hi * hv),
                 nv,
                 (i_lo, i_hi),
@@ -220,15 +227,38 @@ impl ValveMap {
     /// the measured range, relative to the local pressure drop (floor 1 kPa).
     fn measure_table_deviation(&self) -> f64 {
         let (i0, i1) = self.current_range();
+        let current = |a: usize| i0 + (i1 - i0) * (a as f64 + 0.37) / 98.0;
+        let velocity = |(lo, hi): (f64, f64), b: usize| lo + (hi - lo) * (b as f64 + 0.41) / 401.5;
+        let deviation = |v: f64, i: f64, exact: f64| {
+            (self.pressure_drop(v, i) - exact).abs() / exact.abs().max(1e3)
+        };
         let mut worst: f64 = 0.0;
-        for a in 0..=97 {
-            let i = i0 + (i1 - i0) * (a as f64 + 0.37) / 98.0;
-            let (lo, hi) = self.velocity_range(i);
+        if self.surface.continues_lines() {
+            // the same velocities at every current (the data's whole span, within which the
+            // map is the surface itself): a column of the surface serves every current
+            let span = self.velocity_span();
             for b in 0..=400 {
-                let v = lo + (hi - lo) * (b as f64 + 0.41) / 401.5;
-                let exact = self.pressure_drop_spline(v, i);
-                let fast = self.pressure_drop(v, i);
-                worst = worst.max((fast - exact).abs() / exact.abs().max(1e3));
+                let v = velocity(span, b);
+                let column = self.surface.column(v);
+                for a in 0..=97 {
+                    let i = current(a);
+                    let ic = i.clamp(self.current_min_a, self.current_max_a);
+                    let exact = if (span.0..=span.1).contains(&v) {
+                        self.transform.inverse(column.eval(ic)).0
+                    } else {
+                        self.pressure_drop_spline(v, i)
+                    };
+                    worst = worst.max(deviation(v, i, exact));
+                }
+            }
+        } else {
+            for a in 0..=97 {
+                let i = current(a);
+                let range = self.velocity_range(i);
+                for b in 0..=400 {
+                    let v = velocity(range, b);
+                    worst = worst.max(deviation(v, i, self.pressure_drop_spline(v, i)));
+                }
             }
         }
         worst
@@ -309,18 +339,9 @@ impl ValveMap {
     }
 
     /// Velocity range of the data at any current, m/s.
+    #[inline]
     pub fn velocity_span(&self) -> (f64, f64) {
-        let lo = self
-            .lines
-            .iter()
-            .map(|l| l.v_min)
-            .fold(f64::INFINITY, f64::min);
-        let hi = self
-            .lines
-            .iter()
-            .map(|l| l.v_max)
-            .fold(f64::NEG_INFINITY, f64::max);
-        (lo, hi)
+        self.span
     }
 
     /// The transform in use.
@@ -401,6 +422,16 @@ impl ValveMap {
 
 /// Groups the data by current; a current with fewer than 2 points does not make a line, and if
 /// no current does, one line spans the whole data.
+/// The velocity range `(v_min, v_max)` of the lines together, m/s.
+fn lines_span(lines: &[CurrentLine]) -> (f64, f64) {
+    let lo = lines.iter().map(|l| l.v_min).fold(f64::INFINITY, f64::min);
+    let hi = lines
+        .iter()
+        .map(|l| l.v_max)
+        .fold(f64::NEG_INFINITY, f64::max);
+    (lo, hi)
+}
+
 fn current_lines(v: &[f64], i: &[f64]) -> Vec<CurrentLine> {
     let mut currents: Vec<f64> = i.to_vec();
     currents.sort_by(|a, b| a.total_cmp(b));

@@ -138,8 +138,15 @@ impl Surface {
 
     /// `y(v, i)`, `i` within the data's current range.
     pub(crate) fn eval(&self, v: f64, i: f64) -> f64 {
+        self.column(v).eval(i)
+    }
+
+    /// The surface at one velocity `v` (m/s), for evaluations at many currents: for PCHIP the
+    /// lines are evaluated and the PCHIP across them built once (the work of an evaluation but
+    /// its last look-up).
+    pub(crate) fn column(&self, v: f64) -> Column<'_> {
         match self {
-            Surface::ThinPlate(t) => t.eval(v, i) - t.eval(0.0, i),
+            Surface::ThinPlate(t) => Column::ThinPlate(t, v),
             Surface::Pchip(lines, t) => {
                 let mut across: Vec<f64> = Vec::with_capacity(lines.len());
                 for l in lines {
@@ -153,10 +160,7 @@ impl Surface {
                     across.push(g);
                 }
                 let c: Vec<f64> = lines.iter().map(|l| l.current_a).collect();
-                match Pchip::new(&c, &across) {
-                    Ok(p) => p.eval(i),
-                    Err(_) => f64::NAN,
-                }
+                Column::Pchip(Pchip::new(&c, &across).ok())
             }
         }
     }
@@ -164,21 +168,88 @@ impl Surface {
     /// `[y, dy/dv, dy/di, d2y/dv di]` at a table node (`i` within `i_range`): analytic for the
     /// spline, central differences (one-sided at the current range's ends) for PCHIP.
     pub(crate) fn node(&self, v: f64, i: f64, v_span: f64, i_range: (f64, f64)) -> [f64; 4] {
+        self.nodes_at(v, v_span, i_range).node(i)
+    }
+
+    /// The table nodes at velocity `v` (m/s), for every current of a column of the table: the
+    /// same numbers as [`Surface::node`], with the three velocities' columns built once.
+    pub(crate) fn nodes_at(&self, v: f64, v_span: f64, i_range: (f64, f64)) -> NodeColumn<'_> {
         let hc = 1e-4 * (i_range.1 - i_range.0).max(1e-3);
         match self {
-            Surface::ThinPlate(tps) => {
+            Surface::ThinPlate(tps) => NodeColumn::ThinPlate { tps, v, hc },
+            Surface::Pchip(..) => {
+                let hv = 1e-6 * v_span.max(1e-6);
+                NodeColumn::Pchip {
+                    columns: Box::new([self.column(v), self.column(v + hv), self.column(v - hv)]),
+                    hv,
+                    hc,
+                    i_range,
+                }
+            }
+        }
+    }
+}
+
+/// The surface at one velocity, from [`Surface::column`].
+pub(crate) enum Column<'a> {
+    /// The spline and the velocity.
+    ThinPlate(&'a ThinPlateSpline, f64),
+    /// The PCHIP across the current lines at the velocity (`None`: the lines' values at it
+    /// admit none, and every evaluation is not a number).
+    Pchip(Option<Pchip>),
+}
+
+impl Column<'_> {
+    /// `y(v, i)` at the column's velocity.
+    pub(crate) fn eval(&self, i: f64) -> f64 {
+        match self {
+            Column::ThinPlate(t, v) => t.eval(*v, i) - t.eval(0.0, i),
+            Column::Pchip(Some(p)) => p.eval(i),
+            Column::Pchip(None) => f64::NAN,
+        }
+    }
+}
+
+/// The table nodes at one velocity, from [`Surface::nodes_at`]; `hc` is the current step of
+/// the differences, A.
+pub(crate) enum NodeColumn<'a> {
+    /// The spline at velocity `v`, m/s: its gradient is analytic.
+    ThinPlate {
+        tps: &'a ThinPlateSpline,
+        v: f64,
+        hc: f64,
+    },
+    /// The columns at `v`, `v + hv` and `v - hv` (m/s) and the current range, A.
+    Pchip {
+        columns: Box<[Column<'a>; 3]>,
+        hv: f64,
+        hc: f64,
+        i_range: (f64, f64),
+    },
+}
+
+impl NodeColumn<'_> {
+    /// `[y, dy/dv, dy/di, d2y/dv di]` at current `i` (A).
+    pub(crate) fn node(&self, i: f64) -> [f64; 4] {
+        match self {
+            &NodeColumn::ThinPlate { tps, v, hc } => {
                 let g = tps.gradient(v, i);
                 let g0 = tps.gradient(0.0, i);
                 let cross = (tps.gradient(v, i + hc)[0] - tps.gradient(v, i - hc)[0]) / (2.0 * hc);
                 [tps.eval(v, i) - tps.eval(0.0, i), g[0], g[1] - g0[1], cross]
             }
-            Surface::Pchip(..) => {
-                let hv = 1e-6 * v_span.max(1e-6);
+            NodeColumn::Pchip {
+                columns,
+                hv,
+                hc,
+                i_range,
+            } => {
+                let [c, up, down] = &**columns;
                 let (ia, ib) = ((i - hc).max(i_range.0), (i + hc).min(i_range.1));
-                let dv = |i: f64| (self.eval(v + hv, i) - self.eval(v - hv, i)) / (2.0 * hv);
-                let di = (self.eval(v, ib) - self.eval(v, ia)) / (ib - ia);
+                let dv = |i: f64| (up.eval(i) - down.eval(i)) / (2.0 * hv);
+                let di = (c.eval(ib) - c.eval(ia)) / (ib - ia);
                 let dvi = (dv(ib) - dv(ia)) / (ib - ia);
-                [self.eval(v, i), dv(i), di, dvi]
+                [c.eval(i), dv(i), di, dvi]
             }
         }
     }
@@ -189,5 +260,55 @@ impl Surface {
     /// rather than along the tangent of the interpolated edge (spline).
     pub(crate) fn continues_lines(&self) -> bool {
         matches!(self, Surface::Pchip(..))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A pressure-compensated valve's shape in the transform's coordinate: three current lines
+    /// of five velocities, the drop rising with current and lock-up above the last.
+    fn data() -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let (mut v, mut i, mut dp) = (Vec::new(), Vec::new(), Vec::new());
+        for (k, &c) in [0.0, 0.6, 1.2].iter().enumerate() {
+            for &x in &[-0.5, -0.2, -0.05, 0.1, 0.4] {
+                v.push(x);
+                i.push(c);
+                dp.push(-x * 1e7 * (1.0 + 2.0 * k as f64) * (1.0 + 3.0 * x.abs()));
+            }
+        }
+        (v, i, dp)
+    }
+
+    #[test]
+    fn a_column_of_nodes_gives_each_node_as_fresh_evaluations_do() {
+        // the node from the columns built once per velocity against the same differences of
+        // evaluations that build every column anew: bit for bit, at interior currents and at
+        // both ends of the current range (one-sided there)
+        let (v, i, dp) = data();
+        let t = MapTransform::Asinh { scale_pa: 2e5 };
+        let s = Surface::fit(MapMethod::Pchip, &v, &i, &dp, t, |k| k).unwrap();
+        let (span, range) = (0.9, (0.0, 1.2));
+        for &x in &[-0.61, -0.3, -1e-3, 0.0, 0.07, 0.39, 0.52] {
+            let nodes = s.nodes_at(x, span, range);
+            for &c in &[0.0f64, 1e-5, 0.3, 0.6, 0.95, 1.2] {
+                let hc: f64 = 1e-4 * 1.2;
+                let hv = 1e-6 * span;
+                let (ia, ib) = ((c - hc).max(0.0), (c + hc).min(1.2));
+                let dv = |c: f64| (s.eval(x + hv, c) - s.eval(x - hv, c)) / (2.0 * hv);
+                let fresh = [
+                    s.eval(x, c),
+                    dv(c),
+                    (s.eval(x, ib) - s.eval(x, ia)) / (ib - ia),
+                    (dv(ib) - dv(ia)) / (ib - ia),
+                ];
+                assert_eq!(nodes.node(c), fresh, "v {x}, i {c}");
+                assert_eq!(s.node(x, c, span, range), fresh);
+            }
+        }
+        // the drop rises with the current along a column (compression: y > 0 rising)
+        let col = s.column(-0.3);
+        assert!(col.eval(0.0) < col.eval(0.6) && col.eval(0.6) < col.eval(1.2));
     }
 }

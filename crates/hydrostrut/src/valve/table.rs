@@ -59,6 +59,20 @@ impl HermiteTable {
     /// `[v_lo, v_hi] x [i_lo, i_hi]`.
     pub fn build(
         f: impl Fn(f64, f64) -> [f64; 4],
+        v_range: (f64, f64),
+        nv: usize,
+        i_range: (f64, f64),
+        ni: usize,
+    ) -> Self {
+        let f = &f;
+        Self::build_by_column(|v| move |i| f(v, i), v_range, nv, i_range, ni)
+    }
+
+    /// As [`HermiteTable::build`], a velocity column at a time: `column(v)` gives the nodes'
+    /// function of the current at velocity `v`, so that what depends on the velocity alone is
+    /// done once per column. The same nodes as `build` with `f(v, i) = column(v)(i)`.
+    pub fn build_by_column<G: Fn(f64) -> [f64; 4]>(
+        column: impl Fn(f64) -> G,
         (v_lo, v_hi): (f64, f64),
         nv: usize,
         (i_lo, i_hi): (f64, f64),
@@ -72,10 +86,11 @@ impl HermiteTable {
         } else {
             1.0
         };
-        let mut nodes = Vec::with_capacity(nv * ni);
-        for b in 0..ni {
-            for a in 0..nv {
-                nodes.push(f(v_lo + a as f64 * hv, i_lo + b as f64 * hi));
+        let mut nodes = vec![[0.0; 4]; nv * ni];
+        for a in 0..nv {
+            let g = column(v_lo + a as f64 * hv);
+            for b in 0..ni {
+                nodes[b * nv + a] = g(i_lo + b as f64 * hi);
             }
         }
         Self {
