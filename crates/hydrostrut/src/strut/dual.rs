@@ -219,11 +219,30 @@ impl StrutModel for DualStrut {
         dt: f64,
         input: &StrutInput,
     ) -> Result<StepOutput, StepError> {
-        let (c, b) = (&self.cylinder, &self.branches);
-        let time_s = state.cylinder.time_s + dt;
         Cylinder::check_step(state.cylinder.time_s, dt)?;
-        self.check_input(time_s, input)?;
-        let mut next = *state;
+        self.check_input(state.cylinder.time_s + dt, input)?;
+        // the step works on the state in place; an error puts back the state it started from
+        let start = *state;
+        let out = self.advance(&start, state, dt, input);
+        if out.is_err() {
+            *state = start;
+        }
+        out
+    }
+}
+
+impl DualStrut {
+    /// One step from `start` into `next` (which holds `start` on entry; partly written when
+    /// it fails).
+    fn advance(
+        &self,
+        start: &DualState,
+        next: &mut DualState,
+        dt: f64,
+        input: &StrutInput,
+    ) -> Result<StepOutput, StepError> {
+        let (c, b) = (&self.cylinder, &self.branches);
+        let time_s = start.cylinder.time_s + dt;
         let currents = [input.current_1_a, input.current_2_a];
         let mut id = [0.0; 2];
         let mut open = [false; 2];
@@ -232,8 +251,8 @@ impl StrutModel for DualStrut {
             id[k] = b[k].damping_current(&next.branches[k], currents[k]);
             open[k] = !b[k].is_blocked(id[k]);
         }
-        let s = &state.cylinder;
-        let prev = &state.branches;
+        let s = &start.cylinder;
+        let prev = &start.branches;
         let x = input.displacement_m;
         let q3 = -c.area_m2 * input.velocity_m_s;
         // oil displaced this step, plus any oil released from compression in the strut
@@ -295,7 +314,7 @@ impl StrutModel for DualStrut {
                 };
                 let mut done = false;
                 if s.cavity_m3 > 0.0 {
-                    done = separated(&mut next)?;
+                    done = separated(next)?;
                     if done {
                         for k in 0..2 {
                             dp[k] = p_cav - next.branches[k].gas.pressure_pa;
@@ -324,7 +343,7 @@ impl StrutModel for DualStrut {
                     let solved = problem.solve(&self.split, time_s)?;
                     let t = &solved.trial;
                     let p_whole = t.fin[0].pressure_pa + t.dp[0];
-                    if p_whole < p_cav && s.cavity_m3 <= 0.0 && separated(&mut next)? {
+                    if p_whole < p_cav && s.cavity_m3 <= 0.0 && separated(next)? {
                         for k in 0..2 {
                             dp[k] = p_cav - next.branches[k].gas.pressure_pa;
                         }
@@ -407,8 +426,8 @@ impl StrutModel for DualStrut {
         if open[0] || open[1] {
             next.cylinder.oil_stored_m3 = 0.0;
         }
-        // every check passes before the state changes, so that an error leaves it as it was
-        let mut out = self.output(&next, input, dp, error)?;
+        // every result is checked (an error puts the step's start back)
+        let mut out = self.output(next, input, dp, error)?;
         if (open[0] || open[1]) && s.oil_stored_m3 != 0.0 {
             // a valve opened on the column shut in: its excess is throttled away this step
             let j = if open[0] { 0 } else { 1 };
@@ -417,7 +436,6 @@ impl StrutModel for DualStrut {
                 cavity::release_energy(s.p_strut_pa, s.oil_stored_m3, c.kappa_strut_m3_pa, p_acc)
                     / dt;
         }
-        *state = next;
         Ok(out)
     }
 }
