@@ -362,3 +362,42 @@ fn the_damping_force_does_the_valves_dissipation_and_every_dissipation_is_positi
         }
     }
 }
+
+#[test]
+fn a_failed_step_leaves_the_state_exactly_as_it_was() {
+    // a compression in one step far beyond the gas volumes: an accumulator bottoms inside the
+    // flow split, after the step has renewed its valve caches and prepared both accumulators
+    // on the state it works in; the error puts back every field, the caches too
+    let strut = full(SplitMethod::Brent);
+    let rest = StrutInput {
+        current_1_a: 0.6,
+        current_2_a: nc(0.6),
+        ..StrutInput::default()
+    };
+    let (mut state, _) = strut.start(0.0, &rest).unwrap();
+    for k in 1..=20 {
+        let x = -0.0005 * k as f64;
+        strut
+            .step(
+                &mut state,
+                1e-3,
+                &StrutInput {
+                    displacement_m: x,
+                    velocity_m_s: -0.5,
+                    current_1_a: 0.9,
+                    ..rest
+                },
+            )
+            .unwrap();
+    }
+    let before = state;
+    let crush = StrutInput {
+        displacement_m: -3.0,
+        velocity_m_s: -3000.0,
+        current_1_a: 0.3,
+        ..rest
+    };
+    let err = strut.step(&mut state, 1e-3, &crush).unwrap_err();
+    assert!(err.to_string().contains("t = 0.021 s"), "{err}");
+    assert_eq!(state, before);
+}
