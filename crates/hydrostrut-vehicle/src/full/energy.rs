@@ -12,7 +12,32 @@
 //! too (the energy per strut).
 
 use super::model::FullOutput;
+use super::vehicle::CornerOutput;
 use crate::energy::EnergyBalance;
+use crate::tyre::TyreState;
+
+/// What the next step's integrals read of a corner's last output (not the whole output, which
+/// a copy every step would move through memory).
+#[derive(Debug, Clone, Copy)]
+struct CornerPrevious {
+    tyre: TyreState,
+    road_m: f64,
+    stop_dissipation_w: f64,
+    dissipation_w: f64,
+    heat_loss_w: f64,
+}
+
+impl CornerPrevious {
+    fn of(c: &CornerOutput) -> Self {
+        Self {
+            tyre: c.tyre,
+            road_m: c.road.0,
+            stop_dissipation_w: c.stop.dissipation_w,
+            dissipation_w: c.element.dissipation_w,
+            heat_loss_w: c.element.heat_loss_w,
+        }
+    }
+}
 
 /// Accumulates the balance step by step, in constant memory.
 #[derive(Debug, Clone)]
@@ -20,7 +45,9 @@ pub struct FullEnergyAccount {
     balance: EnergyBalance,
     per_strut_j: [f64; 4],
     first_stored_j: f64,
-    last: FullOutput,
+    /// The last output's time, s, and what its corners' integrals read.
+    last_time_s: f64,
+    last: [CornerPrevious; 4],
 }
 
 fn stored(o: &FullOutput) -> f64 {
@@ -38,30 +65,32 @@ impl FullEnergyAccount {
             balance: EnergyBalance::default(),
             per_strut_j: [0.0; 4],
             first_stored_j: stored(first),
-            last: *first,
+            last_time_s: first.time_s,
+            last: first.corners.each_ref().map(CornerPrevious::of),
         }
     }
 
     /// Adds the step that ends with `o`.
     pub fn push(&mut self, o: &FullOutput) {
-        let dt = o.time_s - self.last.time_s;
+        let dt = o.time_s - self.last_time_s;
         let trap = |x: f64, y: f64| 0.5 * (x + y) * dt;
         let e = &mut self.balance;
-        for (k, (a, b)) in self.last.corners.iter().zip(&o.corners).enumerate() {
-            let w = 0.5 * (a.tyre.force_n + b.tyre.force_n) * (b.road.0 - a.road.0);
+        for (k, (a, b)) in self.last.iter_mut().zip(&o.corners).enumerate() {
+            let w = 0.5 * (a.tyre.force_n + b.tyre.force_n) * (b.road.0 - a.road_m);
             e.road_work_j += w;
             e.road_work_done_j += w.abs();
             e.tyre_dissipated_j += crate::tyre::step_dissipation_j(&a.tyre, &b.tyre);
-            e.stop_dissipated_j += trap(a.stop.dissipation_w, b.stop.dissipation_w);
-            let strut = trap(a.element.dissipation_w, b.element.dissipation_w);
+            e.stop_dissipated_j += trap(a.stop_dissipation_w, b.stop.dissipation_w);
+            let strut = trap(a.dissipation_w, b.element.dissipation_w);
             e.strut_dissipated_j += strut;
             self.per_strut_j[k] += strut;
-            e.heat_j += trap(a.element.heat_loss_w, b.element.heat_loss_w);
+            e.heat_j += trap(a.heat_loss_w, b.element.heat_loss_w);
+            *a = CornerPrevious::of(b);
         }
         e.side_work_j += o.side_work_j;
         e.link_dissipated_j += o.link_dissipated_j;
         e.stored_change_j = stored(o) - self.first_stored_j;
-        self.last = *o;
+        self.last_time_s = o.time_s;
     }
 
     /// The balance so far.
