@@ -117,8 +117,8 @@ impl<S: Suspension> FullVehicle<S> {
         current_a: [[f64; 2]; 4],
         lf: &LateralForces,
         time_s: f64,
-    ) -> Result<([CornerOutput; 4], [f64; 4]), VehicleError> {
-        let mut corners = [CornerOutput::default(); 4];
+        corners: &mut [CornerOutput; 4],
+    ) -> Result<[f64; 4], VehicleError> {
         let mut f = [0.0; 4];
         for k in 0..4 {
             let x = self.offsets_m[k] + self.ride_height_m() + travel[k];
@@ -127,20 +127,20 @@ impl<S: Suspension> FullVehicle<S> {
                 .map_err(|error| VehicleError::Step { time_s, error })?;
             let stop = stops(&self.data.stroke, travel[k], v[k]);
             f[k] = e.force_n + stop.force_n;
-            corners[k] = CornerOutput {
-                road: road[k],
-                travel_m: travel[k],
-                strut_displacement_m: x,
-                strut_velocity_m_s: v[k],
-                element: e,
-                stop,
-                tyre: TyreState::default(),
-                current_cmd_a: current_a[k],
-                side_force_n: lf.fy_n[k],
-                longitudinal_force_n: lf.fx_n[k],
-                slip_angle_rad: lf.alpha_rad[k],
-            };
+            // in place: the corner's fields one by one (a new corner would be moved in whole)
+            let c = &mut corners[k];
+            c.road = road[k];
+            c.travel_m = travel[k];
+            c.strut_displacement_m = x;
+            c.strut_velocity_m_s = v[k];
+            c.element = e;
+            c.stop = stop;
+            c.tyre = TyreState::default();
+            c.current_cmd_a = current_a[k];
+            c.side_force_n = lf.fy_n[k];
+            c.longitudinal_force_n = lf.fx_n[k];
+            c.slip_angle_rad = lf.alpha_rad[k];
         }
-        Ok((corners, f))
+        Ok(f)
     }
 }

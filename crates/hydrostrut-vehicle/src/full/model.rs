@@ -79,6 +79,23 @@ impl<S: Suspension> FullVehicle<S> {
         steer_rad: f64,
         drive_n: Option<f64>,
     ) -> Result<FullOutput, VehicleError> {
+        let mut out = FullOutput::default();
+        self.step_into(s, road, current_a, steer_rad, drive_n, &mut out)?;
+        Ok(out)
+    }
+
+    /// As [`FullVehicle::step`], the output written into `out` in place (a run's loop keeps one
+    /// output and overwrites it, instead of moving the step's through a result); `out` is partly
+    /// written when the step fails.
+    pub fn step_into(
+        &self,
+        s: &mut FullState<S::State>,
+        road: [(f64, f64); 4],
+        current_a: [[f64; 2]; 4],
+        steer_rad: f64,
+        drive_n: Option<f64>,
+        out: &mut FullOutput,
+    ) -> Result<(), VehicleError> {
         let data = &self.data;
         let (dt, r) = (self.dt_s, data.motion_ratio);
         let h = 0.5 * dt;
@@ -203,20 +220,21 @@ impl<S: Suspension> FullVehicle<S> {
         // the velocities are solved again with the force it gave, from the states before
         let saved = s.elements;
         let mut corrections = 0;
-        let (f_velocity, mut corners, f) = loop {
+        let corners = &mut out.corners;
+        let (f_velocity, f) = loop {
             let (v, f_velocity) = solve_newton(&residual, v0).ok_or_else(|| {
                 VehicleError::Other(format!(
                     "t = {time_s} s: the four strut velocities did not converge"
                 ))
             })?;
-            let (corners, f) = self.step_elements(s, &travel, &v, road, current_a, &lf, time_s)?;
+            let f = self.step_elements(s, &travel, &v, road, current_a, &lf, time_s, corners)?;
             let rest: [f64; 4] =
                 std::array::from_fn(|k| corners[k].element.force_n - f_velocity[k]);
             let off = (0..4).any(|k| {
                 (rest[k] - f_hat.get()[k]).abs() > REST_TOLERANCE * rest[k].abs().max(REST_FLOOR_N)
             });
             if !off || corrections == MAX_CORRECTIONS {
-                break (f_velocity, corners, f);
+                break (f_velocity, f);
             }
             f_hat.set(rest);
             s.elements = saved;
@@ -297,17 +315,15 @@ impl<S: Suspension> FullVehicle<S> {
             link_dissipated_j += 0.5 * (c0 + c) * (d - d0);
             s.link_prev[i] = (c, d);
         }
-        Ok(FullOutput {
-            time_s,
-            q: [s.q, s.qd, s.qdd],
-            corners,
-            lateral: lat,
-            link_n: lf.link_n,
-            lateral_acceleration_m_s2: vd + u * lw.r_rad_s,
-            side_work_j,
-            link_dissipated_j,
-            mechanical_j: self.mechanical(s, lf.link_deflection_m),
-        })
+        out.time_s = time_s;
+        out.q = [s.q, s.qd, s.qdd];
+        out.lateral = lat;
+        out.link_n = lf.link_n;
+        out.lateral_acceleration_m_s2 = vd + u * lw.r_rad_s;
+        out.side_work_j = side_work_j;
+        out.link_dissipated_j = link_dissipated_j;
+        out.mechanical_j = self.mechanical(s, lf.link_deflection_m);
+        Ok(())
     }
 }
 

@@ -236,8 +236,8 @@ pub fn run<S: Suspension + Valves + Clone>(
         steer_before = last.lateral.steer_rad;
         let u = drive.map_or(car.speed_m_s, |_| last.lateral.u_m_s);
         let roads = road(t1, last.lateral.distance_m + dt * u, u);
-        // the step's output in place of the last one (the one copy a step)
-        last = car.step(&mut state, roads, cmd, delta, drive)?;
+        // the step's output in place of the last one
+        car.step_into(&mut state, roads, cmd, delta, drive, &mut last)?;
         let o = &last;
         state.time_s = t1;
         for k in 0..4 {
