@@ -50,6 +50,7 @@ impl DualStrut {
         self.branches[1].check_current(time_s, input.current_2_a)
     }
 
+    #[inline(always)]
     fn output(
         &self,
         s: &DualState,
