@@ -13,6 +13,7 @@
 //! quadrature of the tyre, stops and strut: second order in the step.
 
 use crate::quarter_car::CarOutput;
+use crate::tyre::TyreState;
 use serde::Serialize;
 
 /// The balance's terms so far, J.
@@ -98,12 +99,61 @@ pub const GAP_WARNING: f64 = 1e-3;
 /// (a 50 kg wheel at 6 mm/s), far above the rounding of energies of 1e3-1e4 J.
 pub const GAP_FLOOR_J: f64 = 1e-3;
 
+/// What one step's integrals read of a corner's output at its start: the tyre, the road height
+/// under it, the stops' and the element's dissipation and the element's heat flow (not the
+/// whole output, which a copy every step would move through memory). The quarter car's account
+/// and each corner of the full vehicle's keep one.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct CornerEnergy {
+    /// The tyre's state.
+    pub(crate) tyre: TyreState,
+    /// Road height under the tyre, m.
+    pub(crate) road_m: f64,
+    /// Power dissipated by the stops, W.
+    pub(crate) stop_dissipation_w: f64,
+    /// Power dissipated inside the element, W.
+    pub(crate) dissipation_w: f64,
+    /// Heat flow the element gives off, W.
+    pub(crate) heat_loss_w: f64,
+}
+
+impl CornerEnergy {
+    /// Adds the step of `dt` (s) from `self` to `next` to the balance `e`; returns what the
+    /// element dissipated over it, J.
+    pub(crate) fn integrate(&self, next: &Self, dt: f64, e: &mut EnergyBalance) -> f64 {
+        let (a, b) = (self, next);
+        let trap = |x: f64, y: f64| 0.5 * (x + y) * dt;
+        let w = 0.5 * (a.tyre.force_n + b.tyre.force_n) * (b.road_m - a.road_m);
+        e.road_work_j += w;
+        e.road_work_done_j += w.abs();
+        e.tyre_dissipated_j += crate::tyre::step_dissipation_j(&a.tyre, &b.tyre);
+        e.stop_dissipated_j += trap(a.stop_dissipation_w, b.stop_dissipation_w);
+        let strut = trap(a.dissipation_w, b.dissipation_w);
+        e.strut_dissipated_j += strut;
+        e.heat_j += trap(a.heat_loss_w, b.heat_loss_w);
+        strut
+    }
+
+    /// What the quarter car's output `o` holds of it.
+    fn of(o: &CarOutput) -> Self {
+        Self {
+            tyre: o.tyre,
+            road_m: o.road.0,
+            stop_dissipation_w: o.stop.dissipation_w,
+            dissipation_w: o.element.dissipation_w,
+            heat_loss_w: o.element.heat_loss_w,
+        }
+    }
+}
+
 /// Accumulates the balance step by step, in constant memory.
 #[derive(Debug, Clone)]
 pub struct EnergyAccount {
     balance: EnergyBalance,
     first_stored_j: f64,
-    last: CarOutput,
+    /// The last output's time, s, and what the next step's integrals read of it.
+    last_time_s: f64,
+    last: CornerEnergy,
 }
 
 fn stored(o: &CarOutput) -> f64 {
@@ -116,25 +166,18 @@ impl EnergyAccount {
         Self {
             balance: EnergyBalance::default(),
             first_stored_j: stored(first),
-            last: *first,
+            last_time_s: first.time_s,
+            last: CornerEnergy::of(first),
         }
     }
 
     /// Adds the step that ends with `o`.
     pub fn push(&mut self, o: &CarOutput) {
-        let (a, b) = (&self.last, o);
-        let dt = b.time_s - a.time_s;
-        let trap = |x: f64, y: f64| 0.5 * (x + y) * dt;
-        let w = 0.5 * (a.tyre.force_n + b.tyre.force_n) * (b.road.0 - a.road.0);
+        let next = CornerEnergy::of(o);
         let e = &mut self.balance;
-        e.road_work_j += w;
-        e.road_work_done_j += w.abs();
-        e.tyre_dissipated_j += crate::tyre::step_dissipation_j(&a.tyre, &b.tyre);
-        e.stop_dissipated_j += trap(a.stop.dissipation_w, b.stop.dissipation_w);
-        e.strut_dissipated_j += trap(a.element.dissipation_w, b.element.dissipation_w);
-        e.heat_j += trap(a.element.heat_loss_w, b.element.heat_loss_w);
-        e.stored_change_j = stored(b) - self.first_stored_j;
-        self.last = *o;
+        self.last.integrate(&next, o.time_s - self.last_time_s, e);
+        e.stored_change_j = stored(o) - self.first_stored_j;
+        (self.last_time_s, self.last) = (o.time_s, next);
     }
 
     /// The balance so far.

@@ -13,29 +13,16 @@
 
 use super::model::FullOutput;
 use super::vehicle::CornerOutput;
-use crate::energy::EnergyBalance;
-use crate::tyre::TyreState;
+use crate::energy::{CornerEnergy, EnergyBalance};
 
-/// What the next step's integrals read of a corner's last output (not the whole output, which
-/// a copy every step would move through memory).
-#[derive(Debug, Clone, Copy)]
-struct CornerPrevious {
-    tyre: TyreState,
-    road_m: f64,
-    stop_dissipation_w: f64,
-    dissipation_w: f64,
-    heat_loss_w: f64,
-}
-
-impl CornerPrevious {
-    fn of(c: &CornerOutput) -> Self {
-        Self {
-            tyre: c.tyre,
-            road_m: c.road.0,
-            stop_dissipation_w: c.stop.dissipation_w,
-            dissipation_w: c.element.dissipation_w,
-            heat_loss_w: c.element.heat_loss_w,
-        }
+/// What corner output `c` holds of a corner's energy.
+fn corner_energy(c: &CornerOutput) -> CornerEnergy {
+    CornerEnergy {
+        tyre: c.tyre,
+        road_m: c.road.0,
+        stop_dissipation_w: c.stop.dissipation_w,
+        dissipation_w: c.element.dissipation_w,
+        heat_loss_w: c.element.heat_loss_w,
     }
 }
 
@@ -47,7 +34,7 @@ pub struct FullEnergyAccount {
     first_stored_j: f64,
     /// The last output's time, s, and what its corners' integrals read.
     last_time_s: f64,
-    last: [CornerPrevious; 4],
+    last: [CornerEnergy; 4],
 }
 
 fn stored(o: &FullOutput) -> f64 {
@@ -66,26 +53,18 @@ impl FullEnergyAccount {
             per_strut_j: [0.0; 4],
             first_stored_j: stored(first),
             last_time_s: first.time_s,
-            last: first.corners.each_ref().map(CornerPrevious::of),
+            last: first.corners.each_ref().map(corner_energy),
         }
     }
 
     /// Adds the step that ends with `o`.
     pub fn push(&mut self, o: &FullOutput) {
         let dt = o.time_s - self.last_time_s;
-        let trap = |x: f64, y: f64| 0.5 * (x + y) * dt;
         let e = &mut self.balance;
         for (k, (a, b)) in self.last.iter_mut().zip(&o.corners).enumerate() {
-            let w = 0.5 * (a.tyre.force_n + b.tyre.force_n) * (b.road.0 - a.road_m);
-            e.road_work_j += w;
-            e.road_work_done_j += w.abs();
-            e.tyre_dissipated_j += crate::tyre::step_dissipation_j(&a.tyre, &b.tyre);
-            e.stop_dissipated_j += trap(a.stop_dissipation_w, b.stop.dissipation_w);
-            let strut = trap(a.dissipation_w, b.element.dissipation_w);
-            e.strut_dissipated_j += strut;
-            self.per_strut_j[k] += strut;
-            e.heat_j += trap(a.heat_loss_w, b.element.heat_loss_w);
-            *a = CornerPrevious::of(b);
+            let next = corner_energy(b);
+            self.per_strut_j[k] += a.integrate(&next, dt, e);
+            *a = next;
         }
         e.side_work_j += o.side_work_j;
         e.link_dissipated_j += o.link_dissipated_j;

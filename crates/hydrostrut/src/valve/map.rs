@@ -420,8 +420,6 @@ impl ValveMap {
     }
 }
 
-/// Groups the data by current; a current with fewer than 2 points does not make a line, and if
-/// no current does, one line spans the whole data.
 /// The velocity range `(v_min, v_max)` of the lines together, m/s.
 fn lines_span(lines: &[CurrentLine]) -> (f64, f64) {
     let lo = lines.iter().map(|l| l.v_min).fold(f64::INFINITY, f64::min);
@@ -432,6 +430,8 @@ fn lines_span(lines: &[CurrentLine]) -> (f64, f64) {
     (lo, hi)
 }
 
+/// Groups the data by current; a current with fewer than 2 points does not make a line, and if
+/// no current does, one line spans the whole data.
 fn current_lines(v: &[f64], i: &[f64]) -> Vec<CurrentLine> {
     let mut currents: Vec<f64> = i.to_vec();
     currents.sort_by(|a, b| a.total_cmp(b));
