@@ -13,6 +13,8 @@
 //! quadrature of the tyre, stops and strut: second order in the step.
 
 use crate::quarter_car::CarOutput;
+use crate::stops::StopState;
+use crate::suspension::ElementOutput;
 use crate::tyre::TyreState;
 use serde::Serialize;
 
@@ -106,15 +108,15 @@ pub const GAP_FLOOR_J: f64 = 1e-3;
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct CornerEnergy {
     /// The tyre's state.
-    pub(crate) tyre: TyreState,
+    tyre: TyreState,
     /// Road height under the tyre, m.
-    pub(crate) road_m: f64,
+    road_m: f64,
     /// Power dissipated by the stops, W.
-    pub(crate) stop_dissipation_w: f64,
+    stop_dissipation_w: f64,
     /// Power dissipated inside the element, W.
-    pub(crate) dissipation_w: f64,
+    dissipation_w: f64,
     /// Heat flow the element gives off, W.
-    pub(crate) heat_loss_w: f64,
+    heat_loss_w: f64,
 }
 
 impl CornerEnergy {
@@ -134,15 +136,27 @@ impl CornerEnergy {
         strut
     }
 
+    /// What a corner's output holds of it: its tyre, the road `(z_r, z_r')` under it (m, m/s),
+    /// its stops and its element (the quarter car's output and each of the full vehicle's
+    /// corners hold these four).
+    pub(crate) fn new(
+        tyre: TyreState,
+        road: (f64, f64),
+        stop: &StopState,
+        element: &ElementOutput,
+    ) -> Self {
+        Self {
+            tyre,
+            road_m: road.0,
+            stop_dissipation_w: stop.dissipation_w,
+            dissipation_w: element.dissipation_w,
+            heat_loss_w: element.heat_loss_w,
+        }
+    }
+
     /// What the quarter car's output `o` holds of it.
     fn of(o: &CarOutput) -> Self {
-        Self {
-            tyre: o.tyre,
-            road_m: o.road.0,
-            stop_dissipation_w: o.stop.dissipation_w,
-            dissipation_w: o.element.dissipation_w,
-            heat_loss_w: o.element.heat_loss_w,
-        }
+        Self::new(o.tyre, o.road, &o.stop, &o.element)
     }
 }
 

@@ -17,13 +17,7 @@ use crate::energy::{CornerEnergy, EnergyBalance};
 
 /// What corner output `c` holds of a corner's energy.
 fn corner_energy(c: &CornerOutput) -> CornerEnergy {
-    CornerEnergy {
-        tyre: c.tyre,
-        road_m: c.road.0,
-        stop_dissipation_w: c.stop.dissipation_w,
-        dissipation_w: c.element.dissipation_w,
-        heat_loss_w: c.element.heat_loss_w,
-    }
+    CornerEnergy::new(c.tyre, c.road, &c.stop, &c.element)
 }
 
 /// Accumulates the balance step by step, in constant memory.
